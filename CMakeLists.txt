@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.22)
+project(sdhcal LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SDHCAL_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(SDHCAL_WERROR "Treat warnings as errors" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(SDHCAL_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(SDHCAL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(gflags REQUIRED)
+find_package(glog REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(ZLIB REQUIRED)
+
+# Headers are included as "reco/geometry.h", "sim/...", etc.
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
+
+# One library per folder; a folder is added once it has a CMakeLists.txt.
+foreach(lib reco sim fit calib report)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
+    add_subdirectory(${lib})
+  endif()
+endforeach()
+add_subdirectory(tools)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

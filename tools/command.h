@@ -1,0 +1,40 @@
+// Sub-command registry for the `sdhcal` binary. Each tools/<name>.cc defines its gflags and
+// registers one Command with SDHCAL_REGISTER_COMMAND; main.cc dispatches.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace sdhcal::tools {
+
+struct Command {
+  std::string name;                ///< sub-command name, e.g. "convert"
+  std::string summary;             ///< one line for `sdhcal help`
+  std::string usage;               ///< usage line(s) shown by `sdhcal help NAME`
+  std::vector<std::string> flags;  ///< gflags this command reads (others are rejected)
+  std::function<int()> run;        ///< runs after flags are parsed; returns the exit code
+  int order = 100;                 ///< position in `sdhcal help` (SPEC §8 order)
+};
+
+/// Adds a command; returns true so it can initialise a static.
+bool RegisterCommand(Command command);
+/// All commands, in help order.
+std::vector<const Command*> AllCommands();
+/// The command called `name`, or nullptr.
+const Command* FindCommand(const std::string& name);
+
+/// Flags shared by many commands (defined in common_flags.cc).
+extern const std::vector<std::string> kGeometryFlags;
+
+/// Concatenates flag lists.
+std::vector<std::string> Flags(std::initializer_list<std::vector<std::string>> lists);
+
+}  // namespace sdhcal::tools
+
+#define SDHCAL_CONCAT_INNER(a, b) a##b
+#define SDHCAL_CONCAT(a, b) SDHCAL_CONCAT_INNER(a, b)
+/// Registers a Command at static-initialisation time.
+#define SDHCAL_REGISTER_COMMAND(...)                                       \
+  static const bool SDHCAL_CONCAT(sdhcal_registered_command_, __LINE__) = \
+      ::sdhcal::tools::RegisterCommand(__VA_ARGS__)

@@ -1,0 +1,36 @@
+// gflags shared by several sub-commands, and their mapping onto library config structs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <gflags/gflags.h>
+
+#include "reco/geometry.h"
+
+DECLARE_int32(layers);
+DECLARE_double(layer_pitch_cm);
+DECLARE_int32(pads_x);
+DECLARE_int32(pads_y);
+DECLARE_double(pad_pitch_cm);
+DECLARE_int32(asic_pads);
+DECLARE_double(absorber_cm);
+DECLARE_double(lambda_i_cm);
+DECLARE_double(x0_cm);
+DECLARE_string(thresholds_pc);
+DECLARE_int32(threads);
+DECLARE_string(lcio_collection);
+
+namespace sdhcal::tools {
+
+/// Geometry from the geometry flags (configs/sdhcal2012.flags). Throws std::invalid_argument
+/// on inconsistent values (non-positive sizes, > 255 pads or layers, unordered thresholds).
+Geometry GeometryFromFlags();
+
+/// Splits "a,b,c" into trimmed non-empty items.
+std::vector<std::string> SplitList(const std::string& text, char sep = ',');
+
+/// Throws std::invalid_argument("--name is required") when `value` is empty.
+void RequireFlag(const char* name, const std::string& value);
+
+}  // namespace sdhcal::tools
