@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "reco/event.h"
 #include "reco/io/atomic_file.h"
 #include "tools/command.h"
 
@@ -39,8 +40,10 @@ void PrintCommandHelp(const Command& c) {
   for (const std::string& name : c.flags) {
     gflags::CommandLineFlagInfo info;
     if (!gflags::GetCommandLineFlagInfo(name.c_str(), &info)) continue;
+    std::string def = info.default_value;
+    if (info.type == "double") def = FormatDouble(std::stod(def));
     std::printf("  --%s (%s, default \"%s\")\n      %s\n", name.c_str(), info.type.c_str(),
-                info.default_value.c_str(), info.description.c_str());
+                def.c_str(), info.description.c_str());
   }
   std::printf("  --flagfile=FILE\n      read flags from FILE (configs/*.flags)\n");
 }

@@ -1,0 +1,543 @@
+#include "reco/io/hdf5_hits.h"
+
+#include <hdf5.h>
+
+#include <array>
+#include <cstring>
+#include <vector>
+
+#include "reco/io/atomic_file.h"
+#include "reco/io/input_error.h"
+#include "reco/io/pad_set.h"
+
+namespace sdhcal {
+namespace {
+
+constexpr const char* kHitColumns[4] = {"/hits/i", "/hits/j", "/hits/k", "/hits/threshold"};
+constexpr hsize_t kHitChunk = 1 << 18;   // elements per chunk of the hit columns
+constexpr hsize_t kEventChunk = 1 << 14; // elements per chunk of the event columns
+
+// HDF5 prints its error stack by default; we report errors ourselves.
+void SilenceHdf5() {
+  static bool done = [] {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    return true;
+  }();
+  (void)done;
+}
+
+// Closes an HDF5 identifier with the matching function when it goes out of scope.
+class Handle {
+ public:
+  Handle() = default;
+  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  ~Handle() { Reset(); }
+  Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+  Handle& operator=(Handle&& o) noexcept {
+    Reset();
+    id_ = o.id_;
+    close_ = o.close_;
+    o.id_ = -1;
+    return *this;
+  }
+  void Reset() {
+    if (id_ >= 0 && close_) close_(id_);
+    id_ = -1;
+  }
+  /// Gives up ownership without closing.
+  hid_t Release() {
+    const hid_t id = id_;
+    id_ = -1;
+    return id;
+  }
+  hid_t get() const { return id_; }
+  bool ok() const { return id_ >= 0; }
+
+ private:
+  hid_t id_ = -1;
+  herr_t (*close_)(hid_t) = nullptr;
+};
+
+// ---------------------------------------------------------------- reader
+
+// One 1-D integer dataset, read by ranges into a native type.
+struct Column1D {
+  Handle dataset;
+  hsize_t size = 0;
+};
+
+class Hdf5HitReader final : public HitReader {
+ public:
+  Hdf5HitReader(const std::string& path, const Geometry& geometry)
+      : HitReader(path), geometry_(geometry), pads_(geometry) {
+    SilenceHdf5();
+    if (H5Fis_hdf5(path.c_str()) <= 0) {
+      std::FILE* f = std::fopen(path.c_str(), "rb");
+      if (!f) throw InputError(path + ": cannot open: " + std::strerror(errno));
+      std::fclose(f);
+      throw InputError(path + ": not an HDF5 file");
+    }
+    file_ = Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+    if (!file_.ok()) throw InputError(path + ": cannot open as HDF5");
+    ReadAttributes();
+    for (int c = 0; c < 4; ++c) hits_[c] = OpenColumn(kHitColumns[c], 1, false);
+    if (H5Lexists(file_.get(), "/hits", H5P_DEFAULT) > 0 &&
+        H5Lexists(file_.get(), "/hits/segment", H5P_DEFAULT) > 0) {
+      segment_ = OpenColumn("/hits/segment", 4, true);
+      has_segment_ = true;
+    }
+    events_ = OpenColumn("/events/event", 8, false);
+    first_hit_ = OpenColumn("/events/first_hit", 8, false);
+    n_hits_ = hits_[0].size;
+    for (int c = 1; c < 4; ++c) {
+      if (hits_[c].size != n_hits_) SizeMismatch(kHitColumns[c], hits_[c].size, n_hits_);
+    }
+    if (has_segment_ && segment_.size != n_hits_) {
+      SizeMismatch("/hits/segment", segment_.size, n_hits_);
+    }
+    n_events_ = events_.size;
+    if (first_hit_.size != n_events_ + 1) {
+      throw InputError::At(path_, "dataset /events/first_hit",
+                           "has " + std::to_string(first_hit_.size) +
+                               " offsets, expected n_events + 1 = " +
+                               std::to_string(n_events_ + 1));
+    }
+  }
+
+  const RunMetadata& metadata() const override { return metadata_; }
+  bool has_segment() const override { return has_segment_; }
+
+  bool Next(Event* event) override {
+    if (batch_pos_ == batch_events_.size() && !ReadBatch()) return false;
+    const size_t e = batch_pos_++;
+    event->run = run_;
+    event->event = batch_events_[e];
+    const size_t begin = batch_offsets_[e] - batch_offsets_[0];
+    const size_t end = batch_offsets_[e + 1] - batch_offsets_[0];
+    event->hits.resize(end - begin);
+    for (size_t h = begin; h < end; ++h) {
+      Hit& hit = event->hits[h - begin];
+      hit.i = col_[0][h];
+      hit.j = col_[1][h];
+      hit.k = col_[2][h];
+      hit.threshold = col_[3][h];
+      hit.segment = has_segment_ ? seg_[h] : -1;
+      if (hit.i >= geometry_.n_pads_x || hit.j >= geometry_.n_pads_y ||
+          hit.k >= geometry_.n_layers || hit.threshold < 1 || hit.threshold > 3 ||
+          hit.segment < -1 || !pads_.Insert(hit)) {
+        event->hits.resize(h - begin);
+        pads_.Clear(event->hits);
+        BadHit(hit, batch_offsets_[0] + h, event->event);
+      }
+    }
+    pads_.Clear(event->hits);
+    return true;
+  }
+
+ private:
+  [[noreturn]] void SizeMismatch(const char* name, hsize_t got, hsize_t want) const {
+    throw InputError::At(path_, std::string("dataset ") + name,
+                         "has " + std::to_string(got) + " entries, /hits/i has " +
+                             std::to_string(want));
+  }
+
+  [[noreturn]] void BadHit(const Hit& h, uint64_t index, uint64_t event) const {
+    std::string where, reason;
+    if (h.i >= geometry_.n_pads_x) {
+      where = "/hits/i";
+      reason = "i=" + std::to_string(h.i) + " is outside 0 … " +
+               std::to_string(geometry_.n_pads_x - 1);
+    } else if (h.j >= geometry_.n_pads_y) {
+      where = "/hits/j";
+      reason = "j=" + std::to_string(h.j) + " is outside 0 … " +
+               std::to_string(geometry_.n_pads_y - 1);
+    } else if (h.k >= geometry_.n_layers) {
+      where = "/hits/k";
+      reason = "k=" + std::to_string(h.k) + " is outside 0 … " +
+               std::to_string(geometry_.n_layers - 1);
+    } else if (h.threshold < 1 || h.threshold > 3) {
+      where = "/hits/threshold";
+      reason = "threshold=" + std::to_string(h.threshold) + " is outside 1 … 3";
+    } else if (h.segment < -1) {
+      where = "/hits/segment";
+      reason = "segment=" + std::to_string(h.segment) + " must be -1 or a segment id";
+    } else {
+      where = "/hits";
+      reason = "pad (i=" + std::to_string(h.i) + ", j=" + std::to_string(h.j) +
+               ", k=" + std::to_string(h.k) + ") appears twice in event " +
+               std::to_string(event);
+    }
+    throw InputError::At(path_, "dataset " + where + " entry " + std::to_string(index), reason);
+  }
+
+  Column1D OpenColumn(const char* name, size_t bytes, bool is_signed) {
+    Column1D col;
+    // H5Lexists on "/a/b" fails when "/a" is missing, so check the group first.
+    const std::string group = std::string(name).substr(0, std::string(name).rfind('/'));
+    if (H5Lexists(file_.get(), group.c_str(), H5P_DEFAULT) <= 0 ||
+        H5Lexists(file_.get(), name, H5P_DEFAULT) <= 0) {
+      throw InputError::At(path_, std::string("dataset ") + name, "missing");
+    }
+    col.dataset = Handle(H5Dopen2(file_.get(), name, H5P_DEFAULT), H5Dclose);
+    if (!col.dataset.ok()) {
+      throw InputError::At(path_, std::string("dataset ") + name, "cannot open");
+    }
+    Handle type(H5Dget_type(col.dataset.get()), H5Tclose);
+    if (H5Tget_class(type.get()) != H5T_INTEGER || H5Tget_size(type.get()) != bytes ||
+        (H5Tget_sign(type.get()) == H5T_SGN_2) != is_signed) {
+      throw InputError::At(path_, std::string("dataset ") + name,
+                           std::string("wrong type: expected ") + (is_signed ? "int" : "uint") +
+                               std::to_string(8 * bytes));
+    }
+    Handle space(H5Dget_space(col.dataset.get()), H5Sclose);
+    if (H5Sget_simple_extent_ndims(space.get()) != 1) {
+      throw InputError::At(path_, std::string("dataset ") + name, "must be one-dimensional");
+    }
+    H5Sget_simple_extent_dims(space.get(), &col.size, nullptr);
+    return col;
+  }
+
+  void ReadRange(const Column1D& col, const char* name, hid_t mem_type, hsize_t start,
+                 hsize_t count, void* out) const {
+    if (count == 0) return;
+    Handle file_space(H5Dget_space(col.dataset.get()), H5Sclose);
+    Handle mem_space(H5Screate_simple(1, &count, nullptr), H5Sclose);
+    if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &start, nullptr, &count,
+                            nullptr) < 0 ||
+        H5Dread(col.dataset.get(), mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT,
+                out) < 0) {
+      throw InputError::At(path_, std::string("dataset ") + name,
+                           "read of entries " + std::to_string(start) + " … " +
+                               std::to_string(start + count - 1) + " failed");
+    }
+  }
+
+  // Reads the next batch of events: offsets first, then as many events as fit the hit budget.
+  bool ReadBatch() {
+    if (next_event_ >= n_events_) {
+      CheckEnd();
+      return false;
+    }
+    const hsize_t n = std::min<hsize_t>(kHdf5BatchEvents, n_events_ - next_event_);
+    batch_offsets_.resize(n + 1);
+    ReadRange(first_hit_, "/events/first_hit", H5T_NATIVE_UINT64, next_event_, n + 1,
+              batch_offsets_.data());
+    if (next_event_ == 0 && batch_offsets_[0] != 0) {
+      throw InputError::At(path_, "dataset /events/first_hit entry 0",
+                           "first offset is " + std::to_string(batch_offsets_[0]) +
+                               ", expected 0");
+    }
+    size_t take = 0;
+    while (take < n) {
+      const uint64_t a = batch_offsets_[take], b = batch_offsets_[take + 1];
+      if (b < a || b > n_hits_) {
+        throw InputError::At(
+            path_, "dataset /events/first_hit entry " + std::to_string(next_event_ + take + 1),
+            "offset " + std::to_string(b) +
+                (b < a ? " decreases (offsets must not decrease)"
+                       : " exceeds the hit count " + std::to_string(n_hits_)));
+      }
+      if (take > 0 && b - batch_offsets_[0] > kHdf5BatchHits) break;
+      ++take;
+    }
+    batch_offsets_.resize(take + 1);
+    batch_events_.resize(take);
+    ReadRange(events_, "/events/event", H5T_NATIVE_UINT64, next_event_, take,
+              batch_events_.data());
+    for (size_t e = 0; e < take; ++e) {
+      const uint64_t ev = batch_events_[e];
+      if ((next_event_ + e > 0) && ev <= previous_event_) {
+        throw InputError::At(path_, "dataset /events/event entry " + std::to_string(next_event_ + e),
+                             "event " + std::to_string(ev) + " after event " +
+                                 std::to_string(previous_event_) +
+                                 ": event numbers must increase");
+      }
+      previous_event_ = ev;
+    }
+    const hsize_t h0 = batch_offsets_[0], nh = batch_offsets_[take] - h0;
+    for (int c = 0; c < 4; ++c) {
+      col_[c].resize(nh);
+      ReadRange(hits_[c], kHitColumns[c], H5T_NATIVE_UINT8, h0, nh, col_[c].data());
+    }
+    if (has_segment_) {
+      seg_.resize(nh);
+      ReadRange(segment_, "/hits/segment", H5T_NATIVE_INT32, h0, nh, seg_.data());
+    }
+    next_event_ += take;
+    batch_pos_ = 0;
+    return true;
+  }
+
+  void CheckEnd() const {
+    if (n_events_ == 0 && n_hits_ != 0) {
+      throw InputError::At(path_, "dataset /events/first_hit",
+                           "no events but " + std::to_string(n_hits_) + " hits");
+    }
+    if (n_events_ > 0 && batch_offsets_.size() > 0 && batch_offsets_.back() != n_hits_) {
+      throw InputError::At(path_,
+                           "dataset /events/first_hit entry " + std::to_string(n_events_),
+                           "last offset is " + std::to_string(batch_offsets_.back()) +
+                               ", but there are " + std::to_string(n_hits_) + " hits");
+    }
+  }
+
+  static herr_t CollectAttribute(hid_t loc, const char* name, const H5A_info_t*, void* data) {
+    auto* self = static_cast<Hdf5HitReader*>(data);
+    Handle attr(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose);
+    Handle type(H5Aget_type(attr.get()), H5Tclose);
+    std::string value;
+    if (H5Tget_class(type.get()) == H5T_STRING) {
+      if (H5Tis_variable_str(type.get()) > 0) {
+        char* s = nullptr;
+        Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(mem.get(), H5T_VARIABLE);
+        if (H5Aread(attr.get(), mem.get(), &s) >= 0 && s) {
+          value = s;
+          H5free_memory(s);
+        }
+      } else {
+        const size_t size = H5Tget_size(type.get());
+        std::vector<char> buf(size + 1, '\0');
+        H5Aread(attr.get(), type.get(), buf.data());
+        value = std::string(buf.data());
+      }
+    } else if (H5Tget_class(type.get()) == H5T_INTEGER) {
+      long long v = 0;
+      H5Aread(attr.get(), H5T_NATIVE_LLONG, &v);
+      value = std::to_string(v);
+    } else if (H5Tget_class(type.get()) == H5T_FLOAT) {
+      double v = 0;
+      H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v);
+      value = FormatDouble(v);
+    } else {
+      return 0;  // other attribute types carry no run metadata
+    }
+    const std::string key = name;
+    if (key == "format") {
+      self->format_ = value;
+    } else if (key == "version") {
+      self->version_ = value;
+    } else {
+      self->metadata_.Set(key, value);
+    }
+    return 0;
+  }
+
+  void ReadAttributes() {
+    hsize_t idx = 0;
+    if (H5Aiterate2(file_.get(), H5_INDEX_CRT_ORDER, H5_ITER_INC, &idx, CollectAttribute,
+                    this) < 0) {
+      idx = 0;
+      metadata_ = RunMetadata();
+      H5Aiterate2(file_.get(), H5_INDEX_NAME, H5_ITER_INC, &idx, CollectAttribute, this);
+    }
+    if (format_ != "sdhcal-hits") {
+      throw InputError::At(path_, "attribute /format",
+                           format_.empty() ? "missing (not an sdhcal-hits file)"
+                                           : "is '" + format_ + "', expected 'sdhcal-hits'");
+    }
+    if (version_ != std::to_string(kHdf5FormatVersion)) {
+      throw InputError::At(path_, "attribute /version",
+                           "unsupported version '" + version_ + "'");
+    }
+    try {
+      run_ = metadata_.run();
+    } catch (const std::exception& e) {
+      throw InputError(path_ + ": attribute /run: " + e.what());
+    }
+  }
+
+  Geometry geometry_;
+  PadSet pads_;
+  Handle file_;
+  RunMetadata metadata_;
+  std::string format_, version_;
+  int64_t run_ = 0;
+  std::array<Column1D, 4> hits_;
+  Column1D segment_, events_, first_hit_;
+  bool has_segment_ = false;
+  hsize_t n_hits_ = 0, n_events_ = 0, next_event_ = 0;
+  uint64_t previous_event_ = 0;
+  std::vector<uint64_t> batch_offsets_, batch_events_;
+  size_t batch_pos_ = 0;
+  std::array<std::vector<uint8_t>, 4> col_;
+  std::vector<int32_t> seg_;
+};
+
+// ---------------------------------------------------------------- writer
+
+// An extendible 1-D dataset with an append buffer.
+template <typename T>
+class AppendColumn {
+ public:
+  AppendColumn() = default;
+  AppendColumn(hid_t parent, const char* name, hid_t file_type, hid_t mem_type, hsize_t chunk,
+               const std::string& final_path)
+      : mem_type_(mem_type), chunk_(chunk), name_(name), final_path_(final_path) {
+    hsize_t zero = 0, unlimited = H5S_UNLIMITED;
+    Handle space(H5Screate_simple(1, &zero, &unlimited), H5Sclose);
+    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    H5Pset_chunk(dcpl.get(), 1, &chunk_);
+    dataset_ = Handle(H5Dcreate2(parent, name, file_type, space.get(), H5P_DEFAULT, dcpl.get(),
+                                 H5P_DEFAULT),
+                      H5Dclose);
+    if (!dataset_.ok()) Fail("cannot create");
+    buffer_.reserve(chunk_);
+  }
+  void Push(T v) {
+    buffer_.push_back(v);
+    if (buffer_.size() >= chunk_) Flush();
+  }
+  void Flush() {
+    if (buffer_.empty()) return;
+    hsize_t count = buffer_.size(), new_size = size_ + count;
+    if (H5Dset_extent(dataset_.get(), &new_size) < 0) Fail("cannot extend");
+    Handle file_space(H5Dget_space(dataset_.get()), H5Sclose);
+    Handle mem_space(H5Screate_simple(1, &count, nullptr), H5Sclose);
+    H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &size_, nullptr, &count, nullptr);
+    if (H5Dwrite(dataset_.get(), mem_type_, mem_space.get(), file_space.get(), H5P_DEFAULT,
+                 buffer_.data()) < 0) {
+      Fail("write failed (disk full?)");
+    }
+    size_ = new_size;
+    buffer_.clear();
+  }
+  void Close() { dataset_.Reset(); }
+
+ private:
+  [[noreturn]] void Fail(const char* what) const {
+    throw OutputError(final_path_ + ": dataset " + name_ + ": " + what);
+  }
+  Handle dataset_;
+  hid_t mem_type_ = -1;
+  hsize_t chunk_ = 0, size_ = 0;
+  std::string name_, final_path_;
+  std::vector<T> buffer_;
+};
+
+class Hdf5HitWriter final : public HitWriter {
+ public:
+  Hdf5HitWriter(const std::string& path, const RunMetadata& metadata, bool with_segment)
+      : final_path_(path), temp_path_(MakeTempPath(path)), with_segment_(with_segment) {
+    SilenceHdf5();
+    try {
+      Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+      H5Pset_attr_creation_order(fcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
+      file_ = Handle(H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT),
+                     H5Fclose);
+      if (!file_.ok()) throw OutputError(path + ": cannot create HDF5 output");
+      WriteStringAttribute("format", "sdhcal-hits");
+      const int version = kHdf5FormatVersion;
+      Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+      Handle attr(H5Acreate2(file_.get(), "version", H5T_STD_I32LE, space.get(), H5P_DEFAULT,
+                             H5P_DEFAULT),
+                  H5Aclose);
+      H5Awrite(attr.get(), H5T_NATIVE_INT, &version);
+      for (const auto& [k, v] : metadata.entries()) {
+        if (k == "format" || k == "version") {
+          throw OutputError(path + ": metadata key '" + k + "' is reserved");
+        }
+        WriteStringAttribute(k, v);
+      }
+      Handle hits(H5Gcreate2(file_.get(), "/hits", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                  H5Gclose);
+      Handle events(H5Gcreate2(file_.get(), "/events", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                    H5Gclose);
+      for (int c = 0; c < 4; ++c) {
+        cols_[c] = AppendColumn<uint8_t>(file_.get(), kHitColumns[c], H5T_STD_U8LE,
+                                         H5T_NATIVE_UINT8, kHitChunk, path);
+      }
+      if (with_segment_) {
+        segment_ = AppendColumn<int32_t>(file_.get(), "/hits/segment", H5T_STD_I32LE,
+                                         H5T_NATIVE_INT32, kHitChunk, path);
+      }
+      events_ = AppendColumn<uint64_t>(file_.get(), "/events/event", H5T_STD_U64LE,
+                                       H5T_NATIVE_UINT64, kEventChunk, path);
+      first_hit_ = AppendColumn<uint64_t>(file_.get(), "/events/first_hit", H5T_STD_U64LE,
+                                          H5T_NATIVE_UINT64, kEventChunk, path);
+      first_hit_.Push(0);
+    } catch (...) {
+      Abandon();
+      throw;
+    }
+  }
+
+  ~Hdf5HitWriter() override {
+    if (!closed_) Abandon();
+  }
+
+  void Write(const Event& event) override {
+    for (const Hit& h : event.hits) {
+      cols_[0].Push(h.i);
+      cols_[1].Push(h.j);
+      cols_[2].Push(h.k);
+      cols_[3].Push(h.threshold);
+      if (with_segment_) segment_.Push(h.segment);
+    }
+    n_hits_ += event.hits.size();
+    events_.Push(event.event);
+    first_hit_.Push(n_hits_);
+  }
+
+  void Close() override {
+    for (auto& c : cols_) c.Flush();
+    if (with_segment_) segment_.Flush();
+    events_.Flush();
+    first_hit_.Flush();
+    for (auto& c : cols_) c.Close();
+    segment_.Close();
+    events_.Close();
+    first_hit_.Close();
+    if (H5Fclose(file_.Release()) < 0) {
+      throw OutputError(final_path_ + ": closing the HDF5 file failed (disk full?)");
+    }
+    CommitTempPath(temp_path_, final_path_);
+    closed_ = true;
+  }
+
+ private:
+  void WriteStringAttribute(const std::string& key, const std::string& value) {
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(type.get(), std::max<size_t>(1, value.size()));
+    H5Tset_strpad(type.get(), H5T_STR_NULLPAD);
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+    Handle attr(
+        H5Acreate2(file_.get(), key.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+        H5Aclose);
+    if (!attr.ok()) throw OutputError(final_path_ + ": cannot write attribute " + key);
+    std::vector<char> buf(std::max<size_t>(1, value.size()), '\0');
+    std::memcpy(buf.data(), value.data(), value.size());
+    H5Awrite(attr.get(), type.get(), buf.data());
+  }
+
+  void Abandon() {
+    for (auto& c : cols_) c.Close();
+    segment_.Close();
+    events_.Close();
+    first_hit_.Close();
+    file_.Reset();
+    DiscardTempPath(temp_path_);
+  }
+
+  std::string final_path_, temp_path_;
+  bool with_segment_;
+  Handle file_;
+  std::array<AppendColumn<uint8_t>, 4> cols_;
+  AppendColumn<int32_t> segment_;
+  AppendColumn<uint64_t> events_, first_hit_;
+  uint64_t n_hits_ = 0;
+  bool closed_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<HitReader> OpenHdf5HitReader(const std::string& path, const Geometry& geometry) {
+  return std::make_unique<Hdf5HitReader>(path, geometry);
+}
+
+std::unique_ptr<HitWriter> CreateHdf5HitWriter(const std::string& path,
+                                               const RunMetadata& metadata, bool with_segment) {
+  return std::make_unique<Hdf5HitWriter>(path, metadata, with_segment);
+}
+
+}  // namespace sdhcal

@@ -1,0 +1,52 @@
+#include "reco/io/hit_io.h"
+
+#include "reco/io/csv_hits.h"
+#include "reco/io/hdf5_hits.h"
+#include "reco/io/input_error.h"
+
+namespace sdhcal {
+namespace {
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+enum class HitFormat { kCsv, kHdf5, kUnknown };
+
+HitFormat FormatOf(const std::string& path) {
+  if (EndsWith(path, ".csv")) return HitFormat::kCsv;
+  if (EndsWith(path, ".h5") || EndsWith(path, ".hdf5")) return HitFormat::kHdf5;
+  return HitFormat::kUnknown;
+}
+
+}  // namespace
+
+bool IsHitFile(const std::string& path) { return FormatOf(path) != HitFormat::kUnknown; }
+
+std::unique_ptr<HitReader> OpenHitReader(const std::string& path, const Geometry& geometry,
+                                         const HitReaderOptions& /*options*/) {
+  switch (FormatOf(path)) {
+    case HitFormat::kCsv:
+      return OpenCsvHitReader(path, geometry);
+    case HitFormat::kHdf5:
+      return OpenHdf5HitReader(path, geometry);
+    case HitFormat::kUnknown:
+      break;
+  }
+  throw InputError(path + ": unknown hit file extension (expected .csv or .h5)");
+}
+
+std::unique_ptr<HitWriter> CreateHitWriter(const std::string& path, const RunMetadata& metadata,
+                                           bool with_segment) {
+  switch (FormatOf(path)) {
+    case HitFormat::kCsv:
+      return CreateCsvHitWriter(path, metadata, with_segment);
+    case HitFormat::kHdf5:
+      return CreateHdf5HitWriter(path, metadata, with_segment);
+    case HitFormat::kUnknown:
+      break;
+  }
+  throw OutputError(path + ": unknown hit file extension (expected .csv or .h5)");
+}
+
+}  // namespace sdhcal
