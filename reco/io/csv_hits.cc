@@ -164,33 +164,28 @@ class CsvHitReader final : public HitReader {
     const char* p = line.data();
     const char* end = p + line.size();
     const size_t n = order_.size();
+    // Hot loop: from_chars stops at the first non-digit, which must be the separator.
     for (size_t f = 0; f < n; ++f) {
       const Column c = order_[f];
+      const std::from_chars_result r = c == kEvent ? std::from_chars(p, end, row->event)
+                                                   : std::from_chars(p, end, row->v[c]);
+      const bool last = f + 1 == n;
+      if (r.ec == std::errc() && (last ? r.ptr == end : (r.ptr != end && *r.ptr == ','))) {
+        p = r.ptr + 1;
+        continue;
+      }
       const char* field_end = static_cast<const char*>(std::memchr(p, ',', end - p));
       if (!field_end) field_end = end;
-      if (f + 1 < n && field_end == end) {
+      if (r.ec == std::errc() && r.ptr == field_end) {
         throw InputError::AtLine(path_, line_,
                                  "expected " + std::to_string(n) + " fields, found " +
-                                     std::to_string(f + 1));
+                                     (last ? std::string("more") : std::to_string(f + 1)));
       }
-      if (f + 1 == n && field_end != end) {
-        throw InputError::AtLine(path_, line_,
-                                 "expected " + std::to_string(n) + " fields, found more");
-      }
-      std::from_chars_result r;
-      if (c == kEvent) {
-        r = std::from_chars(p, field_end, row->event);
-      } else {
-        r = std::from_chars(p, field_end, row->v[c]);
-      }
-      if (r.ec != std::errc() || r.ptr != field_end) {
-        const char* what = r.ec == std::errc::result_out_of_range ? "' is out of range"
-                                                                  : "' is not an integer";
-        throw InputError::AtLine(path_, line_,
-                                 std::string("column '") + kColumnNames[c] + "': '" +
-                                     std::string(p, field_end) + what);
-      }
-      p = field_end + 1;
+      const char* what = r.ec == std::errc::result_out_of_range ? "' is out of range"
+                                                                : "' is not an integer";
+      throw InputError::AtLine(path_, line_,
+                               std::string("column '") + kColumnNames[c] + "': '" +
+                                   std::string(p, field_end) + what);
     }
     return true;
   }
