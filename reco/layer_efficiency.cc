@@ -1,0 +1,165 @@
+#include "reco/layer_efficiency.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "reco/track_fit.h"
+
+namespace sdhcal {
+
+double EfficiencyCell::Efficiency() const {
+  return tracks > 0 ? static_cast<double>(efficient) / tracks
+                    : std::numeric_limits<double>::quiet_NaN();
+}
+
+double EfficiencyCell::EfficiencyError() const {
+  if (tracks == 0) return std::numeric_limits<double>::quiet_NaN();
+  const double e = Efficiency();
+  return std::sqrt(e * (1 - e) / tracks);
+}
+
+double EfficiencyCell::Multiplicity() const {
+  return efficient > 0 ? sum_mult / efficient : std::numeric_limits<double>::quiet_NaN();
+}
+
+double EfficiencyCell::MultiplicityError() const {
+  if (efficient < 2) return std::numeric_limits<double>::quiet_NaN();
+  const double m = Multiplicity();
+  const double var = std::max(0.0, (sum_mult2 - efficient * m * m) / (efficient - 1));
+  return std::sqrt(var / efficient);
+}
+
+void EfficiencyCell::Merge(const EfficiencyCell& o) {
+  tracks += o.tracks;
+  efficient += o.efficient;
+  sum_mult += o.sum_mult;
+  sum_mult2 += o.sum_mult2;
+}
+
+EfficiencyMap::EfficiencyMap(const Geometry& geometry, EfficiencyConfig config)
+    : geometry_(geometry),
+      config_(std::move(config)),
+      asics_per_layer_(geometry.AsicsPerLayer()),
+      layers_(geometry.n_layers),
+      asics_(static_cast<size_t>(geometry.n_layers) * asics_per_layer_),
+      dead_layer_(geometry.n_layers, 0),
+      dead_asic_(asics_.size(), 0) {
+  for (int k : config_.dead_layers) {
+    if (k >= 0 && k < geometry.n_layers) dead_layer_[k] = 1;
+  }
+  for (auto [k, a] : config_.dead_asics) {
+    if (k >= 0 && k < geometry.n_layers && a >= 0 && a < asics_per_layer_) {
+      dead_asic_[k * asics_per_layer_ + a] = 1;
+    }
+  }
+}
+
+bool EfficiencyMap::IsDeadLayer(int k) const { return dead_layer_[k] != 0; }
+bool EfficiencyMap::IsDeadAsic(int k, int a) const {
+  return dead_asic_[k * asics_per_layer_ + a] != 0;
+}
+
+void EfficiencyMap::AddEvent(const Event& event, const EventReco& reco,
+                             std::vector<int>* ids) {
+  const Clusters& clusters = reco.clusters;
+  const double pitch = geometry_.pad_pitch_cm;
+  const double r2 = config_.search_radius_cm * config_.search_radius_cm;
+  const double busy2 = config_.busy_radius_cm * config_.busy_radius_cm;
+  for (int t = 0; t < static_cast<int>(reco.tracks.size()); ++t) {
+    const Track& track = reco.tracks[t];
+    if (!track.quality) continue;
+    ++tracks_used_;
+    const auto track_ids = reco.TrackClusters(t);
+    for (int layer = track.first_layer + 1; layer < track.last_layer; ++layer) {
+      // Refit without the clusters of this layer: an interpolation between both sides.
+      ids->clear();
+      for (int c : track_ids) {
+        if (clusters[c].layer != layer) ids->push_back(c);
+      }
+      const TrackFit fit = FitTrack(clusters, *ids, pitch);
+      if (!fit.ok()) continue;
+      const double z = geometry_.Z(layer);
+      const double x = fit.x.At(z), y = fit.y.At(z);
+      const double m = config_.edge_margin_cm;
+      if (x < m || y < m || x > geometry_.WidthX() - m || y > geometry_.WidthY() - m) {
+        ++vetoed_edge_;
+        continue;
+      }
+      const int pad_i = std::clamp(static_cast<int>(x / pitch), 0, geometry_.n_pads_x - 1);
+      const int pad_j = std::clamp(static_cast<int>(y / pitch), 0, geometry_.n_pads_y - 1);
+      const int asic = geometry_.Asic(pad_i, pad_j);
+      if (IsDeadLayer(layer) || IsDeadAsic(layer, asic)) {
+        ++vetoed_dead_;
+        continue;
+      }
+      // Closest cluster of this layer within the search radius, and the busy count.
+      int best = -1;
+      double best_d2 = r2;
+      int busy_hits = 0;
+      for (int c = clusters.LayerBegin(layer); c < clusters.LayerBegin(layer + 1); ++c) {
+        const double dx = clusters[c].x_cm - x, dy = clusters[c].y_cm - y;
+        const double d2 = dx * dx + dy * dy;
+        if (d2 <= best_d2) {
+          best_d2 = d2;
+          best = c;
+        }
+        const bool own = reco.owner[c] == t;
+        if (!own && d2 < busy2) busy_hits += clusters[c].n_hits;
+      }
+      if (config_.busy_max_hits >= 0 && busy_hits > config_.busy_max_hits) {
+        ++vetoed_busy_;
+        continue;
+      }
+      EfficiencyCell& lc = layers_[layer];
+      EfficiencyCell& ac = asics_[layer * asics_per_layer_ + asic];
+      for (EfficiencyCell* cell : {&lc, &ac}) {
+        ++cell->tracks;
+        if (best >= 0) {
+          const double n = clusters[best].n_hits;
+          ++cell->efficient;
+          cell->sum_mult += n;
+          cell->sum_mult2 += n * n;
+        }
+      }
+    }
+  }
+  (void)event;
+}
+
+void EfficiencyMap::Merge(const EfficiencyMap& other) {
+  for (size_t k = 0; k < layers_.size(); ++k) layers_[k].Merge(other.layers_[k]);
+  for (size_t a = 0; a < asics_.size(); ++a) asics_[a].Merge(other.asics_[a]);
+  tracks_used_ += other.tracks_used_;
+  vetoed_busy_ += other.vetoed_busy_;
+  vetoed_edge_ += other.vetoed_edge_;
+  vetoed_dead_ += other.vetoed_dead_;
+}
+
+EfficiencySummary Summarize(const EfficiencyMap& map) {
+  EfficiencySummary s;
+  std::vector<double> eff, mult;
+  for (int k = 0; k < map.geometry().n_layers; ++k) {
+    const EfficiencyCell& c = map.layer(k);
+    if (map.IsDeadLayer(k) || c.tracks == 0) continue;
+    eff.push_back(c.Efficiency());
+    if (c.efficient > 0) mult.push_back(c.Multiplicity());
+  }
+  auto mean_rms = [](const std::vector<double>& v, double* mean, double* rms) {
+    if (v.empty()) {
+      *mean = *rms = std::numeric_limits<double>::quiet_NaN();
+      return;
+    }
+    double s1 = 0, s2 = 0;
+    for (double x : v) s1 += x;
+    *mean = s1 / v.size();
+    for (double x : v) s2 += (x - *mean) * (x - *mean);
+    *rms = std::sqrt(s2 / v.size());
+  };
+  s.layers = static_cast<int>(eff.size());
+  mean_rms(eff, &s.mean_efficiency, &s.rms_efficiency);
+  mean_rms(mult, &s.mean_multiplicity, &s.rms_multiplicity);
+  return s;
+}
+
+}  // namespace sdhcal

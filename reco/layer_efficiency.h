@@ -1,0 +1,89 @@
+// In-situ layer efficiency and pad multiplicity from high-quality Hough-transform tracks
+// (paper §3.1, SPEC §4). For a track and a layer L strictly inside its extent, the track is
+// refitted without L's clusters and the layer is efficient when a cluster's barycentre lies
+// within search_radius_cm of the intercept; the multiplicity is the hit count of the closest
+// such cluster.
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "reco/geometry.h"
+#include "reco/reconstruct_event.h"
+
+namespace sdhcal {
+
+/// Settings of the estimator. Paper values: 2 cm, χ²/ndf < 1 (the latter is Track::quality).
+struct EfficiencyConfig {
+  double search_radius_cm = 2.0;  ///< paper §3.1: clusters looked for within a 2 cm radius
+  /// Intercepts closer than this to the edge of the active area are not counted: a particle
+  /// there may have left the detector (not in the paper).
+  double edge_margin_cm = 2.0;
+  /// Busy-region veto (not in the paper): a layer crossing is not counted when the layer has
+  /// more than busy_max_hits hits within busy_radius_cm of the intercept, excluding the hits
+  /// of the track's own clusters. There a missing cluster cannot be told from a cluster of
+  /// another particle that happens to be close, so "not counted" is preferred over either
+  /// verdict. Set busy_max_hits < 0 to disable.
+  double busy_radius_cm = 5.0;
+  int busy_max_hits = 4;
+  std::vector<int> dead_layers;                   ///< 0-based layers excluded entirely
+  std::vector<std::pair<int, int>> dead_asics;    ///< (layer, asic) pairs excluded
+};
+
+/// Counts for one layer or one (layer, ASIC) cell.
+struct EfficiencyCell {
+  int64_t tracks = 0;     ///< counted crossings
+  int64_t efficient = 0;  ///< crossings with a cluster within the search radius
+  double sum_mult = 0;    ///< Σ hits of the closest cluster, over efficient crossings
+  double sum_mult2 = 0;   ///< Σ of its square
+
+  double Efficiency() const;     ///< efficient / tracks (NaN without tracks)
+  double EfficiencyError() const;///< binomial sqrt(ε(1−ε)/n) (NaN without tracks)
+  double Multiplicity() const;   ///< mean hits (NaN without efficient crossings)
+  double MultiplicityError() const;  ///< standard error of the mean
+  void Merge(const EfficiencyCell& o);
+};
+
+/// Per-layer and per-(layer, ASIC) counts. Layers and ASICs are 0-based; ASIC index as in
+/// Geometry::Asic.
+class EfficiencyMap {
+ public:
+  EfficiencyMap(const Geometry& geometry, EfficiencyConfig config);
+
+  /// Adds every high-quality track of one reconstructed event. `scratch_ids` is a reusable
+  /// buffer. Thread use: one map per thread, then Merge in a fixed order.
+  void AddEvent(const Event& event, const EventReco& reco, std::vector<int>* scratch_ids);
+  void Merge(const EfficiencyMap& other);
+
+  const EfficiencyCell& layer(int k) const { return layers_[k]; }
+  const EfficiencyCell& asic(int k, int a) const { return asics_[k * asics_per_layer_ + a]; }
+  bool IsDeadLayer(int k) const;
+  bool IsDeadAsic(int k, int a) const;
+  int64_t tracks_used() const { return tracks_used_; }
+  int64_t vetoed_busy() const { return vetoed_busy_; }
+  int64_t vetoed_edge() const { return vetoed_edge_; }
+  int64_t vetoed_dead() const { return vetoed_dead_; }
+  const Geometry& geometry() const { return geometry_; }
+  const EfficiencyConfig& config() const { return config_; }
+
+ private:
+  Geometry geometry_;
+  EfficiencyConfig config_;
+  int asics_per_layer_;
+  std::vector<EfficiencyCell> layers_;
+  std::vector<EfficiencyCell> asics_;
+  std::vector<uint8_t> dead_layer_, dead_asic_;
+  int64_t tracks_used_ = 0, vetoed_busy_ = 0, vetoed_edge_ = 0, vetoed_dead_ = 0;
+};
+
+/// Mean and RMS over layers of ε and μ (paper fig. 4), skipping dead layers and layers
+/// without counted crossings.
+struct EfficiencySummary {
+  int layers = 0;
+  double mean_efficiency = 0, rms_efficiency = 0;
+  double mean_multiplicity = 0, rms_multiplicity = 0;
+};
+EfficiencySummary Summarize(const EfficiencyMap& map);
+
+}  // namespace sdhcal

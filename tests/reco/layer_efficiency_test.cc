@@ -1,0 +1,138 @@
+// The layer efficiency estimator on hand-made tracks with known answers.
+#include "reco/layer_efficiency.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/reco/synthetic_events.h"
+
+namespace sdhcal {
+namespace {
+
+using sdhcal::testing::AddHit;
+using sdhcal::testing::AddTrack;
+
+// Reconstructs `event` and adds it to `map`.
+void Add(const Event& event, EfficiencyMap* map) {
+  static const RecoConfig config;
+  RecoScratch scratch;
+  EventReco reco;
+  ReconstructEvent(event, map->geometry(), config, &scratch, &reco);
+  std::vector<int> ids;
+  map->AddEvent(event, reco, &ids);
+}
+
+// A beam muon at (x0, y0) cm along z, without its hits in `skip_layer`.
+Event Muon(double x0, double y0, int skip_layer = -1, int k0 = 0, int k1 = 47) {
+  const Geometry g;
+  Event e;
+  AddTrack(g, &e, x0, y0, 0.0, 0.0, k0, k1);
+  std::erase_if(e.hits, [&](const Hit& h) { return h.k == skip_layer; });
+  return e;
+}
+
+TEST(LayerEfficiencyTest, MissingLayerIsInefficientOnlyThere) {
+  const Geometry g;
+  EfficiencyMap map(g, {});
+  for (int n = 0; n < 20; ++n) Add(Muon(20.3 + 2.1 * n, 40.7 + 1.3 * n, 20), &map);
+  EXPECT_EQ(map.tracks_used(), 20);
+  EXPECT_EQ(map.layer(20).tracks, 20);
+  EXPECT_EQ(map.layer(20).efficient, 0);
+  for (int k = 1; k < 47; ++k) {
+    if (k == 20) continue;
+    EXPECT_EQ(map.layer(k).tracks, 20) << "layer " << k;
+    EXPECT_DOUBLE_EQ(map.layer(k).Efficiency(), 1.0) << "layer " << k;
+  }
+  // The end layers cannot be interpolated.
+  EXPECT_EQ(map.layer(0).tracks, 0);
+  EXPECT_EQ(map.layer(47).tracks, 0);
+}
+
+TEST(LayerEfficiencyTest, FractionOfMissingHitsIsMeasured) {
+  const Geometry g;
+  EfficiencyMap map(g, {});
+  for (int n = 0; n < 40; ++n) Add(Muon(15.3 + 1.7 * n, 30.2 + 0.9 * n, n % 4 == 0 ? 12 : -1), &map);
+  EXPECT_EQ(map.layer(12).tracks, 40);
+  EXPECT_DOUBLE_EQ(map.layer(12).Efficiency(), 0.75);
+  EXPECT_NEAR(map.layer(12).EfficiencyError(), std::sqrt(0.75 * 0.25 / 40), 1e-12);
+}
+
+TEST(LayerEfficiencyTest, MultiplicityIsTheClosestClusterHitCount) {
+  const Geometry g;
+  EfficiencyMap map(g, {});
+  Add(Muon(50.2, 50.2), &map);
+  // AddTrack fires 2 pads in layers k % 3 != 0 and 1 pad otherwise.
+  EXPECT_DOUBLE_EQ(map.layer(3).Multiplicity(), 1.0);
+  EXPECT_DOUBLE_EQ(map.layer(4).Multiplicity(), 2.0);
+  EXPECT_DOUBLE_EQ(map.layer(5).Multiplicity(), 2.0);
+}
+
+TEST(LayerEfficiencyTest, SearchRadiusIsHonoured) {
+  const Geometry g;
+  for (int shift : {1, 3}) {  // 1.04 cm is inside 2 cm, 3.12 cm is outside
+    EfficiencyMap map(g, {});
+    Event e = Muon(40.1, 40.1, 25);
+    AddHit(g, &e, 38 + shift, 38, 25);  // the muon crosses pad (38, 38)
+    Add(e, &map);
+    ASSERT_EQ(map.layer(25).tracks, 1);
+    EXPECT_EQ(map.layer(25).efficient, shift == 1 ? 1 : 0) << "shift " << shift;
+  }
+  EfficiencyConfig wide;
+  wide.search_radius_cm = 4.0;
+  EfficiencyMap map(g, wide);
+  Event e = Muon(40.1, 40.1, 25);
+  AddHit(g, &e, 41, 38, 25);
+  Add(e, &map);
+  EXPECT_EQ(map.layer(25).efficient, 1);
+}
+
+TEST(LayerEfficiencyTest, TrackEndingBeforeALayerDoesNotCountThere) {
+  const Geometry g;
+  EfficiencyMap map(g, {});
+  Add(Muon(30.5, 60.5, -1, 0, 25), &map);
+  ASSERT_EQ(map.tracks_used(), 1);
+  EXPECT_EQ(map.layer(24).tracks, 1);
+  EXPECT_EQ(map.layer(25).tracks, 0);  // its last layer: not strictly inside
+  EXPECT_EQ(map.layer(30).tracks, 0);
+}
+
+TEST(LayerEfficiencyTest, DeadAsicAndDeadLayerAreExcluded) {
+  const Geometry g;
+  EfficiencyConfig config;
+  const int asic = g.Asic(38, 38);
+  config.dead_asics = {{10, asic}};
+  config.dead_layers = {30};
+  EfficiencyMap map(g, config);
+  Add(Muon(40.1, 40.1, 10), &map);
+  EXPECT_EQ(map.layer(10).tracks, 0);
+  EXPECT_EQ(map.asic(10, asic).tracks, 0);
+  EXPECT_EQ(map.layer(30).tracks, 0);
+  EXPECT_EQ(map.layer(11).tracks, 1);
+  EXPECT_EQ(map.asic(11, asic).tracks, 1);
+  EXPECT_EQ(map.vetoed_dead(), 2);
+}
+
+TEST(LayerEfficiencyTest, BusyLayerIsNotCountedRatherThanInefficient) {
+  const Geometry g;
+  EfficiencyMap map(g, {});
+  Event e = Muon(40.1, 40.1, 18);
+  // A dense blob of another particle 3 cm away from the intercept, in the tested layer.
+  for (int di = 0; di < 3; ++di)
+    for (int dj = 0; dj < 3; ++dj) AddHit(g, &e, 41 + di, 38 + dj, 18, 2);
+  Add(e, &map);
+  EXPECT_EQ(map.layer(18).tracks, 0);
+  EXPECT_EQ(map.vetoed_busy(), 1);
+  EXPECT_EQ(map.layer(17).tracks, 1);
+}
+
+TEST(LayerEfficiencyTest, SummaryAveragesOverMeasuredLayers) {
+  const Geometry g;
+  EfficiencyMap map(g, {});
+  for (int n = 0; n < 10; ++n) Add(Muon(20.3 + 3.1 * n, 40.7, n < 5 ? 7 : -1), &map);
+  const EfficiencySummary s = Summarize(map);
+  EXPECT_EQ(s.layers, 46);
+  EXPECT_NEAR(s.mean_efficiency, (45 + 0.5) / 46.0, 1e-12);
+  EXPECT_GT(s.rms_efficiency, 0.0);
+}
+
+}  // namespace
+}  // namespace sdhcal
