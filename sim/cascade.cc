@@ -1,0 +1,326 @@
+#include "sim/cascade.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sdhcal::sim {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+// Photon conversion length: 9/7 X0 (PDG RPP §34.4.5).
+constexpr double kConversionLengthX0 = 9.0 / 7.0;
+
+double SamplePt(double mean_pt, Rng& rng) { return rng.Gamma(2.0) * 0.5 * mean_pt; }
+
+// Direction of a particle of momentum p with transverse momentum pt around u.
+Vec3 EmissionDirection(const Vec3& u, double p, double pt, Rng& rng) {
+  const double cos_theta =
+      pt < p ? std::sqrt(std::max(0.0, 1.0 - (pt / p) * (pt / p))) : rng.Uniform(-1.0, 1.0);
+  return Rotate(u, cos_theta, kTwoPi * rng.Uniform());
+}
+
+}  // namespace
+
+int Pdg(Species s) {
+  switch (s) {
+    case Species::kPiPlus: return 211;
+    case Species::kPiMinus: return -211;
+    case Species::kPi0: return 111;
+    case Species::kProton: return 2212;
+    case Species::kNeutron: return 2112;
+    case Species::kPhoton: return 22;
+    case Species::kElectron: return 11;
+    case Species::kMuMinus: return 13;
+    case Species::kMuPlus: return -13;
+  }
+  return 0;
+}
+
+double Mass(Species s) {
+  switch (s) {
+    case Species::kPiPlus:
+    case Species::kPiMinus: return kPionMass;
+    case Species::kPi0: return kPi0Mass;
+    case Species::kProton: return kProtonMass;
+    case Species::kNeutron: return kNeutronMass;
+    case Species::kPhoton: return 0.0;
+    case Species::kElectron: return kElectronMass;
+    case Species::kMuMinus:
+    case Species::kMuPlus: return kMuonMass;
+  }
+  return 0.0;
+}
+
+int Charge(Species s) {
+  switch (s) {
+    case Species::kPiPlus:
+    case Species::kProton:
+    case Species::kMuPlus: return 1;
+    case Species::kPiMinus:
+    case Species::kElectron:
+    case Species::kMuMinus: return -1;
+    default: return 0;
+  }
+}
+
+Cascade::Cascade(const CascadeModel& model, const EmShowerConfig& em, const Material& material,
+                 const Geometry& geometry)
+    : model_(model),
+      em_(em),
+      material_(material),
+      geometry_(geometry),
+      pion_(material, kPionMass),
+      proton_(material, kProtonMass),
+      muon_(material, kMuonMass) {}
+
+const RangeTable& Cascade::range_table(Species s) const {
+  if (s == Species::kProton) return proton_;
+  if (s == Species::kMuMinus || s == Species::kMuPlus) return muon_;
+  return pion_;
+}
+
+bool Cascade::Inside(const Vec3& p) const {
+  return p.z >= 0 && p.z <= (geometry_.n_layers - 1) * geometry_.layer_pitch_cm && p.x >= 0 &&
+         p.x <= geometry_.WidthX() && p.y >= 0 && p.y <= geometry_.WidthY();
+}
+
+void Cascade::Run(Species primary, double kinetic_gev, const Vec3& pos, const Vec3& dir,
+                  Rng& rng, std::vector<GapCrossing>* crossings,
+                  std::vector<SegmentDraft>* segments, CascadeStats* stats) const {
+  const double pitch = geometry_.layer_pitch_cm;
+  const double steel_fraction = geometry_.absorber_cm / pitch;
+  const double lambda_i = material_.lambda_i_cm;
+  std::vector<Particle> stack;
+  stack.reserve(256);
+  stack.push_back({primary, kinetic_gev, pos, dir});
+  bool is_primary = true;
+  int followed = 0;
+
+  while (!stack.empty() && followed < model_.max_particles) {
+    const Particle p = stack.back();
+    stack.pop_back();
+    ++followed;
+    const bool primary_here = is_primary;
+    is_primary = false;
+    switch (p.species) {
+      case Species::kPiPlus:
+      case Species::kPiMinus:
+      case Species::kProton:
+      case Species::kMuMinus:
+      case Species::kMuPlus: {
+        if (p.kinetic_gev < model_.charged_cut_gev) break;
+        const bool muon = p.species == Species::kMuMinus || p.species == Species::kMuPlus;
+        const RangeTable& table = range_table(p.species);
+        TransportContext ctx;
+        ctx.geometry = &geometry_;
+        ctx.material = &material_;
+        ctx.range = &table;
+        ctx.lambda_cm = muon ? 0.0
+                             : lambda_i * (p.species == Species::kProton
+                                               ? model_.nucleon_lambda_factor
+                                               : model_.pion_lambda_factor);
+        const int32_t seg = static_cast<int32_t>(segments->size());
+        SegmentDraft draft;
+        draft.pdg = Pdg(p.species);
+        draft.energy_gev = p.kinetic_gev + table.mass();
+        draft.start = p.pos;
+        const size_t before = crossings->size();
+        // The beam particle starts on gap 0 and crosses it.
+        const int k0 = static_cast<int>(std::lround(p.pos.z / pitch));
+        if (primary_here && std::fabs(p.pos.z - k0 * pitch) < 1e-9 && k0 >= 0 &&
+            k0 < geometry_.n_layers) {
+          crossings->push_back({seg, k0, static_cast<float>(p.pos.x),
+                                static_cast<float>(p.pos.y),
+                                static_cast<float>(table.RelativeDedx(p.kinetic_gev) /
+                                                   std::max(std::fabs(p.dir.z), 0.2))});
+          draft.first_layer = draft.last_layer = k0;
+        }
+        const TransportResult r =
+            TransportCharged(ctx, p.pos, p.dir, p.kinetic_gev, seg, rng, crossings);
+        draft.end = r.end;
+        if (r.first_layer >= 0) {
+          draft.first_layer = draft.first_layer < 0 ? r.first_layer
+                                                    : std::min(draft.first_layer, r.first_layer);
+          draft.last_layer = std::max(draft.last_layer, r.last_layer);
+        }
+        draft.crossings = static_cast<int>(crossings->size() - before);
+        segments->push_back(draft);
+        if (r.fate == Fate::kEscaped) stats->escaped_gev += r.kinetic_gev;
+        if (r.fate == Fate::kInteracted) {
+          if (primary_here) stats->first_interaction_z_cm = r.end.z;
+          Interact(p.species, r.kinetic_gev, r.end, r.dir, rng, &stack);
+        }
+        break;
+      }
+      case Species::kNeutron: {
+        if (p.kinetic_gev > model_.neutron_cascade_cut_gev) {
+          const double d = rng.Exponential() * lambda_i * model_.nucleon_lambda_factor /
+                           steel_fraction;
+          const Vec3 end = p.pos + p.dir * d;
+          if (Inside(end)) {
+            Interact(Species::kNeutron, p.kinetic_gev, end, p.dir, rng, &stack);
+          } else {
+            stats->escaped_gev += p.kinetic_gev;
+          }
+        } else {
+          SparseNeutronHits(p.pos, rng, crossings, segments);
+        }
+        break;
+      }
+      case Species::kPhoton: {
+        if (p.kinetic_gev < model_.photon_cut_gev) break;
+        const double d = rng.Exponential() * kConversionLengthX0 * material_.x0_cm / steel_fraction;
+        const Vec3 start = p.pos + p.dir * d;
+        if (!Inside(start)) {
+          stats->escaped_gev += p.kinetic_gev;
+          break;
+        }
+        stats->em_energy_gev += p.kinetic_gev;
+        const int32_t seg = static_cast<int32_t>(segments->size());
+        const EmShowerSummary s = GenerateEmShower(em_, material_, geometry_, p.kinetic_gev,
+                                                   start, p.dir, seg, false, rng, crossings);
+        SegmentDraft draft;
+        draft.pdg = 22;
+        draft.energy_gev = p.kinetic_gev;
+        draft.start = start;
+        draft.end = s.crossings > 0 ? s.end : start;
+        draft.first_layer = s.first_layer;
+        draft.last_layer = s.last_layer;
+        draft.crossings = s.crossings;
+        segments->push_back(draft);
+        break;
+      }
+      case Species::kElectron: {
+        const double energy = p.kinetic_gev + kElectronMass;
+        stats->em_energy_gev += energy;
+        const int32_t seg = static_cast<int32_t>(segments->size());
+        const EmShowerSummary s = GenerateEmShower(em_, material_, geometry_, energy, p.pos,
+                                                   p.dir, seg, primary_here, rng, crossings);
+        SegmentDraft draft;
+        draft.pdg = 11;
+        draft.energy_gev = energy;
+        draft.start = p.pos;
+        draft.end = s.crossings > 0 ? s.end : p.pos;
+        draft.first_layer = s.first_layer;
+        draft.last_layer = s.last_layer;
+        draft.crossings = s.crossings;
+        segments->push_back(draft);
+        break;
+      }
+      case Species::kPi0: {
+        // Two-body decay, isotropic in the rest frame.
+        const double e = p.kinetic_gev + kPi0Mass;
+        const double beta = std::sqrt(std::max(0.0, 1.0 - (kPi0Mass / e) * (kPi0Mass / e)));
+        const double c = rng.Uniform(-1.0, 1.0);
+        const double phi = kTwoPi * rng.Uniform();
+        for (int n = 0; n < 2; ++n) {
+          const double cs = n == 0 ? c : -c;
+          const double e_gamma = 0.5 * e * (1.0 + beta * cs);
+          const double cos_lab = (cs + beta) / (1.0 + beta * cs);
+          stack.push_back({Species::kPhoton, e_gamma, p.pos,
+                           Rotate(p.dir, cos_lab, n == 0 ? phi : phi + 0.5 * kTwoPi)});
+        }
+        break;
+      }
+    }
+  }
+  stats->particles = followed;
+}
+
+void Cascade::SparseNeutronHits(const Vec3& pos, Rng& rng, std::vector<GapCrossing>* crossings,
+                                std::vector<SegmentDraft>* segments) const {
+  const int64_t n = rng.Poisson(model_.neutron_sparse_hits);
+  const double pitch = geometry_.layer_pitch_cm;
+  for (int64_t m = 0; m < n; ++m) {
+    const Vec3 dir = Rotate(Vec3{0, 0, 1}, rng.Uniform(-1.0, 1.0), kTwoPi * rng.Uniform());
+    const Vec3 q = pos + dir * (rng.Exponential() * model_.neutron_sparse_distance_cm);
+    const int k = static_cast<int>(std::lround(q.z / pitch));
+    if (k < 0 || k >= geometry_.n_layers || q.x < 0 || q.x >= geometry_.WidthX() || q.y < 0 ||
+        q.y >= geometry_.WidthY()) {
+      continue;
+    }
+    const int32_t seg = static_cast<int32_t>(segments->size());
+    crossings->push_back({seg, k, static_cast<float>(q.x), static_cast<float>(q.y), 1.f});
+    SegmentDraft draft;
+    draft.pdg = 11;  // a Compton electron from a capture or de-excitation photon
+    draft.energy_gev = 0.001;
+    draft.start = draft.end = Vec3{q.x, q.y, k * pitch};
+    draft.first_layer = draft.last_layer = k;
+    draft.crossings = 1;
+    segments->push_back(draft);
+  }
+}
+
+void Cascade::Interact(Species projectile, double kinetic_gev, const Vec3& pos, const Vec3& dir,
+                       Rng& rng, std::vector<Particle>* stack) const {
+  const CascadeModel& m = model_;
+  const double e = kinetic_gev;
+  if (!(e > 0)) return;
+  const double log_e = std::log1p(e);
+  const bool below_threshold = e < m.meson_threshold_gev;
+  // Nuclear break-up: knock-on nucleons at large angles, then evaporation neutrons.
+  const double knockon_cap = below_threshold ? e : m.knockon_energy_fraction_max * e;
+  double used = 0;
+  const int64_t n_knockon = rng.Poisson(m.knockon_k0 + m.knockon_k1 * log_e);
+  for (int64_t n = 0; n < n_knockon; ++n) {
+    double t = rng.Exponential() * m.knockon_mean_gev;
+    if (used + t + m.binding_energy_gev > knockon_cap) {
+      t = knockon_cap - used - m.binding_energy_gev;  // the last nucleon takes what is left
+      if (t <= 0) break;
+    }
+    used += t + m.binding_energy_gev;
+    const Species s =
+        rng.Uniform() < m.knockon_proton_fraction ? Species::kProton : Species::kNeutron;
+    const double cos_theta = 2.0 * std::pow(rng.Uniform(), m.knockon_forward) - 1.0;
+    stack->push_back({s, t, pos, Rotate(dir, cos_theta, kTwoPi * rng.Uniform())});
+  }
+  const int64_t n_evap = rng.Poisson(m.evaporation_e0 + m.evaporation_e1 * log_e);
+  for (int64_t n = 0; n < n_evap; ++n) {
+    const double t = rng.Gamma(2.0) * 0.5 * m.evaporation_mean_gev;
+    if (used + t + m.binding_energy_gev > e) break;
+    used += t + m.binding_energy_gev;
+    stack->push_back({Species::kNeutron, t, pos, dir});  // direction irrelevant: sparse hits
+  }
+  const double e_mes = e - used;
+  if (below_threshold || e_mes < m.meson_threshold_gev) return;  // the rest excites the nucleus
+
+  // Leading particle.
+  const double g1 = rng.Gamma(m.leading_alpha), g2 = rng.Gamma(m.leading_beta);
+  const double t_lead = e_mes * g1 / (g1 + g2);
+  Species lead = projectile;
+  if (projectile == Species::kPiPlus || projectile == Species::kPiMinus) {
+    if (rng.Uniform() < m.charge_exchange_probability) lead = Species::kPi0;
+  } else if (rng.Uniform() < 0.3) {
+    lead = projectile == Species::kProton ? Species::kNeutron : Species::kProton;
+  }
+  {
+    const double mass = Mass(lead);
+    const double p = std::sqrt(t_lead * (t_lead + 2.0 * mass));
+    stack->push_back({lead, t_lead, pos, EmissionDirection(dir, p, SamplePt(m.mean_pt_gev, rng), rng)});
+  }
+  // Produced mesons share the rest (total energies, flat on the simplex).
+  const double e_rest = e_mes - t_lead;
+  const double ln = std::log(e_mes);
+  const double mean_n = std::max(0.0, m.multiplicity_a + m.multiplicity_b * ln +
+                                          m.multiplicity_c * ln * ln);
+  const int64_t n_mes = std::max<int64_t>(1, rng.Poisson(mean_n));
+  double weights[256];
+  const int count = static_cast<int>(std::min<int64_t>(n_mes, 256));
+  double sum_w = 0;
+  for (int n = 0; n < count; ++n) sum_w += (weights[n] = rng.Exponential());
+  for (int n = 0; n < count; ++n) {
+    const double u = rng.Uniform();
+    const Species s = u < m.pi0_probability
+                          ? Species::kPi0
+                          : (u < 0.5 * (1.0 + m.pi0_probability) ? Species::kPiPlus
+                                                                 : Species::kPiMinus);
+    const double mass = Mass(s);
+    const double en = e_rest * weights[n] / sum_w;
+    if (en <= mass) continue;  // below the pion mass: absorbed (invisible)
+    const double p = std::sqrt(en * en - mass * mass);
+    stack->push_back(
+        {s, en - mass, pos, EmissionDirection(dir, p, SamplePt(m.mean_pt_gev, rng), rng)});
+  }
+}
+
+}  // namespace sdhcal::sim

@@ -1,0 +1,80 @@
+// The fast hadronic cascade: follows the beam particle and every secondary through the
+// absorber stack, producing gap crossings (for the digitiser) and truth segments.
+// Energies in GeV, positions in cm (see transport.h for the frame).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "reco/geometry.h"
+#include "sim/cascade_model.h"
+#include "sim/crossing.h"
+#include "sim/em_shower.h"
+#include "sim/materials.h"
+#include "sim/random.h"
+#include "sim/transport.h"
+#include "sim/vec3.h"
+
+namespace sdhcal::sim {
+
+enum class Species : uint8_t {
+  kPiPlus, kPiMinus, kPi0, kProton, kNeutron, kPhoton, kElectron, kMuMinus, kMuPlus
+};
+
+/// PDG code, mass (GeV) and charge of a species.
+int Pdg(Species s);
+double Mass(Species s);
+int Charge(Species s);
+
+/// A truth segment before numbering: one per charged particle, one per EM sub-shower.
+struct SegmentDraft {
+  int pdg = 0;
+  double energy_gev = 0;  ///< total energy at the start
+  Vec3 start, end;
+  int first_layer = -1, last_layer = -1;
+  int crossings = 0;
+};
+
+/// Per-event cascade summary (truth beyond the segments).
+struct CascadeStats {
+  double em_energy_gev = 0;             ///< energy given to EM showers (π0 photons, e−)
+  double first_interaction_z_cm = -1;   ///< primary's first inelastic interaction, −1 if none
+  double escaped_gev = 0;               ///< kinetic energy carried out of the stack
+  int particles = 0;                    ///< particles followed
+};
+
+class Cascade {
+ public:
+  Cascade(const CascadeModel& model, const EmShowerConfig& em, const Material& material,
+          const Geometry& geometry);
+
+  /// Simulates one primary of kinetic energy `kinetic_gev` starting at `pos` (on gap 0 when
+  /// pos.z == 0, which it then crosses) along unit vector `dir`. Appends crossings grouped by
+  /// segment (crossing.segment indexes *segments) and the segment drafts.
+  void Run(Species primary, double kinetic_gev, const Vec3& pos, const Vec3& dir, Rng& rng,
+           std::vector<GapCrossing>* crossings, std::vector<SegmentDraft>* segments,
+           CascadeStats* stats) const;
+
+  const RangeTable& range_table(Species s) const;
+  const CascadeModel& model() const { return model_; }
+
+ private:
+  struct Particle {
+    Species species;
+    double kinetic_gev;
+    Vec3 pos, dir;
+  };
+  void Interact(Species projectile, double kinetic_gev, const Vec3& pos, const Vec3& dir,
+                Rng& rng, std::vector<Particle>* stack) const;
+  void SparseNeutronHits(const Vec3& pos, Rng& rng, std::vector<GapCrossing>* crossings,
+                         std::vector<SegmentDraft>* segments) const;
+  bool Inside(const Vec3& p) const;
+
+  CascadeModel model_;
+  EmShowerConfig em_;
+  Material material_;
+  Geometry geometry_;
+  RangeTable pion_, proton_, muon_;
+};
+
+}  // namespace sdhcal::sim

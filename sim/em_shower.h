@@ -1,0 +1,51 @@
+// Parameterised electromagnetic showers (electrons and π0 photons): a gamma-function
+// longitudinal profile and a two-component (core + halo) lateral profile after Grindhammer
+// and Peters (GFlash, hep-ex/0001020), turned into charged particles crossing the gaps.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "reco/geometry.h"
+#include "sim/crossing.h"
+#include "sim/materials.h"
+#include "sim/random.h"
+#include "sim/vec3.h"
+
+namespace sdhcal::sim {
+
+struct EmShowerConfig {
+  /// Charged particles crossing a plane at depth t (X0) = scale · (E / E_c) · g(t), with g the
+  /// normalised longitudinal profile: Rossi's total track length E/E_c X0 (approximation B)
+  /// times this factor for the particles that actually reach a gap.
+  double track_length_scale = 0.75;
+  /// Molière radius used for the lateral profile, in units of the material's R_M: the
+  /// shower also spreads through the 6 mm gaps (pitch / absorber = 1.31) and their glass and
+  /// PCB; tuned to 1.6. 0 means exactly pitch / absorber.
+  double moliere_scale = 1.6;
+  /// Sample GFlash's correlated fluctuations of T_max and the profile shape per shower.
+  bool fluctuations = true;
+  /// Showers below this energy (GeV) are not simulated.
+  double min_energy_gev = 0.0005;
+};
+
+/// What one sub-shower left in the gaps (for its truth pseudo-segment).
+struct EmShowerSummary {
+  int first_layer = -1, last_layer = -1;  ///< gaps with at least one crossing, -1 if none
+  Vec3 end;                               ///< shower axis at the last gap with crossings, cm
+  int crossings = 0;
+};
+
+/// Appends the gap crossings of one shower of energy `energy_gev` starting at `start` (cm)
+/// along unit vector `dir`, labelled with `segment`. `electron_at_start` adds the primary
+/// electron's own crossing when the shower starts on a gap plane (the beam at z = 0).
+EmShowerSummary GenerateEmShower(const EmShowerConfig& config, const Material& material,
+                                 const Geometry& geometry, double energy_gev, const Vec3& start,
+                                 const Vec3& dir, int32_t segment, bool electron_at_start,
+                                 Rng& rng, std::vector<GapCrossing>* crossings);
+
+/// Mean GFlash longitudinal parameters for a shower of energy E (GeV): T_max (X0) and shape α.
+void EmProfileParameters(const Material& material, double energy_gev, double* t_max,
+                         double* alpha);
+
+}  // namespace sdhcal::sim

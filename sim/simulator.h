@@ -1,0 +1,107 @@
+// The SDHCAL fast simulation (SPEC §6): one beam particle per event through the hadronic
+// cascade or EM shower, the GRPC digitiser, and the truth segments.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "reco/event.h"
+#include "reco/geometry.h"
+#include "sim/truth.h"
+
+namespace sdhcal {
+
+namespace sim {
+class Cascade;
+class Digitizer;
+class DigitizerScratch;
+struct GapCrossing;
+struct SegmentDraft;
+}  // namespace sim
+
+/// Every setting of a simulated run. Defaults are the SDHCAL 2012 beam-test conditions.
+struct SimConfig {
+  std::string particle = "pi-";  ///< "pi-", "pi+", "e-", "mu-", "mu+" or "proton"
+  double energy_gev = 10.0;      ///< beam energy (total energy), GeV
+  uint64_t seed = 1;             ///< run seed; event n is seeded from (seed, n)
+  int64_t run = 1;               ///< run number written to the events and the metadata
+  // Beam: Gaussian spot at z = 0, direction (θ, φ) from the z axis.
+  std::optional<double> beam_x_cm;  ///< spot centre x, cm; unset = detector centre
+  std::optional<double> beam_y_cm;  ///< spot centre y, cm; unset = detector centre
+  double beam_sigma_cm = 1.0;       ///< spot RMS in x and y, cm
+  double beam_theta_deg = 0.0;      ///< polar angle of the beam to z, degrees
+  double beam_phi_deg = 0.0;        ///< azimuth of the beam in the (x, y) plane, degrees
+  // GRPC digitisation (SPEC §6).
+  double efficiency = 0.96;  ///< detection efficiency of a MIP, every layer
+  std::vector<std::pair<int, double>> layer_efficiency;  ///< (layer, efficiency) overrides
+  std::vector<std::pair<int, int>> dead_asics;           ///< (layer, ASIC) that fire nothing
+  double mip_multiplicity = 1.7;      ///< mean pads fired by a perpendicular MIP (paper §3.1)
+  double noise_hits_per_event = 1.0;  ///< mean random noise hits per event (paper §4)
+  double charge_mean_pc = 1.8;        ///< mean avalanche charge of one MIP, pC
+  double polya_shape = 2.0;           ///< Polya (gamma) shape of the avalanche charge
+  // Cascade.
+  std::string model = "baseline";  ///< named cascade parameter set (sim/cascade_model.h)
+  double multiplicity_scale = 1.0;  ///< multiplies the model's secondary-meson multiplicity
+  double pt_scale = 1.0;            ///< multiplies the model's mean transverse momentum
+  double em_track_length_scale = 0.75;  ///< multiplies the EM showers' charged track length
+};
+
+/// One simulated event with its truth.
+struct SimEvent {
+  Event event;                         ///< hits sorted by (k, j, i), unique per pad
+  std::vector<TruthSegment> segments;  ///< ids 0 … n−1 = Hit::segment
+  double em_energy_gev = 0;            ///< energy given to EM showers (π0 photons, the e−)
+  double first_interaction_z_cm = -1;  ///< primary's first inelastic interaction, −1 if none
+  double beam_x_cm = 0, beam_y_cm = 0; ///< where the primary entered at z = 0
+};
+
+/// Per-thread scratch buffers for Simulator::Generate (about 10 MB: one cell per pad).
+class SimScratch {
+ public:
+  SimScratch();
+  ~SimScratch();
+
+ private:
+  friend class Simulator;
+  std::unique_ptr<sim::DigitizerScratch> digitizer;
+  std::vector<sim::GapCrossing> crossings;
+  std::vector<sim::SegmentDraft> drafts;
+  std::vector<int32_t> renumber;
+};
+
+class Simulator {
+ public:
+  /// Validates the configuration (throws std::invalid_argument naming the bad setting) and
+  /// builds the tables (range tables, induction profile solved for mip_multiplicity).
+  Simulator(const SimConfig& config, const Geometry& geometry);
+  ~Simulator();
+
+  /// Simulates event `event_number` into *out. Deterministic in (seed, event_number),
+  /// independent of any other event; thread-safe (const, scratch per thread).
+  void Generate(uint64_t event_number, SimEvent* out) const;
+  /// The same with caller-owned scratch (one per thread).
+  void Generate(uint64_t event_number, SimEvent* out, SimScratch* scratch) const;
+
+  /// Run metadata: run, particle, energy_gev, seed first, then every setting (geometry
+  /// included) and derived values (induction_width_cm).
+  RunMetadata Metadata() const;
+
+  const SimConfig& config() const { return config_; }
+  const Geometry& geometry() const { return geometry_; }
+  const sim::Digitizer& digitizer() const { return *digitizer_; }
+  const sim::Cascade& cascade() const { return *cascade_; }
+
+ private:
+  SimConfig config_;
+  Geometry geometry_;
+  int primary_ = 0;  // sim::Species
+  double primary_mass_ = 0;
+  std::unique_ptr<sim::Cascade> cascade_;
+  std::unique_ptr<sim::Digitizer> digitizer_;
+};
+
+}  // namespace sdhcal
