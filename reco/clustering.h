@@ -1,0 +1,58 @@
+// Stage 1 of the reconstruction (paper §2.2, SPEC §3.1): 8-connected clusters of hits per layer.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "reco/event.h"
+#include "reco/geometry.h"
+
+namespace sdhcal {
+
+/// Hits of one layer that touch by an edge or a corner. Positions in cm.
+struct Cluster {
+  int layer = 0;        ///< layer k, 0-based
+  double x_cm = 0;      ///< unweighted barycentre of the pad centres along x
+  double y_cm = 0;      ///< unweighted barycentre along y
+  double z_cm = 0;      ///< layer position z = k · layer pitch
+  int n_hits = 0;       ///< number of hits (pads)
+  int size_i = 0;       ///< transverse extent along x in pads: max i − min i + 1
+  int size_j = 0;       ///< transverse extent along y in pads: max j − min j + 1
+  int n_threshold[3] = {0, 0, 0};  ///< hits whose highest threshold is exactly 1, 2, 3
+  int hit_begin = 0;    ///< this cluster's hits are Clusters::hit_index[hit_begin, hit_end)
+  int hit_end = 0;
+};
+
+/// The clusters of one event, ordered by layer; within a layer by their first hit in input
+/// order. Reused across events (Clear keeps the capacity).
+struct Clusters {
+  std::vector<Cluster> clusters;
+  std::vector<int> hit_index;    ///< indices into Event::hits, grouped by cluster
+  std::vector<int> layer_begin;  ///< clusters of layer k: [layer_begin[k], layer_begin[k + 1])
+
+  int size() const { return static_cast<int>(clusters.size()); }
+  const Cluster& operator[](int c) const { return clusters[c]; }
+  /// First cluster of layer k (k may be n_layers, giving the end). k is clamped to the range.
+  int LayerBegin(int k) const;
+  void Clear();
+};
+
+/// Caller-owned buffers for BuildClusters, one per thread.
+struct ClusterScratch {
+  std::vector<uint32_t> grid;      ///< per-pad stamp of one layer (padded by one pad each side)
+  std::vector<uint32_t> grid_hit;  ///< hit index stored at each grid cell
+  std::vector<int> order;          ///< hit indices sorted by layer (counting sort)
+  std::vector<int> layer_count;
+  std::vector<int> stack;
+  uint32_t stamp = 0;              ///< grid cells equal to `stamp` are occupied in this layer
+};
+
+/// Groups the hits of `event` into 8-connected clusters per layer and fills *out.
+/// A repeated pad (the same i, j, k twice; the readers reject these) joins the cluster of its
+/// first copy and counts in n_hits, but the barycentre and sizes use distinct pads.
+/// Throws std::invalid_argument if a hit lies outside `geometry`. An empty event gives no
+/// clusters.
+void BuildClusters(const Event& event, const Geometry& geometry, ClusterScratch* scratch,
+                   Clusters* out);
+
+}  // namespace sdhcal

@@ -1,0 +1,35 @@
+// Peak finding in a filled Hough accumulator (paper §2.2, SPEC §3.4): candidate bins with
+// at least min_votes entries, of which only the most populated of adjacent ones is kept.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "reco/hough_accumulator.h"
+
+namespace sdhcal {
+
+/// One accumulator bin: θ sample index, ρ bin index (0-based) and its entries.
+struct HoughPeak {
+  int theta_index = 0;
+  int rho_bin = 0;
+  int votes = 0;
+};
+
+/// Fills *peaks (cleared first) with the candidate bins (count ≥ min_votes, i.e. the
+/// accumulator's hot_bins) that are local maxima: no candidate among the 8 adjacent bins
+/// has more entries, and of equal neighbours only the one with the lowest flat index
+/// (θ first, then ρ) is kept. Sorted by decreasing votes, then by increasing flat index.
+void FindPeaks(const HoughAccumulator& acc, std::vector<HoughPeak>* peaks);
+
+/// The single most populated candidate bin (lowest flat index among ties). Returns false
+/// when no bin reached min_votes.
+bool FindBestBin(const HoughAccumulator& acc, HoughPeak* best);
+
+/// Fills *points (cleared first) with the points whose ρ bin at the peak's θ lies within
+/// ±collect_rho_bins of the peak's bin, in increasing point order. Points with
+/// skip[p] != 0 are left out (skip may be null).
+void CollectPeakPoints(const HoughAccumulator& acc, const HoughPeak& peak, int collect_rho_bins,
+                       const uint8_t* skip, std::vector<int>* points);
+
+}  // namespace sdhcal

@@ -1,0 +1,60 @@
+#include "reco/reco_config.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace sdhcal {
+namespace {
+
+void Require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("reconstruction settings: " + what);
+}
+
+}  // namespace
+
+void ValidateRecoConfig(const RecoConfig& c, const Geometry& g) {
+  Require(c.isolation.max_hits >= 1, "isolation max_hits must be >= 1");
+  Require(c.isolation.half_window_cm > 0, "isolation window must be positive");
+  Require(c.isolation.max_neighbours >= 0, "isolation max_neighbours must be >= 0");
+  Require(c.hough.n_theta >= 2 && c.hough.n_theta <= 10000, "n_theta must be in 2 … 10000");
+  Require(c.hough.rho_bin_cm > 0, "rho bin width must be positive");
+  Require(c.hough.rho_max_cm > c.hough.rho_min_cm, "rho_max must exceed rho_min");
+  Require((c.hough.rho_max_cm - c.hough.rho_min_cm) / c.hough.rho_bin_cm <= 16000,
+          "too many rho bins (at most 16000)");
+  Require(c.hough.min_votes >= 2 && c.hough.min_votes <= 60000, "min_votes must be in 2 … 60000");
+  Require(c.hough.collect_rho_bins >= 0, "collect_rho_bins must be >= 0");
+  Require(c.cleaning.layer_window >= 1, "cleaning layer window must be >= 1");
+  Require(c.cleaning.min_neighbours >= 0, "cleaning min_neighbours must be >= 0");
+  Require(c.cleaning.min_clusters >= 2, "min_clusters must be >= 2");
+  Require(c.growth.max_distance_cm >= 0, "growth distance must be >= 0");
+  Require(c.growth.layer_margin >= 0, "growth layer margin must be >= 0");
+  Require(c.growth.max_iterations >= 1, "growth max_iterations must be >= 1");
+  Require(c.fit.max_chi2ndf > 0, "max chi2/ndf must be positive");
+  Require(c.observables.incoming_fit_layers >= 2, "incoming fit needs >= 2 layers");
+  Require(c.observables.shower_start_layers >= 1, "shower start needs >= 1 layer");
+  // Every line through the detector box z ∈ [0, z_max], u ∈ [0, W] must have its ρ on the
+  // axis. ρ is linear in (z, u), so the corners bound it.
+  const double z_max = g.Z(g.n_layers - 1);
+  for (const double width : {g.WidthX(), g.WidthY()}) {
+    double lo = 0, hi = 0;
+    for (int i = 0; i < c.hough.n_theta; ++i) {
+      const double t = i * std::numbers::pi / c.hough.n_theta;
+      for (const double z : {0.0, z_max}) {
+        for (const double u : {0.0, width}) {
+          const double rho = z * std::cos(t) + u * std::sin(t);
+          lo = std::min(lo, rho);
+          hi = std::max(hi, rho);
+        }
+      }
+    }
+    Require(c.hough.rho_min_cm <= lo && c.hough.rho_max_cm > hi,
+            "the rho axis [" + FormatDouble(c.hough.rho_min_cm) + ", " +
+                FormatDouble(c.hough.rho_max_cm) + ") cm does not cover the detector's [" +
+                FormatDouble(std::floor(lo)) + ", " + FormatDouble(std::ceil(hi)) + "] cm");
+  }
+}
+
+}  // namespace sdhcal

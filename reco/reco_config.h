@@ -1,0 +1,34 @@
+// All settings of the Hough-transform reconstruction (paper §2.2, SPEC §3). The defaults are
+// the paper's values; configs/hough_paper.flags holds the same values as flags.
+#pragma once
+
+#include "reco/cleaning.h"
+#include "reco/geometry.h"
+#include "reco/growth.h"
+#include "reco/hough_config.h"
+#include "reco/isolation.h"
+#include "reco/observables.h"
+
+namespace sdhcal {
+
+/// Track quality (paper §3.1).
+struct FitConfig {
+  double max_chi2ndf = 1.0;  ///< high-quality tracks: χ²/ndf < 1 in both views
+};
+
+/// One struct per stage, in the order ReconstructEvent runs them.
+struct RecoConfig {
+  IsolationConfig isolation;
+  HoughConfig hough;
+  CleaningConfig cleaning;
+  GrowthConfig growth;
+  FitConfig fit;
+  ObservablesConfig observables;
+};
+
+/// Throws std::invalid_argument naming the setting when `config` is unusable with
+/// `geometry`: non-positive sizes or counts, or a ρ axis that does not contain every line
+/// through the detector (ρ of the detector's corners at every θ sample, both views).
+void ValidateRecoConfig(const RecoConfig& config, const Geometry& geometry);
+
+}  // namespace sdhcal

@@ -1,0 +1,123 @@
+#include "reco/reconstruct_event.h"
+
+#include "reco/cleaning.h"
+#include "reco/event_features.h"
+#include "reco/growth.h"
+#include "reco/isolation.h"
+#include "reco/track_fit.h"
+
+namespace sdhcal {
+namespace {
+
+bool SameBinning(const HoughConfig& a, const HoughConfig& b) {
+  return a.n_theta == b.n_theta && a.rho_bin_cm == b.rho_bin_cm &&
+         a.rho_min_cm == b.rho_min_cm && a.rho_max_cm == b.rho_max_cm &&
+         a.min_votes == b.min_votes && a.in_layer_veto == b.in_layer_veto;
+}
+
+void PrepareBinnings(const Geometry& g, const HoughConfig& h, RecoScratch* s) {
+  if (s->zx_binning && SameBinning(h, s->binning_config) && s->binning_width_x == g.WidthX() &&
+      s->binning_width_y == g.WidthY() && s->binning_pitch == g.layer_pitch_cm) {
+    return;
+  }
+  s->zx_binning = std::make_unique<HoughBinning>(h, g.WidthX(), g.layer_pitch_cm);
+  s->zy_binning = std::make_unique<HoughBinning>(h, g.WidthY(), g.layer_pitch_cm);
+  s->binning_config = h;
+  s->binning_width_x = g.WidthX();
+  s->binning_width_y = g.WidthY();
+  s->binning_pitch = g.layer_pitch_cm;
+}
+
+}  // namespace
+
+void EventReco::Clear() {
+  clusters.Clear();
+  candidates.clear();
+  owner.clear();
+  track_clusters.clear();
+  tracks.clear();
+  incoming = {};
+  shower_start = -1;
+  features = {};
+}
+
+void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoConfig& config,
+                      RecoScratch* s, EventReco* out) {
+  out->Clear();
+  PrepareBinnings(geometry, config.hough, s);
+  const HoughConfig& hough = config.hough;
+
+  // 1. Clusters; 2. isolated MIP candidates.
+  BuildClusters(event, geometry, &s->cluster, &out->clusters);
+  const Clusters& clusters = out->clusters;
+  SelectIsolated(clusters, config.isolation, &out->candidates);
+  out->owner.assign(clusters.size(), -1);
+
+  // Incoming direction and shower start (needed by the track observables).
+  BuildLayerProfile(event, geometry, &s->profile);
+  out->incoming = FitIncomingDirection(s->profile, geometry, config.observables.incoming_fit_layers);
+  out->shower_start = ShowerStart(s->profile, config.observables);
+
+  // 3. (z, x) Hough transform of the candidates; 4. its peaks.
+  s->z.clear();
+  s->x.clear();
+  for (const int c : out->candidates) {
+    s->z.push_back(clusters[c].z_cm);
+    s->x.push_back(clusters[c].x_cm);
+  }
+  FillAccumulator(*s->zx_binning, s->z, s->x, hough.min_votes, &s->first);
+  FindPeaks(s->first, &s->peaks);
+  s->used.assign(out->candidates.size(), 0);
+
+  for (const HoughPeak& peak : s->peaks) {
+    // Unused candidates within ±1 ρ bin of the peak.
+    CollectPeakPoints(s->first, peak, hough.collect_rho_bins, s->used.data(), &s->points);
+    if (static_cast<int>(s->points.size()) < hough.min_votes) continue;
+    s->track.clear();
+    for (const int p : s->points) s->track.push_back(out->candidates[p]);
+
+    // 5. (z, y) transform of the peak's clusters.
+    HoughPeak peak_zy;
+    if (!ConfirmInZY(clusters, *s->zy_binning, hough, &s->track, &s->second, &peak_zy)) continue;
+    // 6. Topological cleaning.
+    if (!CleanTrack(clusters, config.cleaning, &s->track)) continue;
+    // 7. Fit; 6b. growth (refits as it adds clusters).
+    TrackFit fit = FitTrack(clusters, s->track, geometry.pad_pitch_cm);
+    if (!fit.ok()) continue;
+    GrowTrack(clusters, config.growth, geometry.pad_pitch_cm, out->owner, &s->track, &fit);
+
+    // Accept: record the track and take its clusters out of later peaks.
+    Track t;
+    t.theta = s->zx_binning->Theta(peak.theta_index);
+    t.rho_cm = s->zx_binning->RhoCentre(peak.rho_bin);
+    t.theta_p = s->zy_binning->Theta(peak_zy.theta_index);
+    t.rho_p_cm = s->zy_binning->RhoCentre(peak_zy.rho_bin);
+    t.fit = fit;
+    t.quality = fit.x.Chi2PerNdf() < config.fit.max_chi2ndf &&
+                fit.y.Chi2PerNdf() < config.fit.max_chi2ndf;
+    t.cluster_begin = static_cast<int>(out->track_clusters.size());
+    out->track_clusters.insert(out->track_clusters.end(), s->track.begin(), s->track.end());
+    t.cluster_end = static_cast<int>(out->track_clusters.size());
+    // 8. Observables.
+    ComputeTrackObservables(clusters, s->track, out->incoming, geometry, config.observables, &t);
+    const int index = static_cast<int>(out->tracks.size());
+    for (const int c : s->track) out->owner[c] = index;
+    out->tracks.push_back(t);
+    for (size_t p = 0; p < out->candidates.size(); ++p) {
+      if (out->owner[out->candidates[p]] >= 0) s->used[p] = 1;
+    }
+  }
+
+  // 9. Per-event features.
+  out->features = ComputeEventFeatures(event, clusters, out->track_clusters,
+                                       static_cast<int>(out->tracks.size()), out->shower_start);
+}
+
+EventReco ReconstructEvent(const Event& event, const Geometry& geometry, const RecoConfig& config,
+                           RecoScratch* scratch) {
+  EventReco out;
+  ReconstructEvent(event, geometry, config, scratch, &out);
+  return out;
+}
+
+}  // namespace sdhcal

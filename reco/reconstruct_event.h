@@ -1,0 +1,75 @@
+// The Hough-transform reconstruction of one event (paper §2.2, SPEC §3), chaining the
+// stages top to bottom. Stateless apart from the caller-owned scratch: thread-safe with one
+// RecoScratch per thread.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "reco/clustering.h"
+#include "reco/event.h"
+#include "reco/features.h"
+#include "reco/geometry.h"
+#include "reco/hough_accumulator.h"
+#include "reco/hough_binning.h"
+#include "reco/hough_peaks.h"
+#include "reco/observables.h"
+#include "reco/reco_config.h"
+#include "reco/second_transform.h"
+#include "reco/track.h"
+
+namespace sdhcal {
+
+/// Everything reconstructed in one event. Reuse one per thread: Clear keeps the capacity,
+/// so a warm EventReco allocates nothing.
+struct EventReco {
+  Clusters clusters;               ///< all clusters, by layer
+  std::vector<int> candidates;     ///< isolated clusters (MIP candidates), ascending
+  std::vector<int> owner;          ///< per cluster: index of the track holding it, or −1
+  std::vector<int> track_clusters; ///< cluster indices of all tracks, track after track
+  std::vector<Track> tracks;       ///< in acceptance order (decreasing (z, x) peak votes)
+  IncomingDirection incoming;      ///< direction of the incoming hadron (first 10 layers)
+  int shower_start = -1;           ///< 0-based layer, −1 if none
+  EventFeatures features;          ///< SPEC §3.9 (particle and energy left empty)
+
+  /// The clusters of track t, ascending.
+  std::span<const int> TrackClusters(int t) const {
+    return {track_clusters.data() + tracks[t].cluster_begin,
+            static_cast<size_t>(tracks[t].cluster_end - tracks[t].cluster_begin)};
+  }
+  void Clear();
+};
+
+/// Per-thread buffers. After ReconstructEvent, `first` holds the event's (z, x) accumulator
+/// (points = EventReco::candidates in order) for displays; `zx_binning` gives its axes.
+struct RecoScratch {
+  ClusterScratch cluster;
+  HoughAccumulator first;
+  SecondTransformScratch second;
+  LayerProfile profile;
+  std::vector<double> z, x;
+  std::vector<HoughPeak> peaks;
+  std::vector<int> points;
+  std::vector<int> track;
+  std::vector<uint8_t> used;
+  /// Binnings built for the last config/geometry seen (rebuilt when those change).
+  std::unique_ptr<HoughBinning> zx_binning, zy_binning;
+  HoughConfig binning_config;
+  double binning_width_x = 0, binning_width_y = 0, binning_pitch = 0;
+};
+
+/// Reconstructs `event` into *out. Steps: clusters → isolation → (z, x) transform and peaks
+/// → per peak, in decreasing votes: collect unused clusters (±1 ρ bin), (z, y) transform,
+/// topological cleaning, fit, growth, observables → features. The config must have passed
+/// ValidateRecoConfig for this geometry. Throws std::invalid_argument for a hit outside the
+/// geometry.
+void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoConfig& config,
+                      RecoScratch* scratch, EventReco* out);
+
+/// Convenience form returning a fresh EventReco.
+EventReco ReconstructEvent(const Event& event, const Geometry& geometry,
+                           const RecoConfig& config, RecoScratch* scratch);
+
+}  // namespace sdhcal

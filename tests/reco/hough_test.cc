@@ -1,0 +1,171 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "reco/geometry.h"
+#include "reco/hough_accumulator.h"
+#include "reco/hough_binning.h"
+#include "reco/hough_peaks.h"
+
+namespace sdhcal {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+HoughBinning PaperBinning() {
+  Geometry g;
+  return HoughBinning(HoughConfig(), g.WidthX(), g.layer_pitch_cm);
+}
+
+TEST(HoughBinning, ThetaSamplesIncludeHalfPiAndRhoAxisIsWidened) {
+  const HoughBinning b = PaperBinning();
+  EXPECT_EQ(b.n_theta(), 100);
+  EXPECT_EQ(b.n_rho(), 320);
+  EXPECT_DOUBLE_EQ(b.Theta(50), kPi / 2);
+  EXPECT_DOUBLE_EQ(b.Theta(0), 0.0);
+  EXPECT_DOUBLE_EQ(b.RhoCentre(0), -149.5);
+  EXPECT_EQ(b.RhoBin(50, 100.0, 12.3), 162);  // ρ = x = 12.3 → bin floor(162.3)
+  EXPECT_EQ(b.RhoBin(0, 2.0, 50.0), 152);     // θ = 0: ρ = z
+  EXPECT_EQ(b.RhoBin(75, 100.0, 0.0), static_cast<int>(std::floor(150 - 100 / std::sqrt(2.0))));
+}
+
+TEST(HoughBinning, InLayerVetoRemovesAnglesThatCannotCrossSevenLayers) {
+  // W |tan θ| < 6 pitches: θ < 8.92° with W = 99.9 cm and pitch 2.6131 cm.
+  const HoughBinning b = PaperBinning();
+  EXPECT_EQ(b.first_theta(), 5);   // 9.0° survives, 7.2° does not
+  EXPECT_EQ(b.end_theta(), 96);    // 171.0° survives, 172.8° does not
+  HoughConfig off;
+  off.in_layer_veto = false;
+  const HoughBinning all(off, 99.9, 2.6131);
+  EXPECT_EQ(all.first_theta(), 0);
+  EXPECT_EQ(all.end_theta(), 100);
+}
+
+TEST(HoughAccumulator, AlignedPointsMakeAPeakAtTheirLine) {
+  const HoughBinning b = PaperBinning();
+  // Points on the line θ = 60° (sample 33.33 is not a sample: use sample 40 = 72°), ρ = 40.5.
+  const double theta = b.Theta(40), rho = 40.5;
+  std::vector<double> z, u;
+  for (int k = 0; k < 10; ++k) {
+    const double zz = 5.0 * k;
+    z.push_back(zz);
+    u.push_back((rho - zz * std::cos(theta)) / std::sin(theta));
+  }
+  HoughAccumulator acc;
+  FillAccumulator(b, z, u, 7, &acc);
+  const int rho_bin = 190;  // floor(40.5 + 150)
+  EXPECT_EQ(acc.Count(40, rho_bin), 10);
+  // Every point votes once per non-vetoed θ.
+  long total = 0;
+  for (const uint16_t c : acc.counts) total += c;
+  EXPECT_EQ(total, 10L * (b.end_theta() - b.first_theta()));
+  // Vetoed θ samples are empty.
+  for (int r = 0; r < acc.n_rho; ++r) EXPECT_EQ(acc.Count(0, r), 0);
+  std::vector<HoughPeak> peaks;
+  FindPeaks(acc, &peaks);
+  ASSERT_FALSE(peaks.empty());
+  EXPECT_EQ(peaks[0].theta_index, 40);
+  EXPECT_EQ(peaks[0].rho_bin, rho_bin);
+  EXPECT_EQ(peaks[0].votes, 10);
+  // The adjacent-bin maximum: no other reported peak touches the main one.
+  for (size_t p = 1; p < peaks.size(); ++p) {
+    EXPECT_FALSE(std::abs(peaks[p].theta_index - 40) <= 1 &&
+                 std::abs(peaks[p].rho_bin - rho_bin) <= 1);
+  }
+  std::vector<int> points;
+  CollectPeakPoints(acc, peaks[0], 1, nullptr, &points);
+  EXPECT_EQ(points.size(), 10u);
+}
+
+TEST(HoughAccumulator, RefillClearsThePreviousEvent) {
+  const HoughBinning b = PaperBinning();
+  HoughAccumulator acc;
+  std::vector<double> z(20, 10.0), u(20, 30.0);
+  FillAccumulator(b, z, u, 7, &acc);
+  EXPECT_FALSE(acc.hot_bins.empty());
+  std::vector<double> z2 = {1.0}, u2 = {1.0};
+  FillAccumulator(b, z2, u2, 7, &acc);
+  long total = 0;
+  for (const uint16_t c : acc.counts) total += c;
+  EXPECT_EQ(total, b.end_theta() - b.first_theta());
+  EXPECT_TRUE(acc.hot_bins.empty());
+}
+
+TEST(HoughAccumulator, PointsOffTheAxisDoNotVote) {
+  HoughConfig c;
+  c.rho_min_cm = 0;
+  c.rho_max_cm = 10;
+  c.in_layer_veto = false;
+  const HoughBinning b(c, 100, 2.6);
+  HoughAccumulator acc;
+  std::vector<double> z = {50.0}, u = {50.0};  // ρ ≥ 50 for θ ≤ π/2: off the axis there
+  FillAccumulator(b, z, u, 7, &acc);
+  EXPECT_EQ(acc.PointBin(0, 0), HoughAccumulator::kOutside);
+  EXPECT_EQ(acc.PointBin(0, 50), HoughAccumulator::kOutside);
+}
+
+// Builds an accumulator with hand-set counts (the fill is tested above).
+HoughAccumulator HandMade(const std::vector<std::pair<int, int>>& bins_and_counts) {
+  HoughAccumulator acc;
+  acc.n_theta = 10;
+  acc.n_rho = 10;
+  acc.first_theta = 0;
+  acc.end_theta = 10;
+  acc.counts.assign(100, 0);
+  for (auto [flat, count] : bins_and_counts) {
+    acc.counts[flat] = static_cast<uint16_t>(count);
+    if (count >= 7) acc.hot_bins.push_back(flat);
+  }
+  return acc;
+}
+
+TEST(HoughPeaks, AdjacentCandidatesKeepOnlyTheMostPopulated) {
+  // (2,3)=9 with neighbours (2,4)=8 and (3,4)=7; a separate peak (6,6)=7; (0,0)=6 is below.
+  const HoughAccumulator acc = HandMade({{23, 9}, {24, 8}, {34, 7}, {66, 7}, {0, 6}});
+  std::vector<HoughPeak> peaks;
+  FindPeaks(acc, &peaks);
+  ASSERT_EQ(peaks.size(), 2u);
+  EXPECT_EQ(peaks[0].theta_index, 2);
+  EXPECT_EQ(peaks[0].rho_bin, 3);
+  EXPECT_EQ(peaks[0].votes, 9);
+  EXPECT_EQ(peaks[1].theta_index, 6);
+  EXPECT_EQ(peaks[1].votes, 7);
+}
+
+TEST(HoughPeaks, EqualNeighboursKeepTheLowestIndexAndEdgesAreSafe) {
+  const HoughAccumulator acc = HandMade({{0, 8}, {1, 8}, {99, 7}, {98, 7}, {55, 7}, {57, 7}});
+  std::vector<HoughPeak> peaks;
+  FindPeaks(acc, &peaks);
+  ASSERT_EQ(peaks.size(), 4u);
+  EXPECT_EQ(peaks[0].theta_index * 10 + peaks[0].rho_bin, 0);
+  // 55 and 57 are not adjacent (one bin apart): both stay. 98 beats 99.
+  EXPECT_EQ(peaks[1].theta_index * 10 + peaks[1].rho_bin, 55);
+  EXPECT_EQ(peaks[2].theta_index * 10 + peaks[2].rho_bin, 57);
+  EXPECT_EQ(peaks[3].theta_index * 10 + peaks[3].rho_bin, 98);
+  HoughPeak best;
+  ASSERT_TRUE(FindBestBin(acc, &best));
+  EXPECT_EQ(best.theta_index * 10 + best.rho_bin, 0);
+  EXPECT_FALSE(FindBestBin(HandMade({{5, 6}}), &best));
+}
+
+TEST(HoughPeaks, CollectionTakesPlusMinusOneBinAndSkipsUsedPoints) {
+  const HoughBinning b = PaperBinning();
+  // Points at θ = π/2 (ρ = u): u = 10.2, 11.5, 9.1, 12.6, 8.4 → bins 160, 161, 159, 162, 158.
+  std::vector<double> z = {0, 10, 20, 30, 40}, u = {10.2, 11.5, 9.1, 12.6, 8.4};
+  HoughAccumulator acc;
+  FillAccumulator(b, z, u, 2, &acc);
+  const HoughPeak peak{50, 160, 1};
+  std::vector<int> points;
+  CollectPeakPoints(acc, peak, 1, nullptr, &points);
+  EXPECT_EQ(points, std::vector<int>({0, 1, 2}));
+  const std::vector<uint8_t> skip = {0, 1, 0, 0, 0};
+  CollectPeakPoints(acc, peak, 1, skip.data(), &points);
+  EXPECT_EQ(points, std::vector<int>({0, 2}));
+  CollectPeakPoints(acc, peak, 0, nullptr, &points);
+  EXPECT_EQ(points, std::vector<int>({0}));
+}
+
+}  // namespace
+}  // namespace sdhcal
