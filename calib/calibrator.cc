@@ -1,0 +1,283 @@
+#include "calib/calibrator.h"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <set>
+#include <stdexcept>
+
+namespace sdhcal::calib {
+namespace {
+
+constexpr int kMaxParams = 10;
+
+// One residual per event, r_i = (E_beam − Σ p_k b_ik) / √E_beam, for a chunk of events.
+// With a robust loss ρ, the block returns r̃_i = sign(r_i) √ρ(r_i²) instead, so that
+// ½ Σ r̃_i² = ½ Σ ρ(r_i²) exactly (a per-event loss; a Ceres LossFunction on the block
+// would act on the chunk's summed squares), with dr̃/dp = ρ′ r / r̃ · dr/dp.
+class EventChunkResidual : public ceres::CostFunction {
+ public:
+  EventChunkResidual(EnergyModel model, double n_scale, const EventFeatures* const* rows,
+                     int count, const ceres::LossFunction* loss)
+      : model_(model), n_scale_(n_scale), rows_(rows), count_(count), loss_(loss) {
+    set_num_residuals(count);
+    mutable_parameter_block_sizes()->push_back(NumParameters(model));
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const int np = NumParameters(model_);
+    const double* p = parameters[0];
+    double* jac = jacobians ? jacobians[0] : nullptr;
+    double basis[kMaxParams];
+    for (int i = 0; i < count_; ++i) {
+      const EventFeatures& f = *rows_[i];
+      ModelBasis(model_, f, n_scale_, basis);
+      double e = 0;
+      for (int k = 0; k < np; ++k) e += p[k] * basis[k];
+      const double w = 1.0 / std::sqrt(f.energy_gev);
+      double r = (f.energy_gev - e) * w;
+      double dscale = 1.0;  // d r̃ / d r
+      if (loss_) {
+        double rho[3];
+        const double s = r * r;
+        loss_->Evaluate(s, rho);
+        const double rt = std::copysign(std::sqrt(std::max(rho[0], 0.0)), r);
+        dscale = s > 1e-300 ? rho[1] * r / rt : std::sqrt(rho[1]);
+        r = rt;
+      }
+      residuals[i] = r;
+      if (jac) {
+        double* row = jac + static_cast<size_t>(i) * np;
+        for (int k = 0; k < np; ++k) row[k] = -basis[k] * w * dscale;
+      }
+    }
+    return true;
+  }
+
+ private:
+  const EnergyModel model_;
+  const double n_scale_;
+  const EventFeatures* const* rows_;
+  const int count_;
+  const ceres::LossFunction* loss_;
+};
+
+// A chunk of the linear problem r = W½ (y − A p) stored through the QR factorisation of its
+// weighted design matrix: residuals z − R p (np of them) and one constant √(|y|² − |z|²),
+// whose squares sum to the chunk's χ² for every p.
+class CompressedChunkResidual : public ceres::CostFunction {
+ public:
+  CompressedChunkResidual(EnergyModel model, double n_scale, const EventFeatures* const* rows,
+                          int count)
+      : np_(NumParameters(model)) {
+    Eigen::MatrixXd a(count, np_);
+    Eigen::VectorXd y(count);
+    double basis[kMaxParams];
+    for (int i = 0; i < count; ++i) {
+      const EventFeatures& f = *rows[i];
+      ModelBasis(model, f, n_scale, basis);
+      const double w = 1.0 / std::sqrt(f.energy_gev);
+      for (int k = 0; k < np_; ++k) a(i, k) = basis[k] * w;
+      y(i) = f.energy_gev * w;
+    }
+    const int m = std::min(count, np_);
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
+    r_ = Eigen::MatrixXd::Zero(np_, np_);
+    r_.topRows(m) = qr.matrixQR().topRows(m).triangularView<Eigen::Upper>();
+    const Eigen::VectorXd qty = qr.householderQ().transpose() * y;
+    z_ = Eigen::VectorXd::Zero(np_);
+    z_.head(m) = qty.head(m);
+    rest_ = count > m ? std::sqrt(qty.tail(count - m).squaredNorm()) : 0.0;
+    set_num_residuals(np_ + 1);
+    mutable_parameter_block_sizes()->push_back(np_);
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    Eigen::Map<const Eigen::VectorXd> p(parameters[0], np_);
+    Eigen::Map<Eigen::VectorXd> res(residuals, np_);
+    res = z_ - r_ * p;
+    residuals[np_] = rest_;
+    if (jacobians && jacobians[0]) {
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> j(
+          jacobians[0], np_ + 1, np_);
+      j.topRows(np_) = -r_;
+      j.row(np_).setZero();
+    }
+    return true;
+  }
+
+ private:
+  const int np_;
+  Eigen::MatrixXd r_;
+  Eigen::VectorXd z_;
+  double rest_ = 0;
+};
+
+std::unique_ptr<ceres::LossFunction> MakeLoss(LossKind loss, double scale) {
+  switch (loss) {
+    case LossKind::kNone: return nullptr;
+    case LossKind::kHuber: return std::make_unique<ceres::HuberLoss>(scale);
+    case LossKind::kCauchy: return std::make_unique<ceres::CauchyLoss>(scale);
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::vector<const EventFeatures*> SelectTraining(const FeatureTable& table,
+                                                 const CalibConfig& config, int64_t* n_selected,
+                                                 bool* fiducial_applied) {
+  SelectionFilter filter(config.selection, table.extra_columns);
+  std::vector<const EventFeatures*> rows;
+  int64_t selected = 0;
+  for (const auto& f : table.rows) {
+    if (!filter.Pass(f)) continue;
+    ++selected;
+    if (InTraining(config.train, f.event)) rows.push_back(&f);
+  }
+  if (n_selected) *n_selected = selected;
+  if (fiducial_applied) *fiducial_applied = filter.fiducial_applied();
+  return rows;
+}
+
+std::vector<double> SolveClosedForm(const std::vector<const EventFeatures*>& rows,
+                                    EnergyModel model, double n_scale) {
+  const int np = NumParameters(model);
+  Eigen::MatrixXd ata = Eigen::MatrixXd::Zero(np, np);
+  Eigen::VectorXd aty = Eigen::VectorXd::Zero(np);
+  Eigen::Matrix<double, kMaxParams, 1> b;
+  for (const EventFeatures* f : rows) {
+    ModelBasis(model, *f, n_scale, b.data());
+    const double w = 1.0 / f->energy_gev;
+    const auto bv = b.head(np);
+    ata.selfadjointView<Eigen::Lower>().rankUpdate(bv, w);
+    aty += (w * f->energy_gev) * bv;
+  }
+  const Eigen::VectorXd p = ata.selfadjointView<Eigen::Lower>().ldlt().solve(aty);
+  return std::vector<double>(p.data(), p.data() + np);
+}
+
+CalibrationResult Calibrate(const FeatureTable& table, const CalibConfig& config) {
+  const EnergyModel model = config.model;
+  const int np = NumParameters(model);
+  if (!(config.n_scale > 0)) throw std::invalid_argument("n_scale must be > 0");
+  if (config.chunk_events < 1) throw std::invalid_argument("chunk_events must be >= 1");
+  CalibrationResult result;
+  CalibrationConstants& c = result.constants;
+  c.model = model;
+  c.n_scale = config.n_scale;
+  c.names = ParameterNames(model);
+  c.train = config.train;
+  c.selection = config.selection;
+  c.loss = config.loss;
+  c.loss_scale = config.loss_scale;
+  c.events_read = static_cast<int64_t>(table.rows.size());
+  const std::vector<const EventFeatures*> rows =
+      SelectTraining(table, config, &c.events_selected, &c.fiducial_applied);
+  c.events_training = static_cast<int64_t>(rows.size());
+  if (rows.size() <= static_cast<size_t>(np)) {
+    throw std::invalid_argument(
+        "only " + std::to_string(rows.size()) + " training events pass the selection (read " +
+        std::to_string(c.events_read) + ", selected " + std::to_string(c.events_selected) +
+        "); need more than " + std::to_string(np));
+  }
+  std::set<double> energies;
+  double sum_e = 0, sum_n = 0;
+  for (const EventFeatures* f : rows) {
+    energies.insert(f->energy_gev);
+    sum_e += f->energy_gev;
+    sum_n += ModelN(model, *f);
+  }
+  c.energies_gev.assign(energies.begin(), energies.end());
+
+  std::vector<double> p(np, 0.0);
+  if (!config.start.empty()) {
+    if (config.start.size() != static_cast<size_t>(np)) {
+      throw std::invalid_argument("start has " + std::to_string(config.start.size()) +
+                                  " values; the " + ModelName(model) + " model has " +
+                                  std::to_string(np));
+    }
+    p = config.start;
+  } else {
+    const double w0 = sum_n > 0 ? sum_e / sum_n : 0.0;
+    p[0] = p[3] = p[6] = w0;
+    if (model == EnergyModel::kHtWeighted) p[9] = w0;
+  }
+
+  const std::unique_ptr<ceres::LossFunction> loss = MakeLoss(config.loss, config.loss_scale);
+  const bool compress = config.compress_blocks && !loss;
+  ceres::Problem::Options problem_options;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  for (size_t begin = 0; begin < rows.size(); begin += config.chunk_events) {
+    const int count =
+        static_cast<int>(std::min<size_t>(config.chunk_events, rows.size() - begin));
+    ceres::CostFunction* cost =
+        compress ? static_cast<ceres::CostFunction*>(
+                       new CompressedChunkResidual(model, config.n_scale, &rows[begin], count))
+                 : new EventChunkResidual(model, config.n_scale, &rows[begin], count, loss.get());
+    problem.AddResidualBlock(cost, nullptr, p.data());
+  }
+
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = config.max_iterations;
+  // The problem is linear (with loss none): a near-undamped first step is the exact solution.
+  // LM damps by diag/radius; the scaled JᵀJ has eigenvalues down to ~1e-7, so the radius must
+  // be far above 1e7 for the first step to be exact to 1e-9.
+  options.initial_trust_region_radius = 1e16;
+  options.max_trust_region_radius = 1e20;
+  options.function_tolerance = 1e-15;
+  options.parameter_tolerance = 1e-14;
+  options.gradient_tolerance = 1e-20;
+  options.num_threads = 1;  // deterministic sums whatever --threads
+  options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  result.brief_report = summary.BriefReport();
+  result.full_report = summary.FullReport();
+  c.termination = summary.message;
+  c.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  c.solver = std::string("ceres ") + ceres::LinearSolverTypeToString(options.linear_solver_type) +
+             ", " + std::to_string(config.chunk_events) + "-event blocks" +
+             (compress ? " (QR-compressed)" : " (one residual per event)");
+  if (!summary.IsSolutionUsable() || summary.termination_type == ceres::FAILURE) {
+    throw std::runtime_error("Ceres failed: " + summary.message);
+  }
+  c.values = p;
+
+  double chi2 = 0;
+  for (const EventFeatures* f : rows) {
+    const double d = f->energy_gev - EvaluateEnergy(model, p, config.n_scale, *f);
+    chi2 += d * d / f->energy_gev;
+  }
+  c.chi2 = chi2;
+  c.ndf = static_cast<int64_t>(rows.size()) - np;
+
+  ceres::Covariance::Options cov_options;
+  cov_options.algorithm_type = ceres::DENSE_SVD;
+  cov_options.num_threads = 1;
+  ceres::Covariance covariance(cov_options);
+  std::vector<std::pair<const double*, const double*>> blocks = {{p.data(), p.data()}};
+  c.covariance.assign(static_cast<size_t>(np) * np, 0.0);
+  if (!covariance.Compute(blocks, &problem) ||
+      !covariance.GetCovarianceBlock(p.data(), p.data(), c.covariance.data())) {
+    throw std::runtime_error(
+        "the parameter covariance is not computable (rank-deficient problem: are all "
+        "thresholds populated and several beam energies present?)");
+  }
+  // Scale by the fit's own scatter: 2·cost/ndf = χ²/ndf for loss none.
+  const double scale = c.ndf > 0 ? 2.0 * summary.final_cost / c.ndf : 1.0;
+  c.covariance_scaled = true;
+  for (double& v : c.covariance) v *= scale;
+  c.errors.resize(np);
+  for (int k = 0; k < np; ++k) c.errors[k] = std::sqrt(std::max(c.covariance[k * np + k], 0.0));
+  return result;
+}
+
+}  // namespace sdhcal::calib

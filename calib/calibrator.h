@@ -1,0 +1,59 @@
+// The Ceres calibrator (SPEC §5): minimises χ² = Σ (E_beam − E_reco)² / E_beam over the
+// selected training events. Residual blocks each cover a chunk of events and carry an
+// analytic Jacobian (the models are linear in their parameters); DENSE_QR; the covariance
+// comes from ceres::Covariance (DENSE_SVD).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "calib/constants.h"
+#include "calib/energy_model.h"
+#include "calib/feature_table.h"
+#include "calib/selection.h"
+
+namespace sdhcal::calib {
+
+struct CalibConfig {
+  EnergyModel model = EnergyModel::kStandard;
+  double n_scale = kDefaultNScale;             ///< x = N · n_scale (SPEC §5: e.g. 1/1000)
+  TrainingSplit train = TrainingSplit::kEven;  ///< SPEC §5: even event numbers by default
+  EventSelection selection;
+  /// Robust loss ρ(s) applied to each event's s = r², r = (E_beam − E_reco)/√E_beam in √GeV.
+  LossKind loss = LossKind::kNone;
+  double loss_scale = 1.0;  ///< √GeV: r beyond which Huber/Cauchy down-weight (≈ 2–3 σ at 10–80 GeV)
+  /// Starting values, NumParameters(model) of them; empty = alpha0 = beta0 = gamma0 (= c) =
+  /// Σ E_beam / Σ N over the training events, the rest 0.
+  std::vector<double> start;
+  int chunk_events = 4096;  ///< events per residual block
+  /// With loss none, each block is stored as the R factor of its chunk's weighted design
+  /// matrix (QᵀA = R, plus one constant residual carrying |y|² − |Qᵀy|²): the same χ², the
+  /// same gradient and JᵀJ, 11 residuals per block instead of chunk_events. false keeps one
+  /// residual per event (always the case with a robust loss).
+  bool compress_blocks = true;
+  int max_iterations = 100;
+};
+
+struct CalibrationResult {
+  CalibrationConstants constants;
+  std::string brief_report;  ///< ceres::Solver::Summary::BriefReport()
+  std::string full_report;   ///< FullReport()
+};
+
+/// Calibrates `config.model` on `table`. Throws std::invalid_argument when no event is
+/// selected, fewer events than parameters remain, or `start` has the wrong size; throws
+/// std::runtime_error when Ceres fails or the covariance is not computable.
+CalibrationResult Calibrate(const FeatureTable& table, const CalibConfig& config);
+
+/// The selected training rows of `table` (pointers into it), as Calibrate uses them.
+std::vector<const EventFeatures*> SelectTraining(const FeatureTable& table,
+                                                 const CalibConfig& config,
+                                                 int64_t* n_selected = nullptr,
+                                                 bool* fiducial_applied = nullptr);
+
+/// Independent reference: the same weighted least squares solved in closed form with Eigen
+/// (normal equations AᵀWA p = AᵀW y, W = 1/E_beam, LDLT). Returns the parameters.
+std::vector<double> SolveClosedForm(const std::vector<const EventFeatures*>& rows,
+                                    EnergyModel model, double n_scale);
+
+}  // namespace sdhcal::calib

@@ -1,0 +1,235 @@
+#include "calib/constants.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "reco/io/atomic_file.h"
+#include "reco/io/input_error.h"
+
+namespace sdhcal::calib {
+
+using Json = nlohmann::ordered_json;
+
+std::string LossName(LossKind loss) {
+  switch (loss) {
+    case LossKind::kNone: return "none";
+    case LossKind::kHuber: return "huber";
+    case LossKind::kCauchy: return "cauchy";
+  }
+  return "?";
+}
+
+LossKind ParseLoss(const std::string& name) {
+  if (name == "none") return LossKind::kNone;
+  if (name == "huber") return LossKind::kHuber;
+  if (name == "cauchy") return LossKind::kCauchy;
+  throw std::invalid_argument("unknown loss '" + name + "' (expected none, huber or cauchy)");
+}
+
+double CalibrationConstants::Value(const std::string& name) const {
+  for (size_t k = 0; k < names.size(); ++k) {
+    if (names[k] == name) return values[k];
+  }
+  throw std::out_of_range("no parameter '" + name + "'");
+}
+
+namespace {
+
+constexpr const char* kFormat = "sdhcal-calibration";
+constexpr int kVersion = 1;
+
+// Locates a failure inside the document: "file: /pointer: reason".
+[[noreturn]] void Fail(const std::string& path, const std::string& pointer,
+                       const std::string& reason) {
+  throw InputError::At(path, pointer.empty() ? "/" : pointer, reason);
+}
+
+const Json& Field(const Json& j, const std::string& pointer, const char* key,
+                  const std::string& path) {
+  if (!j.is_object()) Fail(path, pointer, "expected an object");
+  auto it = j.find(key);
+  if (it == j.end()) Fail(path, pointer + "/" + key, "missing");
+  return *it;
+}
+
+double Number(const Json& j, const std::string& pointer, const char* key,
+              const std::string& path) {
+  const Json& v = Field(j, pointer, key, path);
+  if (!v.is_number()) Fail(path, pointer + "/" + key, "expected a number");
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) Fail(path, pointer + "/" + key, "must be finite");
+  return d;
+}
+
+int64_t Integer(const Json& j, const std::string& pointer, const char* key,
+                const std::string& path) {
+  const Json& v = Field(j, pointer, key, path);
+  if (!v.is_number_integer()) Fail(path, pointer + "/" + key, "expected an integer");
+  return v.get<int64_t>();
+}
+
+std::string Text(const Json& j, const std::string& pointer, const char* key,
+                 const std::string& path) {
+  const Json& v = Field(j, pointer, key, path);
+  if (!v.is_string()) Fail(path, pointer + "/" + key, "expected a string");
+  return v.get<std::string>();
+}
+
+}  // namespace
+
+std::string ConstantsToJsonText(const CalibrationConstants& c) {
+  Json j;
+  j["format"] = kFormat;
+  j["version"] = kVersion;
+  j["model"] = ModelName(c.model);
+  j["formula"] = ModelFormula(c.model);
+  j["n_scale"] = c.n_scale;
+  j["units"] = "parameters in GeV per hit; chi2 in GeV";
+  Json params = Json::object();
+  for (size_t k = 0; k < c.names.size(); ++k) {
+    params[c.names[k]] = {{"value", c.values[k]}, {"error", c.errors[k]}};
+  }
+  j["parameters"] = params;
+  Json cov = Json::array();
+  const size_t n = c.names.size();
+  for (size_t r = 0; r < n; ++r) {
+    Json row = Json::array();
+    for (size_t col = 0; col < n; ++col) row.push_back(c.covariance[r * n + col]);
+    cov.push_back(row);
+  }
+  j["covariance"] = cov;
+  j["covariance_scaled_by_chi2_ndf"] = c.covariance_scaled;
+  j["chi2"] = c.chi2;
+  j["ndf"] = c.ndf;
+  j["chi2_ndf"] = c.ndf > 0 ? c.chi2 / c.ndf : 0.0;
+  j["events"] = {{"read", c.events_read},
+                 {"selected", c.events_selected},
+                 {"training", c.events_training}};
+  j["training"] = SplitName(c.train);
+  j["selection"] = SelectionToJson(c.selection, c.fiducial_applied);
+  j["energies_gev"] = c.energies_gev;
+  j["fit"] = {{"loss", LossName(c.loss)},
+              {"loss_scale", c.loss_scale},
+              {"solver", c.solver},
+              {"termination", c.termination},
+              {"iterations", c.iterations}};
+  return j.dump(2) + "\n";
+}
+
+void WriteConstantsJson(const std::string& path, const CalibrationConstants& c) {
+  WriteFileAtomically(path, ConstantsToJsonText(c));
+}
+
+CalibrationConstants ConstantsFromJsonText(const std::string& text, const std::string& path) {
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    const size_t byte = std::min<size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
+    long line = 1;
+    for (size_t b = 0; b < byte; ++b) line += text[b] == '\n';
+    std::string reason = e.what();
+    const auto colon = reason.find(": ");  // drop nlohmann's "[json.exception...] parse error at ...:"
+    if (colon != std::string::npos) reason = reason.substr(colon + 2);
+    throw InputError::AtLine(path, line, "invalid JSON: " + reason);
+  }
+  CalibrationConstants c;
+  if (Text(j, "", "format", path) != kFormat) {
+    Fail(path, "/format", std::string("expected \"") + kFormat + "\"");
+  }
+  if (Integer(j, "", "version", path) != kVersion) {
+    Fail(path, "/version", "unsupported version (expected " + std::to_string(kVersion) + ")");
+  }
+  try {
+    c.model = ParseModelName(Text(j, "", "model", path));
+  } catch (const std::invalid_argument& e) {
+    Fail(path, "/model", e.what());
+  }
+  c.n_scale = Number(j, "", "n_scale", path);
+  if (!(c.n_scale > 0)) Fail(path, "/n_scale", "must be > 0");
+  c.names = ParameterNames(c.model);
+  const size_t n = c.names.size();
+  const Json& params = Field(j, "", "parameters", path);
+  if (!params.is_object()) Fail(path, "/parameters", "expected an object");
+  for (auto it = params.begin(); it != params.end(); ++it) {
+    bool known = false;
+    for (const auto& name : c.names) known |= name == it.key();
+    if (!known) Fail(path, "/parameters/" + it.key(), "unknown parameter for this model");
+  }
+  for (const auto& name : c.names) {
+    const std::string ptr = "/parameters/" + name;
+    const Json& p = Field(params, "/parameters", name.c_str(), path);
+    c.values.push_back(Number(p, ptr, "value", path));
+    c.errors.push_back(Number(p, ptr, "error", path));
+  }
+  const Json& cov = Field(j, "", "covariance", path);
+  if (!cov.is_array() || cov.size() != n) {
+    Fail(path, "/covariance", "expected " + std::to_string(n) + " rows");
+  }
+  for (size_t r = 0; r < n; ++r) {
+    const std::string ptr = "/covariance/" + std::to_string(r);
+    if (!cov[r].is_array() || cov[r].size() != n) {
+      Fail(path, ptr, "expected " + std::to_string(n) + " numbers");
+    }
+    for (size_t col = 0; col < n; ++col) {
+      if (!cov[r][col].is_number()) Fail(path, ptr + "/" + std::to_string(col), "expected a number");
+      c.covariance.push_back(cov[r][col].get<double>());
+    }
+  }
+  const Json& scaled = Field(j, "", "covariance_scaled_by_chi2_ndf", path);
+  if (!scaled.is_boolean()) Fail(path, "/covariance_scaled_by_chi2_ndf", "expected true/false");
+  c.covariance_scaled = scaled.get<bool>();
+  c.chi2 = Number(j, "", "chi2", path);
+  c.ndf = Integer(j, "", "ndf", path);
+  const Json& events = Field(j, "", "events", path);
+  c.events_read = Integer(events, "/events", "read", path);
+  c.events_selected = Integer(events, "/events", "selected", path);
+  c.events_training = Integer(events, "/events", "training", path);
+  try {
+    c.train = ParseSplit(Text(j, "", "training", path));
+  } catch (const std::invalid_argument& e) {
+    Fail(path, "/training", e.what());
+  }
+  const Json& sel = Field(j, "", "selection", path);
+  try {
+    c.selection = SelectionFromJson(sel);
+  } catch (const std::runtime_error& e) {
+    Fail(path, "/selection", e.what());
+  }
+  const Json& applied = Field(sel, "/selection", "fiducial_applied", path);
+  if (!applied.is_boolean()) Fail(path, "/selection/fiducial_applied", "expected true/false");
+  c.fiducial_applied = applied.get<bool>();
+  const Json& energies = Field(j, "", "energies_gev", path);
+  if (!energies.is_array()) Fail(path, "/energies_gev", "expected an array");
+  for (size_t e = 0; e < energies.size(); ++e) {
+    if (!energies[e].is_number()) {
+      Fail(path, "/energies_gev/" + std::to_string(e), "expected a number");
+    }
+    c.energies_gev.push_back(energies[e].get<double>());
+  }
+  const Json& fit = Field(j, "", "fit", path);
+  try {
+    c.loss = ParseLoss(Text(fit, "/fit", "loss", path));
+  } catch (const std::invalid_argument& e) {
+    Fail(path, "/fit/loss", e.what());
+  }
+  c.loss_scale = Number(fit, "/fit", "loss_scale", path);
+  c.solver = Text(fit, "/fit", "solver", path);
+  c.termination = Text(fit, "/fit", "termination", path);
+  c.iterations = static_cast<int>(Integer(fit, "/fit", "iterations", path));
+  return c;
+}
+
+CalibrationConstants ReadConstantsJson(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open constants file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return ConstantsFromJsonText(buffer.str(), path);
+}
+
+}  // namespace sdhcal::calib
