@@ -43,7 +43,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .name = "convert",
     .summary = "convert hit files between .csv and .h5",
     .usage = "sdhcal convert --input=A.csv|A.h5 --output=B.csv|B.h5",
-    .flags = Flags({{"input", "output"}, kGeometryFlags}),
+    .flags = Flags({{"input", "output", "lcio_collection"}, kGeometryFlags}),
     .run = RunConvert,
     .order = 20,
 });

@@ -3,6 +3,7 @@
 #include "reco/io/csv_hits.h"
 #include "reco/io/hdf5_hits.h"
 #include "reco/io/input_error.h"
+#include "reco/io/lcio_hits.h"
 
 namespace sdhcal {
 namespace {
@@ -11,11 +12,12 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-enum class HitFormat { kCsv, kHdf5, kUnknown };
+enum class HitFormat { kCsv, kHdf5, kLcio, kUnknown };
 
 HitFormat FormatOf(const std::string& path) {
   if (EndsWith(path, ".csv")) return HitFormat::kCsv;
   if (EndsWith(path, ".h5") || EndsWith(path, ".hdf5")) return HitFormat::kHdf5;
+  if (EndsWith(path, ".slcio")) return HitFormat::kLcio;
   return HitFormat::kUnknown;
 }
 
@@ -24,16 +26,18 @@ HitFormat FormatOf(const std::string& path) {
 bool IsHitFile(const std::string& path) { return FormatOf(path) != HitFormat::kUnknown; }
 
 std::unique_ptr<HitReader> OpenHitReader(const std::string& path, const Geometry& geometry,
-                                         const HitReaderOptions& /*options*/) {
+                                         const HitReaderOptions& options) {
   switch (FormatOf(path)) {
     case HitFormat::kCsv:
       return OpenCsvHitReader(path, geometry);
     case HitFormat::kHdf5:
       return OpenHdf5HitReader(path, geometry);
+    case HitFormat::kLcio:
+      return OpenLcioHitReader(path, geometry, options.lcio_collection);
     case HitFormat::kUnknown:
       break;
   }
-  throw InputError(path + ": unknown hit file extension (expected .csv or .h5)");
+  throw InputError(path + ": unknown hit file extension (expected .csv, .h5 or .slcio)");
 }
 
 std::unique_ptr<HitWriter> CreateHitWriter(const std::string& path, const RunMetadata& metadata,
@@ -43,10 +47,12 @@ std::unique_ptr<HitWriter> CreateHitWriter(const std::string& path, const RunMet
       return CreateCsvHitWriter(path, metadata, with_segment);
     case HitFormat::kHdf5:
       return CreateHdf5HitWriter(path, metadata, with_segment);
+    case HitFormat::kLcio:
+      return CreateLcioHitWriter(path, metadata, with_segment);
     case HitFormat::kUnknown:
       break;
   }
-  throw OutputError(path + ": unknown hit file extension (expected .csv or .h5)");
+  throw OutputError(path + ": unknown hit file extension (expected .csv, .h5 or .slcio)");
 }
 
 }  // namespace sdhcal
