@@ -26,7 +26,7 @@ struct Row {
 class CsvHitReader final : public HitReader {
  public:
   CsvHitReader(const std::string& path, const Geometry& geometry)
-      : HitReader(path), geometry_(geometry), pads_(geometry), buffer_(kBufferBytes) {
+      : HitReader(path), geometry_(geometry), pads_(geometry), buffer_(new char[kBufferBytes]) {
     file_ = std::fopen(path.c_str(), "rb");
     if (!file_) throw InputError(path + ": cannot open: " + std::strerror(errno));
     ReadHeader();
@@ -68,12 +68,12 @@ class CsvHitReader final : public HitReader {
   }
 
  private:
-  static constexpr size_t kBufferBytes = 1 << 20;
+  static constexpr size_t kBufferBytes = 4 * kMaxCsvLineBytes;  // 256 KiB
 
   // Returns the next line without its newline (and without a trailing '\r').
   bool NextLine(std::string_view* line) {
     for (;;) {
-      const char* start = buffer_.data() + pos_;
+      const char* start = buffer_.get() + pos_;
       const void* nl = std::memchr(start, '\n', end_ - pos_);
       if (nl) {
         const char* e = static_cast<const char*>(nl);
@@ -81,7 +81,7 @@ class CsvHitReader final : public HitReader {
         if (len > kMaxCsvLineBytes) LineTooLong();
         if (len > 0 && start[len - 1] == '\r') --len;
         *line = std::string_view(start, len);
-        pos_ = e - buffer_.data() + 1;
+        pos_ = e - buffer_.get() + 1;
         ++line_;
         return true;
       }
@@ -93,10 +93,10 @@ class CsvHitReader final : public HitReader {
         }
         return false;
       }
-      std::memmove(buffer_.data(), buffer_.data() + pos_, end_ - pos_);
+      std::memmove(buffer_.get(), buffer_.get() + pos_, end_ - pos_);
       end_ -= pos_;
       pos_ = 0;
-      const size_t got = std::fread(buffer_.data() + end_, 1, buffer_.size() - end_, file_);
+      const size_t got = std::fread(buffer_.get() + end_, 1, kBufferBytes - end_, file_);
       if (got == 0) {
         if (std::ferror(file_)) throw InputError(path_ + ": read error");
         eof_ = true;
@@ -236,7 +236,7 @@ class CsvHitReader final : public HitReader {
   Geometry geometry_;
   PadSet pads_;
   std::FILE* file_ = nullptr;
-  std::vector<char> buffer_;
+  std::unique_ptr<char[]> buffer_;  // not zero-filled: only the bytes read are touched
   size_t pos_ = 0, end_ = 0;
   bool eof_ = false;
   long line_ = 0;
