@@ -1,0 +1,72 @@
+// Events/s per core of ReconstructEvent on simulated samples (issue 4, item 6). Events are
+// simulated once up front; the timed loop only reconstructs, with one warm scratch (no
+// allocation per hit once the buffers have grown). Run single-threaded.
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "reco/reconstruct_event.h"
+#include "sim/simulator.h"
+
+namespace sdhcal {
+namespace {
+
+constexpr int kEventsPerSample = 400;
+
+const std::vector<Event>& Sample(const std::string& particle, double energy_gev) {
+  static std::map<std::pair<std::string, double>, std::vector<Event>> cache;
+  auto& events = cache[{particle, energy_gev}];
+  if (events.empty()) {
+    SimConfig config;
+    config.particle = particle;
+    config.energy_gev = energy_gev;
+    config.seed = 20120101;
+    const Simulator sim(config, Geometry());
+    SimEvent ev;
+    for (int n = 0; n < kEventsPerSample; ++n) {
+      sim.Generate(n, &ev);
+      events.push_back(ev.event);
+    }
+  }
+  return events;
+}
+
+void BM_Reconstruct(benchmark::State& state, const std::string& particle, double energy_gev,
+                    bool grow) {
+  const std::vector<Event>& events = Sample(particle, energy_gev);
+  const Geometry geometry;
+  RecoConfig config;
+  config.growth.enabled = grow;
+  ValidateRecoConfig(config, geometry);
+  RecoScratch scratch;
+  EventReco reco;
+  size_t n = 0, hits = 0, tracks = 0;
+  for (auto _ : state) {
+    const Event& e = events[n % events.size()];
+    ReconstructEvent(e, geometry, config, &scratch, &reco);
+    benchmark::DoNotOptimize(reco.tracks.data());
+    hits += e.hits.size();
+    tracks += reco.tracks.size();
+    ++n;
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(n));
+  state.counters["hits/event"] = static_cast<double>(hits) / std::max<size_t>(1, n);
+  state.counters["tracks/event"] = static_cast<double>(tracks) / std::max<size_t>(1, n);
+  state.counters["us/event"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsRate |
+                                                     benchmark::Counter::kInvert);
+}
+
+BENCHMARK_CAPTURE(BM_Reconstruct, mu_minus_40GeV, std::string("mu-"), 40.0, true);
+BENCHMARK_CAPTURE(BM_Reconstruct, pi_minus_10GeV, std::string("pi-"), 10.0, true);
+BENCHMARK_CAPTURE(BM_Reconstruct, pi_minus_40GeV, std::string("pi-"), 40.0, true);
+BENCHMARK_CAPTURE(BM_Reconstruct, pi_minus_80GeV, std::string("pi-"), 80.0, true);
+BENCHMARK_CAPTURE(BM_Reconstruct, pi_minus_80GeV_no_growth, std::string("pi-"), 80.0, false);
+BENCHMARK_CAPTURE(BM_Reconstruct, e_minus_50GeV, std::string("e-"), 50.0, true);
+
+}  // namespace
+}  // namespace sdhcal
+
+BENCHMARK_MAIN();

@@ -1,0 +1,84 @@
+#include "tools/reco_flags.h"
+
+#include <gflags/gflags.h>
+
+#include <numbers>
+
+// Paper §2.2 (isolation).
+DEFINE_int32(ht_max_cluster_hits, 4, "MIP candidates: clusters with at most this many hits (paper: < 5)");
+DEFINE_double(ht_isolation_half_window_cm, 5.0, "Isolation square half-width, cm (paper: 10 x 10 cm)");
+DEFINE_int32(ht_isolation_max_neighbours, 2, "Reject a candidate with more other clusters in the square (paper: 2)");
+DEFINE_int32(ht_isolation_dense_hits, 5, "Reject a candidate if a cluster in the square has more hits (paper: 5)");
+// Paper §2.2 (Hough transforms).
+DEFINE_int32(ht_theta_bins, 100, "theta samples i*pi/N over [0, pi) (paper: 100)");
+DEFINE_double(ht_rho_bin_cm, 1.0, "rho bin width, cm (paper: 1)");
+DEFINE_double(ht_rho_min_cm, -150.0, "rho axis start, cm (paper: 0; widened for rho < 0)");
+DEFINE_double(ht_rho_max_cm, 170.0, "rho axis end, cm (paper: 150; widened to cover the far corner)");
+DEFINE_int32(ht_min_votes, 7, "Minimum entries of a Hough bin (paper: more than 6)");
+DEFINE_int32(ht_collect_rho_bins, 1, "Clusters of a peak: within +-N rho bins (SPEC 3.4: 1)");
+DEFINE_bool(ht_in_layer_veto, true, "Veto theta samples whose lines cannot cross min_votes layers");
+// Paper §2.2 (topological cleaning).
+DEFINE_int32(ht_clean_layers, 3, "Cleaning window: +-N layers (paper: 3)");
+DEFINE_int32(ht_clean_min_neighbours, 2, "Cleaning: keep clusters with at least N others in the window (paper: 2)");
+DEFINE_bool(ht_clean_same_layer, false, "Cleaning: count clusters of the same layer as neighbours");
+DEFINE_int32(ht_min_clusters, 7, "Drop tracks with fewer clusters after cleaning (SPEC 3.6: 7)");
+// SPEC §3.6b (growth).
+DEFINE_bool(ht_grow, true, "Grow tracks with nearby unassigned clusters (false: the paper's literal algorithm)");
+DEFINE_int32(ht_grow_max_cluster_hits, 4, "Growth: add clusters with at most this many hits");
+DEFINE_double(ht_grow_distance_cm, 2.0, "Growth: maximum distance of a cluster to the line, cm");
+DEFINE_int32(ht_grow_layer_margin, 2, "Growth: layers beyond the track ends that may be added");
+DEFINE_int32(ht_grow_max_iterations, 20, "Growth: maximum add-and-refit passes");
+// Paper §3.1 (quality).
+DEFINE_double(ht_quality_max_chi2ndf, 1.0, "High-quality tracks: chi2/ndf below this in both views (paper: 1)");
+// Paper §4 and SPEC §3.8 (observables).
+DEFINE_int32(ht_incoming_fit_layers, 10, "Incoming direction: fit of the first N fired layers (paper: 10)");
+DEFINE_int32(ht_incoming_max_first_layer, 2, "Incoming track: starts at or before this layer (0-based)");
+DEFINE_double(ht_incoming_max_angle_deg, 10.0, "Incoming track: at most this angle to the incoming direction, degrees");
+DEFINE_int32(ht_shower_start_min_hits, 4, "Shower start: layers with at least this many hits ...");
+DEFINE_int32(ht_shower_start_layers, 3, "... for this many consecutive layers");
+
+namespace sdhcal::tools {
+
+const std::vector<std::string> kRecoFlags = {
+    "ht_max_cluster_hits",      "ht_isolation_half_window_cm", "ht_isolation_max_neighbours",
+    "ht_isolation_dense_hits",  "ht_theta_bins",               "ht_rho_bin_cm",
+    "ht_rho_min_cm",            "ht_rho_max_cm",               "ht_min_votes",
+    "ht_collect_rho_bins",      "ht_in_layer_veto",            "ht_clean_layers",
+    "ht_clean_min_neighbours",  "ht_clean_same_layer",         "ht_min_clusters",
+    "ht_grow",                  "ht_grow_max_cluster_hits",    "ht_grow_distance_cm",
+    "ht_grow_layer_margin",     "ht_grow_max_iterations",      "ht_quality_max_chi2ndf",
+    "ht_incoming_fit_layers",   "ht_incoming_max_first_layer", "ht_incoming_max_angle_deg",
+    "ht_shower_start_min_hits", "ht_shower_start_layers"};
+
+RecoConfig RecoConfigFromFlags() {
+  RecoConfig c;
+  c.isolation.max_hits = FLAGS_ht_max_cluster_hits;
+  c.isolation.half_window_cm = FLAGS_ht_isolation_half_window_cm;
+  c.isolation.max_neighbours = FLAGS_ht_isolation_max_neighbours;
+  c.isolation.dense_neighbour_hits = FLAGS_ht_isolation_dense_hits;
+  c.hough.n_theta = FLAGS_ht_theta_bins;
+  c.hough.rho_bin_cm = FLAGS_ht_rho_bin_cm;
+  c.hough.rho_min_cm = FLAGS_ht_rho_min_cm;
+  c.hough.rho_max_cm = FLAGS_ht_rho_max_cm;
+  c.hough.min_votes = FLAGS_ht_min_votes;
+  c.hough.collect_rho_bins = FLAGS_ht_collect_rho_bins;
+  c.hough.in_layer_veto = FLAGS_ht_in_layer_veto;
+  c.cleaning.layer_window = FLAGS_ht_clean_layers;
+  c.cleaning.min_neighbours = FLAGS_ht_clean_min_neighbours;
+  c.cleaning.count_same_layer = FLAGS_ht_clean_same_layer;
+  c.cleaning.min_clusters = FLAGS_ht_min_clusters;
+  c.growth.enabled = FLAGS_ht_grow;
+  c.growth.max_cluster_hits = FLAGS_ht_grow_max_cluster_hits;
+  c.growth.max_distance_cm = FLAGS_ht_grow_distance_cm;
+  c.growth.layer_margin = FLAGS_ht_grow_layer_margin;
+  c.growth.max_iterations = FLAGS_ht_grow_max_iterations;
+  c.fit.max_chi2ndf = FLAGS_ht_quality_max_chi2ndf;
+  c.observables.incoming_fit_layers = FLAGS_ht_incoming_fit_layers;
+  c.observables.incoming_max_first_layer = FLAGS_ht_incoming_max_first_layer;
+  c.observables.incoming_max_angle_rad = FLAGS_ht_incoming_max_angle_deg * std::numbers::pi / 180;
+  c.observables.shower_start_min_hits = FLAGS_ht_shower_start_min_hits;
+  c.observables.shower_start_layers = FLAGS_ht_shower_start_layers;
+  return c;
+}
+
+}  // namespace sdhcal::tools
