@@ -1,4 +1,5 @@
-// Read throughput of the hit readers (hits/s, single thread) on a synthetic 10^7-hit file.
+// Read throughput of the hit readers (hits/s, single thread) on a synthetic 10^7-hit file
+// (.csv, .h5, .slcio).
 // Run: build/bench/io_bench [--benchmark_repetitions=5]
 #include <benchmark/benchmark.h>
 
@@ -69,8 +70,11 @@ void ReadFile(benchmark::State& state, const std::string& extension) {
 
 void BM_ReadCsv(benchmark::State& state) { ReadFile(state, ".csv"); }
 void BM_ReadHdf5(benchmark::State& state) { ReadFile(state, ".h5"); }
+// LCIO: zlib-compressed CalorimeterHit collections in the SDHCAL convention.
+void BM_ReadSlcio(benchmark::State& state) { ReadFile(state, ".slcio"); }
 BENCHMARK(BM_ReadCsv)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ReadHdf5)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ReadSlcio)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace sdhcal

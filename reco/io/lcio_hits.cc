@@ -148,9 +148,13 @@ class LcioHitReader final : public HitReader {
     } catch (const lcio::SioError& e) {
       sio_.Fail(record, std::string("run header: ") + e.what(), static_cast<long long>(e.offset()));
     }
+    // Files we wrote carry kLcioSegmentParameter and exactly our metadata as string
+    // parameters. Other files: run number first, then every parameter as text.
     RunMetadata from_file;
+    bool ours = false;
     for (const auto& [k, v] : h.parameters.strings) {
       if (k == kLcioSegmentParameter) {
+        ours = true;
         has_segment_ = !v.empty() && v.front() == "1";
         continue;
       }
@@ -159,7 +163,7 @@ class LcioHitReader final : public HitReader {
     for (const auto& [k, v] : h.parameters.ints) from_file.Set(k, JoinNumbers(v));
     for (const auto& [k, v] : h.parameters.floats) from_file.Set(k, JoinNumbers(v));
     for (const auto& [k, v] : h.parameters.doubles) from_file.Set(k, JoinNumbers(v));
-    if (!from_file.Find("run")) metadata_.Set("run", std::to_string(h.run));
+    if (!ours && !from_file.Find("run")) metadata_.Set("run", std::to_string(h.run));
     for (const auto& [k, v] : from_file.entries()) metadata_.Set(k, v);
   }
 
@@ -324,7 +328,7 @@ class LcioHitWriter final : public HitWriter {
     h.detector = kDetectorName;
     h.description = "sdhcal hits";
     for (const auto& [k, v] : metadata.entries()) h.parameters.strings.push_back({k, {v}});
-    if (with_segment) h.parameters.strings.push_back({kLcioSegmentParameter, {"1"}});
+    h.parameters.strings.push_back({kLcioSegmentParameter, {with_segment ? "1" : "0"}});
     body_.BeginBlock(lcio::kRunBlock, kLcioWriteVersion);
     lcio::WriteRunHeader(h, kLcioWriteVersion, &body_);
     body_.EndBlock();

@@ -29,7 +29,9 @@ std::unique_ptr<HitWriter> CreateLcioHitWriter(const std::string& path,
 
 /// LCIO version written in the block headers (2.13: readable by LCIO 2.x old and new).
 inline constexpr uint32_t kLcioWriteVersion = 2u << 16 | 13u;
-/// Run-header string parameter marking files whose hit type word holds the truth segment.
+/// Run-header string parameter written by our writer: "1" when each hit's type word holds
+/// the truth segment, "0" otherwise. Its presence also marks a file whose string parameters
+/// are exactly our run metadata (the reader then adds nothing).
 inline constexpr const char* kLcioSegmentParameter = "SDHCAL_SEGMENT_IN_TYPE";
 
 }  // namespace sdhcal
