@@ -102,8 +102,9 @@ double LogGamma(double x) {
     x += 1.0;
   }
   const double inv = 1.0 / x, inv2 = inv * inv;
-  // Stirling series: ln Γ(x) = (x − ½) ln x − x + ½ ln 2π + 1/(12x) − 1/(360x³) + 1/(1260x⁵).
-  const double series = inv * (1.0 / 12.0 - inv2 * (1.0 / 360.0 - inv2 / 1260.0));
+  // Stirling series: (x − ½) ln x − x + ½ ln 2π + 1/(12x) − 1/(360x³) + 1/(1260x⁵) − 1/(1680x⁷).
+  const double series =
+      inv * (1.0 / 12.0 - inv2 * (1.0 / 360.0 - inv2 * (1.0 / 1260.0 - inv2 / 1680.0)));
   return shift + (x - 0.5) * std::log(x) - x + 0.91893853320467274178 + series;
 }
 

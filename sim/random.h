@@ -50,7 +50,7 @@ class Rng {
   double spare_ = 0.0;
 };
 
-/// ln Γ(x) for x > 0 (Stirling series after shifting x above 10); about 1e-12 relative.
+/// ln Γ(x) for x > 0 (Stirling series after shifting x above 10); about 1e-12 absolute.
 double LogGamma(double x);
 /// Regularised upper incomplete gamma Q(a, x) = Γ(a, x) / Γ(a), a > 0, x >= 0.
 double GammaQ(double a, double x);
