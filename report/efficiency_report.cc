@@ -1,0 +1,192 @@
+#include "report/efficiency_report.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "reco/io/atomic_file.h"
+#include "report/plot.h"
+
+namespace sdhcal {
+namespace {
+
+// CSV/JSON number: shortest round-trip text, "nan" for missing values.
+std::string Num(double v) { return std::isfinite(v) ? FormatDouble(v) : "nan"; }
+nlohmann::ordered_json JsonNum(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+std::string Fixed(double v, int digits) {
+  if (!std::isfinite(v)) return "n/a";
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(digits);
+  s << v;
+  return s.str();
+}
+
+void WriteLayersCsv(const EfficiencyMap& map, const std::string& path) {
+  std::string out = "layer,tracks,efficiency,efficiency_err,multiplicity,multiplicity_err,dead\n";
+  for (int k = 0; k < map.geometry().n_layers; ++k) {
+    const EfficiencyCell& c = map.layer(k);
+    out += std::to_string(k) + "," + std::to_string(c.tracks) + "," + Num(c.Efficiency()) + "," +
+           Num(c.EfficiencyError()) + "," + Num(c.Multiplicity()) + "," +
+           Num(c.MultiplicityError()) + "," + (map.IsDeadLayer(k) ? "1" : "0") + "\n";
+  }
+  WriteFileAtomically(path, out);
+}
+
+void WriteAsicsCsv(const EfficiencyMap& map, const std::string& path) {
+  std::string out = "layer,asic,tracks,efficiency,efficiency_err,multiplicity,dead\n";
+  const Geometry& g = map.geometry();
+  for (int k = 0; k < g.n_layers; ++k) {
+    for (int a = 0; a < g.AsicsPerLayer(); ++a) {
+      const EfficiencyCell& c = map.asic(k, a);
+      out += std::to_string(k) + "," + std::to_string(a) + "," + std::to_string(c.tracks) + "," +
+             Num(c.Efficiency()) + "," + Num(c.EfficiencyError()) + "," + Num(c.Multiplicity()) +
+             "," + (map.IsDeadAsic(k, a) || map.IsDeadLayer(k) ? "1" : "0") + "\n";
+    }
+  }
+  WriteFileAtomically(path, out);
+}
+
+void WriteSummaryJson(const EfficiencyMap& map, const EfficiencySummary& s,
+                      const EfficiencyRunInfo& info, const std::string& path) {
+  nlohmann::ordered_json j;
+  j["inputs"] = info.inputs;
+  j["events"] = info.events;
+  j["tracks_used"] = map.tracks_used();
+  j["layers_measured"] = s.layers;
+  j["mean_efficiency"] = JsonNum(s.mean_efficiency);
+  j["rms_efficiency"] = JsonNum(s.rms_efficiency);
+  j["mean_multiplicity"] = JsonNum(s.mean_multiplicity);
+  j["rms_multiplicity"] = JsonNum(s.rms_multiplicity);
+  j["crossings_not_counted"] = {{"busy", map.vetoed_busy()},
+                                {"edge", map.vetoed_edge()},
+                                {"dead", map.vetoed_dead()}};
+  const EfficiencyConfig& c = map.config();
+  j["config"] = {{"search_radius_cm", c.search_radius_cm},
+                 {"edge_margin_cm", c.edge_margin_cm},
+                 {"busy_radius_cm", c.busy_radius_cm},
+                 {"busy_max_hits", c.busy_max_hits},
+                 {"dead_layers", c.dead_layers},
+                 {"dead_asics", c.dead_asics}};
+  WriteFileAtomically(path, j.dump(2) + "\n");
+}
+
+// ε or μ per layer with error bars and the fig. 4 averages written on the plot.
+plot::Figure LayerFigure(const EfficiencyMap& map, const EfficiencySummary& s, bool efficiency) {
+  plot::Figure fig(efficiency ? "Efficiency per layer" : "Pad multiplicity per layer", 720, 420);
+  plot::Panel& p = fig.AddPanel();
+  p.x = {"layer", -0.5, map.geometry().n_layers - 0.5};
+  p.y = efficiency ? plot::Axis{"efficiency ε", 0.0, 1.05} : plot::Axis{"multiplicity μ [pads]"};
+  if (!efficiency) p.y.include_zero = true;
+  plot::Graph g;
+  g.color = plot::kBlue;
+  g.label = efficiency ? "ε (HT tracks)" : "μ (HT tracks)";
+  for (int k = 0; k < map.geometry().n_layers; ++k) {
+    const EfficiencyCell& c = map.layer(k);
+    const double v = efficiency ? c.Efficiency() : c.Multiplicity();
+    const double e = efficiency ? c.EfficiencyError() : c.MultiplicityError();
+    if (!std::isfinite(v) || map.IsDeadLayer(k)) continue;
+    g.x.push_back(k);
+    g.y.push_back(v);
+    g.y_err.push_back(std::isfinite(e) ? e : 0.0);
+  }
+  p.graphs.push_back(g);
+  const double mean = efficiency ? s.mean_efficiency : s.mean_multiplicity;
+  const double rms = efficiency ? s.rms_efficiency : s.rms_multiplicity;
+  p.hlines.push_back({mean, plot::kGray, true});
+  p.notes.push_back(efficiency ? "mean ε = " + Fixed(mean, 4) + ",  σ(ε) = " + Fixed(rms, 4)
+                               : "mean μ = " + Fixed(mean, 3) + ",  σ(μ) = " + Fixed(rms, 3));
+  p.notes.push_back(std::to_string(s.layers) + " layers measured, " +
+                    std::to_string(map.tracks_used()) + " high-quality tracks");
+  p.legend = plot::LegendPosition::kBottomRight;
+  return fig;
+}
+
+// The 12 × 12 ASIC efficiency map of one layer. Dead ASICs and ASICs without tracks are
+// "no data" (grey).
+plot::HeatMap AsicHeatMap(const EfficiencyMap& map, int k) {
+  const Geometry& g = map.geometry();
+  plot::HeatMap h;
+  h.nx = g.AsicsX();
+  h.ny = g.AsicsY();
+  h.x_lo = 0;
+  h.x_hi = h.nx;
+  h.y_lo = 0;
+  h.y_hi = h.ny;
+  h.z_min = 0;
+  h.z_max = 1;
+  h.z_label = "efficiency";
+  for (int a = 0; a < g.AsicsPerLayer(); ++a) {
+    const EfficiencyCell& c = map.asic(k, a);
+    h.values.push_back(map.IsDeadAsic(k, a) || map.IsDeadLayer(k) ? plot::kAuto
+                                                                   : c.Efficiency());
+  }
+  return h;
+}
+
+plot::Figure AsicFigure(const EfficiencyMap& map, int k, int size_px) {
+  plot::Figure fig("layer " + std::to_string(k), size_px + size_px / 4, size_px);
+  plot::Panel& p = fig.AddPanel();
+  p.x = {"ASIC column (i / 8)", 0, static_cast<double>(map.geometry().AsicsX())};
+  p.y = {"ASIC row (j / 8)", 0, static_cast<double>(map.geometry().AsicsY())};
+  p.heatmap = AsicHeatMap(map, k);
+  p.legend = plot::LegendPosition::kNone;
+  return fig;
+}
+
+}  // namespace
+
+void WriteEfficiencyReport(const EfficiencyMap& map, const EfficiencyRunInfo& info,
+                           const std::string& output_dir) {
+  namespace fs = std::filesystem;
+  fs::create_directories(fs::path(output_dir) / "asics");
+  const auto at = [&](const std::string& name) { return (fs::path(output_dir) / name).string(); };
+  const EfficiencySummary s = Summarize(map);
+  WriteLayersCsv(map, at("layers.csv"));
+  WriteAsicsCsv(map, at("asics.csv"));
+  WriteSummaryJson(map, s, info, at("summary.json"));
+  const plot::Figure eff = LayerFigure(map, s, true), mult = LayerFigure(map, s, false);
+  eff.Save(at("efficiency_layers.svg"));
+  mult.Save(at("multiplicity_layers.svg"));
+  std::string overview;
+  for (int k = 0; k < map.geometry().n_layers; ++k) {
+    const std::string name = "asics/layer_" + std::string(k < 10 ? "0" : "") +
+                             std::to_string(k) + ".svg";
+    AsicFigure(map, k, 420).Save(at(name));
+    overview += "<a href=\"" + name + "\">" + AsicFigure(map, k, 200).ToSvg() + "</a>\n";
+  }
+  std::string html =
+      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>SDHCAL layer efficiency"
+      "</title>\n<style>body{font-family:sans-serif;margin:2em;max-width:1400px}"
+      "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 8px;"
+      "text-align:right}.maps svg{margin:2px}</style></head><body>\n"
+      "<h1>Layer efficiency and pad multiplicity from HT tracks</h1>\n<p>" +
+      std::to_string(info.events) + " events, " + std::to_string(map.tracks_used()) +
+      " high-quality tracks (χ²/ndf &lt; 1 in both views). Mean ε = " +
+      Fixed(s.mean_efficiency, 4) + " (RMS " + Fixed(s.rms_efficiency, 4) + "), mean μ = " +
+      Fixed(s.mean_multiplicity, 3) + " (RMS " + Fixed(s.rms_multiplicity, 3) + ") over " +
+      std::to_string(s.layers) +
+      " layers. Tables: <a href=\"layers.csv\">layers.csv</a>, <a href=\"asics.csv\">"
+      "asics.csv</a>, <a href=\"summary.json\">summary.json</a>.</p>\n" +
+      eff.ToSvg() + "\n" + mult.ToSvg() +
+      "\n<h2>ASIC efficiency maps (grey: dead or no tracks)</h2>\n<div class=\"maps\">\n" +
+      overview + "</div>\n<h2>Per layer</h2>\n<table><tr><th>layer</th><th>tracks</th>"
+      "<th>ε</th><th>±</th><th>μ</th><th>±</th></tr>\n";
+  for (int k = 0; k < map.geometry().n_layers; ++k) {
+    const EfficiencyCell& c = map.layer(k);
+    html += "<tr><td>" + std::to_string(k) + (map.IsDeadLayer(k) ? " (dead)" : "") +
+            "</td><td>" + std::to_string(c.tracks) + "</td><td>" + Fixed(c.Efficiency(), 4) +
+            "</td><td>" + Fixed(c.EfficiencyError(), 4) + "</td><td>" +
+            Fixed(c.Multiplicity(), 3) + "</td><td>" + Fixed(c.MultiplicityError(), 3) +
+            "</td></tr>\n";
+  }
+  html += "</table>\n</body></html>\n";
+  WriteFileAtomically(at("index.html"), html);
+}
+
+}  // namespace sdhcal

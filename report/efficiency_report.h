@@ -1,0 +1,23 @@
+// Output of `sdhcal effmap`: per-layer and per-ASIC tables, the fig. 4 summary, SVG figures
+// and an index.html (SPEC §4, paper fig. 4).
+#pragma once
+
+#include <string>
+
+#include "reco/layer_efficiency.h"
+
+namespace sdhcal {
+
+/// What the run was, for the page header and summary.json.
+struct EfficiencyRunInfo {
+  std::vector<std::string> inputs;
+  uint64_t events = 0;
+};
+
+/// Writes layers.csv, asics.csv, summary.json, efficiency_layers.svg,
+/// multiplicity_layers.svg, asic_maps.svg (all layers, small) and asics/layer_KK.svg, and
+/// index.html into `output_dir` (created if missing). Each file is written atomically.
+void WriteEfficiencyReport(const EfficiencyMap& map, const EfficiencyRunInfo& info,
+                           const std::string& output_dir);
+
+}  // namespace sdhcal

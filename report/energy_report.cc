@@ -1,0 +1,192 @@
+#include "report/energy_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+
+#include "calib/selection.h"
+#include "fit/random.h"
+#include "reco/parallel.h"
+#include "report/report_figures.h"
+#include "report/report_html.h"
+#include "report/report_tables.h"
+
+namespace sdhcal::report {
+namespace {
+
+struct Sample {
+  std::vector<double> e_std, e_ht;
+};
+
+double Relative(double a, double b) { return b != 0 ? (a - b) / b : 0.0; }
+
+void ComputePoint(double energy, const Sample& sample, const ReportConfig& config,
+                  EnergyPoint& p) {
+  p.energy_gev = energy;
+  p.events = static_cast<int64_t>(sample.e_std.size());
+  p.standard = fit::FitTwoStepGaussian(sample.e_std, config.two_step);
+  p.ht = fit::FitTwoStepGaussian(sample.e_ht, config.two_step);
+  p.linearity_std = Relative(p.standard.mean, energy);
+  p.linearity_std_err = p.standard.mean_error / energy;
+  p.linearity_ht = Relative(p.ht.mean, energy);
+  p.linearity_ht_err = p.ht.mean_error / energy;
+  p.delta_e = Relative(p.ht.mean, p.standard.mean);
+  p.delta_r = Relative(p.ht.sigma, p.standard.sigma);
+  p.delta_rres = Relative(p.ht.relative, p.standard.relative);
+
+  // Bootstrap: resample events (the pair e_std, e_ht together) and refit both methods.
+  const size_t n = sample.e_std.size();
+  if (config.bootstrap <= 1 || n < 10) return;
+  fit::Rng rng(config.seed ^ (static_cast<uint64_t>(std::llround(energy * 1000)) *
+                              0x9E3779B97F4A7C15ull));
+  std::vector<double> bs(n), bh(n);
+  double s[3] = {0, 0, 0}, s2[3] = {0, 0, 0};
+  int used = 0;
+  for (int b = 0; b < config.bootstrap; ++b) {
+    for (size_t i = 0; i < n; ++i) {
+      const size_t k = rng.Below(n);
+      bs[i] = sample.e_std[k];
+      bh[i] = sample.e_ht[k];
+    }
+    const fit::TwoStepResult rs = fit::FitTwoStepGaussian(bs, config.two_step);
+    const fit::TwoStepResult rh = fit::FitTwoStepGaussian(bh, config.two_step);
+    if (!rs.ok || !rh.ok) continue;
+    const double v[3] = {Relative(rh.mean, rs.mean), Relative(rh.sigma, rs.sigma),
+                         Relative(rh.relative, rs.relative)};
+    for (int q = 0; q < 3; ++q) {
+      s[q] += v[q];
+      s2[q] += v[q] * v[q];
+    }
+    ++used;
+  }
+  p.bootstrap_used = used;
+  if (used < 2) return;
+  double err[3];
+  for (int q = 0; q < 3; ++q) {
+    const double mean = s[q] / used;
+    err[q] = std::sqrt(std::max(s2[q] / used - mean * mean, 0.0) * used / (used - 1));
+  }
+  p.delta_e_err = err[0];
+  p.delta_r_err = err[1];
+  p.delta_rres_err = err[2];
+}
+
+std::vector<fit::ResolutionPoint> CurvePoints(const std::vector<EnergyPoint>& points,
+                                              bool ht) {
+  std::vector<fit::ResolutionPoint> out;
+  for (const auto& p : points) {
+    const fit::TwoStepResult& r = ht ? p.ht : p.standard;
+    if (r.ok && r.relative_error > 0) out.push_back({p.energy_gev, r.relative, r.relative_error});
+  }
+  return out;
+}
+
+}  // namespace
+
+EnergyReport ComputeEnergyReport(const calib::FeatureTable& table,
+                                 const calib::CalibrationConstants& standard,
+                                 const calib::CalibrationConstants& ht,
+                                 const ReportConfig& config) {
+  if (standard.model != calib::EnergyModel::kStandard) {
+    throw std::invalid_argument("the --standard constants are for the '" +
+                                calib::ModelName(standard.model) + "' model");
+  }
+  if (ht.model != calib::EnergyModel::kHtWeighted) {
+    throw std::invalid_argument("the --ht constants are for the '" +
+                                calib::ModelName(ht.model) + "' model");
+  }
+  if (standard.train != ht.train) {
+    throw std::invalid_argument("the two constants files were trained on different halves (" +
+                                calib::SplitName(standard.train) + " vs " +
+                                calib::SplitName(ht.train) + ")");
+  }
+  if (calib::SelectionToJson(standard.selection, false) !=
+      calib::SelectionToJson(ht.selection, false)) {
+    throw std::invalid_argument("the two constants files used different event selections");
+  }
+  EnergyReport report;
+  report.evaluation_half =
+      standard.train == calib::TrainingSplit::kAll
+          ? "all"
+          : calib::SplitName(standard.train == calib::TrainingSplit::kEven
+                                 ? calib::TrainingSplit::kOdd
+                                 : calib::TrainingSplit::kEven);
+  const calib::SelectionFilter filter(standard.selection, table.extra_columns);
+  report.fiducial_applied = filter.fiducial_applied();
+  std::map<double, Sample> by_energy;
+  report.events_read = static_cast<int64_t>(table.rows.size());
+  for (const auto& f : table.rows) {
+    if (!filter.Pass(f)) continue;
+    ++report.events_selected;
+    if (!calib::InEvaluation(standard.train, f.event)) continue;
+    ++report.events_evaluated;
+    Sample& s = by_energy[f.energy_gev];
+    s.e_std.push_back(standard.Evaluate(f));
+    s.e_ht.push_back(ht.Evaluate(f));
+  }
+  if (by_energy.empty()) {
+    throw std::invalid_argument("no event of the features passes the selection in the " +
+                                report.evaluation_half + " half");
+  }
+  std::vector<std::pair<double, const Sample*>> work;
+  for (const auto& [e, s] : by_energy) work.emplace_back(e, &s);
+  report.points.resize(work.size());
+  ParallelFor(work.size(), ResolveThreads(config.threads), [&](size_t i, int) {
+    ComputePoint(work[i].first, *work[i].second, config, report.points[i]);
+  });
+  report.curve_std = fit::FitResolutionCurve(CurvePoints(report.points, false));
+  report.curve_ht = fit::FitResolutionCurve(CurvePoints(report.points, true));
+  return report;
+}
+
+std::string FormatSummaryTable(const EnergyReport& report) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%8s %7s | %16s %15s %8s | %16s %15s %8s | %15s %15s\n",
+                "E_beam", "events", "E_std [GeV]", "R_std/E [%]", "lin [%]", "E_ht [GeV]",
+                "R_ht/E [%]", "lin [%]", "dE/E [%]", "dR/R [%]");
+  out += line;
+  for (const auto& p : report.points) {
+    std::snprintf(line, sizeof line,
+                  "%8.4g %7lld | %7.3f +- %5.3f %6.2f +- %5.2f %8.2f | %7.3f +- %5.3f %6.2f +- "
+                  "%5.2f %8.2f | %6.2f +- %5.2f %6.2f +- %5.2f\n",
+                  p.energy_gev, static_cast<long long>(p.events), p.standard.mean,
+                  p.standard.mean_error, 100 * p.standard.relative,
+                  100 * p.standard.relative_error, 100 * p.linearity_std, p.ht.mean,
+                  p.ht.mean_error, 100 * p.ht.relative, 100 * p.ht.relative_error,
+                  100 * p.linearity_ht, 100 * p.delta_e, 100 * p.delta_e_err, 100 * p.delta_r,
+                  100 * p.delta_r_err);
+    out += line;
+  }
+  auto curve = [&](const char* name, const fit::ResolutionCurveFit& c) {
+    std::snprintf(line, sizeof line,
+                  "%s: R/E = %.3f/sqrt(E) (+) %.4f (+) %.3f/E   (a +- %.3f, b +- %.4f, c +- %.3f, "
+                  "chi2/ndf = %.2f/%d)%s\n",
+                  name, c.a, c.b, c.c, c.a_error, c.b_error, c.c_error, c.chi2, c.ndf,
+                  c.ok ? "" : "  [fit failed]");
+    out += line;
+  };
+  curve("standard", report.curve_std);
+  curve("HT      ", report.curve_ht);
+  return out;
+}
+
+EnergyReport WriteReport(const calib::FeatureTable& table,
+                         const calib::CalibrationConstants& standard,
+                         const calib::CalibrationConstants& ht, const ReportConfig& config,
+                         const std::string& output_dir) {
+  EnergyReport report = ComputeEnergyReport(table, standard, ht, config);
+  std::filesystem::create_directories(output_dir);
+  const std::filesystem::path dir(output_dir);
+  WriteSummaryCsv((dir / "summary.csv").string(), report);
+  WriteSummaryJson((dir / "summary.json").string(), report, standard, ht);
+  WriteEnergiesCsv((dir / "energies.csv").string(), table, standard, ht);
+  ReportFigures figures = MakeReportFigures(table, report, standard, ht, config);
+  for (const auto& [name, figure] : figures.files) figure.Save((dir / name).string());
+  WriteIndexHtml((dir / "index.html").string(), report, standard, ht, config, figures);
+  return report;
+}
+
+}  // namespace sdhcal::report

@@ -1,0 +1,128 @@
+#include "report/report_html.h"
+
+#include <cstdio>
+
+#include "reco/io/atomic_file.h"
+#include "report/plot.h"
+
+namespace sdhcal::report {
+namespace {
+
+std::string F(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+std::string PlusMinus(double v, double e, const char* format) {
+  return F(format, v) + " ± " + F(format, e);
+}
+
+std::string Td(const std::string& s) { return "<td>" + s + "</td>"; }
+
+std::string ConstantsTable(const calib::CalibrationConstants& c) {
+  std::string s = "<table><tr><th>parameter</th><th>value [GeV/hit]</th><th>error</th></tr>\n";
+  for (size_t k = 0; k < c.names.size(); ++k) {
+    s += "<tr>" + Td(c.names[k]) + Td(F("%.6g", c.values[k])) + Td(F("%.3g", c.errors[k])) +
+         "</tr>\n";
+  }
+  s += "</table>\n<p class=\"small\">" + plot::EscapeXml(calib::ModelFormula(c.model)) +
+       "; n_scale = " + F("%g", c.n_scale) + ". χ²/ndf = " + F("%.4g", c.chi2) + "/" +
+       std::to_string(c.ndf) + " on " + std::to_string(c.events_training) +
+       " training events (" + calib::SplitName(c.train) + " event numbers), loss " +
+       calib::LossName(c.loss) + ". " + plot::EscapeXml(c.solver) + ".</p>\n";
+  return s;
+}
+
+}  // namespace
+
+std::string IndexHtml(const EnergyReport& report, const calib::CalibrationConstants& standard,
+                      const calib::CalibrationConstants& ht, const ReportConfig& config,
+                      const ReportFigures& figures) {
+  std::string s =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<title>sdhcal energy report</title>\n<style>\n"
+      "body{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;margin:2em;max-width:1400px;"
+      "color:#222}\n"
+      "table{border-collapse:collapse;margin:0.6em 0}td,th{border:1px solid #bbb;"
+      "padding:3px 8px;text-align:right;font-size:13px}th{background:#eef}\n"
+      ".small{font-size:12px;color:#555}.figs{display:flex;flex-wrap:wrap;gap:12px}\n"
+      ".figs div{border:1px solid #ddd;padding:4px}h2{border-bottom:1px solid #ccc}\n"
+      "</style>\n</head>\n<body>\n<h1>SDHCAL energy reconstruction: standard vs HT-weighted</h1>\n";
+  s += "<p>Standard estimate E = α(N)N1 + β(N)N2 + γ(N)N3 (paper eq. 3) and the HT-weighted "
+       "estimate E = α′(N)N′1 + β′(N)N′2 + γ′(N)N′3 + c·N_HT (eq. 2), evaluated on the " +
+       report.evaluation_half + " event numbers (" + std::to_string(report.events_evaluated) +
+       " events; " + std::to_string(report.events_selected) + " of " +
+       std::to_string(report.events_read) +
+       " pass the selection). E_reco and R are the mean and σ of the second fit of the "
+       "two-step Gaussian recipe (full range, then ±" +
+       F("%g", config.two_step.window_sigmas) +
+       " σ). Errors: fit errors for E, R, R/E; bootstrap over events (" +
+       std::to_string(config.bootstrap) + " replicas) for ΔE/E and ΔR/R.</p>\n";
+
+  s += "<h2>Summary per beam energy</h2>\n<table>\n<tr><th>E_beam [GeV]</th><th>events</th>"
+       "<th>E_std [GeV]</th><th>R_std/E [%]</th><th>linearity std [%]</th>"
+       "<th>E_HT [GeV]</th><th>R_HT/E [%]</th><th>linearity HT [%]</th>"
+       "<th>ΔE/E [%]</th><th>ΔR/R [%]</th><th>Δ(R/E)/(R/E) [%]</th></tr>\n";
+  for (const auto& p : report.points) {
+    s += "<tr>" + Td(F("%g", p.energy_gev)) + Td(std::to_string(p.events)) +
+         Td(PlusMinus(p.standard.mean, p.standard.mean_error, "%.3f")) +
+         Td(PlusMinus(100 * p.standard.relative, 100 * p.standard.relative_error, "%.2f")) +
+         Td(PlusMinus(100 * p.linearity_std, 100 * p.linearity_std_err, "%.2f")) +
+         Td(PlusMinus(p.ht.mean, p.ht.mean_error, "%.3f")) +
+         Td(PlusMinus(100 * p.ht.relative, 100 * p.ht.relative_error, "%.2f")) +
+         Td(PlusMinus(100 * p.linearity_ht, 100 * p.linearity_ht_err, "%.2f")) +
+         Td(PlusMinus(100 * p.delta_e, 100 * p.delta_e_err, "%.2f")) +
+         Td(PlusMinus(100 * p.delta_r, 100 * p.delta_r_err, "%.2f")) +
+         Td(PlusMinus(100 * p.delta_rres, 100 * p.delta_rres_err, "%.2f")) + "</tr>\n";
+  }
+  s += "</table>\n<p class=\"small\">Also in summary.csv, summary.json; per-event energies in "
+       "energies.csv.</p>\n";
+
+  s += "<h2>Resolution curves R/E = a/√E ⊕ b ⊕ c/E</h2>\n<table><tr><th>method</th>"
+       "<th>a [√GeV]</th><th>b</th><th>c [GeV]</th><th>χ²/ndf</th></tr>\n";
+  auto curve_row = [&](const char* name, const fit::ResolutionCurveFit& c) {
+    s += "<tr>" + Td(name) + Td(PlusMinus(c.a, c.a_error, "%.3f")) +
+         Td(PlusMinus(c.b, c.b_error, "%.4f")) + Td(PlusMinus(c.c, c.c_error, "%.3f")) +
+         Td(F("%.2f", c.chi2) + "/" + std::to_string(c.ndf) + (c.ok ? "" : " (failed)")) +
+         "</tr>\n";
+  };
+  curve_row("standard", report.curve_std);
+  curve_row("HT-weighted", report.curve_ht);
+  s += "</table>\n";
+
+  s += "<h2>Figures</h2>\n<div class=\"figs\">\n";
+  for (const auto& [name, figure] : figures.files) {
+    if (name.rfind("ereco_", 0) == 0) continue;
+    s += "<div>" + figure.ToSvg() + "<p class=\"small\">" + name + "</p></div>\n";
+  }
+  s += "</div>\n<h2>E_reco distributions with both Gaussian fits</h2>\n<div class=\"figs\">\n";
+  for (const auto& [name, figure] : figures.files) {
+    if (name.rfind("ereco_", 0) != 0) continue;
+    s += "<div>" + figure.ToSvg() + "<p class=\"small\">" + name + "</p></div>\n";
+  }
+  s += "</div>\n<h2>Calibration constants</h2>\n<h3>Standard (9 parameters)</h3>\n" +
+       ConstantsTable(standard) + "<h3>HT-weighted (10 parameters)</h3>\n" + ConstantsTable(ht);
+  const auto& sel = standard.selection;
+  s += "<h2>Event selection</h2>\n<p>particle: " +
+       plot::EscapeXml(sel.particle.empty() ? std::string("any") : sel.particle) +
+       "; at least " + std::to_string(sel.min_tracks) + " HT track(s); shower start " +
+       (sel.require_shower_start ? "required" : "not required") +
+       "; N_HT/Nhit ≤ " + F("%g", sel.max_track_hit_fraction) + "; fiducial cut " +
+       (report.fiducial_applied ? "applied (" + plot::EscapeXml(sel.centre_x_column) + ", " +
+                                      plot::EscapeXml(sel.centre_y_column) + " in [" +
+                                      F("%g", sel.fiducial_min_cm) + ", " +
+                                      F("%g", sel.fiducial_max_cm) + "] cm)"
+                                : std::string("not applied (no shower-centre columns)")) +
+       ".</p>\n</body>\n</html>\n";
+  return s;
+}
+
+void WriteIndexHtml(const std::string& path, const EnergyReport& report,
+                    const calib::CalibrationConstants& standard,
+                    const calib::CalibrationConstants& ht, const ReportConfig& config,
+                    const ReportFigures& figures) {
+  WriteFileAtomically(path, IndexHtml(report, standard, ht, config, figures));
+}
+
+}  // namespace sdhcal::report

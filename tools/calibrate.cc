@@ -1,0 +1,155 @@
+// `sdhcal calibrate`: fits the standard or HT-weighted energy model to features files with
+// Ceres and writes the constants JSON (SPEC §5, §7).
+#include <gflags/gflags.h>
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "calib/calibrator.h"
+#include "calib/constants.h"
+#include "calib/feature_table.h"
+#include "tools/command.h"
+#include "tools/common_flags.h"
+
+DECLARE_string(features);  // tools/reco.cc
+DECLARE_string(output);    // tools/convert.cc
+
+DEFINE_string(method, "standard", "Energy model: standard (9 parameters) or ht (10 parameters)");
+DEFINE_string(train, "even", "Training half by event number: even, odd or all (SPEC §5)");
+DEFINE_string(loss, "none", "Robust loss per event: none, huber or cauchy");
+DEFINE_double(loss_scale, 1.0,
+              "Residual (E_beam-E)/sqrt(E_beam) in sqrt(GeV) where huber/cauchy start to "
+              "down-weight");
+DEFINE_string(start, "",
+              "Starting values: 'name=value,...' (others 0), or a constants JSON of the same "
+              "model; default alpha0=beta0=gamma0(=c)=sum(E)/sum(N)");
+DEFINE_double(n_scale, 1e-3, "Scale of N in the quadratics, x = N * n_scale (SPEC §5: 1/1000)");
+DEFINE_int32(chunk_events, 4096, "Events per Ceres residual block");
+DEFINE_bool(full_report, false, "Print Ceres' FullReport instead of the BriefReport");
+DEFINE_string(select_particle, "", "Keep only this particle column value (empty: any)");
+DEFINE_int32(select_min_tracks, 1,
+             "Minimum number of HT tracks (>= 1 rejects 99% of EM showers, paper §3.3)");
+DEFINE_bool(select_shower_start, true,
+            "Require a shower start (events without one are muon-like)");
+DEFINE_double(select_max_track_fraction, 0.6,
+              "Reject muon-like events with N_HT/Nhit above this (1 = off)");
+DEFINE_string(select_fiducial, "auto",
+              "Fiducial cut on the shower centre: off, auto (if the centre columns exist) or on");
+DEFINE_string(select_centre_columns, "cog_x_cm,cog_y_cm",
+              "Extra feature columns holding the shower centre x,y in cm");
+DEFINE_string(select_fiducial_cm, "10,90", "Fiducial square: min,max in cm for x and y");
+
+namespace sdhcal::tools {
+namespace {
+
+double ParseNumber(const std::string& text, const std::string& what) {
+  size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty()) {
+    throw std::invalid_argument(what + ": '" + text + "' is not a number");
+  }
+  return v;
+}
+
+std::vector<double> StartValues(calib::EnergyModel model) {
+  if (FLAGS_start.empty()) return {};
+  if (FLAGS_start.find('=') == std::string::npos) {
+    const calib::CalibrationConstants c = calib::ReadConstantsJson(FLAGS_start);
+    if (c.model != model) {
+      throw std::invalid_argument("--start file " + FLAGS_start + " is for the " +
+                                  calib::ModelName(c.model) + " model");
+    }
+    return c.values;
+  }
+  const auto names = calib::ParameterNames(model);
+  std::vector<double> values(names.size(), 0.0);
+  for (const std::string& item : SplitList(FLAGS_start)) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) throw std::invalid_argument("--start: '" + item + "' is not name=value");
+    const std::string name = item.substr(0, eq);
+    size_t k = 0;
+    while (k < names.size() && names[k] != name) ++k;
+    if (k == names.size()) {
+      throw std::invalid_argument("--start: no parameter '" + name + "' in the " +
+                                  calib::ModelName(model) + " model");
+    }
+    values[k] = ParseNumber(item.substr(eq + 1), "--start " + name);
+  }
+  return values;
+}
+
+calib::EventSelection SelectionFromFlags() {
+  calib::EventSelection s;
+  s.particle = FLAGS_select_particle;
+  s.min_tracks = FLAGS_select_min_tracks;
+  s.require_shower_start = FLAGS_select_shower_start;
+  s.max_track_hit_fraction = FLAGS_select_max_track_fraction;
+  s.fiducial = calib::ParseFiducialMode(FLAGS_select_fiducial);
+  const auto cols = SplitList(FLAGS_select_centre_columns);
+  if (cols.size() != 2) throw std::invalid_argument("--select_centre_columns needs two names");
+  s.centre_x_column = cols[0];
+  s.centre_y_column = cols[1];
+  const auto box = SplitList(FLAGS_select_fiducial_cm);
+  if (box.size() != 2) throw std::invalid_argument("--select_fiducial_cm needs min,max");
+  s.fiducial_min_cm = ParseNumber(box[0], "--select_fiducial_cm");
+  s.fiducial_max_cm = ParseNumber(box[1], "--select_fiducial_cm");
+  if (!(s.fiducial_max_cm > s.fiducial_min_cm)) {
+    throw std::invalid_argument("--select_fiducial_cm: max must exceed min");
+  }
+  return s;
+}
+
+int RunCalibrate() {
+  RequireFlag("features", FLAGS_features);
+  RequireFlag("output", FLAGS_output);
+  calib::CalibConfig config;
+  config.model = calib::ParseModelName(FLAGS_method);
+  config.train = calib::ParseSplit(FLAGS_train);
+  config.loss = calib::ParseLoss(FLAGS_loss);
+  config.loss_scale = FLAGS_loss_scale;
+  if (!(config.loss_scale > 0)) throw std::invalid_argument("--loss_scale must be > 0");
+  config.n_scale = FLAGS_n_scale;
+  config.chunk_events = FLAGS_chunk_events;
+  config.selection = SelectionFromFlags();
+  config.start = StartValues(config.model);
+  const calib::FeatureTable table = calib::ReadFeatureTable(SplitList(FLAGS_features));
+  const calib::CalibrationResult result = calib::Calibrate(table, config);
+  calib::WriteConstantsJson(FLAGS_output, result.constants);
+  const calib::CalibrationConstants& c = result.constants;
+  std::printf("%s\n", FLAGS_full_report ? result.full_report.c_str() : result.brief_report.c_str());
+  std::printf("model %s: %lld events read, %lld selected, %lld in the %s training half; "
+              "chi2/ndf = %.5g/%lld = %.4g GeV\n",
+              calib::ModelName(c.model).c_str(), static_cast<long long>(c.events_read),
+              static_cast<long long>(c.events_selected),
+              static_cast<long long>(c.events_training), calib::SplitName(c.train).c_str(),
+              c.chi2, static_cast<long long>(c.ndf), c.ndf > 0 ? c.chi2 / c.ndf : 0.0);
+  for (size_t k = 0; k < c.names.size(); ++k) {
+    std::printf("  %-7s = %12.6g +- %.3g GeV/hit\n", c.names[k].c_str(), c.values[k],
+                c.errors[k]);
+  }
+  std::printf("wrote %s\n", FLAGS_output.c_str());
+  return 0;
+}
+
+}  // namespace
+
+SDHCAL_REGISTER_COMMAND(Command{
+    .name = "calibrate",
+    .summary = "fit the standard or HT-weighted energy model (Ceres) to features files",
+    .usage = "sdhcal calibrate --features=F[,F...] --method=standard|ht --output=CONSTANTS.json\n"
+             "         [--train=even|odd|all] [--loss=none|huber|cauchy] [--start=...] "
+             "[--select_*=...]",
+    .flags = {"features", "output", "method", "train", "loss", "loss_scale", "start", "n_scale",
+              "chunk_events", "full_report", "select_particle", "select_min_tracks",
+              "select_shower_start", "select_max_track_fraction", "select_fiducial",
+              "select_centre_columns", "select_fiducial_cm"},
+    .run = RunCalibrate,
+    .order = 50,
+});
+
+}  // namespace sdhcal::tools

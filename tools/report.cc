@@ -1,0 +1,62 @@
+// `sdhcal report`: evaluates standard and HT-weighted constants on the evaluation half of
+// features files and writes the linearity/resolution report (SPEC §5).
+#include <gflags/gflags.h>
+
+#include <cstdio>
+
+#include "calib/constants.h"
+#include "calib/feature_table.h"
+#include "report/energy_report.h"
+#include "tools/command.h"
+#include "tools/common_flags.h"
+
+DECLARE_string(features);  // tools/reco.cc
+
+DEFINE_string(standard, "", "Constants JSON of the standard model (sdhcal calibrate --method=standard)");
+DEFINE_string(ht, "", "Constants JSON of the HT-weighted model (sdhcal calibrate --method=ht)");
+DEFINE_string(output_dir, "", "Output folder (created if needed)");
+DEFINE_int32(bootstrap, 200, "Bootstrap replicas for the errors of dE/E and dR/R (0 = none)");
+DEFINE_uint64(bootstrap_seed, 20120601, "Seed of the bootstrap resampling");
+DEFINE_double(fit_window_sigmas, 1.5,
+              "Half-window of the second Gaussian fit in first-fit sigmas (paper §3.2)");
+
+namespace sdhcal::tools {
+namespace {
+
+int RunReport() {
+  RequireFlag("features", FLAGS_features);
+  RequireFlag("standard", FLAGS_standard);
+  RequireFlag("ht", FLAGS_ht);
+  RequireFlag("output_dir", FLAGS_output_dir);
+  if (FLAGS_bootstrap < 0) throw std::invalid_argument("--bootstrap must be >= 0");
+  if (!(FLAGS_fit_window_sigmas > 0)) throw std::invalid_argument("--fit_window_sigmas must be > 0");
+  const calib::CalibrationConstants standard = calib::ReadConstantsJson(FLAGS_standard);
+  const calib::CalibrationConstants ht = calib::ReadConstantsJson(FLAGS_ht);
+  const calib::FeatureTable table = calib::ReadFeatureTable(SplitList(FLAGS_features));
+  report::ReportConfig config;
+  config.bootstrap = FLAGS_bootstrap;
+  config.seed = FLAGS_bootstrap_seed;
+  config.threads = FLAGS_threads;
+  config.two_step.window_sigmas = FLAGS_fit_window_sigmas;
+  const report::EnergyReport r =
+      report::WriteReport(table, standard, ht, config, FLAGS_output_dir);
+  std::printf("%s", report::FormatSummaryTable(r).c_str());
+  std::printf("report: %s/index.html (%lld events evaluated, %s event numbers)\n",
+              FLAGS_output_dir.c_str(), static_cast<long long>(r.events_evaluated),
+              r.evaluation_half.c_str());
+  return 0;
+}
+
+}  // namespace
+
+SDHCAL_REGISTER_COMMAND(Command{
+    .name = "report",
+    .summary = "linearity and resolution of the standard and HT-weighted energies (HTML, SVG, CSV)",
+    .usage = "sdhcal report --features=F[,F...] --standard=C.json --ht=C.json --output_dir=DIR",
+    .flags = {"features", "standard", "ht", "output_dir", "bootstrap", "bootstrap_seed",
+              "fit_window_sigmas", "threads"},
+    .run = RunReport,
+    .order = 60,
+});
+
+}  // namespace sdhcal::tools
