@@ -61,7 +61,7 @@ class LcioHitReader final : public HitReader {
     }
     pending_ = false;
     // The LCEvent record of this header; unknown record types in between are skipped.
-    SioRecord record;
+    SioRecord& record = event_record_;  // reused: keeps the body's capacity
     for (;;) {
       if (!sio_.Next(&record, WantBody)) {
         sio_.Fail(header_record_, "the file ends before the LCEvent record of event " +
@@ -301,6 +301,7 @@ class LcioHitReader final : public HitReader {
   bool has_segment_ = false;
   lcio::EventHeader header_;
   SioRecord header_record_;  // the current event header's record (without body)
+  SioRecord event_record_;   // the current LCEvent record
   bool pending_ = false;     // header_ read, its LCEvent not yet
   bool seen_collection_ = false;
   bool have_previous_ = false;

@@ -126,8 +126,11 @@ bool SioReader::ReadHeader(SioRecord* record) {
   if (offset_ >= file_size_) return false;
   ++next_index_;
   const uint64_t left = file_size_ - offset_;
-  if (std::fseek(file_, static_cast<long>(offset_), SEEK_SET) != 0) {
-    Fail(*record, std::string("seek failed: ") + std::strerror(errno));
+  if (file_pos_ != offset_) {  // a seek drops stdio's buffer: only when skipping
+    if (std::fseek(file_, static_cast<long>(offset_), SEEK_SET) != 0) {
+      Fail(*record, std::string("seek failed: ") + std::strerror(errno));
+    }
+    file_pos_ = offset_;
   }
   uint8_t head[kFixedHeaderBytes + kMaxRecordNameBytes];
   if (left < kFixedHeaderBytes) {
@@ -137,6 +140,7 @@ bool SioReader::ReadHeader(SioRecord* record) {
   if (std::fread(head, 1, kFixedHeaderBytes, file_) != kFixedHeaderBytes) {
     Fail(*record, "read error in the record header");
   }
+  file_pos_ += kFixedHeaderBytes;
   const uint32_t header_length = LoadU32(head);
   const uint32_t marker = LoadU32(head + 4);
   if (marker != kRecordMarker) {
@@ -161,6 +165,7 @@ bool SioReader::ReadHeader(SioRecord* record) {
   if (std::fread(head + kFixedHeaderBytes, 1, rest, file_) != rest) {
     Fail(*record, "read error in the record header");
   }
+  file_pos_ += rest;
   record->name.assign(reinterpret_cast<const char*>(head + kFixedHeaderBytes), name_length);
   if (data_length_ > kMaxRecordBytes || uncompressed_length_ > kMaxRecordBytes) {
     Fail(*record, "record data length " + std::to_string(data_length_) + " (uncompressed " +
@@ -181,17 +186,20 @@ bool SioReader::ReadHeader(SioRecord* record) {
 }
 
 void SioReader::ReadBody(SioRecord* record) {
+  file_pos_ += data_length_;
   if (!record->compressed()) {
     record->body.resize(data_length_);
     if (std::fread(record->body.data(), 1, data_length_, file_) != data_length_) {
       Fail(*record, "read error in the record data");
     }
+    SkipPadding();
     return;
   }
   packed_.resize(data_length_);
   if (std::fread(packed_.data(), 1, data_length_, file_) != data_length_) {
     Fail(*record, "read error in the record data");
   }
+  SkipPadding();
   record->body.resize(uncompressed_length_);
   uLongf out_size = uncompressed_length_;
   const int status = ::uncompress(record->body.data(), &out_size, packed_.data(), data_length_);
@@ -210,6 +218,13 @@ void SioReader::ReadBody(SioRecord* record) {
 }
 
 void SioReader::SkipBody(SioRecord*) {}  // the next ReadHeader seeks to offset_
+
+void SioReader::SkipPadding() {
+  const uint64_t pad = offset_ - file_pos_;
+  uint8_t junk[4];
+  if (pad > 0 && pad < 4 && std::fread(junk, 1, pad, file_) == pad) file_pos_ += pad;
+}
+
 
 // ---------------------------------------------------------------- writer
 

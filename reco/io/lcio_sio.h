@@ -157,11 +157,13 @@ class SioReader {
   bool ReadHeader(SioRecord* record);
   void ReadBody(SioRecord* record);
   void SkipBody(SioRecord* record);
+  void SkipPadding();  // reads the 0-3 padding bytes so that no seek is needed
 
   std::string path_;
   std::FILE* file_ = nullptr;
   uint64_t file_size_ = 0;
   uint64_t offset_ = 0;     // file offset of the next record
+  uint64_t file_pos_ = 0;   // position of the stdio stream
   size_t next_index_ = 0;
   uint32_t data_length_ = 0, uncompressed_length_ = 0;
   std::vector<uint8_t> packed_;  // compressed bytes of the current record
