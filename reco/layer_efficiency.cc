@@ -60,8 +60,9 @@ bool EfficiencyMap::IsDeadAsic(int k, int a) const {
   return dead_asic_[k * asics_per_layer_ + a] != 0;
 }
 
-void EfficiencyMap::AddEvent(const Event& event, const EventReco& reco,
-                             std::vector<int>* ids) {
+void EfficiencyMap::Measure(const EventReco& reco, std::vector<int>* ids,
+                            std::vector<LayerCrossing>* out) const {
+  out->clear();
   const Clusters& clusters = reco.clusters;
   const double pitch = geometry_.pad_pitch_cm;
   const double r2 = config_.search_radius_cm * config_.search_radius_cm;
@@ -69,7 +70,8 @@ void EfficiencyMap::AddEvent(const Event& event, const EventReco& reco,
   for (int t = 0; t < static_cast<int>(reco.tracks.size()); ++t) {
     const Track& track = reco.tracks[t];
     if (!track.quality) continue;
-    ++tracks_used_;
+    // A marker crossing with layer -1 records that a track was used.
+    out->push_back(LayerCrossing{-1, -1, LayerCrossing::kCounted, false, 0});
     const auto track_ids = reco.TrackClusters(t);
     for (int layer = track.first_layer + 1; layer < track.last_layer; ++layer) {
       // Refit without the clusters of this layer: an interpolation between both sides.
@@ -81,16 +83,20 @@ void EfficiencyMap::AddEvent(const Event& event, const EventReco& reco,
       if (!fit.ok()) continue;
       const double z = geometry_.Z(layer);
       const double x = fit.x.At(z), y = fit.y.At(z);
+      LayerCrossing crossing;
+      crossing.layer = static_cast<int16_t>(layer);
       const double m = config_.edge_margin_cm;
       if (x < m || y < m || x > geometry_.WidthX() - m || y > geometry_.WidthY() - m) {
-        ++vetoed_edge_;
+        crossing.status = LayerCrossing::kEdge;
+        out->push_back(crossing);
         continue;
       }
       const int pad_i = std::clamp(static_cast<int>(x / pitch), 0, geometry_.n_pads_x - 1);
       const int pad_j = std::clamp(static_cast<int>(y / pitch), 0, geometry_.n_pads_y - 1);
-      const int asic = geometry_.Asic(pad_i, pad_j);
-      if (IsDeadLayer(layer) || IsDeadAsic(layer, asic)) {
-        ++vetoed_dead_;
+      crossing.asic = static_cast<int16_t>(geometry_.Asic(pad_i, pad_j));
+      if (IsDeadLayer(layer) || IsDeadAsic(layer, crossing.asic)) {
+        crossing.status = LayerCrossing::kDead;
+        out->push_back(crossing);
         continue;
       }
       // Closest cluster of this layer within the search radius, and the busy count.
@@ -104,27 +110,53 @@ void EfficiencyMap::AddEvent(const Event& event, const EventReco& reco,
           best_d2 = d2;
           best = c;
         }
-        const bool own = reco.owner[c] == t;
-        if (!own && d2 < busy2) busy_hits += clusters[c].n_hits;
+        if (reco.owner[c] != t && d2 < busy2) busy_hits += clusters[c].n_hits;
       }
       if (config_.busy_max_hits >= 0 && busy_hits > config_.busy_max_hits) {
+        crossing.status = LayerCrossing::kBusy;
+      } else if (best >= 0) {
+        crossing.efficient = true;
+        crossing.multiplicity = clusters[best].n_hits;
+      }
+      out->push_back(crossing);
+    }
+  }
+}
+
+void EfficiencyMap::Add(const std::vector<LayerCrossing>& crossings) {
+  for (const LayerCrossing& c : crossings) {
+    if (c.layer < 0) {
+      ++tracks_used_;
+      continue;
+    }
+    switch (c.status) {
+      case LayerCrossing::kBusy:
         ++vetoed_busy_;
         continue;
-      }
-      EfficiencyCell& lc = layers_[layer];
-      EfficiencyCell& ac = asics_[layer * asics_per_layer_ + asic];
-      for (EfficiencyCell* cell : {&lc, &ac}) {
-        ++cell->tracks;
-        if (best >= 0) {
-          const double n = clusters[best].n_hits;
-          ++cell->efficient;
-          cell->sum_mult += n;
-          cell->sum_mult2 += n * n;
-        }
+      case LayerCrossing::kEdge:
+        ++vetoed_edge_;
+        continue;
+      case LayerCrossing::kDead:
+        ++vetoed_dead_;
+        continue;
+      case LayerCrossing::kCounted:
+        break;
+    }
+    for (EfficiencyCell* cell : {&layers_[c.layer], &asics_[c.layer * asics_per_layer_ + c.asic]}) {
+      ++cell->tracks;
+      if (c.efficient) {
+        ++cell->efficient;
+        cell->sum_mult += c.multiplicity;
+        cell->sum_mult2 += static_cast<double>(c.multiplicity) * c.multiplicity;
       }
     }
   }
-  (void)event;
+}
+
+void EfficiencyMap::AddEvent(const EventReco& reco, std::vector<int>* scratch_ids) {
+  std::vector<LayerCrossing> crossings;
+  Measure(reco, scratch_ids, &crossings);
+  Add(crossings);
 }
 
 void EfficiencyMap::Merge(const EfficiencyMap& other) {

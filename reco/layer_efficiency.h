@@ -45,21 +45,38 @@ struct EfficiencyCell {
   void Merge(const EfficiencyCell& o);
 };
 
+/// The outcome of one track crossing one layer.
+struct LayerCrossing {
+  enum Status : uint8_t { kCounted, kBusy, kEdge, kDead };
+  int16_t layer = 0;
+  int16_t asic = 0;
+  Status status = kCounted;
+  bool efficient = false;
+  int multiplicity = 0;  ///< hits of the closest cluster within the radius (0 if none)
+};
+
 /// Per-layer and per-(layer, ASIC) counts. Layers and ASICs are 0-based; ASIC index as in
 /// Geometry::Asic.
 class EfficiencyMap {
  public:
   EfficiencyMap(const Geometry& geometry, EfficiencyConfig config);
 
-  /// Adds every high-quality track of one reconstructed event. `scratch_ids` is a reusable
-  /// buffer. Thread use: one map per thread, then Merge in a fixed order.
-  void AddEvent(const Event& event, const EventReco& reco, std::vector<int>* scratch_ids);
+  /// Measures every layer crossing of every high-quality track of one reconstructed event
+  /// into *out (cleared first). Const and thread-safe; `scratch_ids` is a reusable buffer.
+  void Measure(const EventReco& reco, std::vector<int>* scratch_ids,
+               std::vector<LayerCrossing>* out) const;
+  /// Adds measured crossings. All counts are integers, so the totals do not depend on the
+  /// order in which events are added.
+  void Add(const std::vector<LayerCrossing>& crossings);
+  /// Measure + Add.
+  void AddEvent(const EventReco& reco, std::vector<int>* scratch_ids);
   void Merge(const EfficiencyMap& other);
 
   const EfficiencyCell& layer(int k) const { return layers_[k]; }
   const EfficiencyCell& asic(int k, int a) const { return asics_[k * asics_per_layer_ + a]; }
   bool IsDeadLayer(int k) const;
   bool IsDeadAsic(int k, int a) const;
+  /// High-quality tracks seen, and crossings not counted for each reason.
   int64_t tracks_used() const { return tracks_used_; }
   int64_t vetoed_busy() const { return vetoed_busy_; }
   int64_t vetoed_edge() const { return vetoed_edge_; }

@@ -18,7 +18,7 @@ void Add(const Event& event, EfficiencyMap* map) {
   EventReco reco;
   ReconstructEvent(event, map->geometry(), config, &scratch, &reco);
   std::vector<int> ids;
-  map->AddEvent(event, reco, &ids);
+  map->AddEvent(reco, &ids);
 }
 
 // A beam muon at (x0, y0) cm along z, without its hits in `skip_layer`.

@@ -1,0 +1,135 @@
+// `sdhcal effmap`: per-layer and per-ASIC efficiency and multiplicity from high-quality HT
+// tracks (paper §3.1, SPEC §4), on any mix of runs.
+#include <gflags/gflags.h>
+
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "reco/layer_efficiency.h"
+#include "reco/parallel.h"
+#include "reco/reco_pipeline.h"
+#include "report/efficiency_report.h"
+#include "tools/command.h"
+#include "tools/common_flags.h"
+#include "tools/reco_flags.h"
+
+DECLARE_string(input);       // convert.cc
+DECLARE_string(output_dir);  // report.cc
+DECLARE_string(dead_asics);  // simulate.cc
+DECLARE_int32(batch_events); // reco.cc
+DEFINE_double(eff_radius_cm, 2.0, "Efficiency: cluster search radius around the intercept, cm "
+                                  "(paper §3.1: 2)");
+DEFINE_double(eff_edge_margin_cm, 2.0,
+              "Efficiency: skip intercepts closer than this to the active-area edge, cm");
+DEFINE_double(eff_busy_radius_cm, 5.0,
+              "Efficiency: radius of the busy-region veto around the intercept, cm");
+DEFINE_int32(eff_busy_max_hits, 4,
+             "Efficiency: a crossing with more foreign hits than this within the busy radius "
+             "is not counted (-1: no veto)");
+DEFINE_string(dead_layers, "", "Layers excluded from the efficiency maps, K,... (0-based)");
+
+namespace sdhcal::tools {
+namespace {
+
+// Parses "K:A,..." into (layer, asic) pairs.
+std::vector<std::pair<int, int>> ParseLayerAsics(const std::string& text, const char* flag) {
+  std::vector<std::pair<int, int>> out;
+  for (const std::string& item : SplitList(text)) {
+    const size_t colon = item.find(':');
+    size_t used_k = 0, used_a = 0;
+    try {
+      if (colon == std::string::npos) throw std::invalid_argument("");
+      const int k = std::stoi(item.substr(0, colon), &used_k);
+      const int a = std::stoi(item.substr(colon + 1), &used_a);
+      if (used_k != colon || used_a != item.size() - colon - 1) throw std::invalid_argument("");
+      out.emplace_back(k, a);
+    } catch (const std::logic_error&) {
+      throw std::invalid_argument(std::string("--") + flag + ": bad item '" + item +
+                                  "' (expected LAYER:ASIC)");
+    }
+  }
+  return out;
+}
+
+int RunEffmap() {
+  RequireFlag("input", FLAGS_input);
+  RequireFlag("output_dir", FLAGS_output_dir);
+  const std::vector<std::string> inputs = SplitList(FLAGS_input);
+  const Geometry geometry = GeometryFromFlags();
+  const RecoConfig reco_config = RecoConfigFromFlags();
+  ValidateRecoConfig(reco_config, geometry);
+
+  EfficiencyConfig config;
+  config.search_radius_cm = FLAGS_eff_radius_cm;
+  config.edge_margin_cm = FLAGS_eff_edge_margin_cm;
+  config.busy_radius_cm = FLAGS_eff_busy_radius_cm;
+  config.busy_max_hits = FLAGS_eff_busy_max_hits;
+  config.dead_asics = ParseLayerAsics(FLAGS_dead_asics, "dead_asics");
+  for (const std::string& k : SplitList(FLAGS_dead_layers)) {
+    size_t used = 0;
+    const int layer = std::stoi(k, &used);
+    if (used != k.size() || layer < 0 || layer >= geometry.n_layers) {
+      throw std::invalid_argument("--dead_layers: bad layer '" + k + "'");
+    }
+    config.dead_layers.push_back(layer);
+  }
+  for (auto [k, a] : config.dead_asics) {
+    if (k < 0 || k >= geometry.n_layers || a < 0 || a >= geometry.AsicsPerLayer()) {
+      throw std::invalid_argument("--dead_asics: " + std::to_string(k) + ":" +
+                                  std::to_string(a) + " is outside the detector");
+    }
+  }
+  if (!(config.search_radius_cm > 0)) throw std::invalid_argument("--eff_radius_cm must be > 0");
+
+  EfficiencyMap map(geometry, config);
+  RecoPipelineOptions options;
+  options.threads = ResolveThreads(FLAGS_threads);
+  options.batch_events = static_cast<size_t>(std::max(1, FLAGS_batch_events));
+  options.reader.lcio_collection = FLAGS_lcio_collection;
+  // Crossings are measured on the workers, per slot, and added in file order.
+  std::vector<std::vector<LayerCrossing>> slots(options.batch_events);
+  std::vector<std::vector<int>> ids(options.batch_events);
+  RecoPipelineCallbacks callbacks;
+  callbacks.analyse = [&](size_t slot, const Event&, const EventReco& reco) {
+    map.Measure(reco, &ids[slot], &slots[slot]);
+  };
+  callbacks.commit = [&](size_t slot, const Event&) { map.Add(slots[slot]); };
+  const auto start = std::chrono::steady_clock::now();
+  const size_t events = RunRecoPipeline(inputs, geometry, reco_config, options, callbacks);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  EfficiencyRunInfo info{inputs, events};
+  WriteEfficiencyReport(map, info, FLAGS_output_dir);
+  const EfficiencySummary s = Summarize(map);
+  std::printf(
+      "sdhcal effmap: %zu events, %lld high-quality tracks, %.1f s\n"
+      "  mean efficiency %.4f (RMS %.4f), mean multiplicity %.3f (RMS %.3f) over %d layers\n"
+      "  crossings not counted: %lld busy, %lld near the edge, %lld dead\n"
+      "  report: %s/index.html\n",
+      events, static_cast<long long>(map.tracks_used()), seconds, s.mean_efficiency,
+      s.rms_efficiency, s.mean_multiplicity, s.rms_multiplicity, s.layers,
+      static_cast<long long>(map.vetoed_busy()), static_cast<long long>(map.vetoed_edge()),
+      static_cast<long long>(map.vetoed_dead()), FLAGS_output_dir.c_str());
+  return 0;
+}
+
+}  // namespace
+
+SDHCAL_REGISTER_COMMAND(Command{
+    .name = "effmap",
+    .summary = "per-layer and per-ASIC efficiency and multiplicity maps from HT tracks",
+    .usage = "sdhcal effmap --input=F[,F...] --output_dir=DIR [--dead_asics=K:A,...] "
+             "[--dead_layers=K,...]",
+    .flags = Flags({{"input", "output_dir", "dead_asics", "dead_layers", "eff_radius_cm",
+                     "eff_edge_margin_cm", "eff_busy_radius_cm", "eff_busy_max_hits", "threads",
+                     "batch_events", "lcio_collection"},
+                    kGeometryFlags, kRecoFlags}),
+    .run = RunEffmap,
+    .order = 60,
+});
+
+}  // namespace sdhcal::tools
