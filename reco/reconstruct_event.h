@@ -54,6 +54,10 @@ struct RecoScratch {
   std::vector<int> points;
   std::vector<int> track;
   std::vector<uint8_t> used;
+  /// Candidate sets (bitsets over candidates) whose (z, y) transform found no bin: any
+  /// subset fails too, so later peaks collecting a subset skip the transform.
+  std::vector<uint64_t> failed_zy;
+  std::vector<uint64_t> set_bits;
   /// Binnings built for the last config/geometry seen (rebuilt when those change).
   std::unique_ptr<HoughBinning> zx_binning, zy_binning;
   HoughConfig binning_config;

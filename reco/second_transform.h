@@ -2,10 +2,11 @@
 // peak. It removes clusters aligned in (z, x) by accident but not in 3D.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "reco/clustering.h"
-#include "reco/hough_accumulator.h"
+#include "reco/hough_binning.h"
 #include "reco/hough_config.h"
 #include "reco/hough_peaks.h"
 
@@ -13,14 +14,15 @@ namespace sdhcal {
 
 /// Caller-owned buffers of ConfirmInZY, one per thread.
 struct SecondTransformScratch {
-  HoughAccumulator acc;
   std::vector<double> z, y;
-  std::vector<int> points;
+  std::vector<int> bins;        ///< ρ′ bins of the points at one θ′
+  std::vector<uint16_t> count;  ///< one θ′ row of the accumulator (kept zeroed)
 };
 
-/// Fills a (z, y) accumulator (same binning and in-layer veto as the first transform, via
-/// `binning_zy`) with the clusters *track, takes its most populated bin and, if it has at
-/// least config.min_votes entries, replaces *track with the clusters within
+/// The (z, y) accumulator of the clusters *track (same binning and in-layer veto as the
+/// first transform, via `binning_zy`), filled one θ′ row at a time: takes its most populated
+/// bin (lowest θ′, then lowest ρ′ among ties, as FindBestBin) and, if it has at least
+/// config.min_votes entries, replaces *track with the clusters within
 /// ±config.collect_rho_bins of that bin (order kept) and sets *peak. Returns false (track
 /// unchanged) when no bin reaches min_votes.
 bool ConfirmInZY(const Clusters& clusters, const HoughBinning& binning_zy,
