@@ -291,6 +291,14 @@ class LcioHitReader final : public HitReader {
       }
       event->hits.push_back(hit);
     }
+    const size_t left = in.remaining() - static_cast<size_t>(ch.n_elements) * stride;
+    if (left != 0) {
+      sio_.Fail(record,
+                "collection '" + collection_ + "': " + std::to_string(left) +
+                    " bytes left after hit " + std::to_string(ch.n_elements) +
+                    " (the element count or flag does not match the block)",
+                static_cast<long long>(in.body_offset() + ch.n_elements * stride));
+    }
   }
 
   lcio::SioReader sio_;

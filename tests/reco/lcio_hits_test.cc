@@ -119,7 +119,7 @@ struct FixtureHit {
 // that we skip, then SDHCAL_HIT (alphabetical order, as LCIO writes), in one compressed
 // LCEvent record; the run and event headers uncompressed; then LCIOIndex and two
 // LCIORandomAccess records, uncompressed, as LCIO 2.23 ends a file.
-std::string BuildFixture(const std::vector<FixtureHit>& hits) {
+std::string BuildFixture(const std::vector<FixtureHit>& hits, int count = -1) {
   std::string file;
   {  // LCRunHeader
     Bytes d;
@@ -178,7 +178,7 @@ std::string BuildFixture(const std::vector<FixtureHit>& hits) {
     cal.Str("CellIDEncoding");
     cal.U32(1);
     cal.Str("M:3,S-1:3,I:9,J:9,K-1:6");
-    cal.U32(static_cast<uint32_t>(hits.size()));
+    cal.U32(count >= 0 ? static_cast<uint32_t>(count) : static_cast<uint32_t>(hits.size()));
     for (const FixtureHit& h : hits) {
       cal.U32(h.m | h.s1 << 3 | h.i << 6 | h.j << 15 | h.k1 << 24);  // cellID0
       cal.F32(h.energy);                                            // energy
@@ -270,8 +270,8 @@ TEST(LcioHitsTest, FixtureErrorsNameTheProblem) {
   const std::string path = TempPath("fixture_err.slcio");
   const Geometry g;
   auto expect_error = [&](const std::vector<FixtureHit>& hits, const std::string& collection,
-                          const std::string& needle) {
-    WriteAll(path, BuildFixture(hits));
+                          const std::string& needle, int count = -1) {
+    WriteAll(path, BuildFixture(hits, count));
     try {
       HitReaderOptions opt;
       opt.lcio_collection = collection;
@@ -295,6 +295,7 @@ TEST(LcioHitsTest, FixtureErrorsNameTheProblem) {
   expect_error({ok, {0, 0, 5, 5, 48, 1.0f}}, "SDHCAL_HIT", "k=48");
   expect_error({ok, {0, 0, 6, 5, 5, 2.5f}}, "SDHCAL_HIT", "energy 2.5 is not a threshold");
   expect_error({ok, ok}, "SDHCAL_HIT", "appears twice in event 17");
+  expect_error({ok, {0, 0, 6, 5, 5, 1.0f}}, "SDHCAL_HIT", "36 bytes left after hit 1", 1);
   fs::remove(path);
 }
 
