@@ -297,7 +297,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .usage = "sdhcal evaluate --input=HITS[,HITS...] --truth=SEGMENTS.csv[,...] --output=EVAL.json",
     .flags = Flags({{"input", "truth", "output", "eval_min_layers", "eval_match_fraction",
                      "batch_events", "threads", "lcio_collection"},
-                    kGeometryFlags, kRecoFlags}),
+                    kGeometryFlags, RecoFlagNames()}),
     .run = RunEvaluate,
     .order = 35,
 });

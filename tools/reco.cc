@@ -114,7 +114,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .usage = "sdhcal reco --input=F[,F...] --features=OUT.csv [--tracks=OUT.csv] [--threads=N]\n"
              "  [--flagfile=configs/hough_paper.flags]",
     .flags = Flags({{"input", "features", "tracks", "batch_events", "threads", "lcio_collection"},
-                    kGeometryFlags, kRecoFlags}),
+                    kGeometryFlags, RecoFlagNames()}),
     .run = RunReco,
     .order = 30,
 });

@@ -39,17 +39,6 @@ DEFINE_int32(ht_shower_start_layers, 3, "... for this many consecutive layers");
 
 namespace sdhcal::tools {
 
-const std::vector<std::string> kRecoFlags = {
-    "ht_max_cluster_hits",      "ht_isolation_half_window_cm", "ht_isolation_max_neighbours",
-    "ht_isolation_dense_hits",  "ht_theta_bins",               "ht_rho_bin_cm",
-    "ht_rho_min_cm",            "ht_rho_max_cm",               "ht_min_votes",
-    "ht_collect_rho_bins",      "ht_in_layer_veto",            "ht_clean_layers",
-    "ht_clean_min_neighbours",  "ht_clean_same_layer",         "ht_min_clusters",
-    "ht_grow",                  "ht_grow_max_cluster_hits",    "ht_grow_distance_cm",
-    "ht_grow_layer_margin",     "ht_grow_max_iterations",      "ht_quality_max_chi2ndf",
-    "ht_incoming_fit_layers",   "ht_incoming_max_first_layer", "ht_incoming_max_angle_deg",
-    "ht_shower_start_min_hits", "ht_shower_start_layers"};
-
 RecoConfig RecoConfigFromFlags() {
   RecoConfig c;
   c.isolation.max_hits = FLAGS_ht_max_cluster_hits;
