@@ -6,13 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <set>
 #include <stdexcept>
 
 namespace sdhcal::calib {
 namespace {
 
 constexpr int kMaxParams = 10;
+constexpr size_t kMaxListedEnergies = 256;  // beam energies listed in the constants
 
 // One residual per event, r_i = (E_beam − Σ p_k b_ik) / √E_beam, for a chunk of events.
 // With a robust loss ρ, the block returns r̃_i = sign(r_i) √ρ(r_i²) instead, so that
@@ -74,24 +74,24 @@ class CompressedChunkResidual : public ceres::CostFunction {
   CompressedChunkResidual(EnergyModel model, double n_scale, const EventFeatures* const* rows,
                           int count)
       : np_(NumParameters(model)) {
-    Eigen::MatrixXd a(count, np_);
-    Eigen::VectorXd y(count);
+    // QR of the augmented matrix [A y]: its R holds R (top-left), z = Qᵀy (last column) and
+    // |y − Q z| (the corner), without forming Q.
+    Eigen::MatrixXd ay(count, np_ + 1);
     double basis[kMaxParams];
     for (int i = 0; i < count; ++i) {
       const EventFeatures& f = *rows[i];
       ModelBasis(model, f, n_scale, basis);
       const double w = 1.0 / std::sqrt(f.energy_gev);
-      for (int k = 0; k < np_; ++k) a(i, k) = basis[k] * w;
-      y(i) = f.energy_gev * w;
+      for (int k = 0; k < np_; ++k) ay(i, k) = basis[k] * w;
+      ay(i, np_) = f.energy_gev * w;
     }
-    const int m = std::min(count, np_);
-    Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
-    r_ = Eigen::MatrixXd::Zero(np_, np_);
-    r_.topRows(m) = qr.matrixQR().topRows(m).triangularView<Eigen::Upper>();
-    const Eigen::VectorXd qty = qr.householderQ().transpose() * y;
-    z_ = Eigen::VectorXd::Zero(np_);
-    z_.head(m) = qty.head(m);
-    rest_ = count > m ? std::sqrt(qty.tail(count - m).squaredNorm()) : 0.0;
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(ay);
+    const int m = std::min(count, np_ + 1);
+    Eigen::MatrixXd r_aug = Eigen::MatrixXd::Zero(np_ + 1, np_ + 1);
+    r_aug.topRows(m) = qr.matrixQR().topRows(m).triangularView<Eigen::Upper>();
+    r_ = r_aug.topLeftCorner(np_, np_);
+    z_ = r_aug.col(np_).head(np_);
+    rest_ = std::abs(r_aug(np_, np_));
     set_num_residuals(np_ + 1);
     mutable_parameter_block_sizes()->push_back(np_);
   }
@@ -116,6 +116,37 @@ class CompressedChunkResidual : public ceres::CostFunction {
   Eigen::MatrixXd r_;
   Eigen::VectorXd z_;
   double rest_ = 0;
+};
+
+// A block with a constant Jacobian: the R factor of a chunk's Jacobian J (rows × np,
+// row-major) taken at the solution; residuals R p. Its RᵀR equals JᵀJ.
+class FixedJacobianBlock : public ceres::CostFunction {
+ public:
+  FixedJacobianBlock(const double* jacobian, int rows, int np) : np_(np) {
+    Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> j(
+        jacobian, rows, np);
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(j);
+    const int m = std::min(rows, np);
+    r_ = Eigen::MatrixXd::Zero(np, np);
+    r_.topRows(m) = qr.matrixQR().topRows(m).triangularView<Eigen::Upper>();
+    set_num_residuals(np);
+    mutable_parameter_block_sizes()->push_back(np);
+  }
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    // Only the Jacobian matters for the covariance; the residual is R p (p₀ folded away).
+    Eigen::Map<const Eigen::VectorXd> p(parameters[0], np_);
+    Eigen::Map<Eigen::VectorXd>(residuals, np_) = r_ * p;
+    if (jacobians && jacobians[0]) {
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          jacobians[0], np_, np_) = r_;
+    }
+    return true;
+  }
+
+ private:
+  const int np_;
+  Eigen::MatrixXd r_;
 };
 
 std::unique_ptr<ceres::LossFunction> MakeLoss(LossKind loss, double scale) {
@@ -186,14 +217,22 @@ CalibrationResult Calibrate(const FeatureTable& table, const CalibConfig& config
         std::to_string(c.events_read) + ", selected " + std::to_string(c.events_selected) +
         "); need more than " + std::to_string(np));
   }
-  std::set<double> energies;
+  std::vector<double> energies;  // distinct values, tracked while there are few
+  bool few_energies = true;
   double sum_e = 0, sum_n = 0;
   for (const EventFeatures* f : rows) {
-    energies.insert(f->energy_gev);
+    if (few_energies && (energies.empty() || energies.back() != f->energy_gev) &&
+        std::find(energies.begin(), energies.end(), f->energy_gev) == energies.end()) {
+      energies.push_back(f->energy_gev);
+      few_energies = energies.size() <= kMaxListedEnergies;
+    }
     sum_e += f->energy_gev;
     sum_n += ModelN(model, *f);
   }
-  c.energies_gev.assign(energies.begin(), energies.end());
+  if (few_energies) {
+    std::sort(energies.begin(), energies.end());
+    c.energies_gev = std::move(energies);
+  }
 
   std::vector<double> p(np, 0.0);
   if (!config.start.empty()) {
@@ -214,6 +253,7 @@ CalibrationResult Calibrate(const FeatureTable& table, const CalibConfig& config
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
+  std::vector<const ceres::CostFunction*> costs;  // owned by `problem`
   for (size_t begin = 0; begin < rows.size(); begin += config.chunk_events) {
     const int count =
         static_cast<int>(std::min<size_t>(config.chunk_events, rows.size() - begin));
@@ -222,6 +262,7 @@ CalibrationResult Calibrate(const FeatureTable& table, const CalibConfig& config
                        new CompressedChunkResidual(model, config.n_scale, &rows[begin], count))
                  : new EventChunkResidual(model, config.n_scale, &rows[begin], count, loss.get());
     problem.AddResidualBlock(cost, nullptr, p.data());
+    costs.push_back(cost);
   }
 
   ceres::Solver::Options options;
@@ -259,14 +300,37 @@ CalibrationResult Calibrate(const FeatureTable& table, const CalibConfig& config
   c.chi2 = chi2;
   c.ndf = static_cast<int64_t>(rows.size()) - np;
 
+  // Covariance (JᵀJ)⁻¹ at the solution by ceres::Covariance, DENSE_SVD. With one residual per
+  // event, each block's Jacobian at the solution is first reduced to its R factor (same JᵀJ),
+  // so that the SVD works on blocks × np rows instead of events × np.
+  std::vector<double> p_cov = p;
+  ceres::Problem reduced;
+  ceres::Problem* cov_problem = &problem;
+  double* cov_block = p.data();
+  if (!compress) {
+    std::vector<double> res, jac;
+    const double* params[1] = {p.data()};
+    for (const ceres::CostFunction* cost : costs) {
+      const int m = cost->num_residuals();
+      res.resize(m);
+      jac.resize(static_cast<size_t>(m) * np);
+      double* jacs[1] = {jac.data()};
+      if (!cost->Evaluate(params, res.data(), jacs)) {
+        throw std::runtime_error("residual evaluation failed at the solution");
+      }
+      reduced.AddResidualBlock(new FixedJacobianBlock(jac.data(), m, np), nullptr, p_cov.data());
+    }
+    cov_problem = &reduced;
+    cov_block = p_cov.data();
+  }
   ceres::Covariance::Options cov_options;
   cov_options.algorithm_type = ceres::DENSE_SVD;
   cov_options.num_threads = 1;
   ceres::Covariance covariance(cov_options);
-  std::vector<std::pair<const double*, const double*>> blocks = {{p.data(), p.data()}};
+  std::vector<std::pair<const double*, const double*>> blocks = {{cov_block, cov_block}};
   c.covariance.assign(static_cast<size_t>(np) * np, 0.0);
-  if (!covariance.Compute(blocks, &problem) ||
-      !covariance.GetCovarianceBlock(p.data(), p.data(), c.covariance.data())) {
+  if (!covariance.Compute(blocks, cov_problem) ||
+      !covariance.GetCovarianceBlock(cov_block, cov_block, c.covariance.data())) {
     throw std::runtime_error(
         "the parameter covariance is not computable (rank-deficient problem: are all "
         "thresholds populated and several beam energies present?)");

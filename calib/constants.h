@@ -38,7 +38,9 @@ struct CalibrationConstants {
   bool fiducial_applied = false;
   LossKind loss = LossKind::kNone;
   double loss_scale = 1.0;            ///< √GeV, see CalibConfig
-  std::vector<double> energies_gev;   ///< beam energies in the training set, ascending
+  /// Distinct beam energies of the training set, ascending (left empty when there are more
+  /// than 256, i.e. not beam runs).
+  std::vector<double> energies_gev;
   std::string solver;                 ///< e.g. "ceres DENSE_QR, 4096-event blocks"
   std::string termination;            ///< Ceres' termination message
   int iterations = 0;

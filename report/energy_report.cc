@@ -42,8 +42,7 @@ void ComputePoint(double energy, const Sample& sample, const ReportConfig& confi
   fit::Rng rng(config.seed ^ (static_cast<uint64_t>(std::llround(energy * 1000)) *
                               0x9E3779B97F4A7C15ull));
   std::vector<double> bs(n), bh(n);
-  double s[3] = {0, 0, 0}, s2[3] = {0, 0, 0};
-  int used = 0;
+  std::vector<double> replicas[3];
   for (int b = 0; b < config.bootstrap; ++b) {
     for (size_t i = 0; i < n; ++i) {
       const size_t k = rng.Below(n);
@@ -53,20 +52,18 @@ void ComputePoint(double energy, const Sample& sample, const ReportConfig& confi
     const fit::TwoStepResult rs = fit::FitTwoStepGaussian(bs, config.two_step);
     const fit::TwoStepResult rh = fit::FitTwoStepGaussian(bh, config.two_step);
     if (!rs.ok || !rh.ok) continue;
-    const double v[3] = {Relative(rh.mean, rs.mean), Relative(rh.sigma, rs.sigma),
-                         Relative(rh.relative, rs.relative)};
-    for (int q = 0; q < 3; ++q) {
-      s[q] += v[q];
-      s2[q] += v[q] * v[q];
-    }
-    ++used;
+    replicas[0].push_back(Relative(rh.mean, rs.mean));
+    replicas[1].push_back(Relative(rh.sigma, rs.sigma));
+    replicas[2].push_back(Relative(rh.relative, rs.relative));
   }
+  const int used = static_cast<int>(replicas[0].size());
   p.bootstrap_used = used;
   if (used < 2) return;
+  // Robust spread: half the 15.87 %–84.13 % quantile range (the σ of a Gaussian), so that a
+  // rare replica whose fit lands on a side solution does not dominate.
   double err[3];
   for (int q = 0; q < 3; ++q) {
-    const double mean = s[q] / used;
-    err[q] = std::sqrt(std::max(s2[q] / used - mean * mean, 0.0) * used / (used - 1));
+    err[q] = 0.5 * (fit::Quantile(replicas[q], 0.8413) - fit::Quantile(replicas[q], 0.1587));
   }
   p.delta_e_err = err[0];
   p.delta_r_err = err[1];

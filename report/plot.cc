@@ -204,15 +204,29 @@ std::vector<double> NiceTicks(double lo, double hi, int target) {
   std::vector<double> ticks;
   if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return ticks;
   const double raw = (hi - lo) / std::max(target, 1);
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = mag;
+  int exponent = static_cast<int>(std::floor(std::log10(raw)));
+  double mantissa = 1;
   for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    step = m * mag;
-    if (step >= raw) break;
+    mantissa = m;
+    if (m * std::pow(10.0, exponent) >= raw) break;
   }
-  const double first = std::ceil(lo / step - 1e-9) * step;
-  for (double v = first; v <= hi + 1e-9 * step; v += step) {
-    ticks.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
+  if (mantissa == 10) {
+    mantissa = 1;
+    ++exponent;
+  }
+  // Tick k is k · mantissa · 10^exponent, computed so that e.g. 0.15 is the double nearest
+  // to 0.15 (an integer divided by an exact power of ten).
+  const double pow10 = std::pow(10.0, std::abs(exponent));
+  auto tick = [&](long k) {
+    const double units = static_cast<double>(k) * mantissa;
+    return exponent >= 0 ? units * pow10 : units / pow10;
+  };
+  const double step = tick(1);
+  for (long k = static_cast<long>(std::ceil(lo / step - 1e-9));; ++k) {
+    const double v = tick(k);
+    if (v > hi + 1e-9 * step) break;
+    ticks.push_back(v == 0 ? 0.0 : v);
+    if (ticks.size() > 1000) break;
   }
   return ticks;
 }

@@ -33,9 +33,16 @@ TEST_P(CalibratorModelTest, RecoversKnownCoefficientsAndMatchesClosedForm) {
   const FeatureTable table = MakeSyntheticTable(sc);
   CalibConfig config;
   config.model = sc.model;
+  std::vector<double> errors_compressed;
   for (bool compress : {true, false}) {
     config.compress_blocks = compress;
     const CalibrationResult r = Calibrate(table, config);
+    // Both block layouts give the same covariance (RᵀR = JᵀJ).
+    if (compress) {
+      errors_compressed = r.constants.errors;
+    } else {
+      EXPECT_LT(MaxRelativeDifference(r.constants.errors, errors_compressed), 1e-6);
+    }
     const CalibrationConstants& c = r.constants;
     EXPECT_EQ(c.events_training, 20000);  // the even half
     const std::vector<double> closed = SolveClosedForm(SelectTraining(table, config),
