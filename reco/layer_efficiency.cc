@@ -71,14 +71,23 @@ void EfficiencyMap::Measure(const EventReco& reco, std::vector<int>* ids,
     const Track& track = reco.tracks[t];
     if (!track.quality) continue;
     // A marker crossing with layer -1 records that a track was used.
-    out->push_back(LayerCrossing{-1, -1, LayerCrossing::kCounted, false, 0});
+    out->push_back(LayerCrossing{-1, -1, false, LayerCrossing::kCounted, false, 0});
     const auto track_ids = reco.TrackClusters(t);
     for (int layer = track.first_layer + 1; layer < track.last_layer; ++layer) {
       // Refit without the clusters of this layer: an interpolation between both sides.
       ids->clear();
+      int before = 0, after = 0, last_seen = -1;
       for (int c : track_ids) {
-        if (clusters[c].layer != layer) ids->push_back(c);
+        const int k = clusters[c].layer;
+        if (k == layer) continue;
+        ids->push_back(c);
+        if (k != last_seen) (k < layer ? before : after) += 1;  // ids ascend by layer
+        last_seen = k;
       }
+      // Near the front and back faces, all the layers that exist on that side are enough.
+      const int need_before = std::min(config_.min_layers_each_side, layer);
+      const int need_after = std::min(config_.min_layers_each_side, geometry_.n_layers - 1 - layer);
+      if (before < need_before || after < need_after) continue;
       const TrackFit fit = FitTrack(clusters, *ids, pitch);
       if (!fit.ok()) continue;
       const double z = geometry_.Z(layer);
@@ -94,6 +103,14 @@ void EfficiencyMap::Measure(const EventReco& reco, std::vector<int>* ids,
       const int pad_i = std::clamp(static_cast<int>(x / pitch), 0, geometry_.n_pads_x - 1);
       const int pad_j = std::clamp(static_cast<int>(y / pitch), 0, geometry_.n_pads_y - 1);
       crossing.asic = static_cast<int16_t>(geometry_.Asic(pad_i, pad_j));
+      {
+        const double asic_cm = geometry_.asic_pads * pitch;
+        const double ux = x - (pad_i / geometry_.asic_pads) * asic_cm;
+        const double uy = y - (pad_j / geometry_.asic_pads) * asic_cm;
+        const double margin = config_.asic_margin_cm;
+        crossing.asic_inner = ux >= margin && uy >= margin && ux <= asic_cm - margin &&
+                              uy <= asic_cm - margin;
+      }
       if (IsDeadLayer(layer) || IsDeadAsic(layer, crossing.asic)) {
         crossing.status = LayerCrossing::kDead;
         out->push_back(crossing);
@@ -142,7 +159,9 @@ void EfficiencyMap::Add(const std::vector<LayerCrossing>& crossings) {
       case LayerCrossing::kCounted:
         break;
     }
-    for (EfficiencyCell* cell : {&layers_[c.layer], &asics_[c.layer * asics_per_layer_ + c.asic]}) {
+    EfficiencyCell* asic = c.asic_inner ? &asics_[c.layer * asics_per_layer_ + c.asic] : nullptr;
+    for (EfficiencyCell* cell : {&layers_[c.layer], asic}) {
+      if (!cell) continue;
       ++cell->tracks;
       if (c.efficient) {
         ++cell->efficient;

@@ -27,6 +27,16 @@ struct EfficiencyConfig {
   /// verdict. Set busy_max_hits < 0 to disable.
   double busy_radius_cm = 5.0;
   int busy_max_hits = 4;
+  /// Unbiasing cut (not in the paper): the track must have clusters in at least this many
+  /// layers on each side of L (or in every layer that exists on that side, near the faces).
+  /// Track finding needs ≥ 7 aligned clusters, so a short track is found more often when L
+  /// has its cluster; requiring the track to stand without L on both sides removes most of
+  /// that selection bias (docs/EFFICIENCY.md). 1 = plain interpolation.
+  int min_layers_each_side = 5;
+  /// The per-ASIC map counts only intercepts at least this far inside the ASIC, so that a
+  /// cluster found under a neighbouring ASIC cannot make a dead ASIC look alive (defaults to
+  /// the search radius; the per-layer figures use every crossing).
+  double asic_margin_cm = 2.0;
   std::vector<int> dead_layers;                   ///< 0-based layers excluded entirely
   std::vector<std::pair<int, int>> dead_asics;    ///< (layer, asic) pairs excluded
 };
@@ -50,6 +60,7 @@ struct LayerCrossing {
   enum Status : uint8_t { kCounted, kBusy, kEdge, kDead };
   int16_t layer = 0;
   int16_t asic = 0;
+  bool asic_inner = false;  ///< intercept at least asic_margin_cm inside its ASIC
   Status status = kCounted;
   bool efficient = false;
   int multiplicity = 0;  ///< hits of the closest cluster within the radius (0 if none)

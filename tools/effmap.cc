@@ -29,6 +29,11 @@ DEFINE_double(eff_busy_radius_cm, 5.0,
 DEFINE_int32(eff_busy_max_hits, 4,
              "Efficiency: a crossing with more foreign hits than this within the busy radius "
              "is not counted (-1: no veto)");
+DEFINE_int32(eff_min_layers_each_side, 5,
+             "Efficiency: the track needs clusters in at least N layers on each side of the "
+             "tested layer, or in all layers that exist there (1: plain interpolation)");
+DEFINE_double(eff_asic_margin_cm, 2.0,
+              "Efficiency: the ASIC map counts intercepts at least this far inside the ASIC, cm");
 DEFINE_string(dead_layers, "", "Layers excluded from the efficiency maps, K,... (0-based)");
 
 namespace sdhcal::tools {
@@ -67,6 +72,8 @@ int RunEffmap() {
   config.edge_margin_cm = FLAGS_eff_edge_margin_cm;
   config.busy_radius_cm = FLAGS_eff_busy_radius_cm;
   config.busy_max_hits = FLAGS_eff_busy_max_hits;
+  config.min_layers_each_side = FLAGS_eff_min_layers_each_side;
+  config.asic_margin_cm = FLAGS_eff_asic_margin_cm;
   config.dead_asics = ParseLayerAsics(FLAGS_dead_asics, "dead_asics");
   for (const std::string& k : SplitList(FLAGS_dead_layers)) {
     size_t used = 0;
@@ -125,7 +132,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .usage = "sdhcal effmap --input=F[,F...] --output_dir=DIR [--dead_asics=K:A,...] "
              "[--dead_layers=K,...]",
     .flags = Flags({{"input", "output_dir", "dead_asics", "dead_layers", "eff_radius_cm",
-                     "eff_edge_margin_cm", "eff_busy_radius_cm", "eff_busy_max_hits", "threads",
+                     "eff_edge_margin_cm", "eff_busy_radius_cm", "eff_busy_max_hits", "eff_min_layers_each_side", "eff_asic_margin_cm", "threads",
                      "batch_events", "lcio_collection"},
                     kGeometryFlags, kRecoFlags}),
     .run = RunEffmap,

@@ -87,7 +87,9 @@ TEST(LayerEfficiencyTest, SearchRadiusIsHonoured) {
 
 TEST(LayerEfficiencyTest, TrackEndingBeforeALayerDoesNotCountThere) {
   const Geometry g;
-  EfficiencyMap map(g, {});
+  EfficiencyConfig plain;
+  plain.min_layers_each_side = 1;  // plain interpolation
+  EfficiencyMap map(g, plain);
   Add(Muon(30.5, 60.5, -1, 0, 25), &map);
   ASSERT_EQ(map.tracks_used(), 1);
   EXPECT_EQ(map.layer(24).tracks, 1);
@@ -95,14 +97,24 @@ TEST(LayerEfficiencyTest, TrackEndingBeforeALayerDoesNotCountThere) {
   EXPECT_EQ(map.layer(30).tracks, 0);
 }
 
+TEST(LayerEfficiencyTest, TrackMustStandOnBothSidesOfTheLayer) {
+  const Geometry g;
+  EfficiencyMap map(g, {});  // default: 5 layers with clusters on each side
+  Add(Muon(30.5, 60.5, -1, 0, 25), &map);
+  EXPECT_EQ(map.layer(20).tracks, 1);  // layers 21 … 25 after it
+  EXPECT_EQ(map.layer(21).tracks, 0);  // only 4 after it
+  EXPECT_EQ(map.layer(1).tracks, 1);   // near the front face, layer 0 is all there is
+  EXPECT_EQ(map.layer(5).tracks, 1);
+}
+
 TEST(LayerEfficiencyTest, DeadAsicAndDeadLayerAreExcluded) {
   const Geometry g;
   EfficiencyConfig config;
-  const int asic = g.Asic(38, 38);
+  const int asic = g.Asic(36, 36);  // the ASIC whose centre the muon crosses
   config.dead_asics = {{10, asic}};
   config.dead_layers = {30};
   EfficiencyMap map(g, config);
-  Add(Muon(40.1, 40.1, 10), &map);
+  Add(Muon(37.5, 37.5, 10), &map);
   EXPECT_EQ(map.layer(10).tracks, 0);
   EXPECT_EQ(map.asic(10, asic).tracks, 0);
   EXPECT_EQ(map.layer(30).tracks, 0);
