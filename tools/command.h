@@ -24,8 +24,11 @@ std::vector<const Command*> AllCommands();
 /// The command called `name`, or nullptr.
 const Command* FindCommand(const std::string& name);
 
-/// Flags shared by many commands (defined in common_flags.cc).
-extern const std::vector<std::string> kGeometryFlags;
+/// The geometry flags (defined in common_flags.cc). Inline, so that it is initialised before
+/// any command registers at static-initialisation time, whatever the link order.
+inline const std::vector<std::string> kGeometryFlags = {
+    "layers",    "layer_pitch_cm", "pads_x",      "pads_y", "pad_pitch_cm",
+    "asic_pads", "absorber_cm",    "lambda_i_cm", "x0_cm",  "thresholds_pc"};
 
 /// Concatenates flag lists.
 std::vector<std::string> Flags(std::initializer_list<std::vector<std::string>> lists);

@@ -19,9 +19,6 @@ DEFINE_string(lcio_collection, "SDHCAL_HIT", "CalorimeterHit collection read fro
 
 namespace sdhcal::tools {
 
-const std::vector<std::string> kGeometryFlags = {
-    "layers",      "layer_pitch_cm", "pads_x", "pads_y",        "pad_pitch_cm",
-    "asic_pads",   "absorber_cm",    "lambda_i_cm", "x0_cm",    "thresholds_pc"};
 
 std::vector<std::string> SplitList(const std::string& text, char sep) {
   std::vector<std::string> out;
