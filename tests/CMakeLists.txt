@@ -1,7 +1,7 @@
 include(GoogleTest)
 # One test executable per *_test.cc, in tests/<library>/ mirroring the source tree.
 set(SDHCAL_SHARED_DATA ${CMAKE_SOURCE_DIR}/../shared/data)
-foreach(dir reco sim fit calib report tools)
+foreach(dir reco sim fit calib report tools robustness)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cc)
   foreach(src ${tests})
     get_filename_component(name ${src} NAME_WE)
