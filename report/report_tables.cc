@@ -21,6 +21,7 @@ Json CurveJson(const fit::ResolutionCurveFit& c) {
   return Json{{"ok", c.ok},       {"a", c.a},           {"a_error", c.a_error},
               {"b", c.b},         {"b_error", c.b_error}, {"c", c.c},
               {"c_error", c.c_error}, {"chi2", c.chi2},   {"ndf", c.ndf},
+              {"at_bound", {{"a", c.at_bound[0]}, {"b", c.at_bound[1]}, {"c", c.at_bound[2]}}},
               {"formula", "R/E = sqrt(a^2/E + b^2 + c^2/E^2), E in GeV"}};
 }
 
