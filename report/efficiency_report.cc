@@ -1,5 +1,6 @@
 #include "report/efficiency_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -81,8 +82,17 @@ plot::Figure LayerFigure(const EfficiencyMap& map, const EfficiencySummary& s, b
   plot::Figure fig(efficiency ? "Efficiency per layer" : "Pad multiplicity per layer", 720, 420);
   plot::Panel& p = fig.AddPanel();
   p.x = {"layer", -0.5, map.geometry().n_layers - 0.5};
-  p.y = efficiency ? plot::Axis{"efficiency ε", 0.0, 1.05} : plot::Axis{"multiplicity μ [pads]"};
-  if (!efficiency) p.y.include_zero = true;
+  // Headroom above the points for the averages written at the top.
+  p.y = efficiency ? plot::Axis{"efficiency ε", 0.0, 1.2} : plot::Axis{"multiplicity μ [pads]"};
+  if (!efficiency) {
+    double top = 0;
+    for (int k = 0; k < map.geometry().n_layers; ++k) {
+      const double m = map.layer(k).Multiplicity();
+      if (std::isfinite(m)) top = std::max(top, m + 3 * std::max(0.0, map.layer(k).MultiplicityError()));
+    }
+    p.y.min = 0;
+    p.y.max = top > 0 ? 1.25 * top : 3.0;
+  }
   plot::Graph g;
   g.color = plot::kBlue;
   g.label = efficiency ? "ε (HT tracks)" : "μ (HT tracks)";
@@ -107,8 +117,8 @@ plot::Figure LayerFigure(const EfficiencyMap& map, const EfficiencySummary& s, b
   return fig;
 }
 
-// The 12 × 12 ASIC efficiency map of one layer. Dead ASICs and ASICs without tracks are
-// "no data" (grey).
+// The 12 × 12 ASIC efficiency map of one layer. ASICs without tracks are "no data" (grey);
+// ASICs flagged dead are drawn at 0 so that they stand out, and named in a note.
 plot::HeatMap AsicHeatMap(const EfficiencyMap& map, int k) {
   const Geometry& g = map.geometry();
   plot::HeatMap h;
@@ -123,8 +133,7 @@ plot::HeatMap AsicHeatMap(const EfficiencyMap& map, int k) {
   h.z_label = "efficiency";
   for (int a = 0; a < g.AsicsPerLayer(); ++a) {
     const EfficiencyCell& c = map.asic(k, a);
-    h.values.push_back(map.IsDeadAsic(k, a) || map.IsDeadLayer(k) ? plot::kAuto
-                                                                   : c.Efficiency());
+    h.values.push_back(map.IsDeadAsic(k, a) || map.IsDeadLayer(k) ? 0.0 : c.Efficiency());
   }
   return h;
 }
@@ -136,6 +145,12 @@ plot::Figure AsicFigure(const EfficiencyMap& map, int k, int size_px) {
   p.y = {"ASIC row (j / 8)", 0, static_cast<double>(map.geometry().AsicsY())};
   p.heatmap = AsicHeatMap(map, k);
   p.legend = plot::LegendPosition::kNone;
+  std::string dead;
+  for (int a = 0; a < map.geometry().AsicsPerLayer(); ++a) {
+    if (map.IsDeadAsic(k, a)) dead += (dead.empty() ? "" : ", ") + std::to_string(a);
+  }
+  if (map.IsDeadLayer(k)) p.notes.push_back("dead layer (excluded)");
+  if (!dead.empty()) p.notes.push_back("dead ASIC " + dead + " (excluded)");
   return fig;
 }
 
