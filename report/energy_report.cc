@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
@@ -35,6 +36,15 @@ void ComputePoint(double energy, const Sample& sample, const ReportConfig& confi
   p.delta_e = Relative(p.ht.mean, p.standard.mean);
   p.delta_r = Relative(p.ht.sigma, p.standard.sigma);
   p.delta_rres = Relative(p.ht.relative, p.standard.relative);
+  // A failed recipe (too few events, no convergence) leaves its derived numbers undefined:
+  // NaN in the tables ("nan" in CSV, null in JSON), skipped by the figures and curve fits.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (!p.standard.ok) p.linearity_std = p.linearity_std_err = nan;
+  if (!p.ht.ok) p.linearity_ht = p.linearity_ht_err = nan;
+  if (!p.standard.ok || !p.ht.ok) {
+    p.delta_e = p.delta_e_err = p.delta_r = p.delta_r_err = p.delta_rres = p.delta_rres_err = nan;
+    return;
+  }
 
   // Bootstrap: resample events (the pair e_std, e_ht together) and refit both methods.
   const size_t n = sample.e_std.size();
@@ -146,6 +156,13 @@ std::string FormatSummaryTable(const EnergyReport& report) {
                 "R_ht/E [%]", "lin [%]", "dE/E [%]", "dR/R [%]");
   out += line;
   for (const auto& p : report.points) {
+    if (!p.standard.ok || !p.ht.ok) {
+      std::snprintf(line, sizeof line, "%8.4g %7lld | two-step fit failed (standard: %s, HT: %s)\n",
+                    p.energy_gev, static_cast<long long>(p.events), p.standard.ok ? "ok" : "failed",
+                    p.ht.ok ? "ok" : "failed");
+      out += line;
+      continue;
+    }
     std::snprintf(line, sizeof line,
                   "%8.4g %7lld | %7.3f +- %5.3f %6.2f +- %5.2f %8.2f | %7.3f +- %5.3f %6.2f +- "
                   "%5.2f %8.2f | %6.2f +- %5.2f %6.2f +- %5.2f\n",

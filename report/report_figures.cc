@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "calib/selection.h"
 #include "fit/gaussian_fit.h"
@@ -75,11 +76,12 @@ plot::Figure LinearityFigure(const EnergyReport& report) {
   plot::Graph dg = MakeGraph("", plot::kBlack, plot::Marker::kDiamond);
   double e_max = 0;
   for (const auto& p : report.points) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
     gs.x.push_back(p.energy_gev);
-    gs.y.push_back(p.standard.mean);
+    gs.y.push_back(p.standard.ok ? p.standard.mean : nan);
     gs.y_err.push_back(p.standard.mean_error);
     gh.x.push_back(p.energy_gev);
-    gh.y.push_back(p.ht.mean);
+    gh.y.push_back(p.ht.ok ? p.ht.mean : nan);
     gh.y_err.push_back(p.ht.mean_error);
     ls.x.push_back(p.energy_gev);
     ls.y.push_back(p.linearity_std);
@@ -123,10 +125,10 @@ plot::Figure ResolutionFigure(const EnergyReport& report, const ReportConfig& co
   double e_lo = 1e9, e_hi = 0;
   for (const auto& p : report.points) {
     gs.x.push_back(p.energy_gev);
-    gs.y.push_back(p.standard.relative);
+    gs.y.push_back(p.standard.ok ? p.standard.relative : std::numeric_limits<double>::quiet_NaN());
     gs.y_err.push_back(p.standard.relative_error);
     gh.x.push_back(p.energy_gev);
-    gh.y.push_back(p.ht.relative);
+    gh.y.push_back(p.ht.ok ? p.ht.relative : std::numeric_limits<double>::quiet_NaN());
     gh.y_err.push_back(p.ht.relative_error);
     dg.x.push_back(p.energy_gev);
     dg.y.push_back(p.delta_r);

@@ -1,5 +1,6 @@
 #include "report/report_html.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "reco/io/atomic_file.h"
@@ -15,6 +16,7 @@ std::string F(const char* format, double v) {
 }
 
 std::string PlusMinus(double v, double e, const char* format) {
+  if (!std::isfinite(v)) return "fit failed";
   return F(format, v) + " ± " + F(format, e);
 }
 

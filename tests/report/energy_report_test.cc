@@ -137,6 +137,29 @@ TEST(EnergyReportTest, WritesEveryFile) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(EnergyReportTest, AnEnergyWithTooFewEventsIsMarkedNotFitted) {
+  calib::FeatureTable table = Table(7);
+  for (int i = 0; i < 6; ++i) {
+    EventFeatures f = table.rows[i];
+    f.energy_gev = 15;
+    f.event = 100000 + i;
+    table.rows.push_back(f);
+  }
+  ReportConfig config;
+  config.bootstrap = 5;
+  const EnergyReport r = ComputeEnergyReport(table, Constants(EnergyModel::kStandard),
+                                             Constants(EnergyModel::kHtWeighted), config);
+  ASSERT_EQ(r.points.size(), 5u);
+  const EnergyPoint& p = r.points[1];
+  EXPECT_EQ(p.energy_gev, 15);
+  EXPECT_FALSE(p.standard.ok);
+  EXPECT_TRUE(std::isnan(p.linearity_std));
+  EXPECT_TRUE(std::isnan(p.delta_r));
+  EXPECT_TRUE(r.curve_std.ok);  // from the four good energies
+  EXPECT_EQ(r.curve_std.ndf, 1);
+  EXPECT_NE(FormatSummaryTable(r).find("two-step fit failed"), std::string::npos);
+}
+
 TEST(EnergyReportTest, InconsistentConstantsAreErrors) {
   const calib::FeatureTable table = Table(6);
   const auto s = Constants(EnergyModel::kStandard), h = Constants(EnergyModel::kHtWeighted);
