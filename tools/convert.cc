@@ -8,8 +8,8 @@
 #include "tools/command.h"
 #include "tools/common_flags.h"
 
-DEFINE_string(input, "", "Input hit file (.csv or .h5)");
-DEFINE_string(output, "", "Output file (.csv or .h5); written atomically");
+DEFINE_string(input, "", "Input hit file(s) (.csv, .h5 or .slcio)");
+DEFINE_string(output, "", "Output file (.csv, .h5 or .slcio); written atomically");
 
 namespace sdhcal::tools {
 namespace {
@@ -41,8 +41,8 @@ int RunConvert() {
 
 SDHCAL_REGISTER_COMMAND(Command{
     .name = "convert",
-    .summary = "convert hit files between .csv and .h5",
-    .usage = "sdhcal convert --input=A.csv|A.h5 --output=B.csv|B.h5",
+    .summary = "convert hit files between .csv, .h5 and .slcio (LCIO)",
+    .usage = "sdhcal convert --input=A.csv|A.h5|A.slcio --output=B.csv|B.h5|B.slcio",
     .flags = Flags({{"input", "output", "lcio_collection"}, kGeometryFlags}),
     .run = RunConvert,
     .order = 20,
