@@ -10,7 +10,9 @@
 #include <sstream>
 
 #include "fit/random.h"
+#include "report/energy_chain.h"
 #include "report/report_tables.h"
+#include "tests/calib/synthetic_features.h"
 
 namespace sdhcal::report {
 namespace {
@@ -158,6 +160,25 @@ TEST(EnergyReportTest, AnEnergyWithTooFewEventsIsMarkedNotFitted) {
   EXPECT_TRUE(r.curve_std.ok);  // from the four good energies
   EXPECT_EQ(r.curve_std.ndf, 1);
   EXPECT_NE(FormatSummaryTable(r).find("two-step fit failed"), std::string::npos);
+}
+
+TEST(EnergyReportTest, ChainCalibratesBothModelsAndWritesEverything) {
+  calib::testing::SyntheticConfig sc;
+  sc.events = 8000;
+  sc.discrete_energy = true;
+  const calib::FeatureTable table = calib::testing::MakeSyntheticTable(sc);
+  const std::string dir = (std::filesystem::temp_directory_path() /
+                           ("sdhcal_chain_test_" + std::to_string(::getpid())))
+                              .string();
+  ReportConfig config;
+  config.bootstrap = 5;
+  const EnergyChainResult r = RunEnergyChain(table, calib::CalibConfig{}, config, dir);
+  EXPECT_EQ(r.standard.constants.model, EnergyModel::kStandard);
+  EXPECT_EQ(r.ht.constants.model, EnergyModel::kHtWeighted);
+  EXPECT_EQ(r.report.points.size(), 4u);  // odd events of the 8-energy cycle: 20, 40, 60, 80
+  EXPECT_EQ(calib::ReadConstantsJson(dir + "/constants_ht.json").values, r.ht.constants.values);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/index.html"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(EnergyReportTest, InconsistentConstantsAreErrors) {
