@@ -78,8 +78,8 @@ bool SelectionFilter::Pass(const EventFeatures& f) const {
   if (!s.particle.empty() && f.particle != s.particle) return false;
   if (f.ntracks < s.min_tracks) return false;
   if (s.require_shower_start && f.shower_start < 0) return false;
-  if (f.nhit > 0 && static_cast<double>(f.nht) / f.nhit > s.max_track_hit_fraction) return false;
   if (f.nhit == 0) return false;
+  if (static_cast<double>(f.nht) / f.nhit > s.max_track_hit_fraction) return false;
   if (x_index_ >= 0) {
     const double x = f.extra[x_index_], y = f.extra[y_index_];
     if (!(x >= s.fiducial_min_cm && x <= s.fiducial_max_cm && y >= s.fiducial_min_cm &&

@@ -18,7 +18,8 @@ namespace sdhcal::report {
 struct ReportConfig {
   fit::TwoStepConfig two_step;  ///< the paper's recipe (±1.5 σ) and the binning rule
   /// Bootstrap replicas for the errors of ΔE/E and ΔR/R. Both methods are evaluated on the
-  /// same events, so their fluctuations are correlated; resampling events keeps that.
+  /// same events, so their fluctuations are correlated; resampling events keeps that. The
+  /// quoted error is half the 15.9–84.1 % quantile range of the replicas.
   int bootstrap = 200;
   uint64_t seed = 20120601;  ///< bootstrap seed (each energy derives its own stream)
   int threads = 1;           ///< energies are processed in parallel; output does not change
