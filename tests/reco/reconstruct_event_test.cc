@@ -190,7 +190,9 @@ TEST_F(ReconstructEventTest, LinesAtAllAnglesAndBothRhoSignsAreFound) {
       EXPECT_EQ(t.n_clusters, n) << deg << " " << rho;
       // The peak θ lies within two samples (3.6°); the fit gives the precise direction.
       EXPECT_NEAR(t.theta, theta, 3.7 * kDeg) << deg << " " << rho;
-      if (on_sample && n >= 13) EXPECT_NEAR(t.rho_cm, rho, 1.0) << deg << " " << rho;
+      if (on_sample && n >= 13) {
+        EXPECT_NEAR(t.rho_cm, rho, 1.0) << deg << " " << rho;
+      }
       // Direction of the line in (z, x) is (−sin θ, cos θ): dx/dz = −cot θ.
       const double true_angle = std::atan(-1 / std::tan(theta));
       EXPECT_NEAR(std::atan(t.fit.x.slope), true_angle, 1.0 * kDeg) << deg << " " << rho;
