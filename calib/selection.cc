@@ -79,6 +79,7 @@ bool SelectionFilter::Pass(const EventFeatures& f) const {
   if (f.ntracks < s.min_tracks) return false;
   if (s.require_shower_start && f.shower_start < 0) return false;
   if (f.nhit == 0) return false;
+  if (s.max_shower_start >= 0 && f.shower_start > s.max_shower_start) return false;
   if (static_cast<double>(f.nht) / f.nhit > s.max_track_hit_fraction) return false;
   if (x_index_ >= 0) {
     const double x = f.extra[x_index_], y = f.extra[y_index_];
@@ -96,6 +97,7 @@ nlohmann::ordered_json SelectionToJson(const EventSelection& s, bool fiducial_ap
   j["min_tracks"] = s.min_tracks;
   j["require_shower_start"] = s.require_shower_start;
   j["max_track_hit_fraction"] = s.max_track_hit_fraction;
+  j["max_shower_start"] = s.max_shower_start;
   j["fiducial"] = FiducialModeName(s.fiducial);
   j["fiducial_applied"] = fiducial_applied;
   j["centre_x_column"] = s.centre_x_column;
@@ -133,6 +135,7 @@ EventSelection SelectionFromJson(const nlohmann::ordered_json& j) {
   s.min_tracks = Get<int>(j, "min_tracks");
   s.require_shower_start = Get<bool>(j, "require_shower_start");
   s.max_track_hit_fraction = Get<double>(j, "max_track_hit_fraction");
+  s.max_shower_start = Get<int>(j, "max_shower_start");
   try {
     s.fiducial = ParseFiducialMode(Get<std::string>(j, "fiducial"));
   } catch (const std::invalid_argument& e) {

@@ -41,6 +41,9 @@ struct EventSelection {
   /// Muon-like #1: no shower start was found (shower_start = −1): a muon or a pion that
   /// crossed without interacting.
   bool require_shower_start = true;
+  /// Containment: reject showers starting after this layer (0-based); −1 disables. Late
+  /// showers leak out of the back (48 layers ≈ 5.7 λ_I) and widen the E_reco tails.
+  int max_shower_start = -1;
   /// Muon-like #2: the fraction N_HT / Nhit of hits on tracks is above this (a through-going
   /// track with little shower). 1 disables.
   double max_track_hit_fraction = 0.6;

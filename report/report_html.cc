@@ -110,6 +110,8 @@ std::string IndexHtml(const EnergyReport& report, const calib::CalibrationConsta
        plot::EscapeXml(sel.particle.empty() ? std::string("any") : sel.particle) +
        "; at least " + std::to_string(sel.min_tracks) + " HT track(s); shower start " +
        (sel.require_shower_start ? "required" : "not required") +
+       (sel.max_shower_start >= 0 ? " (at layer ≤ " + std::to_string(sel.max_shower_start) + ")"
+                                  : std::string()) +
        "; N_HT/Nhit ≤ " + F("%g", sel.max_track_hit_fraction) + "; fiducial cut " +
        (report.fiducial_applied ? "applied (" + plot::EscapeXml(sel.centre_x_column) + ", " +
                                       plot::EscapeXml(sel.centre_y_column) + " in [" +

@@ -31,6 +31,8 @@ DEFINE_int32(select_min_tracks, 1,
              "Minimum number of HT tracks (>= 1 rejects 99% of EM showers, paper §3.3)");
 DEFINE_bool(select_shower_start, true,
             "Require a shower start (events without one are muon-like)");
+DEFINE_int32(select_max_shower_start, -1,
+             "Reject showers starting after this layer (0-based; -1 = off): containment");
 DEFINE_double(select_max_track_fraction, 0.6,
               "Reject muon-like events with N_HT/Nhit above this (1 = off)");
 DEFINE_string(select_fiducial, "auto",
@@ -89,6 +91,7 @@ calib::EventSelection SelectionFromFlags() {
   s.min_tracks = FLAGS_select_min_tracks;
   s.require_shower_start = FLAGS_select_shower_start;
   s.max_track_hit_fraction = FLAGS_select_max_track_fraction;
+  s.max_shower_start = FLAGS_select_max_shower_start;
   s.fiducial = calib::ParseFiducialMode(FLAGS_select_fiducial);
   const auto cols = SplitList(FLAGS_select_centre_columns);
   if (cols.size() != 2) throw std::invalid_argument("--select_centre_columns needs two names");
@@ -146,7 +149,7 @@ SDHCAL_REGISTER_COMMAND(Command{
              "[--select_*=...]",
     .flags = {"features", "output", "method", "train", "loss", "loss_scale", "start", "n_scale",
               "chunk_events", "full_report", "select_particle", "select_min_tracks",
-              "select_shower_start", "select_max_track_fraction", "select_fiducial",
+              "select_shower_start", "select_max_shower_start", "select_max_track_fraction", "select_fiducial",
               "select_centre_columns", "select_fiducial_cm"},
     .run = RunCalibrate,
     .order = 50,

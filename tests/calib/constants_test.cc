@@ -29,6 +29,7 @@ CalibrationConstants Fitted(EnergyModel model) {
   config.selection.particle = "pi-";
   config.loss = LossKind::kHuber;
   config.loss_scale = 1.5;
+  config.selection.max_shower_start = 25;
   return Calibrate(testing::MakeSyntheticTable(sc), config).constants;
 }
 
@@ -50,6 +51,7 @@ TEST(ConstantsTest, JsonRoundTripsExactly) {
     EXPECT_EQ(r.train, c.train);
     EXPECT_EQ(r.selection.particle, "pi-");
     EXPECT_EQ(r.selection.max_track_hit_fraction, c.selection.max_track_hit_fraction);
+    EXPECT_EQ(r.selection.max_shower_start, 25);
     EXPECT_EQ(r.loss, LossKind::kHuber);
     EXPECT_EQ(r.loss_scale, 1.5);
     EXPECT_EQ(r.energies_gev, c.energies_gev);
@@ -113,6 +115,12 @@ TEST(SelectionTest, CutsDoWhatTheySay) {
   g = f;
   g.nht = g.nht1 = 250;
   EXPECT_FALSE(filter.Pass(g));  // mostly track hits: muon-like
+  g = f;
+  g.shower_start = 30;
+  EXPECT_TRUE(filter.Pass(g));
+  EventSelection contained;
+  contained.max_shower_start = 20;
+  EXPECT_FALSE(SelectionFilter(contained, {}).Pass(g));  // starts after layer 20
   g = f;
   g.energy_gev = 0;
   EXPECT_FALSE(filter.Pass(g));
