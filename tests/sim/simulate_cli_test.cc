@@ -56,7 +56,9 @@ TEST(SimulateCliTest, AllParticlesToBothFormatsWithTruth) {
       int events = 0;
       uint64_t last = 0;
       while (reader->Next(&ev)) {
-        if (events > 0) EXPECT_GT(ev.event, last);
+        if (events > 0) {
+          EXPECT_GT(ev.event, last);
+        }
         last = ev.event;
         ++events;
       }
