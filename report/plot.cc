@@ -140,8 +140,8 @@ std::vector<double> AxisTicks(double lo, double hi, bool log, double* step) {
   return t;
 }
 
-void MarkerSvg(std::string& s, Marker m, double x, double y, const std::string& color) {
-  const double r = 3.6;
+void MarkerSvg(std::string& s, Marker m, double x, double y, const std::string& color,
+               double r = 3.6) {
   switch (m) {
     case Marker::kNone: return;
     case Marker::kCircle:
@@ -324,6 +324,7 @@ std::string Figure::ToSvg() const {
       for (int iy = 0; iy < h.ny; ++iy) {
         for (int ix = 0; ix < h.nx; ++ix) {
           const double v = h.values[static_cast<size_t>(iy) * h.nx + ix];
+          if (h.skip_nan && std::isnan(v)) continue;
           const double px0 = tx(h.x_lo + ix * cw), px1 = tx(h.x_lo + (ix + 1) * cw);
           const double py0 = ty(h.y_lo + (iy + 1) * ch), py1 = ty(h.y_lo + iy * ch);
           const std::string fill =
@@ -414,7 +415,7 @@ std::string Figure::ToSvg() const {
                Num(tx(g.x[i] + g.x_err[i])) + "," + Num(py) + "\" stroke=\"" + g.color +
                "\" stroke-width=\"1.2\"/>\n";
         }
-        MarkerSvg(s, g.marker, px, py, g.color);
+        MarkerSvg(s, g.marker, px, py, g.color, g.marker_size);
       }
     }
     s += "</g>\n" + after_clip;
@@ -457,7 +458,10 @@ std::string Figure::ToSvg() const {
       if (!c.label.empty()) entries.push_back({c.label, c.color, c.dashed ? 1 : 0, Marker::kNone});
     }
     for (const auto& g : p.graphs) {
-      if (!g.label.empty()) entries.push_back({g.label, g.color, 2, g.marker});
+      if (g.label.empty()) continue;
+      // A joined graph without markers (e.g. fitted lines) shows as a line sample.
+      const bool line_only = g.marker == Marker::kNone && g.line;
+      entries.push_back({g.label, g.color, line_only ? (g.dashed ? 1 : 0) : 2, g.marker});
     }
     if (!entries.empty() && p.legend != LegendPosition::kNone) {
       size_t chars = 0;
@@ -505,5 +509,38 @@ std::string Figure::ToSvg() const {
 }
 
 void Figure::Save(const std::string& path) const { WriteFileAtomically(path, ToSvg()); }
+
+std::string GridSvg(const std::vector<const Figure*>& figures, int columns,
+                    const std::string& title) {
+  columns = std::max(columns, 1);
+  const double top = title.empty() ? 0.0 : 30.0;
+  std::vector<double> row_y = {top};
+  double width = 0;
+  for (size_t r = 0; r * columns < figures.size(); ++r) {
+    double w = 0, h = 0;
+    for (size_t c = r * columns; c < std::min(figures.size(), (r + 1) * columns); ++c) {
+      w += figures[c]->width();
+      h = std::max<double>(h, figures[c]->height());
+    }
+    width = std::max(width, w);
+    row_y.push_back(row_y.back() + h);
+  }
+  const std::string w = std::to_string(static_cast<int>(width)),
+                    h = std::to_string(static_cast<int>(row_y.back()));
+  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "\" height=\"" + h +
+                  "\" viewBox=\"0 0 " + w + " " + h + "\" font-family=\"" + kFont + "\">\n";
+  s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  if (!title.empty()) s += Text(width / 2, 21, title, 16, "middle", " font-weight=\"bold\"");
+  double x = 0;
+  for (size_t i = 0; i < figures.size(); ++i) {
+    if (i % columns == 0) x = 0;
+    std::string inner = figures[i]->ToSvg();
+    // Nested <svg>: positioned by x/y, its ids already unique (hash of its own content).
+    inner.replace(0, 4, "<svg x=\"" + Num(x) + "\" y=\"" + Num(row_y[i / columns]) + "\"");
+    s += inner;
+    x += figures[i]->width();
+  }
+  return s + "</svg>\n";
+}
 
 }  // namespace sdhcal::plot

@@ -51,6 +51,7 @@ struct Graph {
   Marker marker = Marker::kCircle;
   bool line = false;    ///< join the points
   bool dashed = false;
+  double marker_size = 3.6;  ///< marker radius (half-width), px
 };
 
 /// A sampled curve (polyline), e.g. a fitted function.
@@ -86,6 +87,7 @@ struct HeatMap {
   std::vector<double> values;
   double z_min = kAuto, z_max = kAuto;  ///< colour-scale limits (NaN: from the data)
   std::string z_label;                 ///< colour-bar label with unit
+  bool skip_nan = false;  ///< true: NaN cells are not drawn (the background shows through)
 };
 
 enum class LegendPosition { kTopRight, kTopLeft, kBottomRight, kBottomLeft, kNone };
@@ -114,6 +116,8 @@ class Figure {
   Panel& AddPanel(double height_weight = 1.0);
   Panel& panel(size_t i) { return panels_[i]; }
   size_t num_panels() const { return panels_.size(); }
+  int width() const { return width_; }    ///< px
+  int height() const { return height_; }  ///< px
 
   /// The SVG document (standalone, with an XML declaration-free <svg> root so that it can
   /// also be inlined into HTML).
@@ -126,6 +130,12 @@ class Figure {
   int width_, height_;
   std::deque<Panel> panels_;  // deque: references from AddPanel stay valid
 };
+
+/// Several figures in one SVG document, row by row with `columns` per row (each cell as large
+/// as its figure; a row is as tall as its tallest figure), under an optional bold title.
+/// Each figure keeps its own axes (e.g. the projections of an event display).
+std::string GridSvg(const std::vector<const Figure*>& figures, int columns,
+                    const std::string& title = "");
 
 /// Escapes &, <, > and quotes for SVG/HTML text.
 std::string EscapeXml(const std::string& text);

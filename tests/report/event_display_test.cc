@@ -1,0 +1,139 @@
+// Event display (paper figs. 2, 3, 5, 6): a known event — a beam muon through the 48 layers
+// plus one noise hit — is drawn with its track hits in the highlight colour in every
+// projection, the noise hit in its threshold colour, the fitted line, and the accumulator.
+#include "report/event_display.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "tests/reco/synthetic_events.h"
+#include "tests/report/svg_xml.h"
+
+namespace sdhcal::report {
+namespace {
+
+using sdhcal::testing::CountXml;
+using sdhcal::testing::ParseXml;
+using sdhcal::testing::XmlElement;
+using sdhcal::testing::XmlTexts;
+
+struct KnownEvent {
+  Geometry geometry;
+  Event event;
+  size_t muon_hits = 0;
+};
+
+// A muon along z at x = 30.5 cm, y = 60.5 cm (pad multiplicity about 1.7), and one
+// threshold-3 noise hit far from it.
+KnownEvent MuonWithNoise() {
+  KnownEvent k;
+  k.event.run = 3;
+  k.event.event = 17;
+  sdhcal::testing::AddTrack(k.geometry, &k.event, 30.5, 60.5, 0, 0);
+  k.muon_hits = k.event.hits.size();
+  sdhcal::testing::AddHit(k.geometry, &k.event, 80, 10, 20, 3);
+  return k;
+}
+
+int CountFill(const XmlElement& root, const std::string& element, const std::string& color) {
+  return CountXml(root, [&](const XmlElement& e) {
+    return e.name == element && e.AttributeIs("fill", color);
+  });
+}
+
+TEST(EventDisplayTest, TrackHitsAreTheMuonsHits) {
+  const KnownEvent k = MuonWithNoise();
+  RecoScratch scratch;
+  const EventReco reco = ReconstructEvent(k.event, k.geometry, RecoConfig{}, &scratch);
+  ASSERT_EQ(reco.tracks.size(), 1u);
+  const std::vector<int> track_of_hit = TrackOfHit(k.event, reco);
+  ASSERT_EQ(track_of_hit.size(), k.event.hits.size());
+  for (size_t h = 0; h < k.muon_hits; ++h) EXPECT_EQ(track_of_hit[h], 0) << "hit " << h;
+  EXPECT_EQ(track_of_hit.back(), -1);  // the noise hit
+}
+
+TEST(EventDisplayTest, DrawsTrackHitsInTheHighlightColour) {
+  const KnownEvent k = MuonWithNoise();
+  RecoScratch scratch;
+  const EventReco reco = ReconstructEvent(k.event, k.geometry, RecoConfig{}, &scratch);
+  ASSERT_EQ(reco.tracks.size(), 1u);
+  EventDisplayConfig config;
+  config.title = "known muon";
+  const std::string svg = EventDisplaySvg(k.event, k.geometry, reco, &scratch.first,
+                                          scratch.zx_binning.get(), scratch.peaks, config);
+  XmlElement root;
+  std::string error;
+  ASSERT_TRUE(ParseXml(svg, &root, &error)) << error;
+  ASSERT_EQ(root.name, "svg");
+  // Four figures: three projections and the accumulator, each a nested <svg>.
+  EXPECT_EQ(CountXml(root, [](const XmlElement& e) { return e.name == "svg"; }), 1 + 4);
+
+  // Every muon hit is a red square in each of the three projections (+1 legend sample);
+  // the noise hit is a square of the threshold-3 colour in each (+1 legend sample).
+  EXPECT_EQ(CountFill(root, "rect", config.track_color), static_cast<int>(3 * k.muon_hits + 1));
+  EXPECT_EQ(CountFill(root, "rect", config.threshold_colors[2]), 3 + 1);
+  EXPECT_EQ(CountFill(root, "rect", config.threshold_colors[0]), 1);  // legend only
+  // One fitted line per projection in the highlight colour (+1 legend line).
+  EXPECT_EQ(CountXml(root, [&](const XmlElement& e) {
+              return e.name == "path" && e.AttributeIs("stroke", config.track_color) &&
+                     e.AttributeIs("fill", "none");
+            }),
+            3);
+  EXPECT_EQ(CountXml(root, [&](const XmlElement& e) {
+              return e.name == "line" && e.AttributeIs("stroke", config.track_color);
+            }),
+            1);
+  // The accumulator (the fourth figure): one cell per non-empty (θ, ρ) bin, plus the
+  // 64-step colour bar; the accepted peak is a red circle (+1 legend sample).
+  int filled_bins = 0;
+  for (int i = 0; i < scratch.first.n_theta; ++i) {
+    for (int b = 0; b < scratch.first.n_rho; ++b) filled_bins += scratch.first.Count(i, b) > 0;
+  }
+  EXPECT_GT(filled_bins, 48 * 50);  // 48 candidates, ~100 θ samples each (overlaps merge)
+  std::vector<const XmlElement*> figures;
+  for (const XmlElement& c : root.children) {
+    if (c.name == "svg") figures.push_back(&c);
+  }
+  ASSERT_EQ(figures.size(), 4u);
+  EXPECT_EQ(CountXml(*figures[3], [](const XmlElement& e) {
+              const std::string* f = e.Attribute("fill");
+              return e.name == "rect" && f && f->rfind("#", 0) == 0;
+            }),
+            filled_bins + 64);
+  EXPECT_EQ(CountFill(root, "circle", config.track_color), 1 + 1);
+  const std::vector<std::string> texts = XmlTexts(root);
+  const auto has = [&](const std::string& t) {
+    return std::find(texts.begin(), texts.end(), t) != texts.end();
+  };
+  EXPECT_TRUE(has("known muon"));
+  EXPECT_TRUE(has("HT track hits (" + std::to_string(k.muon_hits) + ")"));
+  EXPECT_TRUE(has("threshold 3 (1 hits)"));
+  EXPECT_TRUE(has("HT tracks (1)"));
+  EXPECT_TRUE(has("z [cm]"));
+  EXPECT_TRUE(has("x [cm]"));
+  EXPECT_TRUE(has("y [cm]"));
+
+  // Without the accumulator: the three projections only.
+  config.show_accumulator = false;
+  ASSERT_TRUE(ParseXml(EventDisplaySvg(k.event, k.geometry, reco, &scratch.first,
+                                       scratch.zx_binning.get(), scratch.peaks, config),
+                       &root, &error))
+      << error;
+  EXPECT_EQ(CountXml(root, [](const XmlElement& e) { return e.name == "svg"; }), 1 + 3);
+}
+
+TEST(EventDisplayTest, EmptyEventStillDraws) {
+  const Geometry g;
+  Event empty;
+  const std::string svg = DisplayEvent(empty, g, RecoConfig{}, EventDisplayConfig{});
+  XmlElement root;
+  std::string error;
+  ASSERT_TRUE(ParseXml(svg, &root, &error)) << error;
+  EXPECT_EQ(CountFill(root, "rect", plot::kRed), 1);  // the legend sample only
+}
+
+}  // namespace
+}  // namespace sdhcal::report

@@ -1,0 +1,150 @@
+// `sdhcal display`: event display of one event (paper figs. 2, 3, 5, 6): three projections
+// with the HT-track hits in red and their fitted lines, and the (θ, ρ) accumulator.
+#include <gflags/gflags.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "reco/io/atomic_file.h"
+#include "reco/io/hit_io.h"
+#include "reco/reconstruct_event.h"
+#include "report/compare_output.h"
+#include "report/event_display.h"
+#include "tools/command.h"
+#include "tools/common_flags.h"
+#include "tools/reco_flags.h"
+
+extern char** environ;
+
+DECLARE_string(input);   // convert.cc
+DECLARE_string(output);  // convert.cc
+DEFINE_int64(event, -1, "Display: event number to draw (-1: the first event of the file)");
+DEFINE_string(format, "",
+              "Display: svg or png (png needs rsvg-convert, Debian package librsvg2-bin); "
+              "empty: from the --output extension");
+
+namespace sdhcal::tools {
+namespace {
+
+// Reads events until the one numbered `number` (or the first when number < 0).
+bool FindEvent(HitReader& reader, int64_t number, Event* event, uint64_t* first,
+               uint64_t* last, uint64_t* seen) {
+  *seen = 0;
+  while (reader.Next(event)) {
+    if (*seen == 0) *first = event->event;
+    *last = event->event;
+    ++*seen;
+    if (number < 0 || event->event == static_cast<uint64_t>(number)) return true;
+  }
+  return false;
+}
+
+std::string Title(const RunMetadata& md, const Event& event, const EventReco& reco) {
+  const std::string particle = report::ParticleLabel(md.particle());
+  // Plain appends (GCC 12 warns falsely about -Wrestrict on chained operator+ here).
+  std::string s = "Run ";
+  s.append(std::to_string(event.run)).append(", event ").append(std::to_string(event.event));
+  if (!particle.empty()) s.append(": ").append(particle);
+  if (md.energy_gev() > 0) s.append(" ").append(FormatDouble(md.energy_gev())).append(" GeV");
+  s.append(", ").append(std::to_string(event.hits.size())).append(" hits, ");
+  s.append(std::to_string(reco.tracks.size())).append(" HT track");
+  if (reco.tracks.size() != 1) s.append("s");
+  return s;
+}
+
+// Rasterises `svg_path` into `png_path` with rsvg-convert (no shell).
+void Rasterise(const std::string& svg_path, const std::string& png_path) {
+  std::vector<std::string> args = {"rsvg-convert", "-f", "png", "-o", png_path, svg_path};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, "rsvg-convert", nullptr, nullptr, argv.data(), environ) != 0) {
+    throw std::runtime_error(
+        "--format=png needs rsvg-convert (Debian package librsvg2-bin); write an SVG instead");
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw std::runtime_error("rsvg-convert failed on " + svg_path +
+                             (WIFEXITED(status) && WEXITSTATUS(status) == 127
+                                  ? " (rsvg-convert not found: install librsvg2-bin)"
+                                  : ""));
+  }
+}
+
+int RunDisplay() {
+  RequireFlag("input", FLAGS_input);
+  RequireFlag("output", FLAGS_output);
+  std::string format = FLAGS_format;
+  if (format.empty()) {
+    format = std::filesystem::path(FLAGS_output).extension() == ".png" ? "png" : "svg";
+  }
+  if (format != "svg" && format != "png") {
+    throw std::invalid_argument("--format must be svg or png, got '" + format + "'");
+  }
+  const Geometry geometry = GeometryFromFlags();
+  const RecoConfig reco_config = RecoConfigFromFlags();
+  ValidateRecoConfig(reco_config, geometry);
+  HitReaderOptions options;
+  options.lcio_collection = FLAGS_lcio_collection;
+  const std::unique_ptr<HitReader> reader = OpenHitReader(FLAGS_input, geometry, options);
+  Event event;
+  uint64_t first = 0, last = 0, seen = 0;
+  if (!FindEvent(*reader, FLAGS_event, &event, &first, &last, &seen)) {
+    throw std::invalid_argument(
+        FLAGS_input + ": no event " + std::to_string(FLAGS_event) +
+        (seen ? " (the file holds " + std::to_string(seen) + " events numbered " +
+                    std::to_string(first) + " ... " + std::to_string(last) + ")"
+              : " (the file holds no events)"));
+  }
+  RecoScratch scratch;
+  EventReco reco;
+  ReconstructEvent(event, geometry, reco_config, &scratch, &reco);
+  report::EventDisplayConfig config;
+  config.title = Title(reader->metadata(), event, reco);
+  const std::string svg = report::EventDisplaySvg(event, geometry, reco, &scratch.first,
+                                                  scratch.zx_binning.get(), scratch.peaks, config);
+  if (format == "svg") {
+    WriteFileAtomically(FLAGS_output, svg);
+  } else {
+    const std::string tmp_svg = FLAGS_output + ".tmp." + std::to_string(getpid()) + ".svg";
+    const std::string tmp_png = FLAGS_output + ".tmp." + std::to_string(getpid()) + ".png";
+    WriteFileAtomically(tmp_svg, svg);
+    try {
+      Rasterise(tmp_svg, tmp_png);
+    } catch (...) {
+      std::filesystem::remove(tmp_svg);
+      std::filesystem::remove(tmp_png);
+      throw;
+    }
+    std::filesystem::remove(tmp_svg);
+    std::filesystem::rename(tmp_png, FLAGS_output);
+  }
+  std::printf("sdhcal display: run %lld event %llu: %zu hits, %zu clusters, %zu MIP candidates, "
+              "%zu HT tracks -> %s\n",
+              static_cast<long long>(event.run), static_cast<unsigned long long>(event.event),
+              event.hits.size(), static_cast<size_t>(reco.clusters.size()),
+              reco.candidates.size(), reco.tracks.size(), FLAGS_output.c_str());
+  return 0;
+}
+
+}  // namespace
+
+SDHCAL_REGISTER_COMMAND(Command{
+    .name = "display",
+    .summary = "event display: projections with HT-track hits in red, (theta, rho) accumulator",
+    .usage = "sdhcal display --input=F --event=N --output=EVENT.svg [--format=svg|png]",
+    .flags = Flags({{"input", "output", "event", "format", "lcio_collection"}, kGeometryFlags,
+                    kRecoFlags}),
+    .run = RunDisplay,
+    .order = 80,
+});
+
+}  // namespace sdhcal::tools
