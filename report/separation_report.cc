@@ -216,7 +216,7 @@ plot::Figure TrackCountFigure(const SeparationResult& r, const SeparationConfig&
       }
     }
     p.y.min = std::pow(10.0, std::floor(std::log10(lowest / 2)));
-    p.y.max = 2;
+    p.y.max = 6;  // headroom for the notes and the legend above 1
     const SeparationPoint& pt = r.points[std::find_if(r.points.begin(), r.points.end(),
                                                       [&](const SeparationPoint& q) {
                                                         return q.energy_gev == energies[k];

@@ -4,8 +4,11 @@
 #include "report/compare.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
+#include <cstdio>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -294,6 +297,47 @@ TEST_F(CompareFilesTest, ReportHoldsEverySeries) {
   EXPECT_NE(means.find("," + FormatDouble(rd.value) + "," + FormatDouble(rd.error) + "\n"),
             std::string::npos)
       << means;
+}
+
+// Runs `sdhcal ARGS`; returns the exit code and stdout + stderr.
+std::pair<int, std::string> Sdhcal(const std::string& args) {
+  FILE* pipe = popen((std::string(SDHCAL_BINARY) + " " + args + " 2>&1").c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+TEST_F(CompareFilesTest, CommandLine) {
+  WriteSample(At("fa.csv"), At("ta.csv"), 10, {0, 1, 2, 2}, 1);
+  WriteSample(At("fb.csv"), At("tb.csv"), 10, {1, 1, 2, 3}, 2);
+  auto [code, text] = Sdhcal("compare --samples=A=" + At("fa.csv") + ":" + At("ta.csv") +
+                             ",B=" + At("fb.csv") + ":" + At("tb.csv") +
+                             " --output_dir=" + At("out"));
+  ASSERT_EQ(code, 0) << text;
+  EXPECT_NE(text.find("2 samples, 1 beam energies (reference: A)"), std::string::npos) << text;
+  EXPECT_TRUE(std::filesystem::exists(At("out/ntracks_10gev.svg")));
+  std::tie(code, text) = Sdhcal("compare --samples=A=" + At("fa.csv") + " --output_dir=" +
+                                At("out"));
+  EXPECT_EQ(code, 1);
+  EXPECT_NE(text.find("no ':' between the two files"), std::string::npos) << text;
+  std::tie(code, text) = Sdhcal("compare --samples=A=" + At("fa.csv") + ":" + At("tb.csv") +
+                                " --output_dir=" + At("out"));
+  EXPECT_EQ(code, 1);
+  EXPECT_NE(text.find("the two files must come from the same sdhcal reco run"),
+            std::string::npos)
+      << text;
+  // The separation command on the same kind of files: π− only, so no separation point.
+  std::tie(code, text) = Sdhcal("separation --features=" + At("fa.csv") + " --min_tracks=2" +
+                                " --output_dir=" + At("sep"));
+  EXPECT_EQ(code, 0) << text;
+  EXPECT_NE(text.find("no beam energy has both e- and pi- events"), std::string::npos) << text;
+  EXPECT_TRUE(std::filesystem::exists(At("sep/index.html")));
+  std::tie(code, text) = Sdhcal("separation --features=" + At("fa.csv") + " --min_tracks=0" +
+                                " --output_dir=" + At("sep"));
+  EXPECT_EQ(code, 1);
+  EXPECT_NE(text.find("--min_tracks must be >= 1"), std::string::npos) << text;
 }
 
 }  // namespace

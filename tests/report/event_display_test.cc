@@ -4,8 +4,15 @@
 #include "report/event_display.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -133,6 +140,48 @@ TEST(EventDisplayTest, EmptyEventStillDraws) {
   std::string error;
   ASSERT_TRUE(ParseXml(svg, &root, &error)) << error;
   EXPECT_EQ(CountFill(root, "rect", plot::kRed), 1);  // the legend sample only
+}
+
+// Runs `sdhcal ARGS`; returns the exit code and stdout + stderr.
+std::pair<int, std::string> Sdhcal(const std::string& args) {
+  FILE* pipe = popen((std::string(SDHCAL_BINARY) + " " + args + " 2>&1").c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+TEST(EventDisplayCliTest, DrawsTheRequestedEventOfASimulatedRun) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("sdhcal_display_cli_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string hits = (dir / "pi.csv").string(), out = (dir / "ev.svg").string();
+  auto [code, text] = Sdhcal("simulate --particle=pi- --energy=20 --events=12 --first_event=100 "
+                             "--run=9 --seed=5 --threads=1 --output=" + hits);
+  ASSERT_EQ(code, 0) << text;
+  std::tie(code, text) = Sdhcal("display --input=" + hits + " --event=107 --output=" + out);
+  ASSERT_EQ(code, 0) << text;
+  std::ifstream in(out);
+  std::stringstream svg;
+  svg << in.rdbuf();
+  XmlElement root;
+  std::string error;
+  ASSERT_TRUE(ParseXml(svg.str(), &root, &error)) << error;
+  const std::vector<std::string> texts = XmlTexts(root);
+  ASSERT_FALSE(texts.empty());
+  EXPECT_EQ(texts[0].rfind("Run 9, event 107: \u03c0\u2212 20 GeV, ", 0), 0u) << texts[0];
+
+  std::tie(code, text) = Sdhcal("display --input=" + hits + " --event=5 --output=" + out);
+  EXPECT_EQ(code, 1);
+  EXPECT_NE(text.find("no event 5 (the file holds 12 events numbered 100 ... 111)"),
+            std::string::npos)
+      << text;
+  std::tie(code, text) =
+      Sdhcal("display --input=" + hits + " --format=jpg --output=" + out);
+  EXPECT_EQ(code, 1);
+  EXPECT_NE(text.find("--format must be svg or png"), std::string::npos) << text;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
