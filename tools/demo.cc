@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -42,6 +43,32 @@ void RunStep(const std::string& name, const FlagList& flags) {
   const int rc = command->run();
   std::fflush(stdout);
   if (rc != 0) throw std::runtime_error("demo: step failed: " + line);
+}
+
+// The headline table from the report's summary.csv: linearity and resolution per energy.
+void PrintHeadline(const std::string& summary_csv) {
+  std::ifstream in(summary_csv);
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> names = SplitList(line);
+  auto column = [&](const char* name) {
+    for (size_t c = 0; c < names.size(); ++c) {
+      if (names[c] == name) return c;
+    }
+    throw std::runtime_error(summary_csv + ": no column " + name);
+  };
+  const size_t e = column("energy_gev"), ls = column("linearity_std"), lh = column("linearity_ht"),
+               rs = column("rres_std"), rse = column("rres_std_err"), rh = column("rres_ht"),
+               rhe = column("rres_ht_err"), dr = column("delta_rres"), dre = column("delta_rres_err");
+  std::printf("\nHeadline (evaluation half):\n  E_beam  linearity std / HT      R/E std [%%]      "
+              "R/E HT [%%]     Δ(R/E)/(R/E) [%%]\n");
+  while (std::getline(in, line)) {
+    const std::vector<std::string> v = SplitList(line);
+    auto num = [&](size_t c) { return 100 * std::stod(v.at(c)); };
+    std::printf("  %4s GeV  %+6.2f %% / %+6.2f %%   %5.2f +- %4.2f   %5.2f +- %4.2f   %+6.2f +- %5.2f\n",
+                v.at(e).c_str(), num(ls), num(lh), num(rs), num(rse), num(rh), num(rhe), num(dr),
+                num(dre));
+  }
 }
 
 bool Has(const std::string& name) { return FindCommand(name) != nullptr; }
@@ -125,13 +152,16 @@ int RunDemo() {
                                {{"model", "high_multiplicity"}});
     }
   }
-  // 5. Calibration of both energy models on the even events, report on the odd ones.
-  RunStep("calibrate", {{"features", Join(pion_features)},
-                        {"method", "standard"},
-                        {"output", at("constants/standard.json")}});
-  RunStep("calibrate", {{"features", Join(pion_features)},
-                        {"method", "ht"},
-                        {"output", at("constants/ht.json")}});
+  // 5. Calibration of both energy models on the even events, report on the odd ones. The
+  //    Cauchy loss fits the core of the E_reco distributions, which is what the two-step
+  //    Gaussian reads; the plain χ² of SPEC §5 (--loss=none) centres their means instead and
+  //    gives a worse linearity (docs/CALIBRATION.md).
+  for (const char* method : {"standard", "ht"}) {
+    RunStep("calibrate", {{"features", Join(pion_features)},
+                          {"method", method},
+                          {"loss", "cauchy"},
+                          {"output", at(std::string("constants/") + method + ".json")}});
+  }
   RunStep("report", {{"features", Join(pion_features)},
                      {"standard", at("constants/standard.json")},
                      {"ht", at("constants/ht.json")},
@@ -179,6 +209,7 @@ int RunDemo() {
   WriteFileAtomically(at("index.html"), html);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  PrintHeadline(at("report/summary.csv"));
   std::printf("\nsdhcal demo: done in %.0f s. Open %s/index.html (energy report: "
               "%s/report/index.html)\n",
               seconds, dir.c_str(), dir.c_str());
