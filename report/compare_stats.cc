@@ -45,6 +45,7 @@ Fraction BinomialFraction(int64_t pass, int64_t total) {
 
 void RunningMean::Add(double v) {
   ++n_;
+  sum_ += v;
   const double d = v - mean_;
   mean_ += d / static_cast<double>(n_);
   m2_ += d * (v - mean_);

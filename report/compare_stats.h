@@ -41,13 +41,14 @@ struct Fraction {
 Fraction BinomialFraction(int64_t pass, int64_t total);
 
 /// Mean of a stream of values with the standard error σ/√n, σ² the unbiased sample variance
-/// (Welford's update: stable for long streams).
+/// (Welford's update, stable for long streams). The mean itself is Σv/n, exact for integer
+/// values such as track counts.
 class RunningMean {
  public:
   void Add(double v);
   int64_t count() const { return n_; }
   /// NaN when empty.
-  double Mean() const { return n_ > 0 ? mean_ : kNaN; }
+  double Mean() const { return n_ > 0 ? sum_ / static_cast<double>(n_) : kNaN; }
   /// Sample standard deviation (n − 1); NaN for fewer than 2 values.
   double StdDev() const;
   /// σ/√n; NaN for fewer than 2 values.
@@ -56,7 +57,8 @@ class RunningMean {
 
  private:
   int64_t n_ = 0;
-  double mean_ = 0;
+  double sum_ = 0;
+  double mean_ = 0;  // Welford's running mean (for m2_)
   double m2_ = 0;
 };
 
