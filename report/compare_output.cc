@@ -38,7 +38,7 @@ std::string ParticleLabel(const std::string& particle) {
 std::string EnergyLabel(double energy_gev) { return FormatDouble(energy_gev) + " GeV"; }
 
 std::string HtmlPageStart(const std::string& title) {
-  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
+  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>" +
          plot::EscapeXml(title) +
          "</title>\n<style>\n"
          "body{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;margin:2em;"

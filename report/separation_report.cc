@@ -305,10 +305,10 @@ std::string HtmlTables(const SeparationResult& r, const SeparationConfig& c) {
     const SeparationReference* paper = PaperAt(c, r.min_tracks, p.energy_gev);
     s += "<tr><td>" + FormatDouble(p.energy_gev) + "</td><td>" +
          std::to_string(p.electron_rejection.total) + "</td><td>" +
-         PercentWithError(p.electron_rejection) + "</td><td>" +
+         plot::EscapeXml(PercentWithError(p.electron_rejection)) + "</td><td>" +
          (paper ? Percent(paper->electron_rejection, 0) + " %" : std::string("")) +
          "</td><td>" + std::to_string(p.hadron_efficiency.total) + "</td><td>" +
-         PercentWithError(p.hadron_efficiency) + "</td><td>" +
+         plot::EscapeXml(PercentWithError(p.hadron_efficiency)) + "</td><td>" +
          (paper ? "&gt; " + Percent(paper->hadron_efficiency, 0) + " %" : std::string("")) +
          "</td></tr>\n";
   }
@@ -336,8 +336,8 @@ std::string HtmlTables(const SeparationResult& r, const SeparationConfig& c) {
   for (const TrackCountSample& t : r.samples) {
     s += "<tr><td>" + plot::EscapeXml(t.particle.empty() ? "(none)" : t.particle) +
          "</td><td>" + FormatDouble(t.energy_gev) + "</td><td>" + std::to_string(t.events) +
-         "</td><td>" + FormatMeasured(t.MeanTracks(), 2) + "</td><td>" +
-         PercentWithError(FractionWithTracks(t, r.min_tracks)) + "</td></tr>\n";
+         "</td><td>" + FormatMeasured(t.MeanTracks(), 3) + "</td><td>" +
+         plot::EscapeXml(PercentWithError(FractionWithTracks(t, r.min_tracks))) + "</td></tr>\n";
   }
   s += "</table>\n";
   return s;

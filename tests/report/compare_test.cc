@@ -255,7 +255,13 @@ TEST_F(CompareFilesTest, ReportHoldsEverySeries) {
           << stem << ": a main panel and a ratio/difference panel";
     }
   }
-  EXPECT_TRUE(std::filesystem::exists(out + "/index.html"));
+  {
+    XmlElement page;
+    std::string error;
+    ASSERT_TRUE(ParseXml(ReadFile(out + "/index.html"), &page, &error)) << error;
+    // 3 means figures + 3 observables × 2 energies.
+    EXPECT_EQ(CountXml(page, [](const XmlElement& e) { return e.name == "svg"; }), 9);
+  }
 
   // The track-count figure at 10 GeV: a histogram per sample (step paths in palette colours)
   // and one ratio marker per bin where both samples have entries (bins 1, 2, 3).

@@ -173,6 +173,10 @@ TEST(SeparationTest, ReportFilesHoldTheNumbersAndSeries) {
   });
   EXPECT_EQ(pion_hists, 2);
   ASSERT_TRUE(ParseXml(ReadFile(dir / "selection.svg"), &root, &error)) << error;
+  // The page is well-formed too (XHTML-compatible: escaped text, closed tags).
+  ASSERT_TRUE(ParseXml(ReadFile(dir / "index.html"), &root, &error)) << error;
+  EXPECT_EQ(CountXml(root, [](const XmlElement& e) { return e.name == "table"; }), 3);
+  EXPECT_EQ(CountXml(root, [](const XmlElement& e) { return e.name == "svg"; }), 2);
   std::filesystem::remove_all(dir);
 }
 
