@@ -1,8 +1,28 @@
 #include "reco/hough_accumulator.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace sdhcal {
+
+int RhoBinsAtTheta(const HoughBinning& binning, int i, std::span<const double> z,
+                   std::span<const double> u, int16_t* out) {
+  const double c = binning.cos_theta()[i], s = binning.sin_theta()[i];
+  const double rho_min = binning.rho_min(), inv = binning.inv_rho_bin();
+  const int nr = binning.n_rho();
+  const int n = static_cast<int>(z.size());
+  const double* zp = z.data();
+  const double* up = u.data();
+  // The same expression as HoughBinning::RhoBin, so both give the same bin to the last bit.
+  int outside = 0;
+  for (int p = 0; p < n; ++p) {
+    const int b = HoughBinning::FloorToBin((zp[p] * c + up[p] * s - rho_min) * inv);
+    const bool in = b >= 0 && b < nr;
+    outside += !in;
+    out[p] = static_cast<int16_t>(in ? b : HoughAccumulator::kOutside);
+  }
+  return outside;
+}
 
 void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
                      std::span<const double> u, int min_votes, HoughAccumulator* acc) {
@@ -14,12 +34,18 @@ void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
     acc->n_rho = nr;
     acc->counts.assign(static_cast<size_t>(nt) * nr, 0);
     acc->n_points = 0;
-  } else {
-    // Sparse clear of the previous fill (its θ range and points).
-    for (int p = 0; p < acc->n_points; ++p) {
-      const int16_t* row = &acc->point_bins[static_cast<size_t>(p) * nt];
-      for (int i = acc->first_theta; i < acc->end_theta; ++i) {
-        if (row[i] != HoughAccumulator::kOutside) acc->counts[static_cast<size_t>(i) * nr + row[i]] = 0;
+  } else if (acc->n_points > 0) {
+    // Clear the rows of the previous fill: bin by bin when it had few points, else whole.
+    const bool sparse = acc->n_points * 8 < nr;
+    for (int i = acc->first_theta; i < acc->end_theta; ++i) {
+      uint16_t* row = &acc->counts[static_cast<size_t>(i) * nr];
+      if (!sparse) {
+        std::memset(row, 0, sizeof(uint16_t) * nr);
+        continue;
+      }
+      const int16_t* bins = acc->PointBinRow(i);
+      for (int p = 0; p < acc->n_points; ++p) {
+        if (bins[p] != HoughAccumulator::kOutside) row[bins[p]] = 0;
       }
     }
   }
@@ -28,25 +54,25 @@ void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
   acc->hot_bins.clear();
   const int n = static_cast<int>(z.size());
   acc->n_points = n;
-  if (acc->point_bins.size() < static_cast<size_t>(n) * nt) {
-    acc->point_bins.resize(static_cast<size_t>(n) * nt);
-  }
-  const double* cs = binning.cos_theta().data();
-  const double* sn = binning.sin_theta().data();
-  const double rho_min = binning.rho_min(), inv = binning.inv_rho_bin();
+  const size_t cells = static_cast<size_t>(std::max(0, end - first)) * n;
+  if (acc->point_bins.size() < cells) acc->point_bins.resize(cells);
   uint16_t* counts = acc->counts.data();
-  for (int p = 0; p < n; ++p) {
-    int16_t* row = &acc->point_bins[static_cast<size_t>(p) * nt];
-    const double zp = z[p], up = u[p];
-    // Bins first (a vectorisable loop), then the scattered increments.
-    for (int i = first; i < end; ++i) {
-      const int b = HoughBinning::FloorToBin((zp * cs[i] + up * sn[i] - rho_min) * inv);
-      row[i] = static_cast<int16_t>((b >= 0 && b < nr) ? b : HoughAccumulator::kOutside);
+  for (int i = first; i < end; ++i) {
+    // Bins of the row first (a vectorisable loop), then the scattered increments.
+    int16_t* bins = &acc->point_bins[static_cast<size_t>(i - first) * n];
+    const int outside = RhoBinsAtTheta(binning, i, z, u, bins);
+    uint16_t* row = counts + static_cast<size_t>(i) * nr;
+    const int row_flat = i * nr;
+    if (outside == 0) {  // the usual case (ValidateRecoConfig: the axis covers the detector)
+      for (int p = 0; p < n; ++p) {
+        if (++row[bins[p]] == min_votes) acc->hot_bins.push_back(row_flat + bins[p]);
+      }
+      continue;
     }
-    for (int i = first; i < end; ++i) {
-      if (row[i] == HoughAccumulator::kOutside) continue;
-      const int flat = i * nr + row[i];
-      if (++counts[flat] == min_votes) acc->hot_bins.push_back(flat);
+    for (int p = 0; p < n; ++p) {
+      const int b = bins[p];
+      if (b == HoughAccumulator::kOutside) continue;
+      if (++row[b] == min_votes) acc->hot_bins.push_back(row_flat + b);
     }
   }
 }

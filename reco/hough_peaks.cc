@@ -1,7 +1,12 @@
 #include "reco/hough_peaks.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstdlib>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace sdhcal {
 
@@ -48,12 +53,33 @@ bool FindBestBin(const HoughAccumulator& acc, HoughPeak* best) {
 void CollectPeakPoints(const HoughAccumulator& acc, const HoughPeak& peak, int collect_rho_bins,
                        const uint8_t* skip, std::vector<int>* points) {
   points->clear();
-  for (int p = 0; p < acc.n_points; ++p) {
-    if (skip && skip[p]) continue;
-    const int b = acc.PointBin(p, peak.theta_index);
-    if (b != HoughAccumulator::kOutside && std::abs(b - peak.rho_bin) <= collect_rho_bins) {
-      points->push_back(p);
+  if (peak.theta_index < acc.first_theta || peak.theta_index >= acc.end_theta) return;
+  // Bins on the axis within ±collect_rho_bins of the peak: [lo, hi] ⊂ [0, n_rho).
+  const int lo = std::max(0, peak.rho_bin - collect_rho_bins);
+  const int hi = std::min(acc.n_rho - 1, peak.rho_bin + collect_rho_bins);
+  if (lo > hi) return;
+  const int16_t* bins = acc.PointBinRow(peak.theta_index);
+  const int n = acc.n_points;
+  auto take = [&](int p) {
+    if (!skip || !skip[p]) points->push_back(p);
+  };
+  int p = 0;
+#if defined(__SSE2__)
+  // Eight bins per compare; the few matching lanes are then taken in order.
+  const __m128i below = _mm_set1_epi16(static_cast<int16_t>(lo - 1));
+  const __m128i above = _mm_set1_epi16(static_cast<int16_t>(hi + 1));
+  for (; p + 8 <= n; p += 8) {
+    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bins + p));
+    const __m128i in = _mm_and_si128(_mm_cmpgt_epi16(b, below), _mm_cmplt_epi16(b, above));
+    unsigned mask = static_cast<unsigned>(_mm_movemask_epi8(in)) & 0x5555u;
+    while (mask) {
+      take(p + (std::countr_zero(mask) >> 1));
+      mask &= mask - 1;
     }
+  }
+#endif
+  for (; p < n; ++p) {
+    if (bins[p] >= lo && bins[p] <= hi) take(p);
   }
 }
 

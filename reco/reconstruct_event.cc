@@ -61,42 +61,27 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
   // 3. (z, x) Hough transform of the candidates; 4. its peaks.
   s->z.clear();
   s->x.clear();
+  s->y.clear();
   for (const int c : out->candidates) {
     s->z.push_back(clusters[c].z_cm);
     s->x.push_back(clusters[c].x_cm);
+    s->y.push_back(clusters[c].y_cm);
   }
   FillAccumulator(*s->zx_binning, s->z, s->x, hough.min_votes, &s->first);
   FindPeaks(s->first, &s->peaks);
+  // The (z, y) transform of all candidates, which step 5 uses to skip most of its work.
+  BuildZyIndex(*s->zy_binning, s->z, s->y, hough.min_votes, &s->zy_index);
   s->used.assign(out->candidates.size(), 0);
-  const size_t words = (out->candidates.size() + 63) / 64;
-  s->failed_zy.clear();
-  s->set_bits.assign(words, 0);
 
   for (const HoughPeak& peak : s->peaks) {
     // Unused candidates within ±1 ρ bin of the peak.
     CollectPeakPoints(s->first, peak, hough.collect_rho_bins, s->used.data(), &s->points);
     if (static_cast<int>(s->points.size()) < hough.min_votes) continue;
-    // A subset of a set already rejected by the (z, y) transform is rejected too (its bin
-    // counts can only be lower): skip it. This only saves time.
-    std::fill(s->set_bits.begin(), s->set_bits.end(), 0);
-    for (const int p : s->points) s->set_bits[p >> 6] |= uint64_t{1} << (p & 63);
-    bool known_failure = false;
-    for (size_t f = 0; f < s->failed_zy.size() && !known_failure; f += words) {
-      known_failure = true;
-      for (size_t w = 0; w < words && known_failure; ++w) {
-        known_failure = (s->set_bits[w] & ~s->failed_zy[f + w]) == 0;
-      }
-    }
-    if (known_failure) continue;
+    // 5. (z, y) transform of the peak's clusters (ConfirmInZY's result, via the index).
+    HoughPeak peak_zy;
+    if (!ConfirmInZYIndexed(s->zy_index, hough, &s->points, &s->second, &peak_zy)) continue;
     s->track.clear();
     for (const int p : s->points) s->track.push_back(out->candidates[p]);
-
-    // 5. (z, y) transform of the peak's clusters.
-    HoughPeak peak_zy;
-    if (!ConfirmInZY(clusters, *s->zy_binning, hough, &s->track, &s->second, &peak_zy)) {
-      s->failed_zy.insert(s->failed_zy.end(), s->set_bits.begin(), s->set_bits.end());
-      continue;
-    }
     // 6. Topological cleaning.
     if (!CleanTrack(clusters, config.cleaning, &s->track)) continue;
     // 7. Fit; 6b. growth (refits as it adds clusters).

@@ -19,6 +19,7 @@
 #include "reco/reco_config.h"
 #include "reco/second_transform.h"
 #include "reco/track.h"
+#include "reco/zy_index.h"
 
 namespace sdhcal {
 
@@ -47,17 +48,14 @@ struct EventReco {
 struct RecoScratch {
   ClusterScratch cluster;
   HoughAccumulator first;
+  ZyIndex zy_index;  ///< the (z, y) transform of all candidates (speeds up step 5)
   SecondTransformScratch second;
   LayerProfile profile;
-  std::vector<double> z, x;
+  std::vector<double> z, x, y;
   std::vector<HoughPeak> peaks;
   std::vector<int> points;
   std::vector<int> track;
   std::vector<uint8_t> used;
-  /// Candidate sets (bitsets over candidates) whose (z, y) transform found no bin: any
-  /// subset fails too, so later peaks collecting a subset skip the transform.
-  std::vector<uint64_t> failed_zy;
-  std::vector<uint64_t> set_bits;
   /// Binnings built for the last config/geometry seen (rebuilt when those change).
   std::unique_ptr<HoughBinning> zx_binning, zy_binning;
   HoughConfig binning_config;

@@ -1,6 +1,12 @@
 #include "reco/second_transform.h"
 
+#include <algorithm>
+#include <bit>
 #include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+#include "reco/hough_accumulator.h"
 
 namespace sdhcal {
 
@@ -56,6 +62,170 @@ bool ConfirmInZY(const Clusters& clusters, const HoughBinning& binning_zy,
   }
   track->resize(kept);
   *peak = {best_theta, best_bin, best_count};
+  return true;
+}
+
+namespace {
+
+// Adds the `lanes` mask words of each point (hot + pts[q] · lanes) to bit-sliced binary
+// counters: planes[j · lanes + l] holds bit j of the count of every θ′ sample of lane l;
+// planes[n_planes · lanes + l] is set where a count overflowed n_planes bits.
+// Two 64-bit lanes per operation (GCC/Clang vector extension; SSE2 on x86-64).
+typedef uint64_t Lanes2 __attribute__((vector_size(16)));
+
+// kLanes (even) lanes, two vectors of two lanes at a time so the counters stay in registers.
+template <int kPlanes, int kLanes>
+void AddMasksFixed(const uint64_t* hot, const int* pts, int m, uint64_t* planes) {
+  static_assert(kLanes % 4 == 0);
+  for (int l0 = 0; l0 < kLanes; l0 += 4) {
+    Lanes2 p[kPlanes + 1][2] = {};
+    for (int q = 0; q < m; ++q) {
+      const uint64_t* h = hot + static_cast<size_t>(pts[q]) * kLanes + l0;
+      for (int v = 0; v < 2; ++v) {
+        Lanes2 carry;
+        std::memcpy(&carry, h + 2 * v, sizeof carry);
+        for (int j = 0; j < kPlanes; ++j) {
+          const Lanes2 next = p[j][v] & carry;
+          p[j][v] ^= carry;
+          carry = next;
+        }
+        p[kPlanes][v] |= carry;
+      }
+    }
+    for (int j = 0; j <= kPlanes; ++j) {
+      std::memcpy(planes + j * kLanes + l0, &p[j][0], sizeof(Lanes2));
+      std::memcpy(planes + j * kLanes + l0 + 2, &p[j][1], sizeof(Lanes2));
+    }
+  }
+}
+
+void AddMasks(int n_planes, const uint64_t* hot, int lanes, const int* pts, int m,
+              uint64_t* planes) {
+  constexpr int kTwoWords = 2 * ZyIndex::kClasses;  // 65 … 128 θ′ samples (paper: 91)
+  if (n_planes == 3 && lanes == kTwoWords) {        // min_votes 4 … 7 (paper: 7)
+    return AddMasksFixed<3, kTwoWords>(hot, pts, m, planes);
+  }
+  if (n_planes == 3 && lanes == ZyIndex::kClasses) {
+    return AddMasksFixed<3, ZyIndex::kClasses>(hot, pts, m, planes);
+  }
+  std::fill_n(planes, static_cast<size_t>(n_planes + 1) * lanes, 0);
+  for (int q = 0; q < m; ++q) {
+    const uint64_t* h = hot + static_cast<size_t>(pts[q]) * lanes;
+    for (int l = 0; l < lanes; ++l) {
+      uint64_t carry = h[l];
+      for (int j = 0; j < n_planes && carry; ++j) {
+        const uint64_t next = planes[j * lanes + l] & carry;
+        planes[j * lanes + l] ^= carry;
+        carry = next;
+      }
+      planes[n_planes * lanes + l] |= carry;
+    }
+  }
+}
+
+// Bits of lane l whose bit-sliced count is ≥ votes: overflowed, or ≥ votes in the planes
+// (bitwise comparison from the most significant plane down).
+uint64_t AtLeast(const uint64_t* planes, int n_planes, int lanes, int l, int votes) {
+  uint64_t greater = 0, equal = ~uint64_t{0};
+  for (int j = n_planes - 1; j >= 0; --j) {
+    const uint64_t plane = planes[j * lanes + l];
+    if ((votes >> j) & 1) {
+      equal &= plane;
+    } else {
+      greater |= equal & plane;
+    }
+  }
+  return planes[n_planes * lanes + l] | greater | equal;
+}
+
+}  // namespace
+
+bool ConfirmInZYIndexed(const ZyIndex& x, const HoughConfig& config, std::vector<int>* points,
+                        SecondTransformScratch* s, HoughPeak* peak) {
+  const int votes = config.min_votes;
+  if (votes < x.min_votes) {
+    throw std::invalid_argument("ConfirmInZYIndexed: index built for a higher min_votes");
+  }
+  const int m = static_cast<int>(points->size());
+  if (m < votes || votes < 1) return false;
+  const int* pts = points->data();
+  const int words = x.words;
+  const int lanes = ZyIndex::kClasses * words;  // lane k · words + w: label k, word w
+  // 1. Per θ′ sample and label, the number of the points in hot bins of that label
+  // (bit-sliced counters). A bin holding ≥ votes points needs ≥ votes of one label.
+  const int n_planes = std::bit_width(static_cast<unsigned>(votes));  // votes < 2^n_planes
+  s->planes.resize(static_cast<size_t>(n_planes + 1) * lanes);
+  uint64_t* planes = s->planes.data();
+  AddMasks(n_planes, x.hot.data(), lanes, pts, m, planes);
+
+  if (s->count.size() != static_cast<size_t>(x.n_rho)) s->count.assign(x.n_rho, 0);
+  uint16_t* count = s->count.data();
+  // Per surviving sample of one word, the points whose bin is hot there (a bit per point).
+  const int point_words = (m + 63) / 64;
+  s->row_points.resize(static_cast<size_t>(64) * point_words);
+  uint64_t* row_points = s->row_points.data();
+  int best_row = -1, best_bin = 0, best_count = votes - 1;
+  for (int w = 0; w < words; ++w) {
+    // 2. Samples where some label has ≥ votes points. No other sample can reach votes.
+    uint64_t rows = 0;
+    for (int k = 0; k < ZyIndex::kClasses; ++k) {
+      rows |= AtLeast(planes, n_planes, lanes, k * words + w, votes);
+    }
+    if (!rows) continue;
+    // 3. Transpose: for each surviving sample, its hot points (any label).
+    for (uint64_t left = rows; left; left &= left - 1) {
+      std::fill_n(row_points + std::countr_zero(left) * point_words, point_words, 0);
+    }
+    for (int q = 0; q < m; ++q) {
+      const uint64_t* h = x.Masks(pts[q]);
+      uint64_t hot = 0;
+      for (int k = 0; k < ZyIndex::kClasses; ++k) hot |= h[k * words + w];
+      for (uint64_t b = hot & rows; b; b &= b - 1) {
+        row_points[std::countr_zero(b) * point_words + (q >> 6)] |= uint64_t{1} << (q & 63);
+      }
+    }
+    // 4. Exact counts of the hot bins of each surviving sample (only hot points fall in
+    // them), in increasing θ′ so that the lowest θ′ wins ties as in ConfirmInZY.
+    for (uint64_t left = rows; left; left &= left - 1) {
+      const int r = std::countr_zero(left);
+      const int row = w * 64 + r;
+      const int16_t* bins = &x.bins[static_cast<size_t>(row) * x.n_points];
+      const uint64_t* members = row_points + r * point_words;
+      int row_best = 0, row_bin = 0;
+      for (int k = 0; k < point_words; ++k) {
+        for (uint64_t b = members[k]; b; b &= b - 1) {
+          const int bin = bins[pts[k * 64 + std::countr_zero(b)]];
+          const int c = ++count[bin];
+          if (c > row_best || (c == row_best && bin < row_bin)) {
+            row_best = c;
+            row_bin = bin;
+          }
+        }
+      }
+      for (int k = 0; k < point_words; ++k) {
+        for (uint64_t b = members[k]; b; b &= b - 1) {
+          count[bins[pts[k * 64 + std::countr_zero(b)]]] = 0;
+        }
+      }
+      if (row_best > best_count) {
+        best_count = row_best;
+        best_row = row;
+        best_bin = row_bin;
+      }
+    }
+  }
+  if (best_row < 0) return false;
+  // 5. The points within ±collect_rho_bins of the best bin (all points, hot or not).
+  const int16_t* bins = &x.bins[static_cast<size_t>(best_row) * x.n_points];
+  int kept = 0;
+  for (int q = 0; q < m; ++q) {
+    const int b = bins[pts[q]];
+    if (b != HoughAccumulator::kOutside && std::abs(b - best_bin) <= config.collect_rho_bins) {
+      (*points)[kept++] = pts[q];
+    }
+  }
+  points->resize(kept);
+  *peak = {x.first_theta + best_row, best_bin, best_count};
   return true;
 }
 

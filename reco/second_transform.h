@@ -9,6 +9,7 @@
 #include "reco/hough_binning.h"
 #include "reco/hough_config.h"
 #include "reco/hough_peaks.h"
+#include "reco/zy_index.h"
 
 namespace sdhcal {
 
@@ -17,6 +18,8 @@ struct SecondTransformScratch {
   std::vector<double> z, y;
   std::vector<int> bins;        ///< ρ′ bins of the points at one θ′
   std::vector<uint16_t> count;  ///< one θ′ row of the accumulator (kept zeroed)
+  std::vector<uint64_t> planes;      ///< ConfirmInZYIndexed: bit-sliced counts per θ′
+  std::vector<uint64_t> row_points;  ///< ConfirmInZYIndexed: hot points per θ′ (bitsets)
 };
 
 /// The (z, y) accumulator of the clusters *track (same binning and in-layer veto as the
@@ -28,5 +31,16 @@ struct SecondTransformScratch {
 bool ConfirmInZY(const Clusters& clusters, const HoughBinning& binning_zy,
                  const HoughConfig& config, std::vector<int>* track,
                  SecondTransformScratch* scratch, HoughPeak* peak);
+
+/// ConfirmInZY for the candidates *points (indices into `index`, the event's (z, y) index
+/// built with config.min_votes), giving exactly ConfirmInZY's result on their clusters: the
+/// same bin and votes in *peak and the same kept points (order kept) in *points, or false
+/// with *points unchanged. Faster: only θ′ samples where at least min_votes of the points
+/// lie in hot bins are counted, and only those points (a bin that is not hot holds fewer
+/// than min_votes candidates, so it can neither reach min_votes nor be the maximum).
+/// Throws std::invalid_argument when the index was built for a higher min_votes.
+bool ConfirmInZYIndexed(const ZyIndex& index, const HoughConfig& config,
+                        std::vector<int>* points, SecondTransformScratch* scratch,
+                        HoughPeak* peak);
 
 }  // namespace sdhcal

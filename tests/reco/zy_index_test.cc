@@ -1,0 +1,199 @@
+// The (z, y) index and the indexed second transform: the index against brute-force counts,
+// and ConfirmInZYIndexed against ConfirmInZY (the reference) on simulated showers.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <random>
+#include <vector>
+
+#include "reco/clustering.h"
+#include "reco/hough_accumulator.h"
+#include "reco/hough_peaks.h"
+#include "reco/isolation.h"
+#include "reco/second_transform.h"
+#include "reco/zy_index.h"
+#include "sim/simulator.h"
+
+namespace sdhcal {
+namespace {
+
+// Candidates (isolated clusters) of simulated events.
+struct Sample {
+  Clusters clusters;
+  std::vector<int> candidates;
+  std::vector<double> z, x, y;
+};
+
+std::vector<Sample> SimulatedSamples(const char* particle, double energy_gev, int events) {
+  SimConfig config;
+  config.particle = particle;
+  config.energy_gev = energy_gev;
+  config.seed = 4242;
+  const Geometry g;
+  const Simulator sim(config, g);
+  std::vector<Sample> out(events);
+  SimEvent ev;
+  ClusterScratch scratch;
+  for (int n = 0; n < events; ++n) {
+    sim.Generate(n, &ev);
+    Sample& s = out[n];
+    BuildClusters(ev.event, g, &scratch, &s.clusters);
+    SelectIsolated(s.clusters, IsolationConfig(), &s.candidates);
+    for (const int c : s.candidates) {
+      s.z.push_back(s.clusters[c].z_cm);
+      s.x.push_back(s.clusters[c].x_cm);
+      s.y.push_back(s.clusters[c].y_cm);
+    }
+  }
+  return out;
+}
+
+TEST(ZyIndex, BinsHotFlagsAndLabelsMatchBruteForce) {
+  const Geometry g;
+  const HoughBinning zy(HoughConfig(), g.WidthY(), g.layer_pitch_cm);
+  ZyIndex index;
+  int hot_seen = 0;
+  for (const Sample& s : SimulatedSamples("pi-", 50, 4)) {
+    BuildZyIndex(zy, s.z, s.y, 7, &index);
+    const int n = static_cast<int>(s.z.size());
+    ASSERT_EQ(index.n_points, n);
+    for (int i = zy.first_theta(); i < zy.end_theta(); ++i) {
+      std::map<int, int> count;
+      for (int p = 0; p < n; ++p) {
+        ASSERT_EQ(index.Bin(p, i), zy.RhoBin(i, s.z[p], s.y[p]));
+        ++count[index.Bin(p, i)];
+      }
+      // Label of each hot bin; distinct for the first kClasses hot bins of the row.
+      std::map<int, int> label;
+      std::vector<int> first_labels;
+      for (int p = 0; p < n; ++p) {
+        const bool hot = count[index.Bin(p, i)] >= 7;
+        ASSERT_EQ(index.Hot(p, i), hot) << "theta " << i << " point " << p;
+        if (!hot) continue;
+        ++hot_seen;
+        const int r = i - index.first_theta;
+        int labels = 0, l = -1;
+        for (int k = 0; k < ZyIndex::kClasses; ++k) {
+          if ((index.Masks(p)[k * index.words + r / 64] >> (r % 64)) & 1) {
+            ++labels;
+            l = k;
+          }
+        }
+        ASSERT_EQ(labels, 1);
+        const auto [it, inserted] = label.emplace(index.Bin(p, i), l);
+        EXPECT_EQ(it->second, l);  // one label per bin
+        if (inserted && first_labels.size() < ZyIndex::kClasses) first_labels.push_back(l);
+      }
+      std::sort(first_labels.begin(), first_labels.end());
+      EXPECT_TRUE(std::adjacent_find(first_labels.begin(), first_labels.end()) ==
+                  first_labels.end());
+    }
+  }
+  EXPECT_GT(hot_seen, 100);  // the showers do have hot (z, y) bins
+}
+
+TEST(ZyIndex, PointsOffTheAxisAreNeverHot) {
+  HoughConfig c;
+  c.rho_min_cm = 0;
+  c.rho_max_cm = 10;
+  c.in_layer_veto = false;
+  const HoughBinning b(c, 100, 2.6);
+  std::vector<double> z(10, 50.0), y(10, 50.0);  // ρ ≥ 50 for θ ≤ π/2
+  ZyIndex index;
+  BuildZyIndex(b, z, y, 7, &index);
+  EXPECT_EQ(index.Bin(0, 0), HoughAccumulator::kOutside);
+  EXPECT_FALSE(index.Hot(0, 0));
+  // θ_72 = 129.6°: ρ = 50 (cos θ + sin θ) = 6.7 cm is on the axis, all 10 points together.
+  EXPECT_EQ(index.Bin(0, 72), 6);
+  EXPECT_TRUE(index.Hot(0, 72));
+}
+
+// Checks ConfirmInZYIndexed against ConfirmInZY on one candidate set.
+void ExpectSameAsReference(const Sample& s, const ZyIndex& index, const HoughBinning& zy,
+                           const HoughConfig& config, const std::vector<int>& points,
+                           int* confirmed) {
+  std::vector<int> track;
+  for (const int p : points) track.push_back(s.candidates[p]);
+  SecondTransformScratch a, b;
+  HoughPeak ref_peak, peak;
+  const bool ref = ConfirmInZY(s.clusters, zy, config, &track, &a, &ref_peak);
+  std::vector<int> kept = points;
+  ASSERT_EQ(ConfirmInZYIndexed(index, config, &kept, &b, &peak), ref);
+  std::vector<int> kept_clusters;
+  for (const int p : kept) kept_clusters.push_back(s.candidates[p]);
+  EXPECT_EQ(kept_clusters, track);
+  if (!ref) return;
+  ++*confirmed;
+  EXPECT_EQ(peak.theta_index, ref_peak.theta_index);
+  EXPECT_EQ(peak.rho_bin, ref_peak.rho_bin);
+  EXPECT_EQ(peak.votes, ref_peak.votes);
+}
+
+// The (z, x) peaks' candidate sets and random candidate subsets of pion showers.
+void CheckAgainstReference(const HoughConfig& config, int events, int min_confirmed) {
+  const Geometry g;
+  const HoughBinning zx(config, g.WidthX(), g.layer_pitch_cm);
+  const HoughBinning zy(config, g.WidthY(), g.layer_pitch_cm);
+  std::mt19937_64 rng(7);
+  HoughAccumulator acc;
+  ZyIndex index;
+  std::vector<HoughPeak> peaks;
+  std::vector<int> points;
+  int sets = 0, confirmed = 0;
+  for (const Sample& s : SimulatedSamples("pi-", 40, events)) {
+    FillAccumulator(zx, s.z, s.x, config.min_votes, &acc);
+    FindPeaks(acc, &peaks);
+    BuildZyIndex(zy, s.z, s.y, config.min_votes, &index);
+    for (const HoughPeak& peak : peaks) {
+      CollectPeakPoints(acc, peak, config.collect_rho_bins, nullptr, &points);
+      ExpectSameAsReference(s, index, zy, config, points, &confirmed);
+      ++sets;
+    }
+    const int n = static_cast<int>(s.candidates.size());
+    for (int trial = 0; trial < 30 && n > 0; ++trial) {
+      // A random subset (ascending), from a few points to most of the event.
+      const int keep_per_mille = 50 + static_cast<int>(rng() % 900);
+      points.clear();
+      for (int p = 0; p < n; ++p) {
+        if (static_cast<int>(rng() % 1000) < keep_per_mille) points.push_back(p);
+      }
+      ExpectSameAsReference(s, index, zy, config, points, &confirmed);
+      ++sets;
+    }
+  }
+  EXPECT_GT(sets, 30 * events);
+  EXPECT_GE(confirmed, min_confirmed);  // both outcomes are exercised
+  EXPECT_LT(confirmed, sets);
+}
+
+TEST(ConfirmInZYIndexed, SameAsConfirmInZYWithThePaperBinning) {
+  CheckAgainstReference(HoughConfig(), 12, 50);
+}
+
+TEST(ConfirmInZYIndexed, SameAsConfirmInZYWithOtherVotesAndBinnings) {
+  HoughConfig c;
+  c.min_votes = 5;  // three count planes, the 2-word fast path
+  CheckAgainstReference(c, 4, 20);
+  c.min_votes = 12;  // four planes (generic path)
+  CheckAgainstReference(c, 4, 5);
+  c = HoughConfig();
+  c.n_theta = 60;  // one word of θ′ samples
+  CheckAgainstReference(c, 4, 5);
+  c.n_theta = 300;  // five words
+  c.collect_rho_bins = 2;
+  CheckAgainstReference(c, 4, 5);
+}
+
+TEST(ConfirmInZYIndexed, RejectsAnIndexBuiltForMoreVotes) {
+  ZyIndex index;
+  index.min_votes = 9;
+  std::vector<int> points(10);
+  SecondTransformScratch s;
+  HoughPeak peak;
+  EXPECT_THROW(ConfirmInZYIndexed(index, HoughConfig(), &points, &s, &peak),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sdhcal
