@@ -82,6 +82,9 @@ void Rasterise(const std::string& svg_path, const std::string& png_path) {
 int RunDisplay() {
   RequireFlag("input", FLAGS_input);
   RequireFlag("output", FLAGS_output);
+  if (SplitList(FLAGS_input).size() != 1) {
+    throw std::invalid_argument("--input takes one hit file, got '" + FLAGS_input + "'");
+  }
   std::string format = FLAGS_format;
   if (format.empty()) {
     format = std::filesystem::path(FLAGS_output).extension() == ".png" ? "png" : "svg";
