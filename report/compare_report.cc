@@ -118,8 +118,15 @@ plot::Figure DistributionFigure(const CompareResult& r, Observable o, double e) 
     errors.color = ratio.color = Color(s);
     errors.marker = plot::Marker::kNone;
     ratio.marker = MarkerOf(s);
+    // Error bars and ratio points of the samples side by side within the bin (±15 % of
+    // its width) so that they do not hide each other.
+    const double n_samples = static_cast<double>(r.labels.size());
+    const double shift = n_samples > 1 ? 0.3 * (s / (n_samples - 1) - 0.5) : 0.0;
+    const double ratio_shift =  // among the samples of the ratio panel (all but the first)
+        n_samples > 2 ? 0.3 * ((s - 1.0) / (n_samples - 2) - 0.5) : 0.0;
     for (int b = 0; b < d->hist.bins(); ++b) {
-      const double centre = 0.5 * (series.lo[b] + series.hi[b]);
+      const double mid = 0.5 * (series.lo[b] + series.hi[b]), width = series.hi[b] - series.lo[b];
+      const double centre = mid + shift * width;
       h.counts.push_back(series.fraction[b].value);
       if (series.counts[b] > 0) {
         errors.x.push_back(centre);
@@ -127,7 +134,7 @@ plot::Figure DistributionFigure(const CompareResult& r, Observable o, double e) 
         errors.y_err.push_back(series.fraction[b].error);
       }
       if (std::isfinite(series.ratio[b].value)) {
-        ratio.x.push_back(centre);
+        ratio.x.push_back(mid + ratio_shift * width);
         ratio.y.push_back(series.ratio[b].value);
         ratio.y_err.push_back(series.ratio[b].error);
       }
