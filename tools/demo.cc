@@ -184,6 +184,10 @@ int RunDemo() {
     RunStep("compare", {{"samples", Join(samples)}, {"output_dir", at("compare")}});
   }
 
+  if (Has("display")) {
+    RunStep("display", {{"input", at("runs/pi-_30gev.h5")}, {"output", at("event_display.svg")}});
+  }
+
   // The front page.
   std::string html =
       "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>sdhcal demo</title>"
@@ -203,6 +207,10 @@ int RunDemo() {
   if (Has("compare")) {
     html += "<li><a href=\"compare/index.html\">Track observables: baseline vs "
             "high-multiplicity cascade model</a></li>\n";
+  }
+  if (Has("display")) {
+    html += "<li><a href=\"event_display.svg\">Event display of a 30 GeV pion shower with its "
+            "HT tracks</a></li>\n";
   }
   html += "</ul>\n<p>Inputs and intermediate files: runs/ (hits), features/, tracks/, "
           "constants/.</p>\n</body></html>\n";
