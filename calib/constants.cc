@@ -1,5 +1,6 @@
 #include "calib/constants.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -41,6 +42,7 @@ namespace {
 
 constexpr const char* kFormat = "sdhcal-calibration";
 constexpr int kVersion = 1;
+constexpr size_t kMaxConstantsBytes = 16 << 20;  // a constants file is a few kB
 
 // Locates a failure inside the document: "file: /pointer: reason".
 [[noreturn]] void Fail(const std::string& path, const std::string& pointer,
@@ -136,6 +138,20 @@ CalibrationConstants ConstantsFromJsonText(const std::string& text, const std::s
     const auto colon = reason.find(": ");  // drop nlohmann's "[json.exception...] parse error at ...:"
     if (colon != std::string::npos) reason = reason.substr(colon + 2);
     throw InputError::AtLine(path, line, "invalid JSON: " + reason);
+  } catch (const nlohmann::json::exception& e) {
+    // E.g. out_of_range 406 "number overflow parsing '1e999'": no byte offset is given, so
+    // locate the quoted token in the text.
+    std::string reason = e.what();
+    const auto bracket = reason.find("] ");
+    if (bracket != std::string::npos) reason = reason.substr(bracket + 2);
+    long line = 0;
+    const size_t q0 = reason.find('\''), q1 = reason.rfind('\'');
+    if (q0 != std::string::npos && q1 > q0 + 1) {
+      const size_t at = text.find(reason.substr(q0 + 1, q1 - q0 - 1));
+      if (at != std::string::npos) line = 1 + std::count(text.begin(), text.begin() + at, '\n');
+    }
+    if (line > 0) throw InputError::AtLine(path, line, "invalid JSON: " + reason);
+    throw InputError(path + ": invalid JSON: " + reason);
   }
   CalibrationConstants c;
   if (Text(j, "", "format", path) != kFormat) {
@@ -165,6 +181,7 @@ CalibrationConstants ConstantsFromJsonText(const std::string& text, const std::s
     const Json& p = Field(params, "/parameters", name.c_str(), path);
     c.values.push_back(Number(p, ptr, "value", path));
     c.errors.push_back(Number(p, ptr, "error", path));
+    if (c.errors.back() < 0) Fail(path, ptr + "/error", "must be >= 0");
   }
   const Json& cov = Field(j, "", "covariance", path);
   if (!cov.is_array() || cov.size() != n) {
@@ -176,8 +193,11 @@ CalibrationConstants ConstantsFromJsonText(const std::string& text, const std::s
       Fail(path, ptr, "expected " + std::to_string(n) + " numbers");
     }
     for (size_t col = 0; col < n; ++col) {
-      if (!cov[r][col].is_number()) Fail(path, ptr + "/" + std::to_string(col), "expected a number");
-      c.covariance.push_back(cov[r][col].get<double>());
+      const std::string cell = ptr + "/" + std::to_string(col);
+      if (!cov[r][col].is_number()) Fail(path, cell, "expected a number");
+      const double v = cov[r][col].get<double>();
+      if (!std::isfinite(v)) Fail(path, cell, "must be finite");
+      c.covariance.push_back(v);
     }
   }
   const Json& scaled = Field(j, "", "covariance_scaled_by_chi2_ndf", path);
@@ -209,7 +229,11 @@ CalibrationConstants ConstantsFromJsonText(const std::string& text, const std::s
     if (!energies[e].is_number()) {
       Fail(path, "/energies_gev/" + std::to_string(e), "expected a number");
     }
-    c.energies_gev.push_back(energies[e].get<double>());
+    const double energy = energies[e].get<double>();
+    if (!std::isfinite(energy) || energy < 0) {
+      Fail(path, "/energies_gev/" + std::to_string(e), "must be a finite energy >= 0");
+    }
+    c.energies_gev.push_back(energy);
   }
   const Json& fit = Field(j, "", "fit", path);
   try {
@@ -227,6 +251,14 @@ CalibrationConstants ConstantsFromJsonText(const std::string& text, const std::s
 CalibrationConstants ReadConstantsJson(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open constants file");
+  // The whole file is parsed in memory: refuse anything far larger than a constants file.
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size > static_cast<std::streamoff>(kMaxConstantsBytes)) {
+    throw InputError(path + ": " + std::to_string(size) + " bytes: far larger than a constants "
+                     "file (limit " + std::to_string(kMaxConstantsBytes) + " bytes)");
+  }
+  in.seekg(0, std::ios::beg);
   std::stringstream buffer;
   buffer << in.rdbuf();
   return ConstantsFromJsonText(buffer.str(), path);

@@ -10,8 +10,11 @@ namespace sdhcal {
 size_t RunRecoPipeline(const std::vector<std::string>& inputs, const Geometry& geometry,
                        const RecoConfig& config, const RecoPipelineOptions& options,
                        const RecoPipelineCallbacks& callbacks) {
+  // An event slot that once held a larger event gives its memory back after the batch.
+  constexpr size_t kRetainHits = size_t{1} << 14;
   const int threads = std::max(1, options.threads);
   const size_t batch = std::max<size_t>(1, options.batch_events);
+  const size_t cap = options.max_event_hits;
   std::vector<RecoScratch> scratch(threads);
   std::vector<EventReco> reco(threads);
   std::vector<Event> events(batch);
@@ -21,14 +24,24 @@ size_t RunRecoPipeline(const std::vector<std::string>& inputs, const Geometry& g
     if (callbacks.on_file) callbacks.on_file(*reader);
     bool more = true;
     while (more) {
-      size_t n = 0;
-      while (n < batch && (more = reader->Next(&events[n]))) ++n;
+      size_t n = 0, hits = 0;
+      while (n < batch && hits < options.batch_hits && (more = reader->Next(&events[n]))) {
+        hits += events[n].hits.size();
+        ++n;
+      }
+      const auto skipped = [&](size_t i) { return cap > 0 && events[i].hits.size() > cap; };
       ParallelFor(n, threads, [&](size_t i, int worker) {
+        if (skipped(i)) return;
         ReconstructEvent(events[i], geometry, config, &scratch[worker], &reco[worker]);
         if (callbacks.analyse) callbacks.analyse(i, events[i], reco[worker]);
       });
       for (size_t i = 0; i < n; ++i) {
-        if (callbacks.commit) callbacks.commit(i, events[i]);
+        if (skipped(i)) {
+          if (callbacks.skip) callbacks.skip(events[i], SkipReason::kTooManyHits);
+        } else if (callbacks.commit) {
+          callbacks.commit(i, events[i]);
+        }
+        if (events[i].hits.capacity() > kRetainHits) std::vector<Hit>().swap(events[i].hits);
       }
       total += n;
     }

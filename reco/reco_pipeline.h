@@ -17,8 +17,17 @@ namespace sdhcal {
 struct RecoPipelineOptions {
   int threads = 1;               ///< worker threads (≥ 1)
   size_t batch_events = 2048;    ///< events read, then reconstructed, per batch (memory bound)
+  /// A batch also ends once it holds this many hits (at least one event per batch), so
+  /// memory stays bounded when events are large.
+  size_t batch_hits = size_t{1} << 21;
+  /// Events with more hits than this are not reconstructed but handed to `skip`
+  /// (0 = no cap).
+  size_t max_event_hits = 0;
   HitReaderOptions reader;
 };
+
+/// Why an event was not reconstructed.
+enum class SkipReason { kTooManyHits };
 
 /// Callbacks of RunRecoPipeline. `analyse` runs on worker threads and must only write the
 /// caller's storage for `slot` (0 … batch_events − 1); `commit` then runs on the calling
@@ -27,11 +36,13 @@ struct RecoPipelineCallbacks {
   std::function<void(const HitReader& reader)> on_file;  ///< each file, after opening
   std::function<void(size_t slot, const Event& event, const EventReco& reco)> analyse;
   std::function<void(size_t slot, const Event& event)> commit;
+  /// Instead of analyse + commit for a skipped event, on the calling thread in file order.
+  std::function<void(const Event& event, SkipReason reason)> skip;
 };
 
 /// Reads each file of `inputs` in turn (by extension) and reconstructs every event.
-/// Memory holds one batch of events. Returns the number of events. Exceptions from the
-/// readers (InputError) or callbacks propagate.
+/// Memory holds one batch of events. Returns the number of events read (committed plus
+/// skipped). Exceptions from the readers (InputError) or callbacks propagate.
 size_t RunRecoPipeline(const std::vector<std::string>& inputs, const Geometry& geometry,
                        const RecoConfig& config, const RecoPipelineOptions& options,
                        const RecoPipelineCallbacks& callbacks);

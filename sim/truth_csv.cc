@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,6 +9,7 @@
 #include "reco/event.h"
 #include "reco/io/atomic_file.h"
 #include "reco/io/input_error.h"
+#include "reco/io/line_reader.h"
 
 namespace sdhcal {
 
@@ -82,15 +82,16 @@ void TruthWriter::Close() {
 }
 
 void ReadTruth(const std::string& path, const std::function<void(const TruthSegment&)>& fn) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open truth file");
-  std::string line;
+  LineReader in(path, "truth file");
+  std::string_view line;
   long line_no = 0;
-  bool have_header = false;
+  bool have_header = false, have_previous = false;
+  int64_t previous_run = 0;
+  uint64_t previous_event = 0;
+  int32_t previous_segment = 0;
   std::vector<std::string_view> fields;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+  while (in.Next(&line)) {
+    line_no = in.line();
     if (line.empty() || line[0] == '#') continue;
     if (!have_header) {
       if (line != kTruthCsvHeader) {
@@ -105,8 +106,8 @@ void ReadTruth(const std::string& path, const std::function<void(const TruthSegm
     while (true) {
       const size_t comma = line.find(',', start);
       fields.emplace_back(line.data() + start,
-                          (comma == std::string::npos ? line.size() : comma) - start);
-      if (comma == std::string::npos) break;
+                          (comma == std::string_view::npos ? line.size() : comma) - start);
+      if (comma == std::string_view::npos) break;
       start = comma + 1;
     }
     if (fields.size() != 13) {
@@ -134,9 +135,37 @@ void ReadTruth(const std::string& path, const std::function<void(const TruthSegm
     }
     if (!ParseNumber(fields[11], &s.first_layer) || s.first_layer < -1) throw bad(11);
     if (!ParseNumber(fields[12], &s.last_layer) || s.last_layer < s.first_layer) throw bad(12);
+    if (s.energy_gev < 0) throw bad(4);
+    // Rows come as the simulation writes them: events in increasing order, the segments of
+    // one event contiguous and numbered 0, 1, 2, ... (a repeated row is a duplicate).
+    if (have_previous && s.run == previous_run && s.event == previous_event) {
+      if (s.segment != previous_segment + 1) {
+        throw InputError::AtLine(path, line_no,
+                                 "segment " + std::to_string(s.segment) + " of event " +
+                                     std::to_string(s.event) + " after segment " +
+                                     std::to_string(previous_segment) +
+                                     (s.segment <= previous_segment ? " (duplicate row?)" : "") +
+                                     ": segments must be numbered 0, 1, 2, ...");
+      }
+    } else {
+      if (have_previous && s.run == previous_run && s.event < previous_event) {
+        throw InputError::AtLine(path, line_no,
+                                 "event " + std::to_string(s.event) + " after event " +
+                                     std::to_string(previous_event) +
+                                     ": events must increase and be contiguous");
+      }
+      if (s.segment != 0) {
+        throw InputError::AtLine(path, line_no,
+                                 "event " + std::to_string(s.event) + " starts with segment " +
+                                     std::to_string(s.segment) + ", expected 0");
+      }
+    }
+    have_previous = true;
+    previous_run = s.run;
+    previous_event = s.event;
+    previous_segment = s.segment;
     fn(s);
   }
-  if (in.bad()) throw InputError(path + ": read error");
   if (!have_header) throw InputError::AtLine(path, line_no + 1, "missing truth header");
 }
 

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <fstream>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -60,6 +62,80 @@ std::string FlagName(const std::string& arg) {
   return name;
 }
 
+bool IsKnownFlag(const Command& command, const std::string& flag) {
+  return std::find(command.flags.begin(), command.flags.end(), flag) != command.flags.end() ||
+         std::find(kUniversalFlags.begin(), kUniversalFlags.end(), flag) !=
+             kUniversalFlags.end();
+}
+
+constexpr int kMaxFlagfileDepth = 8;
+constexpr std::streamoff kMaxFlagfileBytes = 1 << 20;
+
+// Checks a --flagfile before gflags reads it, so that every problem is reported as
+// "FILE:LINE: reason": a missing file, a line that is not --name[=value], a flag that the
+// command does not take, a bad value, or a flagfile that includes itself. (gflags would
+// take a line without a leading '-' as a program-name filter and silently ignore the
+// flags after it, and recurse forever on a self-inclusion.)
+void CheckFlagfile(const Command& command, const std::string& path,
+                   std::vector<std::string>* open_files) {
+  if (std::find(open_files->begin(), open_files->end(), path) != open_files->end() ||
+      static_cast<int>(open_files->size()) >= kMaxFlagfileDepth) {
+    throw std::invalid_argument(open_files->back() + ": --flagfile=" + path +
+                                " includes itself (or nests deeper than " +
+                                std::to_string(kMaxFlagfileDepth) + ")");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(path + ": cannot open flagfile");
+  in.seekg(0, std::ios::end);
+  if (in.tellg() > kMaxFlagfileBytes) {
+    throw std::invalid_argument(path + ": flagfile larger than " +
+                                std::to_string(kMaxFlagfileBytes) + " bytes");
+  }
+  in.seekg(0, std::ios::beg);
+  open_files->push_back(path);
+  std::string line;
+  long line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const auto where = [&] { return path + ":" + std::to_string(line_no) + ": "; };
+    const size_t b = line.find_first_not_of(" \t\r");
+    if (b == std::string::npos || line[b] == '#') continue;
+    line = line.substr(b, line.find_last_not_of(" \t\r") + 1 - b);
+    const std::string flag = FlagName(line);
+    if (flag.empty() || flag.find_first_of(" \t") != std::string::npos) {
+      throw std::invalid_argument(where() + "expected --name=value, got '" + line + "'");
+    }
+    if (!IsKnownFlag(command, flag)) {
+      throw std::invalid_argument(where() + "unknown flag --" + flag + " for 'sdhcal " +
+                                  command.name + "'");
+    }
+    const size_t eq = line.find('=');
+    if (flag == "flagfile") {
+      if (eq == std::string::npos) throw std::invalid_argument(where() + "--flagfile needs =FILE");
+      CheckFlagfile(command, line.substr(eq + 1), open_files);
+      continue;
+    }
+    gflags::CommandLineFlagInfo info;
+    gflags::GetCommandLineFlagInfo(flag.c_str(), &info);
+    std::string value;
+    if (eq != std::string::npos) {
+      value = line.substr(eq + 1);
+    } else if (info.type == "bool") {
+      const size_t start = line.size() > 1 && line[1] == '-' ? 2 : 1;
+      value = line.substr(start) == flag ? "true" : "false";  // --name or --noname
+    } else {
+      throw std::invalid_argument(where() + "--" + flag + " needs a value (--" + flag +
+                                  "=...)");
+    }
+    // Sets the value now only to validate it; gflags sets it again, in order, below.
+    if (gflags::SetCommandLineOption(flag.c_str(), value.c_str()).empty()) {
+      throw std::invalid_argument(where() + "bad value '" + value + "' for --" + flag + " (" +
+                                  info.type + ")");
+    }
+  }
+  open_files->pop_back();
+}
+
 int Main(int argc, char** argv) {
   if (argc < 2) {
     PrintCommandList(stderr);
@@ -96,13 +172,22 @@ int Main(int argc, char** argv) {
                    name.c_str(), arg.c_str());
       return 2;
     }
-    const bool known = std::find(command->flags.begin(), command->flags.end(), flag) !=
-                           command->flags.end() ||
-                       std::find(kUniversalFlags.begin(), kUniversalFlags.end(), flag) !=
-                           kUniversalFlags.end();
-    if (!known) {
+    if (!IsKnownFlag(*command, flag)) {
       std::fprintf(stderr, "sdhcal %s: unknown flag --%s (run 'sdhcal help %s')\n",
                    name.c_str(), flag.c_str(), name.c_str());
+      return 2;
+    }
+  }
+  for (int a = 2; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (FlagName(arg) != "flagfile") continue;
+    const size_t eq = arg.find('=');
+    try {
+      if (eq == std::string::npos) throw std::invalid_argument("--flagfile needs =FILE");
+      std::vector<std::string> open_files;
+      CheckFlagfile(*command, arg.substr(eq + 1), &open_files);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sdhcal %s: error: %s\n", name.c_str(), e.what());
       return 2;
     }
   }

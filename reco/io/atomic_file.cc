@@ -1,6 +1,7 @@
 #include "reco/io/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -54,9 +55,20 @@ void CleanupOnSignal(int sig) {
 
 std::string Reason() { return std::strerror(errno); }
 
+// True when `path` exists and is not a regular file (a device such as /dev/full or
+// /dev/stdout, a FIFO): renaming a temporary file onto it would replace the device node.
+bool IsSpecialFile(const std::string& path) {
+  struct stat st {};
+  return stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
+}
+
 }  // namespace
 
 std::string MakeTempPath(const std::string& final_path) {
+  if (IsSpecialFile(final_path)) {
+    throw OutputError(final_path + ": not a regular file (this output cannot be streamed to a "
+                      "device or pipe)");
+  }
   std::string path = final_path + ".tmp." + std::to_string(getpid()) + "." +
                      std::to_string(g_counter.fetch_add(1));
   Register(path);
@@ -78,6 +90,12 @@ void DiscardTempPath(const std::string& temp_path) {
 }
 
 AtomicFile::AtomicFile(std::string final_path) : final_path_(std::move(final_path)) {
+  if (IsSpecialFile(final_path_)) {  // a device or pipe: written directly
+    file_ = std::fopen(final_path_.c_str(), "wb");
+    if (!file_) throw OutputError(final_path_ + ": cannot open output: " + Reason());
+    std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
+    return;
+  }
   temp_path_ = MakeTempPath(final_path_);
   file_ = std::fopen(temp_path_.c_str(), "wb");
   if (!file_) {
@@ -90,7 +108,7 @@ AtomicFile::AtomicFile(std::string final_path) : final_path_(std::move(final_pat
 
 AtomicFile::~AtomicFile() {
   if (file_) std::fclose(file_);
-  if (!committed_) DiscardTempPath(temp_path_);
+  if (!committed_ && !temp_path_.empty()) DiscardTempPath(temp_path_);
 }
 
 void AtomicFile::Write(std::string_view bytes) {
@@ -113,7 +131,7 @@ void AtomicFile::Commit() {
   }
   file_ = nullptr;
   if (!ok) throw OutputError(final_path_ + ": write failed: " + reason);
-  CommitTempPath(temp_path_, final_path_);
+  if (!temp_path_.empty()) CommitTempPath(temp_path_, final_path_);
   committed_ = true;
 }
 

@@ -11,7 +11,9 @@ namespace sdhcal {
 /// A temporary file "<final>.tmp.<pid>.<n>" in the final file's folder. Commit() flushes,
 /// fsyncs and renames it onto the final path; the destructor deletes it if not committed.
 /// Temporary paths are also registered so that a SIGINT/SIGTERM handler
-/// (InstallCleanupSignalHandlers) can remove them.
+/// (InstallCleanupSignalHandlers) can remove them. A final path that already exists and is
+/// not a regular file (/dev/stdout, /dev/full, a FIFO) is written directly instead: there
+/// is nothing to rename, and renaming would replace the device node.
 class AtomicFile {
  public:
   /// Opens the temporary file for writing. Throws OutputError if it cannot be created.
@@ -38,6 +40,7 @@ class AtomicFile {
 };
 
 /// Returns a fresh temporary path next to `final_path` and registers it for signal cleanup.
+/// Throws OutputError when `final_path` exists and is not a regular file.
 /// For writers that create the file through another library (HDF5). Pair with
 /// CommitTempPath / DiscardTempPath.
 std::string MakeTempPath(const std::string& final_path);

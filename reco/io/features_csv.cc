@@ -4,7 +4,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
@@ -12,6 +11,7 @@
 #include "reco/event.h"
 #include "reco/io/atomic_file.h"
 #include "reco/io/input_error.h"
+#include "reco/io/line_reader.h"
 
 namespace sdhcal {
 namespace {
@@ -243,17 +243,14 @@ void FeaturesWriter::Close() {
 
 std::vector<std::string> ReadFeatures(const std::string& path,
                                       const std::function<void(const EventFeatures&)>& fn) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open features file");
-  std::string line;
-  long line_no = 0;
+  LineReader in(path, "features file");
+  std::string_view line;
   std::vector<std::string> header;
   std::vector<std::string_view> fields;
   bool blank_seen = false;
   long blank_line = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+  while (in.Next(&line)) {
+    const long line_no = in.line();
     if (line.empty()) {
       if (!blank_seen) blank_line = line_no;
       blank_seen = true;
@@ -274,7 +271,6 @@ std::vector<std::string> ReadFeatures(const std::string& path,
     RowParser parser(path, line_no, header, fields);
     fn(ParseRow(parser, header.size() - FeatureColumns().size()));
   }
-  if (in.bad()) throw InputError(path + ": read error");
   if (header.empty()) throw InputError(path + ": no header line (empty features file)");
   return std::vector<std::string>(header.begin() + FeatureColumns().size(), header.end());
 }

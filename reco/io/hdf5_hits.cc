@@ -237,6 +237,14 @@ class Hdf5HitReader final : public HitReader {
                 (b < a ? " decreases (offsets must not decrease)"
                        : " exceeds the hit count " + std::to_string(n_hits_)));
       }
+      // More hits than pads must repeat a pad: refuse before reading (bounded memory).
+      if (b - a > static_cast<uint64_t>(geometry_.NumPads())) {
+        throw InputError::At(
+            path_, "dataset /events/first_hit entry " + std::to_string(next_event_ + take + 1),
+            "event " + std::to_string(next_event_ + take) + " has " + std::to_string(b - a) +
+                " hits, more than the " + std::to_string(geometry_.NumPads()) +
+                " pads of the detector");
+      }
       if (take > 0 && b - batch_offsets_[0] > kHdf5BatchHits) break;
       ++take;
     }
@@ -285,6 +293,15 @@ class Hdf5HitReader final : public HitReader {
     auto* self = static_cast<Hdf5HitReader*>(data);
     Handle attr(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose);
     Handle type(H5Aget_type(attr.get()), H5Tclose);
+    // Every value below is read into room for one element: an array attribute would
+    // overflow it. Stop the iteration and report it (no exception through HDF5's C frames).
+    Handle attr_space(H5Aget_space(attr.get()), H5Sclose);
+    const hssize_t points = H5Sget_simple_extent_npoints(attr_space.get());
+    if (points != 1) {
+      self->bad_attribute_ = name;
+      self->bad_attribute_reason_ = "has " + std::to_string(points) + " values, expected one";
+      return 1;
+    }
     std::string value;
     if (H5Tget_class(type.get()) == H5T_STRING) {
       if (H5Tis_variable_str(type.get()) > 0) {
@@ -331,6 +348,9 @@ class Hdf5HitReader final : public HitReader {
       metadata_ = RunMetadata();
       H5Aiterate2(file_.get(), H5_INDEX_NAME, H5_ITER_INC, &idx, CollectAttribute, this);
     }
+    if (!bad_attribute_.empty()) {
+      throw InputError::At(path_, "attribute /" + bad_attribute_, bad_attribute_reason_);
+    }
     if (format_ != "sdhcal-hits") {
       throw InputError::At(path_, "attribute /format",
                            format_.empty() ? "missing (not an sdhcal-hits file)"
@@ -352,6 +372,7 @@ class Hdf5HitReader final : public HitReader {
   Handle file_;
   RunMetadata metadata_;
   std::string format_, version_;
+  std::string bad_attribute_, bad_attribute_reason_;  // an attribute we cannot read
   int64_t run_ = 0;
   std::array<Column1D, 4> hits_;
   Column1D segment_, events_, first_hit_;

@@ -62,11 +62,13 @@ CellIdEncoding CellIdEncoding::Parse(std::string_view text) {
     f.offset = parts.size() == 3 ? ParseInt(parts[1], item) : next_offset;
     const int signed_width = ParseInt(parts.back(), item);
     f.is_signed = signed_width < 0;
-    f.width = signed_width < 0 ? -signed_width : signed_width;
-    if (f.width == 0 || f.offset < 0 || f.offset + f.width > 64) {
+    // Range-check before any arithmetic (no int overflow on e.g. "I:2147483647:-2147483648").
+    const bool sane = f.offset >= 0 && f.offset <= 64 && signed_width >= -64 && signed_width <= 64;
+    f.width = !sane ? 0 : signed_width < 0 ? -signed_width : signed_width;
+    if (!sane || f.width == 0 || f.offset + f.width > 64) {
       throw std::invalid_argument("CellIDEncoding field '" + std::string(item) +
                                   "': bits " + std::to_string(f.offset) + " … " +
-                                  std::to_string(f.offset + f.width - 1) +
+                                  std::to_string(int64_t{f.offset} + f.width - 1) +
                                   " are not within 0 … 63 (or the width is 0)");
     }
     const uint64_t bits = Mask(f.width) << f.offset;

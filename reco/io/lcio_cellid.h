@@ -59,9 +59,14 @@ class PadDecoder {
   explicit PadDecoder(const CellIdEncoding& encoding);
   /// 0-based (i, j, k); may be out of any geometry (the caller validates).
   void Decode(uint64_t cell_id, int64_t* i, int64_t* j, int64_t* k) const {
-    *i = CellIdEncoding::Get(cell_id, fields_[0]) + bias_[0];
-    *j = CellIdEncoding::Get(cell_id, fields_[1]) + bias_[1];
-    *k = CellIdEncoding::Get(cell_id, fields_[2]) + bias_[2];
+    // Wrapping addition: a 64-bit field holding INT64_MIN must not overflow (the result is
+    // outside any geometry either way).
+    const auto add = [](int64_t v, int64_t bias) {
+      return static_cast<int64_t>(static_cast<uint64_t>(v) + static_cast<uint64_t>(bias));
+    };
+    *i = add(CellIdEncoding::Get(cell_id, fields_[0]), bias_[0]);
+    *j = add(CellIdEncoding::Get(cell_id, fields_[1]), bias_[1]);
+    *k = add(CellIdEncoding::Get(cell_id, fields_[2]), bias_[2]);
   }
   /// Inverse of Decode (other fields 0). Throws std::out_of_range if a value does not fit.
   uint64_t Encode(int64_t i, int64_t j, int64_t k) const;

@@ -13,6 +13,7 @@ namespace {
 
 constexpr size_t Padded(size_t n) { return (n + 3) & ~size_t{3}; }
 constexpr uint32_t kFixedHeaderBytes = 24;  // six u32 before the record name
+constexpr uint64_t kMaxInflateRatio = 1100;  // deflate's limit is 1032:1
 
 uint32_t LoadU32(const uint8_t* p) {
   return uint32_t{p[0]} << 24 | uint32_t{p[1]} << 16 | uint32_t{p[2]} << 8 | p[3];
@@ -178,6 +179,13 @@ bool SioReader::ReadHeader(SioRecord* record) {
   if (!record->compressed() && uncompressed_length_ != data_length_) {
     Fail(*record, "uncompressed record with data length " + std::to_string(data_length_) +
                       " but uncompressed length " + std::to_string(uncompressed_length_));
+  }
+  // Deflate expands at most ~1032:1, so a larger claim is corrupt; checking it here keeps a
+  // small corrupt file from allocating up to kMaxRecordBytes.
+  if (record->compressed() &&
+      uncompressed_length_ > uint64_t{data_length_} * kMaxInflateRatio + 1024) {
+    Fail(*record, "uncompressed length " + std::to_string(uncompressed_length_) +
+                      " cannot come from " + std::to_string(data_length_) + " zlib bytes");
   }
   // The next record starts after the padded data (the last padding may be missing at EOF).
   const uint64_t end = offset_ + header_length + Padded(data_length_);

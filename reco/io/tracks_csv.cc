@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <string_view>
 #include <system_error>
@@ -10,6 +9,7 @@
 #include "reco/event.h"
 #include "reco/io/atomic_file.h"
 #include "reco/io/input_error.h"
+#include "reco/io/line_reader.h"
 
 namespace sdhcal {
 namespace {
@@ -119,24 +119,22 @@ void TracksWriter::Close() {
 }
 
 void ReadTracks(const std::string& path, const std::function<void(const TrackRecord&)>& fn) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
+  LineReader in(path, "tracks file");
   const auto& cols = TrackColumns();
-  std::string line;
+  std::string_view line;
   long line_no = 0;
   bool header_seen = false;
   std::vector<std::string_view> f;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+  while (in.Next(&line)) {
+    line_no = in.line();
     if (line.empty() || line[0] == '#') continue;
     f.clear();
     size_t start = 0;
     while (true) {
       const size_t comma = line.find(',', start);
       f.emplace_back(line.data() + start,
-                     (comma == std::string::npos ? line.size() : comma) - start);
-      if (comma == std::string::npos) break;
+                     (comma == std::string_view::npos ? line.size() : comma) - start);
+      if (comma == std::string_view::npos) break;
       start = comma + 1;
     }
     if (!header_seen) {
@@ -156,10 +154,28 @@ void ReadTracks(const std::string& path, const std::function<void(const TrackRec
     r.run = Parse<int64_t>(path, line_no, f[0], cols[0]);
     r.event = Parse<uint64_t>(path, line_no, f[1], cols[1]);
     int* ints[] = {&r.track, &r.nclusters, &r.nhits, &r.first_layer, &r.last_layer};
-    for (int c = 0; c < 5; ++c) *ints[c] = Parse<int>(path, line_no, f[2 + c], cols[2 + c]);
+    for (int c = 0; c < 5; ++c) {
+      *ints[c] = Parse<int>(path, line_no, f[2 + c], cols[2 + c]);
+      if (*ints[c] < 0) {
+        throw InputError::AtLine(path, line_no, "column '" + cols[2 + c] + "': " +
+                                                    std::to_string(*ints[c]) + " is negative");
+      }
+    }
+    if (r.first_layer > r.last_layer) {
+      throw InputError::AtLine(path, line_no, "first_layer " + std::to_string(r.first_layer) +
+                                                  " is after last_layer " +
+                                                  std::to_string(r.last_layer));
+    }
     double* reals[] = {&r.theta,     &r.rho,       &r.theta_p,   &r.rho_p,    &r.length_cm,
                        &r.length_lambda, &r.angle_deg, &r.chi2ndf_x, &r.chi2ndf_y};
-    for (int c = 0; c < 9; ++c) *reals[c] = Parse<double>(path, line_no, f[7 + c], cols[7 + c]);
+    for (int c = 0; c < 9; ++c) {
+      *reals[c] = Parse<double>(path, line_no, f[7 + c], cols[7 + c]);
+      // NaN is never written; infinity only as chi2/ndf with ndf <= 0.
+      if (std::isnan(*reals[c]) || (std::isinf(*reals[c]) && c < 7)) {
+        throw InputError::AtLine(path, line_no, "column '" + cols[7 + c] + "': '" +
+                                                    std::string(f[7 + c]) + "' is not finite");
+      }
+    }
     const int q = Parse<int>(path, line_no, f[16], cols[16]);
     if (q != 0 && q != 1) throw InputError::AtLine(path, line_no, "column 'quality': must be 0 or 1");
     r.quality = q == 1;

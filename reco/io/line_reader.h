@@ -1,0 +1,42 @@
+// Bounded line reader for the text formats (features, tracks, truth CSV): a line longer than
+// the limit, a read error or a last line cut before its newline (a truncated transfer) is an
+// InputError naming the file and the 1-based line, so memory stays bounded and a cut-off
+// number is never read as a shorter one.
+#pragma once
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <string_view>
+
+namespace sdhcal {
+
+/// Longest accepted line of the features, tracks and truth CSVs, in bytes.
+inline constexpr size_t kMaxTextLineBytes = 1 << 20;
+
+class LineReader {
+ public:
+  /// Opens `path`; throws InputError "path: cannot open `what`: reason" on failure.
+  LineReader(const std::string& path, const char* what, size_t max_line_bytes = kMaxTextLineBytes);
+  ~LineReader();
+  LineReader(const LineReader&) = delete;
+  LineReader& operator=(const LineReader&) = delete;
+
+  /// The next line without its "\n" or "\r\n"; valid until the next call. Returns false at
+  /// the end of the file. Throws InputError for an over-long line, a last line without a
+  /// newline, or a read error.
+  bool Next(std::string_view* line);
+  /// 1-based number of the line returned last (0 before the first).
+  long line() const { return line_; }
+
+ private:
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  size_t max_;
+  std::unique_ptr<char[]> buffer_;
+  size_t capacity_, pos_ = 0, end_ = 0;
+  bool eof_ = false;
+  long line_ = 0;
+};
+
+}  // namespace sdhcal
