@@ -5,6 +5,11 @@
 
 namespace sdhcal {
 
+// Compiled twice on x86-64 with GCC (AVX2 and baseline), chosen at load time. Only
+// multiplies, adds and truncations (no FMA), so both versions give the same bits.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 int RhoBinsAtTheta(const HoughBinning& binning, int i, std::span<const double> z,
                    std::span<const double> u, int16_t* out) {
   const double c = binning.cos_theta()[i], s = binning.sin_theta()[i];

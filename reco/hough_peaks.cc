@@ -1,7 +1,6 @@
 #include "reco/hough_peaks.h"
 
 #include <algorithm>
-#include <bit>
 #include <cstdlib>
 
 #if defined(__SSE2__)
@@ -60,27 +59,36 @@ void CollectPeakPoints(const HoughAccumulator& acc, const HoughPeak& peak, int c
   if (lo > hi) return;
   const int16_t* bins = acc.PointBinRow(peak.theta_index);
   const int n = acc.n_points;
-  auto take = [&](int p) {
-    if (!skip || !skip[p]) points->push_back(p);
-  };
-  int p = 0;
+  // Written branch-free: every point is stored at out[kept] and kept advances when it is
+  // taken (the data-dependent branches of a plain loop mispredict).
+  points->resize(n + 8);
+  int* out = points->data();
+  int kept = 0, p = 0;
 #if defined(__SSE2__)
-  // Eight bins per compare; the few matching lanes are then taken in order.
+  // Eight bins per compare.
   const __m128i below = _mm_set1_epi16(static_cast<int16_t>(lo - 1));
   const __m128i above = _mm_set1_epi16(static_cast<int16_t>(hi + 1));
+  const __m128i zero = _mm_setzero_si128();
   for (; p + 8 <= n; p += 8) {
     const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bins + p));
     const __m128i in = _mm_and_si128(_mm_cmpgt_epi16(b, below), _mm_cmplt_epi16(b, above));
-    unsigned mask = static_cast<unsigned>(_mm_movemask_epi8(in)) & 0x5555u;
-    while (mask) {
-      take(p + (std::countr_zero(mask) >> 1));
-      mask &= mask - 1;
+    unsigned mask = static_cast<unsigned>(_mm_movemask_epi8(_mm_packs_epi16(in, zero)));
+    if (skip) {
+      const __m128i s = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(skip + p));
+      mask &= static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(s, zero)));
+    }
+    if (!mask) continue;
+    for (int lane = 0; lane < 8; ++lane) {
+      out[kept] = p + lane;
+      kept += (mask >> lane) & 1;
     }
   }
 #endif
   for (; p < n; ++p) {
-    if (bins[p] >= lo && bins[p] <= hi) take(p);
+    out[kept] = p;
+    kept += bins[p] >= lo && bins[p] <= hi && !(skip && skip[p]);
   }
+  points->resize(kept);
 }
 
 }  // namespace sdhcal

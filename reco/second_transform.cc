@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <bit>
 #include <cstdlib>
-#include <cstring>
 #include <stdexcept>
 
+#include "reco/bit_counters.h"
 #include "reco/hough_accumulator.h"
 
 namespace sdhcal {
@@ -65,81 +65,6 @@ bool ConfirmInZY(const Clusters& clusters, const HoughBinning& binning_zy,
   return true;
 }
 
-namespace {
-
-// Adds the `lanes` mask words of each point (hot + pts[q] · lanes) to bit-sliced binary
-// counters: planes[j · lanes + l] holds bit j of the count of every θ′ sample of lane l;
-// planes[n_planes · lanes + l] is set where a count overflowed n_planes bits.
-// Two 64-bit lanes per operation (GCC/Clang vector extension; SSE2 on x86-64).
-typedef uint64_t Lanes2 __attribute__((vector_size(16)));
-
-// kLanes (even) lanes, two vectors of two lanes at a time so the counters stay in registers.
-template <int kPlanes, int kLanes>
-void AddMasksFixed(const uint64_t* hot, const int* pts, int m, uint64_t* planes) {
-  static_assert(kLanes % 4 == 0);
-  for (int l0 = 0; l0 < kLanes; l0 += 4) {
-    Lanes2 p[kPlanes + 1][2] = {};
-    for (int q = 0; q < m; ++q) {
-      const uint64_t* h = hot + static_cast<size_t>(pts[q]) * kLanes + l0;
-      for (int v = 0; v < 2; ++v) {
-        Lanes2 carry;
-        std::memcpy(&carry, h + 2 * v, sizeof carry);
-        for (int j = 0; j < kPlanes; ++j) {
-          const Lanes2 next = p[j][v] & carry;
-          p[j][v] ^= carry;
-          carry = next;
-        }
-        p[kPlanes][v] |= carry;
-      }
-    }
-    for (int j = 0; j <= kPlanes; ++j) {
-      std::memcpy(planes + j * kLanes + l0, &p[j][0], sizeof(Lanes2));
-      std::memcpy(planes + j * kLanes + l0 + 2, &p[j][1], sizeof(Lanes2));
-    }
-  }
-}
-
-void AddMasks(int n_planes, const uint64_t* hot, int lanes, const int* pts, int m,
-              uint64_t* planes) {
-  constexpr int kTwoWords = 2 * ZyIndex::kClasses;  // 65 … 128 θ′ samples (paper: 91)
-  if (n_planes == 3 && lanes == kTwoWords) {        // min_votes 4 … 7 (paper: 7)
-    return AddMasksFixed<3, kTwoWords>(hot, pts, m, planes);
-  }
-  if (n_planes == 3 && lanes == ZyIndex::kClasses) {
-    return AddMasksFixed<3, ZyIndex::kClasses>(hot, pts, m, planes);
-  }
-  std::fill_n(planes, static_cast<size_t>(n_planes + 1) * lanes, 0);
-  for (int q = 0; q < m; ++q) {
-    const uint64_t* h = hot + static_cast<size_t>(pts[q]) * lanes;
-    for (int l = 0; l < lanes; ++l) {
-      uint64_t carry = h[l];
-      for (int j = 0; j < n_planes && carry; ++j) {
-        const uint64_t next = planes[j * lanes + l] & carry;
-        planes[j * lanes + l] ^= carry;
-        carry = next;
-      }
-      planes[n_planes * lanes + l] |= carry;
-    }
-  }
-}
-
-// Bits of lane l whose bit-sliced count is ≥ votes: overflowed, or ≥ votes in the planes
-// (bitwise comparison from the most significant plane down).
-uint64_t AtLeast(const uint64_t* planes, int n_planes, int lanes, int l, int votes) {
-  uint64_t greater = 0, equal = ~uint64_t{0};
-  for (int j = n_planes - 1; j >= 0; --j) {
-    const uint64_t plane = planes[j * lanes + l];
-    if ((votes >> j) & 1) {
-      equal &= plane;
-    } else {
-      greater |= equal & plane;
-    }
-  }
-  return planes[n_planes * lanes + l] | greater | equal;
-}
-
-}  // namespace
-
 bool ConfirmInZYIndexed(const ZyIndex& x, const HoughConfig& config, std::vector<int>* points,
                         SecondTransformScratch* s, HoughPeak* peak) {
   const int votes = config.min_votes;
@@ -151,13 +76,10 @@ bool ConfirmInZYIndexed(const ZyIndex& x, const HoughConfig& config, std::vector
   const int* pts = points->data();
   const int words = x.words;
   const int lanes = ZyIndex::kClasses * words;  // lane k · words + w: label k, word w
-  // 1. Per θ′ sample and label, the number of the points in hot bins of that label
-  // (bit-sliced counters). A bin holding ≥ votes points needs ≥ votes of one label.
-  const int n_planes = std::bit_width(static_cast<unsigned>(votes));  // votes < 2^n_planes
-  s->planes.resize(static_cast<size_t>(n_planes + 1) * lanes);
-  uint64_t* planes = s->planes.data();
-  AddMasks(n_planes, x.hot.data(), lanes, pts, m, planes);
-
+  // 1. Per θ′ sample and label, whether at least `votes` of the points lie in hot bins of
+  // that label (a bin holding ≥ votes points needs ≥ votes of one label).
+  s->at_least.resize(lanes);
+  CountAtLeast(x.hot.data(), lanes, pts, m, votes, &s->planes, s->at_least.data());
   if (s->count.size() != static_cast<size_t>(x.n_rho)) s->count.assign(x.n_rho, 0);
   uint16_t* count = s->count.data();
   // Per surviving sample of one word, the points whose bin is hot there (a bit per point).
@@ -168,9 +90,7 @@ bool ConfirmInZYIndexed(const ZyIndex& x, const HoughConfig& config, std::vector
   for (int w = 0; w < words; ++w) {
     // 2. Samples where some label has ≥ votes points. No other sample can reach votes.
     uint64_t rows = 0;
-    for (int k = 0; k < ZyIndex::kClasses; ++k) {
-      rows |= AtLeast(planes, n_planes, lanes, k * words + w, votes);
-    }
+    for (int k = 0; k < ZyIndex::kClasses; ++k) rows |= s->at_least[k * words + w];
     if (!rows) continue;
     // 3. Transpose: for each surviving sample, its hot points (any label).
     for (uint64_t left = rows; left; left &= left - 1) {

@@ -18,7 +18,8 @@ struct SecondTransformScratch {
   std::vector<double> z, y;
   std::vector<int> bins;        ///< ρ′ bins of the points at one θ′
   std::vector<uint16_t> count;  ///< one θ′ row of the accumulator (kept zeroed)
-  std::vector<uint64_t> planes;      ///< ConfirmInZYIndexed: bit-sliced counts per θ′
+  std::vector<uint64_t> planes;      ///< ConfirmInZYIndexed: CountAtLeast's scratch
+  std::vector<uint64_t> at_least;    ///< ConfirmInZYIndexed: θ′ samples with enough points
   std::vector<uint64_t> row_points;  ///< ConfirmInZYIndexed: hot points per θ′ (bitsets)
 };
 

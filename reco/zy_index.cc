@@ -10,6 +10,7 @@ namespace {
 // Count values from here on mark a labelled hot bin (a count never gets there: it is at
 // most the number of points, an int).
 constexpr uint32_t kLabelled = 0x80000000u;
+static_assert((ZyIndex::kClasses & (ZyIndex::kClasses - 1)) == 0, "labels are taken mod 2^k");
 
 }  // namespace
 
@@ -51,11 +52,18 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
     const uint64_t bit = uint64_t{1} << (r & 63);
     uint64_t* hot = x.hot.data() + w;
     int next_label = 0;
-    for (int p = 0; p < n; ++p) {
-      uint32_t& c = count[bin(p)];
-      if (c < votes) continue;
+    auto label = [&](int p, uint32_t& c) {
       if (c < kLabelled) c = kLabelled + static_cast<uint32_t>(next_label++ % ZyIndex::kClasses);
       hot[p * point_stride + static_cast<size_t>(c - kLabelled) * x.words] |= bit;
+    };
+    if (outside == 0) {
+      for (int p = 0; p < n; ++p) {
+        if (count[bins[p]] >= votes) label(p, count[bins[p]]);
+      }
+    } else {
+      for (int p = 0; p < n; ++p) {
+        if (count[bin(p)] >= votes) label(p, count[bin(p)]);
+      }
     }
     if (sparse_clear) {
       for (int p = 0; p < n; ++p) count[bin(p)] = 0;
