@@ -1,6 +1,7 @@
 // End-to-end checks of `sdhcal reco` / `sdhcal evaluate` on a small simulated sample:
 // identical bytes for any --threads, the same features from .csv and .h5 input.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdlib>
@@ -50,6 +51,21 @@ TEST(RecoCli, OutputDoesNotDependOnThreadsOrInputFormat) {
   const std::string eval = Slurp(dir + "/eval.json");
   EXPECT_NE(eval.find("\"efficiency\""), std::string::npos);
   EXPECT_NE(eval.find("\"events\": 150"), std::string::npos);
+  {
+    // The chain figures (segments continuing one another count as one) bound the paper's
+    // figures from above, and the efficiencies by segment length add up to the total.
+    const nlohmann::json j = nlohmann::json::parse(eval)["samples"][0];
+    EXPECT_GE(j["chain_efficiency"].get<double>(), j["efficiency"].get<double>());
+    EXPECT_GE(j["chain_purity"].get<double>(), j["purity"].get<double>() - 1e-12);
+    EXPECT_GT(j["chain_purity"].get<double>(), j["purity"].get<double>());  // showers do kink
+    double found = 0, findable = 0;
+    for (const auto& [name, bin] : j["efficiency_by_layers"].items()) {
+      findable += bin["findable"].get<double>();
+      found += bin["findable"].get<double>() * bin["efficiency"].get<double>();
+    }
+    EXPECT_EQ(findable, j["findable_segments"].get<double>());
+    EXPECT_NEAR(found, j["findable_segments_matched"].get<double>(), 1e-6);
+  }
   // Bad input is an error, not a crash; an unknown flag too.
   EXPECT_NE(Sdhcal("reco --input=" + dir + "/missing.h5 --features=" + dir + "/x.csv"), 0);
   EXPECT_NE(Sdhcal("reco --input=" + dir + "/h.h5 --features=" + dir + "/x.csv --ht_bogus=1"), 0);
