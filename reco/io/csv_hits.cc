@@ -27,12 +27,11 @@ class CsvHitReader final : public HitReader {
  public:
   CsvHitReader(const std::string& path, const Geometry& geometry)
       : HitReader(path), geometry_(geometry), pads_(geometry), buffer_(new char[kBufferBytes]) {
-    file_ = std::fopen(path.c_str(), "rb");
+    // Owned by a unique_ptr: when ReadHeader throws, no destructor runs, and a raw FILE*
+    // would leak its descriptor (found by the CSV fuzzer: EMFILE after ~1000 bad files).
+    file_.reset(std::fopen(path.c_str(), "rb"));
     if (!file_) throw InputError(path + ": cannot open: " + std::strerror(errno));
     ReadHeader();
-  }
-  ~CsvHitReader() override {
-    if (file_) std::fclose(file_);
   }
 
   const RunMetadata& metadata() const override { return metadata_; }
@@ -96,9 +95,9 @@ class CsvHitReader final : public HitReader {
       std::memmove(buffer_.get(), buffer_.get() + pos_, end_ - pos_);
       end_ -= pos_;
       pos_ = 0;
-      const size_t got = std::fread(buffer_.get() + end_, 1, kBufferBytes - end_, file_);
+      const size_t got = std::fread(buffer_.get() + end_, 1, kBufferBytes - end_, file_.get());
       if (got == 0) {
-        if (std::ferror(file_)) throw InputError(path_ + ": read error");
+        if (std::ferror(file_.get())) throw InputError(path_ + ": read error");
         eof_ = true;
       }
       end_ += got;
@@ -235,7 +234,10 @@ class CsvHitReader final : public HitReader {
 
   Geometry geometry_;
   PadSet pads_;
-  std::FILE* file_ = nullptr;
+  struct Closer {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::unique_ptr<std::FILE, Closer> file_;
   std::unique_ptr<char[]> buffer_;  // not zero-filled: only the bytes read are touched
   size_t pos_ = 0, end_ = 0;
   bool eof_ = false;
