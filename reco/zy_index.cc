@@ -7,9 +7,8 @@
 namespace sdhcal {
 namespace {
 
-// Count values from here on mark a labelled hot bin (a count never gets there: it is at
-// most the number of points, an int).
-constexpr uint32_t kLabelled = 0x80000000u;
+// Tag of a hot bin: kTagHot | label.
+constexpr uint8_t kTagHot = 0x80;
 static_assert((ZyIndex::kClasses & (ZyIndex::kClasses - 1)) == 0, "labels are taken mod 2^k");
 
 }  // namespace
@@ -28,7 +27,11 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
   const size_t cells = static_cast<size_t>(rows) * n;
   if (x.bins.size() < cells) x.bins.resize(cells);
   x.hot.assign(static_cast<size_t>(n) * ZyIndex::kClasses * x.words, 0);
-  if (x.row.size() != static_cast<size_t>(x.n_rho) + 1) x.row.assign(x.n_rho + 1, 0);
+  if (x.row.size() != static_cast<size_t>(x.n_rho) + 1) {
+    x.row.assign(x.n_rho + 1, 0);
+    x.tag.assign(x.n_rho + 1, 0);
+    x.hot_list.resize(x.n_rho + 1);
+  }
   uint32_t* count = x.row.data();
   // Row by row: a row's counts are final once its points have voted, so one zeroed row of
   // counts suffices (it stays in L1).
@@ -40,30 +43,38 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
     const int outside = RhoBinsAtTheta(binning_zy, x.first_theta + r, z, y, bins);
     // Off-axis points vote into the spare last count and are never hot.
     auto bin = [&](int p) { return bins[p] == HoughAccumulator::kOutside ? x.n_rho : bins[p]; };
-    if (outside == 0) {
-      for (int p = 0; p < n; ++p) ++count[bins[p]];
-    } else {
-      for (int p = 0; p < n; ++p) ++count[bin(p)];
-      count[x.n_rho] = 0;
-    }
-    // Hot bins get labels 0, 1, 2, … in order of first appearance (stored in the count
-    // row as kLabelled + label so that each bin is labelled once).
-    const int w = r >> 6;
-    const uint64_t bit = uint64_t{1} << (r & 63);
-    uint64_t* hot = x.hot.data() + w;
-    int next_label = 0;
-    auto label = [&](int p, uint32_t& c) {
-      if (c < kLabelled) c = kLabelled + static_cast<uint32_t>(next_label++ % ZyIndex::kClasses);
-      hot[p * point_stride + static_cast<size_t>(c - kLabelled) * x.words] |= bit;
+    // Count, listing the bins in the order they become hot.
+    int n_hot = 0;
+    auto vote = [&](int b) {
+      if (++count[b] == votes) x.hot_list[n_hot++] = b;
     };
     if (outside == 0) {
-      for (int p = 0; p < n; ++p) {
-        if (count[bins[p]] >= votes) label(p, count[bins[p]]);
-      }
+      for (int p = 0; p < n; ++p) vote(bins[p]);
     } else {
-      for (int p = 0; p < n; ++p) {
-        if (count[bin(p)] >= votes) label(p, count[bin(p)]);
+      for (int p = 0; p < n; ++p) vote(bin(p));
+      if (count[x.n_rho] >= votes) --n_hot;  // the spare bin is last to be listed, if at all
+    }
+    if (n_hot > 0) {
+      // Hot bin number h gets label h mod kClasses; tags hold kTagHot | label (0: not hot).
+      for (int h = 0; h < n_hot; ++h) {
+        x.tag[x.hot_list[h]] = static_cast<uint8_t>(kTagHot | (h & (ZyIndex::kClasses - 1)));
       }
+      x.tag[x.n_rho] = 0;
+      // Branch-free: whether a point is hot is data-dependent and would mispredict.
+      const int w = r >> 6;
+      const uint64_t bit = uint64_t{1} << (r & 63);
+      uint64_t* hot = x.hot.data() + w;
+      auto mark = [&](int p, int b) {
+        const unsigned t = x.tag[b];
+        const uint64_t is_hot = uint64_t{0} - (t >> 7);
+        hot[p * point_stride + (t & (ZyIndex::kClasses - 1)) * x.words] |= bit & is_hot;
+      };
+      if (outside == 0) {
+        for (int p = 0; p < n; ++p) mark(p, bins[p]);
+      } else {
+        for (int p = 0; p < n; ++p) mark(p, bin(p));
+      }
+      for (int h = 0; h < n_hot; ++h) x.tag[x.hot_list[h]] = 0;
     }
     if (sparse_clear) {
       for (int p = 0; p < n; ++p) count[bin(p)] = 0;

@@ -2,8 +2,8 @@
 // second transform (paper §2.2, SPEC §3.5). A (z, x) peak's clusters are a subset of the
 // candidates, so one of their (z, y) bins can hold min_votes of them only if it holds at
 // least min_votes of all candidates ("hot"). Per candidate the index stores its ρ′ bin at
-// every θ′ and, per θ′, whether that bin is hot and a label of the hot bin (its rank of
-// first appearance in the θ′ row, modulo kClasses): points of one bin share the label, so
+// every θ′ and, per θ′, whether that bin is hot and a label of the hot bin (the rank at which
+// it became hot while the θ′ row was filled, modulo kClasses): points of one bin share it, so
 // min_votes points in one bin are min_votes hot points of one label. ConfirmInZYIndexed uses
 // this to examine only a few samples and points. It only saves time: the result is
 // ConfirmInZY's.
@@ -33,6 +33,8 @@ struct ZyIndex {
   /// first_theta + 64w + r holds ≥ min_votes candidates and has label k.
   std::vector<uint64_t> hot;
   std::vector<uint32_t> row;  ///< scratch: one θ′ row of counts (+ 1 spare), kept zeroed
+  std::vector<uint8_t> tag;   ///< scratch: per bin of the row, hot flag and label (zeroed)
+  std::vector<int> hot_list;  ///< scratch: the row's hot bins in the order they became hot
 
   /// ρ′ bin of point p at the θ′ sample i (first_theta ≤ i < end_theta).
   int Bin(int p, int i) const { return bins[static_cast<size_t>(i - first_theta) * n_points + p]; }

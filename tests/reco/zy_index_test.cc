@@ -64,9 +64,14 @@ TEST(ZyIndex, BinsHotFlagsAndLabelsMatchBruteForce) {
         ASSERT_EQ(index.Bin(p, i), zy.RhoBin(i, s.z[p], s.y[p]));
         ++count[index.Bin(p, i)];
       }
-      // Label of each hot bin; distinct for the first kClasses hot bins of the row.
-      std::map<int, int> label;
-      std::vector<int> first_labels;
+      // Label of each hot bin: its rank in the order the bins reached 7 entries, mod kClasses.
+      std::map<int, int> running, expected_label;
+      for (int p = 0; p < n; ++p) {
+        if (++running[index.Bin(p, i)] == 7) {
+          const int rank = static_cast<int>(expected_label.size());
+          expected_label[index.Bin(p, i)] = rank % ZyIndex::kClasses;
+        }
+      }
       for (int p = 0; p < n; ++p) {
         const bool hot = count[index.Bin(p, i)] >= 7;
         ASSERT_EQ(index.Hot(p, i), hot) << "theta " << i << " point " << p;
@@ -81,13 +86,8 @@ TEST(ZyIndex, BinsHotFlagsAndLabelsMatchBruteForce) {
           }
         }
         ASSERT_EQ(labels, 1);
-        const auto [it, inserted] = label.emplace(index.Bin(p, i), l);
-        EXPECT_EQ(it->second, l);  // one label per bin
-        if (inserted && first_labels.size() < ZyIndex::kClasses) first_labels.push_back(l);
+        EXPECT_EQ(l, expected_label.at(index.Bin(p, i)));
       }
-      std::sort(first_labels.begin(), first_labels.end());
-      EXPECT_TRUE(std::adjacent_find(first_labels.begin(), first_labels.end()) ==
-                  first_labels.end());
     }
   }
   EXPECT_GT(hot_seen, 100);  // the showers do have hot (z, y) bins
