@@ -32,6 +32,8 @@ void ValidateRecoConfig(const RecoConfig& c, const Geometry& g) {
   Require(c.growth.max_distance_cm >= 0, "growth distance must be >= 0");
   Require(c.growth.layer_margin >= 0, "growth layer margin must be >= 0");
   Require(c.growth.max_iterations >= 1, "growth max_iterations must be >= 1");
+  Require(c.trim.max_distance_cm >= 0, "trim distance must be >= 0 (0: off)");
+  Require(c.trim.max_iterations >= 1, "trim max_iterations must be >= 1");
   Require(c.fit.max_chi2ndf > 0, "max chi2/ndf must be positive");
   Require(c.observables.incoming_fit_layers >= 2, "incoming fit needs >= 2 layers");
   Require(c.observables.shower_start_layers >= 1, "shower start needs >= 1 layer");

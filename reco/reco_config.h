@@ -8,6 +8,7 @@
 #include "reco/hough_config.h"
 #include "reco/isolation.h"
 #include "reco/observables.h"
+#include "reco/trim.h"
 
 namespace sdhcal {
 
@@ -22,6 +23,7 @@ struct RecoConfig {
   HoughConfig hough;
   CleaningConfig cleaning;
   GrowthConfig growth;
+  TrimConfig trim;  ///< off by default (not in the paper)
   FitConfig fit;
   ObservablesConfig observables;
 };

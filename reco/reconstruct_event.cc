@@ -5,6 +5,7 @@
 #include "reco/growth.h"
 #include "reco/isolation.h"
 #include "reco/track_fit.h"
+#include "reco/trim.h"
 
 namespace sdhcal {
 namespace {
@@ -88,6 +89,11 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
     TrackFit fit = FitTrack(clusters, s->track, geometry.pad_pitch_cm);
     if (!fit.ok()) continue;
     GrowTrack(clusters, config.growth, geometry.pad_pitch_cm, out->owner, &s->track, &fit);
+    // 6c. Optional outlier trimming (off by default); the track must stay a track.
+    if (TrimTrack(clusters, config.trim, geometry.pad_pitch_cm, &s->track, &fit) > 0 &&
+        (static_cast<int>(s->track.size()) < config.cleaning.min_clusters || !fit.ok())) {
+      continue;
+    }
 
     // Accept: record the track and take its clusters out of later peaks.
     Track t;

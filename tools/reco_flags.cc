@@ -28,6 +28,8 @@ DEFINE_int32(ht_grow_max_cluster_hits, 4, "Growth: add clusters with at most thi
 DEFINE_double(ht_grow_distance_cm, 2.0, "Growth: maximum distance of a cluster to the line, cm");
 DEFINE_int32(ht_grow_layer_margin, 2, "Growth: layers beyond the track ends that may be added");
 DEFINE_int32(ht_grow_max_iterations, 20, "Growth: maximum add-and-refit passes");
+// Not in the paper (docs/RECO.md): outlier trimming after growth.
+DEFINE_double(ht_trim_distance_cm, 0.0, "Trim: drop track clusters farther than this from the fitted line and refit, cm (0: off, the paper)");
 // Paper §3.1 (quality).
 DEFINE_double(ht_quality_max_chi2ndf, 1.0, "High-quality tracks: chi2/ndf below this in both views (paper: 1)");
 // Paper §4 and SPEC §3.8 (observables).
@@ -61,6 +63,7 @@ RecoConfig RecoConfigFromFlags() {
   c.growth.max_distance_cm = FLAGS_ht_grow_distance_cm;
   c.growth.layer_margin = FLAGS_ht_grow_layer_margin;
   c.growth.max_iterations = FLAGS_ht_grow_max_iterations;
+  c.trim.max_distance_cm = FLAGS_ht_trim_distance_cm;
   c.fit.max_chi2ndf = FLAGS_ht_quality_max_chi2ndf;
   c.observables.incoming_fit_layers = FLAGS_ht_incoming_fit_layers;
   c.observables.incoming_max_first_layer = FLAGS_ht_incoming_max_first_layer;
