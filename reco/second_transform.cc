@@ -92,20 +92,21 @@ bool ConfirmInZYIndexed(const ZyIndex& x, const HoughConfig& config, std::vector
     uint64_t rows = 0;
     for (int k = 0; k < ZyIndex::kClasses; ++k) rows |= s->at_least[k * words + w];
     if (!rows) continue;
-    // 3. Transpose: for each surviving sample, its hot points (any label).
+    // 3. Transpose: for each surviving sample, its hot points of the labels that reached
+    // votes there (a bin of another label holds fewer than votes of the points).
     for (uint64_t left = rows; left; left &= left - 1) {
       std::fill_n(row_points + std::countr_zero(left) * point_words, point_words, 0);
     }
     for (int q = 0; q < m; ++q) {
       const uint64_t* h = x.Masks(pts[q]);
       uint64_t hot = 0;
-      for (int k = 0; k < ZyIndex::kClasses; ++k) hot |= h[k * words + w];
-      for (uint64_t b = hot & rows; b; b &= b - 1) {
+      for (int k = 0; k < ZyIndex::kClasses; ++k) hot |= h[k * words + w] & s->at_least[k * words + w];
+      for (uint64_t b = hot; b; b &= b - 1) {
         row_points[std::countr_zero(b) * point_words + (q >> 6)] |= uint64_t{1} << (q & 63);
       }
     }
-    // 4. Exact counts of the hot bins of each surviving sample (only hot points fall in
-    // them), in increasing θ′ so that the lowest θ′ wins ties as in ConfirmInZY.
+    // 4. Exact counts of those bins of each surviving sample (all their points are among
+    // the ones taken), in increasing θ′ so that the lowest θ′ wins ties as in ConfirmInZY.
     for (uint64_t left = rows; left; left &= left - 1) {
       const int r = std::countr_zero(left);
       const int row = w * 64 + r;
