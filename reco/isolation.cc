@@ -13,19 +13,18 @@ void SelectIsolated(const Clusters& clusters, const IsolationConfig& config,
     for (int c = begin; c < end; ++c) {
       const Cluster& a = clusters[c];
       if (a.n_hits > config.max_hits) continue;
+      // Branch-free over the layer (the window test is data-dependent and would
+      // mispredict): count the other clusters in the square, note any dense one.
       int neighbours = 0;
-      bool isolated = true;
-      for (int d = begin; d < end && isolated; ++d) {
-        if (d == c) continue;
+      bool dense = false;
+      for (int d = begin; d < end; ++d) {
         const Cluster& b = clusters[d];
-        if (std::abs(b.x_cm - a.x_cm) >= config.half_window_cm ||
-            std::abs(b.y_cm - a.y_cm) >= config.half_window_cm) {
-          continue;
-        }
-        if (++neighbours > config.max_neighbours || b.n_hits > config.dense_neighbour_hits) {
-          isolated = false;
-        }
+        const bool in = (d != c) & (std::abs(b.x_cm - a.x_cm) < config.half_window_cm) &
+                        (std::abs(b.y_cm - a.y_cm) < config.half_window_cm);
+        neighbours += in;
+        dense |= in & (b.n_hits > config.dense_neighbour_hits);
       }
+      const bool isolated = neighbours <= config.max_neighbours && !dense;
       if (isolated) candidates->push_back(c);
     }
   }
