@@ -43,7 +43,7 @@ void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
     // Clear the rows of the previous fill: bin by bin when it had few points, else whole.
     const bool sparse = acc->n_points * 8 < nr;
     for (int i = acc->first_theta; i < acc->end_theta; ++i) {
-      uint16_t* row = &acc->counts[static_cast<size_t>(i) * nr];
+      uint16_t* row = acc->counts.data() + static_cast<size_t>(i) * nr;
       if (!sparse) {
         std::memset(row, 0, sizeof(uint16_t) * nr);
         continue;
@@ -64,7 +64,7 @@ void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
   uint16_t* counts = acc->counts.data();
   for (int i = first; i < end; ++i) {
     // Bins of the row first (a vectorisable loop), then the scattered increments.
-    int16_t* bins = &acc->point_bins[static_cast<size_t>(i - first) * n];
+    int16_t* bins = acc->point_bins.data() + static_cast<size_t>(i - first) * n;
     const int outside = RhoBinsAtTheta(binning, i, z, u, bins);
     uint16_t* row = counts + static_cast<size_t>(i) * nr;
     const int row_flat = i * nr;
