@@ -22,7 +22,10 @@ if(SDHCAL_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(SDHCAL_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # The instrumentation makes GCC 12 report false maybe-uninitialized warnings inside
+  # libstdc++ (std::regex, std::function); they are not ours and would break -Werror.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
