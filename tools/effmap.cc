@@ -2,6 +2,7 @@
 // tracks (paper §3.1, SPEC §4), on any mix of runs.
 #include <gflags/gflags.h>
 
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <stdexcept>
@@ -11,6 +12,7 @@
 #include "reco/layer_efficiency.h"
 #include "reco/parallel.h"
 #include "reco/reco_pipeline.h"
+#include "sim/config_text.h"
 #include "report/efficiency_report.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
@@ -39,26 +41,6 @@ DEFINE_string(dead_layers, "", "Layers excluded from the efficiency maps, K,... 
 namespace sdhcal::tools {
 namespace {
 
-// Parses "K:A,..." into (layer, asic) pairs.
-std::vector<std::pair<int, int>> ParseLayerAsics(const std::string& text, const char* flag) {
-  std::vector<std::pair<int, int>> out;
-  for (const std::string& item : SplitList(text)) {
-    const size_t colon = item.find(':');
-    size_t used_k = 0, used_a = 0;
-    try {
-      if (colon == std::string::npos) throw std::invalid_argument("");
-      const int k = std::stoi(item.substr(0, colon), &used_k);
-      const int a = std::stoi(item.substr(colon + 1), &used_a);
-      if (used_k != colon || used_a != item.size() - colon - 1) throw std::invalid_argument("");
-      out.emplace_back(k, a);
-    } catch (const std::logic_error&) {
-      throw std::invalid_argument(std::string("--") + flag + ": bad item '" + item +
-                                  "' (expected LAYER:ASIC)");
-    }
-  }
-  return out;
-}
-
 int RunEffmap() {
   RequireFlag("input", FLAGS_input);
   RequireFlag("output_dir", FLAGS_output_dir);
@@ -74,11 +56,12 @@ int RunEffmap() {
   config.busy_max_hits = FLAGS_eff_busy_max_hits;
   config.min_layers_each_side = FLAGS_eff_min_layers_each_side;
   config.asic_margin_cm = FLAGS_eff_asic_margin_cm;
-  config.dead_asics = ParseLayerAsics(FLAGS_dead_asics, "dead_asics");
+  config.dead_asics = ParseDeadAsics(FLAGS_dead_asics);  // the same syntax as simulate
   for (const std::string& k : SplitList(FLAGS_dead_layers)) {
-    size_t used = 0;
-    const int layer = std::stoi(k, &used);
-    if (used != k.size() || layer < 0 || layer >= geometry.n_layers) {
+    int layer = -1;
+    const auto [end, ec] = std::from_chars(k.data(), k.data() + k.size(), layer);
+    if (ec != std::errc() || end != k.data() + k.size() || layer < 0 ||
+        layer >= geometry.n_layers) {
       throw std::invalid_argument("--dead_layers: bad layer '" + k + "'");
     }
     config.dead_layers.push_back(layer);
