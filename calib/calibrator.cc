@@ -341,6 +341,12 @@ CalibrationResult Calibrate(const FeatureTable& table, const CalibConfig& config
   for (double& v : c.covariance) v *= scale;
   c.errors.resize(np);
   for (int k = 0; k < np; ++k) c.errors[k] = std::sqrt(std::max(c.covariance[k * np + k], 0.0));
+
+  if (config.linearity_degree > 0) {
+    c.linearity = FitLinearityCorrection(
+        rows, [&](const EventFeatures& f) { return c.EvaluateModel(f); }, config.linearity_degree,
+        config.linearity_peak_fit);
+  }
   return result;
 }
 

@@ -11,6 +11,7 @@
 #include "calib/energy_model.h"
 #include "calib/feature_table.h"
 #include "calib/selection.h"
+#include "fit/two_step_gaussian.h"
 
 namespace sdhcal::calib {
 
@@ -32,6 +33,10 @@ struct CalibConfig {
   /// residual per event (always the case with a robust loss).
   bool compress_blocks = true;
   int max_iterations = 100;
+  /// Degree of the optional linearity correction fitted to the training peaks after the
+  /// model (calib/linearity_correction.h); 0 = none, the paper's calibration as it stands.
+  int linearity_degree = 0;
+  fit::TwoStepConfig linearity_peak_fit;  ///< how those peaks are fitted
 };
 
 struct CalibrationResult {

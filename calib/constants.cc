@@ -119,6 +119,26 @@ std::string ConstantsToJsonText(const CalibrationConstants& c) {
               {"solver", c.solver},
               {"termination", c.termination},
               {"iterations", c.iterations}};
+  if (c.linearity.enabled()) {
+    const LinearityCorrection& l = c.linearity;
+    Json points = Json::array();
+    for (const LinearityPoint& p : l.points) {
+      points.push_back({{"energy_gev", p.energy_gev},
+                        {"peak_gev", p.peak_gev},
+                        {"peak_error_gev", p.peak_error_gev},
+                        {"events", p.events}});
+    }
+    j["linearity_correction"] = {
+        {"formula", "E = E_model * sum_i coefficients[i] * x^i, x = ln(E_model / e_ref_gev) "
+                    "clamped to x_range"},
+        {"degree", l.degree},
+        {"e_ref_gev", l.e_ref_gev},
+        {"x_range", {l.x_min, l.x_max}},
+        {"coefficients", l.coefficients},
+        {"training_peaks", points}};
+  } else {
+    j["linearity_correction"] = nullptr;
+  }
   return j.dump(2) + "\n";
 }
 
@@ -245,6 +265,45 @@ CalibrationConstants ConstantsFromJsonText(const std::string& text, const std::s
   c.solver = Text(fit, "/fit", "solver", path);
   c.termination = Text(fit, "/fit", "termination", path);
   c.iterations = static_cast<int>(Integer(fit, "/fit", "iterations", path));
+  // Optional: files written before the correction existed have no such key.
+  if (auto it = j.find("linearity_correction"); it != j.end() && !it->is_null()) {
+    const std::string ptr = "/linearity_correction";
+    LinearityCorrection& l = c.linearity;
+    l.degree = static_cast<int>(Integer(*it, ptr, "degree", path));
+    if (l.degree < 1 || l.degree > 16) Fail(path, ptr + "/degree", "must be 1..16");
+    l.e_ref_gev = Number(*it, ptr, "e_ref_gev", path);
+    if (!(l.e_ref_gev > 0)) Fail(path, ptr + "/e_ref_gev", "must be > 0");
+    const Json& range = Field(*it, ptr, "x_range", path);
+    if (!range.is_array() || range.size() != 2 || !range[0].is_number() ||
+        !range[1].is_number()) {
+      Fail(path, ptr + "/x_range", "expected two numbers");
+    }
+    l.x_min = range[0].get<double>();
+    l.x_max = range[1].get<double>();
+    if (!std::isfinite(l.x_min) || !std::isfinite(l.x_max) || l.x_min > l.x_max) {
+      Fail(path, ptr + "/x_range", "expected finite min <= max");
+    }
+    const Json& coeffs = Field(*it, ptr, "coefficients", path);
+    if (!coeffs.is_array() || coeffs.size() != static_cast<size_t>(l.degree) + 1) {
+      Fail(path, ptr + "/coefficients", "expected degree + 1 numbers");
+    }
+    for (size_t k = 0; k < coeffs.size(); ++k) {
+      const double v = coeffs[k].is_number() ? coeffs[k].get<double>() : NAN;
+      if (!std::isfinite(v)) {
+        Fail(path, ptr + "/coefficients/" + std::to_string(k), "expected a finite number");
+      }
+      l.coefficients.push_back(v);
+    }
+    const Json& points = Field(*it, ptr, "training_peaks", path);
+    if (!points.is_array()) Fail(path, ptr + "/training_peaks", "expected an array");
+    for (size_t k = 0; k < points.size(); ++k) {
+      const std::string pp = ptr + "/training_peaks/" + std::to_string(k);
+      l.points.push_back({Number(points[k], pp, "energy_gev", path),
+                          Number(points[k], pp, "peak_gev", path),
+                          Number(points[k], pp, "peak_error_gev", path),
+                          Integer(points[k], pp, "events", path)});
+    }
+  }
   return c;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "calib/energy_model.h"
+#include "calib/linearity_correction.h"
 #include "calib/selection.h"
 
 namespace sdhcal::calib {
@@ -44,9 +45,16 @@ struct CalibrationConstants {
   std::string solver;                 ///< e.g. "ceres DENSE_QR, 4096-event blocks"
   std::string termination;            ///< Ceres' termination message
   int iterations = 0;
+  /// Optional response correction fitted after the model (degree 0 = none).
+  LinearityCorrection linearity;
 
-  /// E_reco (GeV) of one event with these constants.
+  /// E_reco (GeV) of one event with these constants: the model, then the linearity
+  /// correction when there is one.
   double Evaluate(const EventFeatures& f) const {
+    return linearity.Apply(EvaluateModel(f));
+  }
+  /// The model alone (GeV), without the linearity correction.
+  double EvaluateModel(const EventFeatures& f) const {
     return EvaluateEnergy(model, values, n_scale, f);
   }
   /// Parameter value by name; throws std::out_of_range.

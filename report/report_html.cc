@@ -33,6 +33,24 @@ std::string ConstantsTable(const calib::CalibrationConstants& c) {
        std::to_string(c.ndf) + " on " + std::to_string(c.events_training) +
        " training events (" + calib::SplitName(c.train) + " event numbers), loss " +
        calib::LossName(c.loss) + ". " + plot::EscapeXml(c.solver) + ".</p>\n";
+  if (!c.linearity.enabled()) {
+    s += "<p class=\"small\">No linearity correction: E_reco is the model itself.</p>\n";
+    return s;
+  }
+  const calib::LinearityCorrection& l = c.linearity;
+  std::string coeffs, peaks;
+  for (size_t i = 0; i < l.coefficients.size(); ++i) {
+    coeffs += (i ? ", " : "") + F("%.6g", l.coefficients[i]);
+  }
+  for (const calib::LinearityPoint& p : l.points) {
+    peaks += (peaks.empty() ? "" : ", ") + F("%g GeV: ", p.energy_gev) +
+             F("%+.2f %%", 100 * (p.peak_gev / p.energy_gev - 1));
+  }
+  s += "<p class=\"small\">Linearity correction of degree " + std::to_string(l.degree) +
+       ": E_reco = E_model · k(x), x = ln(E_model / " + F("%.4g", l.e_ref_gev) +
+       " GeV) clamped to [" + F("%.4g", l.x_min) + ", " + F("%.4g", l.x_max) +
+       "], k coefficients " + coeffs + ". Training-half peaks of the model before it: " + peaks +
+       ".</p>\n";
   return s;
 }
 

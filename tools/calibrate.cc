@@ -25,6 +25,9 @@ DEFINE_string(start, "",
               "model; default alpha0=beta0=gamma0(=c)=sum(E)/sum(N)");
 DEFINE_double(n_scale, 1e-3, "Scale of N in the quadratics, x = N * n_scale (SPEC §5: 1/1000)");
 DEFINE_int32(chunk_events, 4096, "Events per Ceres residual block");
+DEFINE_int32(linearity_degree, 0,
+             "Degree of the linearity correction fitted to the training peaks after the model "
+             "(docs/CALIBRATION.md); 0 = none, the paper's calibration as it stands");
 DEFINE_bool(full_report, false, "Print Ceres' FullReport instead of the BriefReport");
 DEFINE_string(select_particle, "", "Keep only this particle column value (empty: any)");
 DEFINE_int32(select_min_tracks, 1,
@@ -119,6 +122,10 @@ int RunCalibrate() {
   config.n_scale = FLAGS_n_scale;
   config.chunk_events = FLAGS_chunk_events;
   config.selection = SelectionFromFlags();
+  if (FLAGS_linearity_degree < 0 || FLAGS_linearity_degree > 6) {
+    throw std::invalid_argument("--linearity_degree must be 0..6");
+  }
+  config.linearity_degree = FLAGS_linearity_degree;
   config.start = StartValues(config.model);
   const calib::FeatureTable table = calib::ReadFeatureTable(SplitList(FLAGS_features));
   const calib::CalibrationResult result = calib::Calibrate(table, config);
@@ -135,6 +142,14 @@ int RunCalibrate() {
     std::printf("  %-7s = %12.6g +- %.3g GeV/hit\n", c.names[k].c_str(), c.values[k],
                 c.errors[k]);
   }
+  if (c.linearity.enabled()) {
+    std::printf("linearity correction of degree %d fitted to %zu training peaks:", c.linearity.degree,
+                c.linearity.points.size());
+    for (const calib::LinearityPoint& p : c.linearity.points) {
+      std::printf(" %g:%+.2f%%", p.energy_gev, 100 * (p.peak_gev / p.energy_gev - 1));
+    }
+    std::printf(" before correction\n");
+  }
   std::printf("wrote %s\n", FLAGS_output.c_str());
   return 0;
 }
@@ -146,9 +161,9 @@ SDHCAL_REGISTER_COMMAND(Command{
     .summary = "fit the standard or HT-weighted energy model (Ceres) to features files",
     .usage = "sdhcal calibrate --features=F[,F...] --method=standard|ht --output=CONSTANTS.json\n"
              "         [--train=even|odd|all] [--loss=none|huber|cauchy] [--start=...] "
-             "[--select_*=...]",
+             "[--linearity_degree=N] [--select_*=...]",
     .flags = {"features", "output", "method", "train", "loss", "loss_scale", "start", "n_scale",
-              "chunk_events", "full_report", "select_particle", "select_min_tracks",
+              "chunk_events", "linearity_degree", "full_report", "select_particle", "select_min_tracks",
               "select_shower_start", "select_max_shower_start", "select_max_track_fraction", "select_fiducial",
               "select_centre_columns", "select_fiducial_cm"},
     .run = RunCalibrate,

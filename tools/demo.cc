@@ -154,19 +154,25 @@ int RunDemo() {
   }
   // 5. Calibration of both energy models on the even events, report on the odd ones. The
   //    Cauchy loss fits the core of the E_reco distributions, which is what the two-step
-  //    Gaussian reads; the plain χ² of SPEC §5 (--loss=none) centres their means instead and
-  //    gives a worse linearity (docs/CALIBRATION.md).
+  //    Gaussian reads; the plain χ² of SPEC §5 (--loss=none) centres their means instead.
+  //    Either way the fit is a regression of E_beam on the hit counts and bends the ends of
+  //    the energy range by ±3 %; the cubic linearity correction fitted to the training peaks
+  //    undoes that. report_uncorrected/ shows the models without it (docs/CALIBRATION.md).
   for (const char* method : {"standard", "ht"}) {
     RunStep("calibrate", {{"features", Join(pion_features)},
                           {"method", method},
                           {"loss", "cauchy"},
+                          {"linearity_degree", "3"},
                           {"output", at(std::string("constants/") + method + ".json")}});
   }
-  RunStep("report", {{"features", Join(pion_features)},
-                     {"standard", at("constants/standard.json")},
-                     {"ht", at("constants/ht.json")},
-                     {"output_dir", at("report")},
-                     {"threads", threads}});
+  for (const bool corrected : {false, true}) {
+    RunStep("report", {{"features", Join(pion_features)},
+                       {"standard", at("constants/standard.json")},
+                       {"ht", at("constants/ht.json")},
+                       {"linearity_correction", corrected ? "true" : "false"},
+                       {"output_dir", at(corrected ? "report" : "report_uncorrected")},
+                       {"threads", threads}});
+  }
   if (Has("separation")) {
     RunStep("separation",
             {{"features", Join(separation_features)}, {"output_dir", at("separation")}});
@@ -196,7 +202,7 @@ int RunDemo() {
       std::to_string(events) +
       " events per pion energy), reconstructed with the Hough transform and calibrated with "
       "Ceres.</p>\n<ul>\n<li><a href=\"report/index.html\">Energy calibration: linearity and "
-      "resolution of the standard and HT-weighted estimates</a></li>\n<li><a "
+      "resolution of the standard and HT-weighted estimates</a> (<a href=\"report_uncorrected/index.html\">without the linearity correction</a>)</li>\n<li><a "
       "href=\"effmap_muons/index.html\">Layer efficiency and multiplicity from beam muons</a>"
       "</li>\n<li><a href=\"effmap_pions/index.html\">… from the tracks inside 40 GeV pion "
       "showers</a></li>\n";

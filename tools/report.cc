@@ -20,6 +20,10 @@ DEFINE_uint64(bootstrap_seed, 20120601, "Seed of the bootstrap resampling");
 DEFINE_double(fit_window_sigmas, 1.5,
               "Half-window of the second Gaussian fit in first-fit sigmas (paper §3.2)");
 
+DEFINE_bool(linearity_correction, true,
+            "Apply the linearity correction the constants carry (calibrate --linearity_degree); "
+            "false reports the models as they stand");
+
 namespace sdhcal::tools {
 namespace {
 
@@ -30,8 +34,9 @@ int RunReport() {
   RequireFlag("output_dir", FLAGS_output_dir);
   if (FLAGS_bootstrap < 0) throw std::invalid_argument("--bootstrap must be >= 0");
   if (!(FLAGS_fit_window_sigmas > 0)) throw std::invalid_argument("--fit_window_sigmas must be > 0");
-  const calib::CalibrationConstants standard = calib::ReadConstantsJson(FLAGS_standard);
-  const calib::CalibrationConstants ht = calib::ReadConstantsJson(FLAGS_ht);
+  calib::CalibrationConstants standard = calib::ReadConstantsJson(FLAGS_standard);
+  calib::CalibrationConstants ht = calib::ReadConstantsJson(FLAGS_ht);
+  if (!FLAGS_linearity_correction) standard.linearity = ht.linearity = {};
   const calib::FeatureTable table = calib::ReadFeatureTable(SplitList(FLAGS_features));
   report::ReportConfig config;
   config.bootstrap = FLAGS_bootstrap;
@@ -54,7 +59,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .summary = "linearity and resolution of the standard and HT-weighted energies (HTML, SVG, CSV)",
     .usage = "sdhcal report --features=F[,F...] --standard=C.json --ht=C.json --output_dir=DIR",
     .flags = {"features", "standard", "ht", "output_dir", "bootstrap", "bootstrap_seed",
-              "fit_window_sigmas", "threads"},
+              "fit_window_sigmas", "linearity_correction", "threads"},
     .run = RunReport,
     .order = 60,
 });
