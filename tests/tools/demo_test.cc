@@ -1,0 +1,68 @@
+// `sdhcal demo` end to end on small runs: every stage runs and the report it links exists.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "tests/test_files.h"
+
+namespace sdhcal {
+namespace {
+
+using sdhcal::testing::ReadText;
+using sdhcal::testing::RunCommand;
+using sdhcal::testing::ScratchDir;
+
+// The column `name` of a CSV with a header, one value per data row.
+std::vector<double> Column(const std::string& csv, const std::string& name) {
+  std::istringstream in(csv);
+  std::string line, cell;
+  std::getline(in, line);
+  std::istringstream header(line);
+  int index = -1;
+  for (int k = 0; std::getline(header, cell, ','); ++k) {
+    if (cell == name) index = k;
+  }
+  EXPECT_GE(index, 0) << "no column " << name;
+  std::vector<double> values;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    for (int k = 0; std::getline(row, cell, ','); ++k) {
+      if (k == index) values.push_back(std::stod(cell));
+    }
+  }
+  return values;
+}
+
+TEST(DemoTest, RunsTheWholeChainAndWritesTheReports) {
+  const auto dir = ScratchDir() / "demo";
+  std::string out;
+  const int rc = RunCommand(std::string(SDHCAL_BINARY) + " demo --events=300 --threads=2 " +
+                                "--output_dir=" + dir.string(),
+                            &out);
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("Headline (evaluation half)"), std::string::npos) << out;
+  for (const char* file : {"index.html", "report/index.html", "report/linearity.svg",
+                           "report/resolution.svg", "report/evolution.svg",
+                           "report_uncorrected/index.html", "effmap_muons/index.html",
+                           "effmap_pions/index.html", "separation/index.html",
+                           "compare/index.html", "event_display.svg"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / file)) << file;
+  }
+  EXPECT_NE(ReadText(dir / "constants/standard.json").find("\"linearity_correction\": {"),
+            std::string::npos);
+  const std::string summary = ReadText(dir / "report/summary.csv");
+  const std::vector<double> energies = Column(summary, "energy_gev");
+  ASSERT_EQ(energies.size(), 8u);
+  // Loose bounds: with 300 events per energy (≈ 130 per half after the selection) a peak is
+  // known to ≈ 1.5 %, twice over (correction and evaluation). The chain is calibrated, not
+  // merely run; the correction itself is tested in tests/calib.
+  for (const char* col : {"linearity_std", "linearity_ht"}) {
+    for (double lin : Column(summary, col)) EXPECT_LT(std::abs(lin), 0.08) << col;
+  }
+  for (double r : Column(summary, "rres_std")) EXPECT_TRUE(r > 0.03 && r < 0.4) << r;
+  EXPECT_EQ(Column(ReadText(dir / "report_uncorrected/summary.csv"), "energy_gev"), energies);
+}
+
+}  // namespace
+}  // namespace sdhcal
