@@ -11,8 +11,6 @@
 #include "tools/command.h"
 #include "tools/common_flags.h"
 
-DECLARE_string(features);  // tools/reco.cc
-DECLARE_string(output);    // tools/convert.cc
 
 DEFINE_string(method, "standard", "Energy model: standard (9 parameters) or ht (10 parameters)");
 DEFINE_string(train, "even", "Training half by event number: even, odd or all (SPEC §5)");

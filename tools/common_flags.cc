@@ -16,6 +16,28 @@ DEFINE_double(x0_cm, 1.757, "Radiation length of the absorber, cm");
 DEFINE_string(thresholds_pc, "0.114,5,15", "The three GRPC thresholds, pC");
 DEFINE_int32(threads, 0, "Worker threads (0 = all cores); outputs do not depend on it");
 DEFINE_string(lcio_collection, "SDHCAL_HIT", "CalorimeterHit collection read from .slcio files");
+// Flags of several commands: one definition, so each has one meaning and one default.
+DEFINE_string(input, "",
+              "Input hit file(s), comma-separated (.csv, .h5 or .slcio)");
+DEFINE_string(output, "",
+              "Output file, written atomically: hits (.csv, .h5 or .slcio) for convert and simulate, "
+              "JSON for calibrate and evaluate, SVG for display");
+DEFINE_string(output_dir, "",
+              "Output folder (created if needed)");
+DEFINE_string(features, "",
+              "Features CSV (one row per event, SPEC §7): written by reco; read by calibrate, report "
+              "and separation (comma-separated list)");
+DEFINE_string(truth, "",
+              "Truth-segment CSV (SPEC §7): optional output of simulate, input of evaluate");
+DEFINE_int32(batch_events, 2048,
+              "Events held in memory and reconstructed per batch");
+DEFINE_int64(events, 1000,
+              "Number of events to simulate (demo: per pion energy, default 4000)");
+DEFINE_uint64(seed, 1,
+              "Run seed; event n is seeded from (seed, n)");
+DEFINE_string(dead_asics, "",
+              "Dead ASICs K:A,... (layer, ASIC = (j/8)*12 + i/8, 0-based): simulated by simulate, "
+              "excluded from the fit by effmap");
 
 namespace sdhcal::tools {
 

@@ -20,6 +20,15 @@ DECLARE_double(x0_cm);
 DECLARE_string(thresholds_pc);
 DECLARE_int32(threads);
 DECLARE_string(lcio_collection);
+DECLARE_string(input);
+DECLARE_string(output);
+DECLARE_string(output_dir);
+DECLARE_string(features);
+DECLARE_string(truth);
+DECLARE_int32(batch_events);
+DECLARE_int64(events);
+DECLARE_uint64(seed);
+DECLARE_string(dead_asics);
 
 namespace sdhcal::tools {
 

@@ -11,7 +11,6 @@
 #include "tools/command.h"
 #include "tools/common_flags.h"
 
-DECLARE_string(output_dir);  // report.cc
 DEFINE_string(samples, "",
               "Compare: LABEL=FEATURES.csv:TRACKS.csv,... (the first label is the reference; "
               "a label may repeat, e.g. once per energy)");

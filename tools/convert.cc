@@ -8,8 +8,6 @@
 #include "tools/command.h"
 #include "tools/common_flags.h"
 
-DEFINE_string(input, "", "Input hit file(s) (.csv, .h5 or .slcio)");
-DEFINE_string(output, "", "Output file (.csv, .h5 or .slcio); written atomically");
 
 namespace sdhcal::tools {
 namespace {

@@ -17,9 +17,6 @@
 #include "tools/command.h"
 #include "tools/common_flags.h"
 
-DECLARE_string(output_dir);  // report.cc
-DECLARE_int64(events);       // simulate.cc
-DECLARE_uint64(seed);        // simulate.cc
 
 namespace sdhcal::tools {
 namespace {

@@ -23,8 +23,6 @@
 
 extern char** environ;
 
-DECLARE_string(input);   // convert.cc
-DECLARE_string(output);  // convert.cc
 DEFINE_int64(event, -1, "Display: event number to draw (-1: the first event of the file)");
 DEFINE_string(format, "",
               "Display: svg or png (png needs rsvg-convert, Debian package librsvg2-bin); "

@@ -18,10 +18,6 @@
 #include "tools/common_flags.h"
 #include "tools/reco_flags.h"
 
-DECLARE_string(input);       // convert.cc
-DECLARE_string(output_dir);  // report.cc
-DECLARE_string(dead_asics);  // simulate.cc
-DECLARE_int32(batch_events); // reco.cc
 DEFINE_double(eff_radius_cm, 2.0, "Efficiency: cluster search radius around the intercept, cm "
                                   "(paper §3.1: 2)");
 DEFINE_double(eff_edge_margin_cm, 2.0,

@@ -22,10 +22,6 @@
 #include "tools/common_flags.h"
 #include "tools/reco_flags.h"
 
-DECLARE_string(input);   // convert.cc
-DECLARE_string(output);  // convert.cc
-DECLARE_string(truth);   // simulate.cc
-DECLARE_int32(batch_events);  // reco.cc
 DEFINE_int32(eval_min_layers, 7,
              "Findable segment: a charged hadron/muon leaving isolated clusters in >= N layers");
 DEFINE_double(eval_match_fraction, 0.5,

@@ -23,10 +23,7 @@
 #include "tools/common_flags.h"
 #include "tools/reco_flags.h"
 
-DECLARE_string(input);  // defined in convert.cc
-DEFINE_string(features, "", "Features CSV (one row per event, SPEC §7)");
 DEFINE_string(tracks, "", "Optional tracks CSV (one row per track, SPEC §7)");
-DEFINE_int32(batch_events, 2048, "Events held in memory and reconstructed per batch");
 DEFINE_int64(max_event_hits, 0,
              "Skip (do not reconstruct) events with more hits than this; each skipped event is "
              "counted in the summary (0 = no cap)");

@@ -10,11 +10,9 @@
 #include "tools/command.h"
 #include "tools/common_flags.h"
 
-DECLARE_string(features);  // tools/reco.cc
 
 DEFINE_string(standard, "", "Constants JSON of the standard model (sdhcal calibrate --method=standard)");
 DEFINE_string(ht, "", "Constants JSON of the HT-weighted model (sdhcal calibrate --method=ht)");
-DEFINE_string(output_dir, "", "Output folder (created if needed)");
 DEFINE_int32(bootstrap, 200, "Bootstrap replicas for the errors of dE/E and dR/R (0 = none)");
 DEFINE_uint64(bootstrap_seed, 20120601, "Seed of the bootstrap resampling");
 DEFINE_double(fit_window_sigmas, 1.5,

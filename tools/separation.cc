@@ -13,8 +13,6 @@
 #include "tools/command.h"
 #include "tools/common_flags.h"
 
-DECLARE_string(features);    // reco.cc
-DECLARE_string(output_dir);  // report.cc
 DEFINE_int32(min_tracks, 1,
              "Separation: events with at least N HT tracks are tagged hadronic (paper §3.3: 1)");
 DEFINE_string(separation_energies, "",

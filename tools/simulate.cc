@@ -20,18 +20,13 @@
 #include "tools/command.h"
 #include "tools/common_flags.h"
 
-DECLARE_string(output);  // defined by convert.cc
 
 DEFINE_string(particle, "pi-", "Beam particle: pi-, pi+, e-, mu-, mu+ or proton");
 DEFINE_double(energy, 10.0, "Beam energy (total), GeV");
-DEFINE_int64(events, 1000, "Number of events to simulate");
 DEFINE_uint64(first_event, 0, "Number of the first event (events are numbered consecutively)");
-DEFINE_uint64(seed, 1, "Run seed; event n is seeded from (seed, n)");
 DEFINE_int64(run, 1, "Run number written to the events and the metadata");
-DEFINE_string(truth, "", "Optional truth-segment CSV to write (SPEC §7)");
 DEFINE_double(efficiency, 0.96, "GRPC detection efficiency of a MIP, every layer");
 DEFINE_string(layer_efficiency, "", "Per-layer efficiency overrides K:E,... (layer 0-based)");
-DEFINE_string(dead_asics, "", "Dead ASICs K:A,... (layer, ASIC = (j/8)*12 + i/8, 0-based)");
 DEFINE_double(beam_x, 0.0, "Beam spot centre x, cm (default: detector centre)");
 DEFINE_double(beam_y, 0.0, "Beam spot centre y, cm (default: detector centre)");
 DEFINE_double(beam_sigma, 1.0, "Beam spot RMS in x and y, cm");
