@@ -110,7 +110,7 @@ bool ConfirmInZYIndexed(const ZyIndex& x, const HoughConfig& config, std::vector
     for (uint64_t left = rows; left; left &= left - 1) {
       const int r = std::countr_zero(left);
       const int row = w * 64 + r;
-      const int16_t* bins = &x.bins[static_cast<size_t>(row) * x.n_points];
+      const int16_t* bins = x.bins.data() + static_cast<size_t>(row) * x.n_points;
       const uint64_t* members = row_points + r * point_words;
       int row_best = 0, row_bin = 0;
       for (int k = 0; k < point_words; ++k) {
@@ -137,7 +137,7 @@ bool ConfirmInZYIndexed(const ZyIndex& x, const HoughConfig& config, std::vector
   }
   if (best_row < 0) return false;
   // 5. The points within ±collect_rho_bins of the best bin (all points, hot or not).
-  const int16_t* bins = &x.bins[static_cast<size_t>(best_row) * x.n_points];
+  const int16_t* bins = x.bins.data() + static_cast<size_t>(best_row) * x.n_points;
   int kept = 0;
   for (int q = 0; q < m; ++q) {
     const int b = bins[pts[q]];

@@ -39,7 +39,7 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
   const uint32_t votes = static_cast<uint32_t>(std::max(1, min_votes));
   const bool sparse_clear = n * 8 < x.n_rho;
   for (int r = 0; r < rows; ++r) {
-    int16_t* bins = &x.bins[static_cast<size_t>(r) * n];
+    int16_t* bins = x.bins.data() + static_cast<size_t>(r) * n;  // data(): n may be 0
     const int outside = RhoBinsAtTheta(binning_zy, x.first_theta + r, z, y, bins);
     // Off-axis points vote into the spare last count and are never hot.
     auto bin = [&](int p) { return bins[p] == HoughAccumulator::kOutside ? x.n_rho : bins[p]; };
