@@ -129,8 +129,9 @@ std::string ConstantsToJsonText(const CalibrationConstants& c) {
                         {"events", p.events}});
     }
     j["linearity_correction"] = {
-        {"formula", "E = E_model * sum_i coefficients[i] * x^i, x = ln(E_model / e_ref_gev) "
-                    "clamped to x_range"},
+        {"formula", "E = E_model * k(x), x = ln(E_model / e_ref_gev); k(x) = sum_i "
+                    "coefficients[i] * x^i inside x_range; outside it k follows its tangent at "
+                    "the nearer end for at most 0.5 in x, then stays constant"},
         {"degree", l.degree},
         {"e_ref_gev", l.e_ref_gev},
         {"x_range", {l.x_min, l.x_max}},

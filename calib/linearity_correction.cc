@@ -21,12 +21,23 @@ double Polynomial(const std::vector<double>& c, double x) {
   return k;
 }
 
+double PolynomialSlope(const std::vector<double>& c, double x) {
+  double d = 0;
+  for (size_t i = c.size(); i-- > 1;) d = d * x + static_cast<double>(i) * c[i];
+  return d;
+}
+
 }  // namespace
 
 double LinearityCorrection::Apply(double e_gev) const {
   if (!enabled() || !(e_gev > 0)) return e_gev;
-  const double x = std::clamp(std::log(e_gev / e_ref_gev), x_min, x_max);
-  return e_gev * Polynomial(coefficients, x);
+  const double x = std::log(e_gev / e_ref_gev);
+  if (x >= x_min && x <= x_max) return e_gev * Polynomial(coefficients, x);
+  // Outside the peaks: along the tangent at the end (no kink inside the end energies'
+  // distributions), for at most kTangentReach, then constant (no polynomial extrapolation).
+  const double end = x < x_min ? x_min : x_max;
+  const double dx = std::clamp(x - end, -kTangentReach, kTangentReach);
+  return e_gev * (Polynomial(coefficients, end) + PolynomialSlope(coefficients, end) * dx);
 }
 
 LinearityCorrection FitLinearityCorrection(

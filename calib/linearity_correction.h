@@ -23,9 +23,14 @@ struct LinearityPoint {
 };
 
 struct LinearityCorrection {
+  /// Beyond the fitted peaks k follows its tangent at the end for at most this distance in
+  /// x (a factor 1.65 in energy), then stays constant: half of the end energies' own
+  /// distributions lies beyond their peaks, and a clamp there would kink them.
+  static constexpr double kTangentReach = 0.5;
+
   int degree = 0;                   ///< polynomial degree; 0 = no correction
   double e_ref_gev = 1;             ///< x = ln(E / e_ref_gev); geometric mean of the peaks
-  double x_min = 0, x_max = 0;      ///< x is clamped here: no extrapolation beyond the peaks
+  double x_min = 0, x_max = 0;      ///< x range of the fitted peaks
   std::vector<double> coefficients;  ///< k(x) = Σ_i coefficients[i] x^i, degree + 1 of them
   std::vector<LinearityPoint> points;  ///< the peaks the polynomial was fitted to
 

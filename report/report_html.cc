@@ -48,8 +48,9 @@ std::string ConstantsTable(const calib::CalibrationConstants& c) {
   }
   s += "<p class=\"small\">Linearity correction of degree " + std::to_string(l.degree) +
        ": E_reco = E_model · k(x), x = ln(E_model / " + F("%.4g", l.e_ref_gev) +
-       " GeV) clamped to [" + F("%.4g", l.x_min) + ", " + F("%.4g", l.x_max) +
-       "], k coefficients " + coeffs + ". Training-half peaks of the model before it: " + peaks +
+       " GeV), k(x) = Σ k_i x^i with k_i = " + coeffs + " on the peaks' range [" +
+       F("%.4g", l.x_min) + ", " + F("%.4g", l.x_max) +
+       "] and along its tangent up to 0.5 beyond, constant further out. Training-half peaks of the model before it: " + peaks +
        ".</p>\n";
   return s;
 }

@@ -77,14 +77,24 @@ TEST(LinearityCorrectionTest, InterpolatesExactlyWithDegreePlusOnePeaks) {
   }
 }
 
-TEST(LinearityCorrectionTest, ClampsOutsideTheTrainingPeaksAndKeepsNonPositiveEnergies) {
+TEST(LinearityCorrectionTest, ContinuesAlongTheTangentThenStaysConstant) {
   const auto rows = MakeRows(kEnergies, 1000, 0.10, 4);
   const LinearityCorrection c = FitLinearityCorrection(Pointers(rows), ModelEnergy, 3);
-  const double top = c.e_ref_gev * std::exp(c.x_max);
-  const double bottom = c.e_ref_gev * std::exp(c.x_min);
-  // Beyond the range the factor is that of the end: no polynomial extrapolation.
-  EXPECT_NEAR(c.Apply(10 * top) / (10 * top), c.Apply(top) / top, 1e-12);
-  EXPECT_NEAR(c.Apply(0.1 * bottom) / (0.1 * bottom), c.Apply(bottom) / bottom, 1e-12);
+  const auto k = [&](double x) { return c.Apply(c.e_ref_gev * std::exp(x)) / (c.e_ref_gev * std::exp(x)); };
+  const double reach = LinearityCorrection::kTangentReach;
+  for (const double end : {c.x_min, c.x_max}) {
+    const double out = end == c.x_max ? 1.0 : -1.0;  // direction away from the range
+    // Continuous and with a continuous slope at the end (no kink in the end peaks).
+    const double h = 1e-5;
+    EXPECT_NEAR(k(end + out * h), k(end), 1e-5);  // |dk/dx| < 1
+    // dk/dx just inside and just outside the range.
+    const double slope_in = (k(end) - k(end - out * h)) / (out * h);
+    const double slope_out = (k(end + out * h) - k(end)) / (out * h);
+    EXPECT_NEAR(slope_out, slope_in, 1e-3);
+    // Linear up to the reach, constant beyond it (no polynomial extrapolation).
+    EXPECT_NEAR(k(end + out * reach) - k(end), out * reach * slope_in, 1e-3);
+    EXPECT_NEAR(k(end + out * (reach + 3)), k(end + out * reach), 1e-12);
+  }
   EXPECT_EQ(c.Apply(0.0), 0.0);
   EXPECT_EQ(c.Apply(-3.0), -3.0);
   EXPECT_EQ(LinearityCorrection{}.Apply(12.5), 12.5);  // none: identity
