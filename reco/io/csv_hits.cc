@@ -1,12 +1,12 @@
 #include "reco/io/csv_hits.h"
 
 #include <charconv>
-#include <cstdio>
 #include <cstring>
 #include <vector>
 
 #include "reco/io/atomic_file.h"
 #include "reco/io/input_error.h"
+#include "reco/io/line_reader.h"
 #include "reco/io/pad_set.h"
 
 namespace sdhcal {
@@ -26,11 +26,13 @@ struct Row {
 class CsvHitReader final : public HitReader {
  public:
   CsvHitReader(const std::string& path, const Geometry& geometry)
-      : HitReader(path), geometry_(geometry), pads_(geometry), buffer_(new char[kBufferBytes]) {
-    // Owned by a unique_ptr: when ReadHeader throws, no destructor runs, and a raw FILE*
-    // would leak its descriptor (found by the CSV fuzzer: EMFILE after ~1000 bad files).
-    file_.reset(std::fopen(path.c_str(), "rb"));
-    if (!file_) throw InputError(path + ": cannot open: " + std::strerror(errno));
+      : HitReader(path),
+        geometry_(geometry),
+        pads_(geometry),
+        lines_(path, "hits CSV", kMaxCsvLineBytes) {
+    // The file belongs to the member `lines_`: when ReadHeader throws, no destructor of this
+    // class runs, but members are destroyed, so the descriptor is not leaked (the CSV fuzzer
+    // once found EMFILE after ~1000 bad files with a raw FILE*).
     ReadHeader();
   }
 
@@ -67,58 +69,16 @@ class CsvHitReader final : public HitReader {
   }
 
  private:
-  static constexpr size_t kBufferBytes = 4 * kMaxCsvLineBytes;  // 256 KiB
-
-  // Returns the next line without its newline (and without a trailing '\r').
-  bool NextLine(std::string_view* line) {
-    for (;;) {
-      const char* start = buffer_.get() + pos_;
-      const void* nl = std::memchr(start, '\n', end_ - pos_);
-      if (nl) {
-        const char* e = static_cast<const char*>(nl);
-        size_t len = e - start;
-        if (len > kMaxCsvLineBytes) LineTooLong();
-        if (len > 0 && start[len - 1] == '\r') --len;
-        *line = std::string_view(start, len);
-        pos_ = e - buffer_.get() + 1;
-        ++line_;
-        return true;
-      }
-      if (end_ - pos_ > kMaxCsvLineBytes) LineTooLong();
-      if (eof_) {
-        if (pos_ < end_) {
-          throw InputError::AtLine(path_, line_ + 1,
-                                   "truncated last line (no newline at end of file)");
-        }
-        return false;
-      }
-      std::memmove(buffer_.get(), buffer_.get() + pos_, end_ - pos_);
-      end_ -= pos_;
-      pos_ = 0;
-      const size_t got = std::fread(buffer_.get() + end_, 1, kBufferBytes - end_, file_.get());
-      if (got == 0) {
-        if (std::ferror(file_.get())) throw InputError(path_ + ": read error");
-        eof_ = true;
-      }
-      end_ += got;
-    }
-  }
-
-  [[noreturn]] void LineTooLong() const {
-    throw InputError::AtLine(path_, line_ + 1,
-                             "line longer than " + std::to_string(kMaxCsvLineBytes) + " bytes");
-  }
-
   void ReadHeader() {
     std::string_view line;
     for (;;) {
-      if (!NextLine(&line)) throw InputError(path_ + ": empty file: no header line");
+      if (!lines_.Next(&line)) throw InputError(path_ + ": empty file: no header line");
       if (line.empty() || line[0] != '#') break;
       std::string_view body = line.substr(1);
       while (!body.empty() && body.front() == ' ') body.remove_prefix(1);
       const size_t eq = body.find('=');
       if (eq == 0 || eq == std::string_view::npos) {
-        throw InputError::AtLine(path_, line_, "metadata line must be '# key=value'");
+        throw InputError::AtLine(path_, lines_.line(), "metadata line must be '# key=value'");
       }
       metadata_.Set(body.substr(0, eq), body.substr(eq + 1));
     }
@@ -136,12 +96,13 @@ class CsvHitReader final : public HitReader {
       int c = 0;
       while (c < kNumColumns && name != kColumnNames[c]) ++c;
       if (c == kNumColumns) {
-        throw InputError::AtLine(path_, line_,
+        throw InputError::AtLine(path_, lines_.line(),
                                  "unknown column '" + std::string(name) +
                                      "' (expected event,i,j,k,threshold[,segment])");
       }
       if (seen[c]) {
-        throw InputError::AtLine(path_, line_, "duplicate column '" + std::string(name) + "'");
+        throw InputError::AtLine(path_, lines_.line(),
+                                 "duplicate column '" + std::string(name) + "'");
       }
       seen[c] = true;
       order_.push_back(static_cast<Column>(c));
@@ -149,7 +110,7 @@ class CsvHitReader final : public HitReader {
     }
     for (int c = 0; c < kSegment; ++c) {
       if (!seen[c]) {
-        throw InputError::AtLine(path_, line_,
+        throw InputError::AtLine(path_, lines_.line(),
                                  std::string("missing column '") + kColumnNames[c] + "'");
       }
     }
@@ -158,8 +119,8 @@ class CsvHitReader final : public HitReader {
 
   bool ReadRow(Row* row) {
     std::string_view line;
-    if (!NextLine(&line)) return false;
-    row->line = line_;
+    if (!lines_.Next(&line)) return false;
+    row->line = lines_.line();
     const char* p = line.data();
     const char* end = p + line.size();
     const size_t n = order_.size();
@@ -176,13 +137,13 @@ class CsvHitReader final : public HitReader {
       const char* field_end = static_cast<const char*>(std::memchr(p, ',', end - p));
       if (!field_end) field_end = end;
       if (r.ec == std::errc() && r.ptr == field_end) {
-        throw InputError::AtLine(path_, line_,
+        throw InputError::AtLine(path_, lines_.line(),
                                  "expected " + std::to_string(n) + " fields, found " +
                                      (last ? std::string("more") : std::to_string(f + 1)));
       }
       const char* what = r.ec == std::errc::result_out_of_range ? "' is out of range"
                                                                 : "' is not an integer";
-      throw InputError::AtLine(path_, line_,
+      throw InputError::AtLine(path_, lines_.line(),
                                std::string("column '") + kColumnNames[c] + "': '" +
                                    std::string(p, field_end) + what);
     }
@@ -234,14 +195,7 @@ class CsvHitReader final : public HitReader {
 
   Geometry geometry_;
   PadSet pads_;
-  struct Closer {
-    void operator()(std::FILE* f) const { std::fclose(f); }
-  };
-  std::unique_ptr<std::FILE, Closer> file_;
-  std::unique_ptr<char[]> buffer_;  // not zero-filled: only the bytes read are touched
-  size_t pos_ = 0, end_ = 0;
-  bool eof_ = false;
-  long line_ = 0;
+  LineReader lines_;
   RunMetadata metadata_;
   int64_t run_ = 0;
   std::vector<Column> order_;

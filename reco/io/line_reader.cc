@@ -1,5 +1,6 @@
 #include "reco/io/line_reader.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -8,7 +9,7 @@
 namespace sdhcal {
 
 LineReader::LineReader(const std::string& path, const char* what, size_t max_line_bytes)
-    : path_(path), max_(max_line_bytes), capacity_(max_line_bytes + (1 << 16)) {
+    : path_(path), max_(max_line_bytes), capacity_(std::max<size_t>(max_line_bytes + (1 << 16), 4 * max_line_bytes)) {
   file_ = std::fopen(path.c_str(), "rb");
   if (!file_) {
     throw InputError(path + ": cannot open " + what + ": " + std::strerror(errno));
@@ -20,7 +21,7 @@ LineReader::~LineReader() {
   if (file_) std::fclose(file_);
 }
 
-bool LineReader::Next(std::string_view* line) {
+bool LineReader::Refill(std::string_view* line) {
   for (;;) {
     const char* start = buffer_.get() + pos_;
     const void* nl = std::memchr(start, '\n', end_ - pos_);

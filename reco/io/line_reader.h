@@ -1,10 +1,11 @@
-// Bounded line reader for the text formats (features, tracks, truth CSV): a line longer than
+// Bounded line reader for the text formats (hits, features, tracks, truth CSV): a line longer than
 // the limit, a read error or a last line cut before its newline (a truncated transfer) is an
 // InputError naming the file and the 1-based line, so memory stays bounded and a cut-off
 // number is never read as a shorter one.
 #pragma once
 
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -25,11 +26,28 @@ class LineReader {
   /// The next line without its "\n" or "\r\n"; valid until the next call. Returns false at
   /// the end of the file. Throws InputError for an over-long line, a last line without a
   /// newline, or a read error.
-  bool Next(std::string_view* line);
+  bool Next(std::string_view* line) {
+    // Fast path, inline: the whole line is already buffered (the hits CSV reads ~10^7 lines).
+    const char* start = buffer_.get() + pos_;
+    if (const void* nl = std::memchr(start, '\n', end_ - pos_)) {
+      const size_t len = static_cast<const char*>(nl) - start;
+      if (len <= max_) {
+        ++line_;
+        pos_ += len + 1;
+        *line = std::string_view(start, len > 0 && start[len - 1] == '\r' ? len - 1 : len);
+        return true;
+      }
+    }
+    return Refill(line);
+  }
   /// 1-based number of the line returned last (0 before the first).
   long line() const { return line_; }
 
  private:
+  // Reads more of the file (or reports the end, an over-long or a truncated line) and
+  // returns the next line as Next does.
+  bool Refill(std::string_view* line);
+
   std::string path_;
   std::FILE* file_ = nullptr;
   size_t max_;
