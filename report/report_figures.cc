@@ -67,12 +67,12 @@ plot::Figure LinearityFigure(const EnergyReport& report) {
   plot::Graph gs = MakeGraph("standard (eq. 3)", kStdColor, plot::Marker::kCircle);
   plot::Graph gh = MakeGraph("HT-weighted (eq. 2)", kHtColor, plot::Marker::kSquare);
   plot::Panel& lin = fig.AddPanel(1.0);
-  lin.y.label = "(E_reco − E_beam)/E_beam";
+  lin.y.label = "(E − E_beam)/E_beam";  // short: the panel is low (definitions in the HTML)
   lin.legend = plot::LegendPosition::kNone;
   plot::Graph ls = MakeGraph("", kStdColor, plot::Marker::kCircle);
   plot::Graph lh = MakeGraph("", kHtColor, plot::Marker::kSquare);
   plot::Panel& diff = fig.AddPanel(1.0);
-  diff.y.label = "ΔE/E (HT − std)/std";
+  diff.y.label = "ΔE/E";
   plot::Graph dg = MakeGraph("", plot::kBlack, plot::Marker::kDiamond);
   double e_max = 0;
   for (const auto& p : report.points) {
