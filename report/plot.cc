@@ -7,9 +7,17 @@
 #include <string_view>
 
 #include "reco/io/atomic_file.h"
+#include "report/plot_axes.h"
 
 namespace sdhcal::plot {
 namespace {
+
+using axes::AddX;
+using axes::AddY;
+using axes::AxisTicks;
+using axes::Range;
+using axes::Resolve;
+using axes::Transform;
 
 constexpr double kLeft = 74, kRightPlain = 22, kRightColorBar = 92, kTopTitle = 36,
                  kTopPlain = 14, kBottom = 50, kGap = 8;
@@ -20,124 +28,6 @@ std::string Num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f", v);
   return buf;
-}
-
-struct Range {
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -std::numeric_limits<double>::infinity();
-  void Add(double v) {
-    if (!std::isfinite(v)) return;
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  bool valid() const { return lo <= hi; }
-};
-
-void AddX(const Panel& p, Range& r, bool log) {
-  auto add = [&](double v) {
-    if (!log || v > 0) r.Add(v);
-  };
-  for (const auto& h : p.hists) {
-    add(h.lo);
-    add(h.hi);
-  }
-  for (const auto& c : p.curves) {
-    for (double v : c.x) add(v);
-  }
-  for (const auto& g : p.graphs) {
-    for (size_t i = 0; i < g.x.size(); ++i) {
-      const double e = i < g.x_err.size() ? g.x_err[i] : 0.0;
-      add(g.x[i] - e);
-      add(g.x[i] + e);
-    }
-  }
-  if (p.heatmap) {
-    add(p.heatmap->x_lo);
-    add(p.heatmap->x_hi);
-  }
-}
-
-void AddY(const Panel& p, Range& r, bool log) {
-  auto add = [&](double v) {
-    if (!log || v > 0) r.Add(v);
-  };
-  for (const auto& h : p.hists) {
-    if (!log) add(0.0);
-    for (double c : h.counts) add(c);
-  }
-  for (const auto& c : p.curves) {
-    for (double v : c.y) add(v);
-  }
-  for (const auto& g : p.graphs) {
-    for (size_t i = 0; i < g.y.size(); ++i) {
-      const double e = i < g.y_err.size() ? g.y_err[i] : 0.0;
-      add(g.y[i] - e);
-      add(g.y[i] + e);
-    }
-  }
-  for (const auto& l : p.hlines) add(l.y);
-  if (p.heatmap) {
-    add(p.heatmap->y_lo);
-    add(p.heatmap->y_hi);
-  }
-}
-
-// Final [lo, hi] of an axis from its spec and the data range.
-std::pair<double, double> Resolve(const Axis& a, Range data, bool exact_data) {
-  double lo = a.min, hi = a.max;
-  if (a.include_zero && !a.log) data.Add(0.0);
-  if (!data.valid()) data = Range{a.log ? 1.0 : 0.0, a.log ? 10.0 : 1.0};
-  if (a.log) {
-    double llo = std::log10(std::isnan(lo) ? data.lo : lo);
-    double lhi = std::log10(std::isnan(hi) ? data.hi : hi);
-    if (lhi <= llo) lhi = llo + 1;
-    const double pad = exact_data ? 0.0 : 0.05 * (lhi - llo);
-    if (std::isnan(lo)) llo -= pad;
-    if (std::isnan(hi)) lhi += pad;
-    return {std::pow(10.0, llo), std::pow(10.0, lhi)};
-  }
-  double dlo = std::isnan(lo) ? data.lo : lo, dhi = std::isnan(hi) ? data.hi : hi;
-  if (dhi <= dlo) {
-    const double w = dlo == 0 ? 1.0 : 0.1 * std::abs(dlo);
-    dlo -= w;
-    dhi += w;
-  }
-  const double pad = exact_data ? 0.0 : 0.05 * (dhi - dlo);
-  if (std::isnan(lo)) lo = (a.include_zero && data.lo >= 0 && dlo == 0) ? 0.0 : dlo - pad;
-  if (std::isnan(hi)) hi = dhi + pad;
-  return {lo, hi};
-}
-
-struct Transform {
-  double lo, hi, p0, p1;  // data range → pixel range
-  bool log;
-  double operator()(double v) const {
-    if (log) {
-      const double l = std::log10(std::max(v, 1e-300));
-      return p0 + (l - std::log10(lo)) / (std::log10(hi) - std::log10(lo)) * (p1 - p0);
-    }
-    return p0 + (v - lo) / (hi - lo) * (p1 - p0);
-  }
-};
-
-std::vector<double> AxisTicks(double lo, double hi, bool log, double* step) {
-  if (!log) {
-    auto t = NiceTicks(lo, hi);
-    *step = t.size() > 1 ? t[1] - t[0] : 1.0;
-    return t;
-  }
-  std::vector<double> t;
-  const int k0 = static_cast<int>(std::floor(std::log10(lo))),
-            k1 = static_cast<int>(std::ceil(std::log10(hi)));
-  const bool sub = k1 - k0 <= 2;
-  for (int k = k0; k <= k1; ++k) {
-    for (double m : sub ? std::vector<double>{1, 2, 5} : std::vector<double>{1}) {
-      const double v = m * std::pow(10.0, k);
-      if (v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9)) t.push_back(v);
-    }
-  }
-  *step = 0;  // log labels use %g
-  return t;
 }
 
 void MarkerSvg(std::string& s, Marker m, double x, double y, const std::string& color,
@@ -198,50 +88,6 @@ std::string EscapeXml(const std::string& text) {
     }
   }
   return out;
-}
-
-std::vector<double> NiceTicks(double lo, double hi, int target) {
-  std::vector<double> ticks;
-  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return ticks;
-  const double raw = (hi - lo) / std::max(target, 1);
-  int exponent = static_cast<int>(std::floor(std::log10(raw)));
-  double mantissa = 1;
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    mantissa = m;
-    if (m * std::pow(10.0, exponent) >= raw) break;
-  }
-  if (mantissa == 10) {
-    mantissa = 1;
-    ++exponent;
-  }
-  // Tick k is k · mantissa · 10^exponent, computed so that e.g. 0.15 is the double nearest
-  // to 0.15 (an integer divided by an exact power of ten).
-  const double pow10 = std::pow(10.0, std::abs(exponent));
-  auto tick = [&](long k) {
-    const double units = static_cast<double>(k) * mantissa;
-    return exponent >= 0 ? units * pow10 : units / pow10;
-  };
-  const double step = tick(1);
-  for (long k = static_cast<long>(std::ceil(lo / step - 1e-9));; ++k) {
-    const double v = tick(k);
-    if (v > hi + 1e-9 * step) break;
-    ticks.push_back(v == 0 ? 0.0 : v);
-    if (ticks.size() > 1000) break;
-  }
-  return ticks;
-}
-
-std::string TickLabel(double value, double step) {
-  char buf[32];
-  if (step > 0) {
-    const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
-    if (decimals <= 6 && std::abs(value) < 1e7) {
-      std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-      return buf;
-    }
-  }
-  std::snprintf(buf, sizeof buf, "%g", value);
-  return buf;
 }
 
 std::string ColorScale(double z) {
