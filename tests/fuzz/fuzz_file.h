@@ -1,4 +1,5 @@
-// A per-process scratch file for fuzz harnesses whose parsers read from a path.
+// Helpers of the fuzz harnesses: a per-process scratch file for parsers that read from a
+// path, and the read loop every hit-file harness runs.
 #pragma once
 
 #include <unistd.h>
@@ -6,6 +7,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+
+#include "reco/io/hit_io.h"
+#include "reco/io/input_error.h"
 
 namespace sdhcal::fuzz {
 
@@ -18,6 +22,19 @@ inline std::string WriteScratch(const uint8_t* data, size_t size, const char* ex
   if (size > 0) std::fwrite(data, 1, size, f);
   std::fclose(f);
   return path;
+}
+
+/// Reads every event of the hit file at `path`. The only accepted failure is InputError; any
+/// other exception escapes and fails the harness.
+inline void ReadAllEvents(const std::string& path) {
+  static const Geometry geometry;
+  try {
+    auto reader = OpenHitReader(path, geometry);
+    Event event;
+    while (reader->Next(&event)) {
+    }
+  } catch (const InputError&) {
+  }
 }
 
 }  // namespace sdhcal::fuzz

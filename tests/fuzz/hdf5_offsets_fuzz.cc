@@ -8,8 +8,6 @@
 #include <cstring>
 #include <vector>
 
-#include "reco/io/hit_io.h"
-#include "reco/io/input_error.h"
 #include "tests/fuzz/fuzz_file.h"
 
 namespace {
@@ -72,13 +70,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   Dataset(file, "/events/first_hit", H5T_STD_U64LE, H5T_NATIVE_UINT64, offsets);
   H5Fclose(file);
 
-  static const sdhcal::Geometry geometry;
-  try {
-    auto reader = sdhcal::OpenHitReader(path, geometry);
-    sdhcal::Event event;
-    while (reader->Next(&event)) {
-    }
-  } catch (const sdhcal::InputError&) {
-  }
+  sdhcal::fuzz::ReadAllEvents(path);
   return 0;
 }

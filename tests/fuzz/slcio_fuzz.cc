@@ -4,19 +4,10 @@
 // is a bug. Seeds in tests/fuzz/corpus/slcio/ are files written by `sdhcal convert`.
 #include <cstdint>
 
-#include "reco/io/hit_io.h"
-#include "reco/io/input_error.h"
 #include "tests/fuzz/fuzz_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = sdhcal::fuzz::WriteScratch(data, size, ".slcio");
-  static const sdhcal::Geometry geometry;
-  try {
-    auto reader = sdhcal::OpenHitReader(path, geometry);
-    sdhcal::Event event;
-    while (reader->Next(&event)) {
-    }
-  } catch (const sdhcal::InputError&) {
-  }
+  sdhcal::fuzz::ReadAllEvents(path);
   return 0;
 }
