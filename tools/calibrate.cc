@@ -11,7 +11,6 @@
 #include "tools/command.h"
 #include "tools/common_flags.h"
 
-
 DEFINE_string(method, "standard", "Energy model: standard (9 parameters) or ht (10 parameters)");
 DEFINE_string(train, "even", "Training half by event number: even, odd or all (SPEC §5)");
 DEFINE_string(loss, "none", "Robust loss per event: none, huber or cauchy");

@@ -8,7 +8,6 @@
 #include "tools/command.h"
 #include "tools/common_flags.h"
 
-
 namespace sdhcal::tools {
 namespace {
 

@@ -17,7 +17,6 @@
 #include "tools/command.h"
 #include "tools/common_flags.h"
 
-
 namespace sdhcal::tools {
 namespace {
 
@@ -199,7 +198,8 @@ int RunDemo() {
       std::to_string(events) +
       " events per pion energy), reconstructed with the Hough transform and calibrated with "
       "Ceres.</p>\n<ul>\n<li><a href=\"report/index.html\">Energy calibration: linearity and "
-      "resolution of the standard and HT-weighted estimates</a> (<a href=\"report_uncorrected/index.html\">without the linearity correction</a>)</li>\n<li><a "
+      "resolution of the standard and HT-weighted estimates</a> (<a "
+      "href=\"report_uncorrected/index.html\">without the linearity correction</a>)</li>\n<li><a "
       "href=\"effmap_muons/index.html\">Layer efficiency and multiplicity from beam muons</a>"
       "</li>\n<li><a href=\"effmap_pions/index.html\">… from the tracks inside 40 GeV pion "
       "showers</a></li>\n";

@@ -10,7 +10,6 @@
 #include "tools/command.h"
 #include "tools/common_flags.h"
 
-
 DEFINE_string(standard, "", "Constants JSON of the standard model (sdhcal calibrate --method=standard)");
 DEFINE_string(ht, "", "Constants JSON of the HT-weighted model (sdhcal calibrate --method=ht)");
 DEFINE_int32(bootstrap, 200, "Bootstrap replicas for the errors of dE/E and dR/R (0 = none)");

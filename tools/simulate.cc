@@ -20,7 +20,6 @@
 #include "tools/command.h"
 #include "tools/common_flags.h"
 
-
 DEFINE_string(particle, "pi-", "Beam particle: pi-, pi+, e-, mu-, mu+ or proton");
 DEFINE_double(energy, 10.0, "Beam energy (total), GeV");
 DEFINE_uint64(first_event, 0, "Number of the first event (events are numbered consecutively)");
