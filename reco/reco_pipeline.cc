@@ -45,6 +45,7 @@ size_t RunRecoPipeline(const std::vector<std::string>& inputs, const Geometry& g
       }
       total += n;
     }
+    if (callbacks.on_file_done) callbacks.on_file_done(*reader);
   }
   return total;
 }

@@ -34,6 +34,8 @@ enum class SkipReason { kTooManyHits };
 /// thread for each event of the batch in file order. So outputs do not depend on threads.
 struct RecoPipelineCallbacks {
   std::function<void(const HitReader& reader)> on_file;  ///< each file, after opening
+  /// Each file, after its last event was committed (e.g. for dropped_out_of_geometry()).
+  std::function<void(const HitReader& reader)> on_file_done;
   std::function<void(size_t slot, const Event& event, const EventReco& reco)> analyse;
   std::function<void(size_t slot, const Event& event)> commit;
   /// Instead of analyse + commit for a skipped event, on the calling thread in file order.

@@ -58,6 +58,7 @@ void WriteSummaryJson(const EfficiencyMap& map, const EfficiencySummary& s,
   nlohmann::ordered_json j;
   j["inputs"] = info.inputs;
   j["events"] = info.events;
+  if (info.out_of_geometry_drop) j["out_of_geometry_dropped"] = info.out_of_geometry_dropped;
   j["tracks_used"] = map.tracks_used();
   j["layers_measured"] = s.layers;
   j["mean_efficiency"] = JsonNum(s.mean_efficiency);

@@ -12,6 +12,8 @@ namespace sdhcal {
 struct EfficiencyRunInfo {
   std::vector<std::string> inputs;
   uint64_t events = 0;
+  bool out_of_geometry_drop = false;   ///< read with --out_of_geometry=drop
+  uint64_t out_of_geometry_dropped = 0;  ///< hits dropped then (recorded in summary.json)
 };
 
 /// Writes layers.csv, asics.csv, summary.json, efficiency_layers.svg,

@@ -1,5 +1,6 @@
 #include "tools/common_flags.h"
 
+#include <cstdio>
 #include <stdexcept>
 
 #include "tools/command.h"
@@ -16,6 +17,9 @@ DEFINE_double(x0_cm, 1.757, "Radiation length of the absorber, cm");
 DEFINE_string(thresholds_pc, "0.114,5,15", "The three GRPC thresholds, pC");
 DEFINE_int32(threads, 0, "Worker threads (0 = all cores); outputs do not depend on it");
 DEFINE_string(lcio_collection, "SDHCAL_HIT", "CalorimeterHit collection read from .slcio files");
+DEFINE_string(out_of_geometry, "error",
+              "Hits on pads outside the geometry: error (refuse the file) or drop (skip them; "
+              "the count is printed and recorded in the output's metadata)");
 // Flags of several commands: one definition, so each has one meaning and one default.
 DEFINE_string(input, "",
               "Input hit file(s), comma-separated (.csv, .h5 or .slcio)");
@@ -55,6 +59,20 @@ std::vector<std::string> SplitList(const std::string& text, char sep) {
     start = end + 1;
   }
   return out;
+}
+
+HitReaderOptions HitReaderOptionsFromFlags() {
+  HitReaderOptions options;
+  options.lcio_collection = FLAGS_lcio_collection;
+  options.out_of_geometry = ParseOutOfGeometry(FLAGS_out_of_geometry);
+  return options;
+}
+
+void ReportOutOfGeometry(const char* command, const HitReader& reader) {
+  if (reader.dropped_out_of_geometry() == 0 && FLAGS_out_of_geometry != "drop") return;
+  std::fprintf(stderr, "sdhcal %s: %s: %llu hits outside the geometry dropped (--out_of_geometry=drop)\n",
+               command, reader.path().c_str(),
+               static_cast<unsigned long long>(reader.dropped_out_of_geometry()));
 }
 
 void RequireFlag(const char* name, const std::string& value) {

@@ -7,6 +7,7 @@
 #include <gflags/gflags.h>
 
 #include "reco/geometry.h"
+#include "reco/io/hit_io.h"
 
 DECLARE_int32(layers);
 DECLARE_double(layer_pitch_cm);
@@ -20,6 +21,7 @@ DECLARE_double(x0_cm);
 DECLARE_string(thresholds_pc);
 DECLARE_int32(threads);
 DECLARE_string(lcio_collection);
+DECLARE_string(out_of_geometry);
 DECLARE_string(input);
 DECLARE_string(output);
 DECLARE_string(output_dir);
@@ -35,6 +37,18 @@ namespace sdhcal::tools {
 /// Geometry from the geometry flags (configs/sdhcal2012.flags). Throws std::invalid_argument
 /// on inconsistent values (non-positive sizes, > 255 pads or layers, unordered thresholds).
 Geometry GeometryFromFlags();
+
+/// The flags of every command that reads hit files.
+inline const std::vector<std::string> kHitReaderFlags = {"lcio_collection", "out_of_geometry"};
+
+/// Reader options from --lcio_collection and --out_of_geometry (std::invalid_argument naming
+/// the flag for a bad value).
+HitReaderOptions HitReaderOptionsFromFlags();
+
+/// Under --out_of_geometry=drop: the count of dropped hits of `path`, printed as
+/// "sdhcal COMMAND: PATH: N hits outside the geometry dropped (--out_of_geometry=drop)".
+/// Nothing is printed under error.
+void ReportOutOfGeometry(const char* command, const HitReader& reader);
 
 /// Splits "a,b,c" into trimmed non-empty items.
 std::vector<std::string> SplitList(const std::string& text, char sep = ',');

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "reco/io/hit_io.h"
+#include "reco/io/input_error.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
 
@@ -16,10 +17,18 @@ int RunConvert() {
   RequireFlag("output", FLAGS_output);
   if (FLAGS_input == FLAGS_output) throw std::invalid_argument("--input and --output are the same file");
   const Geometry geometry = GeometryFromFlags();
-  HitReaderOptions options;
-  options.lcio_collection = FLAGS_lcio_collection;
+  const HitReaderOptions options = HitReaderOptionsFromFlags();
   auto reader = OpenHitReader(FLAGS_input, geometry, options);
-  auto writer = CreateHitWriter(FLAGS_output, reader->metadata(), reader->has_segment());
+  // Under drop the output header records how many hits were left out; the header is written
+  // first, so the input is counted in a first pass.
+  RunMetadata metadata = reader->metadata();
+  uint64_t expected_drops = 0;
+  if (options.out_of_geometry == OutOfGeometry::kDrop) {
+    expected_drops = CountOutOfGeometry(FLAGS_input, geometry, options);
+    metadata.Set("out_of_geometry", "drop");
+    metadata.Set("out_of_geometry_dropped", std::to_string(expected_drops));
+  }
+  auto writer = CreateHitWriter(FLAGS_output, metadata, reader->has_segment());
   // A CSV has one row per hit, so an event without hits cannot be stored in it: count them
   // and say so rather than lose them silently.
   const bool csv_output = FLAGS_output.size() >= 4 &&
@@ -32,7 +41,13 @@ int RunConvert() {
     hits += event.hits.size();
     empty += event.hits.empty();
   }
+  if (reader->dropped_out_of_geometry() != expected_drops) {
+    throw InputError(FLAGS_input + ": changed while it was read (" +
+                     std::to_string(expected_drops) + " hits outside the geometry in the first "
+                     "pass, " + std::to_string(reader->dropped_out_of_geometry()) + " in the second)");
+  }
   writer->Close();
+  ReportOutOfGeometry("convert", *reader);
   std::fprintf(stderr, "sdhcal convert: %llu events, %llu hits: %s -> %s\n",
                static_cast<unsigned long long>(events), static_cast<unsigned long long>(hits),
                FLAGS_input.c_str(), FLAGS_output.c_str());
@@ -52,7 +67,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .name = "convert",
     .summary = "convert hit files between .csv, .h5 and .slcio (LCIO)",
     .usage = "sdhcal convert --input=A.csv|A.h5|A.slcio --output=B.csv|B.h5|B.slcio",
-    .flags = Flags({{"input", "output", "lcio_collection"}, kGeometryFlags}),
+    .flags = Flags({{"input", "output"}, kHitReaderFlags, kGeometryFlags}),
     .run = RunConvert,
     .order = 20,
 });

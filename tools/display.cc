@@ -93,8 +93,7 @@ int RunDisplay() {
   const Geometry geometry = GeometryFromFlags();
   const RecoConfig reco_config = RecoConfigFromFlags();
   ValidateRecoConfig(reco_config, geometry);
-  HitReaderOptions options;
-  options.lcio_collection = FLAGS_lcio_collection;
+  const HitReaderOptions options = HitReaderOptionsFromFlags();
   const std::unique_ptr<HitReader> reader = OpenHitReader(FLAGS_input, geometry, options);
   Event event;
   uint64_t first = 0, last = 0, seen = 0;
@@ -142,7 +141,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .name = "display",
     .summary = "event display: projections with HT-track hits in red, (theta, rho) accumulator",
     .usage = "sdhcal display --input=F --event=N --output=EVENT.svg [--format=svg|png]",
-    .flags = Flags({{"input", "output", "event", "format", "lcio_collection"}, kGeometryFlags,
+    .flags = Flags({{"input", "output", "event", "format"}, kHitReaderFlags, kGeometryFlags,
                     kRecoFlags}),
     .run = RunDisplay,
     .order = 80,

@@ -74,7 +74,7 @@ int RunEffmap() {
   RecoPipelineOptions options;
   options.threads = ResolveThreads(FLAGS_threads);
   options.batch_events = static_cast<size_t>(std::max(1, FLAGS_batch_events));
-  options.reader.lcio_collection = FLAGS_lcio_collection;
+  options.reader = HitReaderOptionsFromFlags();
   // Crossings are measured on the workers, per slot, and added in file order.
   std::vector<std::vector<LayerCrossing>> slots(options.batch_events);
   std::vector<std::vector<int>> ids(options.batch_events);
@@ -83,12 +83,19 @@ int RunEffmap() {
     map.Measure(reco, &ids[slot], &slots[slot]);
   };
   callbacks.commit = [&](size_t slot, const Event&) { map.Add(slots[slot]); };
+  EfficiencyRunInfo info;
+  info.inputs = inputs;
+  info.out_of_geometry_drop = options.reader.out_of_geometry == OutOfGeometry::kDrop;
+  callbacks.on_file_done = [&](const HitReader& reader) {
+    info.out_of_geometry_dropped += reader.dropped_out_of_geometry();
+    ReportOutOfGeometry("effmap", reader);
+  };
   const auto start = std::chrono::steady_clock::now();
   const size_t events = RunRecoPipeline(inputs, geometry, reco_config, options, callbacks);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  EfficiencyRunInfo info{inputs, events};
+  info.events = events;
   WriteEfficiencyReport(map, info, FLAGS_output_dir);
   const EfficiencySummary s = Summarize(map);
   std::printf(
@@ -112,8 +119,8 @@ SDHCAL_REGISTER_COMMAND(Command{
              "[--dead_layers=K,...]",
     .flags = Flags({{"input", "output_dir", "dead_asics", "dead_layers", "eff_radius_cm",
                      "eff_edge_margin_cm", "eff_busy_radius_cm", "eff_busy_max_hits", "eff_min_layers_each_side", "eff_asic_margin_cm", "threads",
-                     "batch_events", "lcio_collection"},
-                    kGeometryFlags, kRecoFlags}),
+                     "batch_events"},
+                    kHitReaderFlags, kGeometryFlags, kRecoFlags}),
     .run = RunEffmap,
     .order = 60,
 });

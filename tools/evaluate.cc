@@ -243,6 +243,11 @@ nlohmann::json EvaluateSample(const std::string& hits_path, const std::string& t
     particle = r.metadata().particle();
     energy = r.metadata().energy_gev();
   };
+  uint64_t dropped = 0;
+  cb.on_file_done = [&](const HitReader& r) {
+    dropped = r.dropped_out_of_geometry();
+    ReportOutOfGeometry("evaluate", r);
+  };
   cb.analyse = [&](size_t slot, const Event& event, const EventReco& reco) {
     const auto it = truth.find(event.event);
     Analyse(event, reco, it == truth.end() ? nullptr : &it->second, FLAGS_eval_min_layers,
@@ -287,6 +292,9 @@ nlohmann::json EvaluateSample(const std::string& hits_path, const std::string& t
   j["particle"] = particle;
   j["energy_gev"] = energy;
   j["events"] = events;
+  if (options.reader.out_of_geometry == OutOfGeometry::kDrop) {
+    j["out_of_geometry_dropped"] = dropped;
+  }
   j["tracks"] = n_tracks;
   j["tracks_per_event"] = fraction(n_tracks, events);
   j["events_with_tracks_fraction"] = fraction(with_tracks, events);
@@ -337,7 +345,7 @@ int RunEvaluate() {
   RecoPipelineOptions options;
   options.threads = ResolveThreads(FLAGS_threads);
   options.batch_events = static_cast<size_t>(std::max(1, FLAGS_batch_events));
-  options.reader.lcio_collection = FLAGS_lcio_collection;
+  options.reader = HitReaderOptionsFromFlags();
   nlohmann::json out;
   out["definitions"] = {
       {"findable", "charged hadron or muon segment (pdg not 22/11) with isolated clusters "
@@ -382,8 +390,8 @@ SDHCAL_REGISTER_COMMAND(Command{
     .summary = "compare Hough-transform tracks with the simulation truth (JSON)",
     .usage = "sdhcal evaluate --input=HITS[,HITS...] --truth=SEGMENTS.csv[,...] --output=EVAL.json",
     .flags = Flags({{"input", "truth", "output", "eval_min_layers", "eval_match_fraction", "eval_kink_deg",
-                     "batch_events", "threads", "lcio_collection"},
-                    kGeometryFlags, RecoFlagNames()}),
+                     "batch_events", "threads"},
+                    kHitReaderFlags, kGeometryFlags, RecoFlagNames()}),
     .run = RunEvaluate,
     .order = 35,
 });

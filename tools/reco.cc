@@ -73,7 +73,7 @@ int RunReco() {
   RecoPipelineOptions options;
   options.threads = ResolveThreads(FLAGS_threads);
   options.batch_events = static_cast<size_t>(FLAGS_batch_events);
-  options.reader.lcio_collection = FLAGS_lcio_collection;
+  options.reader = HitReaderOptionsFromFlags();
   options.max_event_hits = static_cast<size_t>(FLAGS_max_event_hits);
 
   FeaturesWriter features(FLAGS_features);
@@ -109,6 +109,9 @@ int RunReco() {
       throw InputError(reader.path() + ": run metadata: particle '" + particle +
                        "' contains a separator");
     }
+  };
+  callbacks.on_file_done = [&](const HitReader& reader) {
+    ReportOutOfGeometry("reco", reader);
   };
   callbacks.analyse = [&](size_t slot, const Event& event, const EventReco& reco) {
     EventFeatures& f = slot_features[slot];
@@ -190,8 +193,8 @@ SDHCAL_REGISTER_COMMAND(Command{
     .usage = "sdhcal reco --input=F[,F...] --features=OUT.csv [--tracks=OUT.csv] [--threads=N]\n"
              "  [--flagfile=configs/hough_paper.flags]",
     .flags = Flags({{"input", "features", "tracks", "batch_events", "max_event_hits", "threads",
-                     "lcio_collection"},
-                    kGeometryFlags, RecoFlagNames()}),
+},
+                    kHitReaderFlags, kGeometryFlags, RecoFlagNames()}),
     .run = RunReco,
     .order = 30,
 });

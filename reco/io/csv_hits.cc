@@ -25,8 +25,8 @@ struct Row {
 
 class CsvHitReader final : public HitReader {
  public:
-  CsvHitReader(const std::string& path, const Geometry& geometry)
-      : HitReader(path),
+  CsvHitReader(const std::string& path, const Geometry& geometry, OutOfGeometry policy)
+      : HitReader(path, policy),
         geometry_(geometry),
         pads_(geometry),
         lines_(path, "hits CSV", kMaxCsvLineBytes) {
@@ -153,6 +153,7 @@ class CsvHitReader final : public HitReader {
   void Add(const Row& row, Event* event) {
     const int64_t i = row.v[kI], j = row.v[kJ], k = row.v[kK], t = row.v[kThreshold];
     if (!geometry_.Contains(i, j, k)) {
+      if (DropOutOfGeometry()) return;
       std::string reason;
       if (i < 0 || i >= geometry_.n_pads_x) {
         reason = "i=" + std::to_string(i) + " is outside 0 … " +
@@ -164,7 +165,7 @@ class CsvHitReader final : public HitReader {
         reason = "k=" + std::to_string(k) + " is outside 0 … " +
                  std::to_string(geometry_.n_layers - 1);
       }
-      throw InputError::AtLine(path_, row.line, reason);
+      throw InputError::AtLine(path_, row.line, reason + kOutOfGeometryHint);
     }
     if (t < 1 || t > 3) {
       throw InputError::AtLine(path_, row.line,
@@ -278,8 +279,9 @@ class CsvHitWriter final : public HitWriter {
 
 }  // namespace
 
-std::unique_ptr<HitReader> OpenCsvHitReader(const std::string& path, const Geometry& geometry) {
-  return std::make_unique<CsvHitReader>(path, geometry);
+std::unique_ptr<HitReader> OpenCsvHitReader(const std::string& path, const Geometry& geometry,
+                                            OutOfGeometry policy) {
+  return std::make_unique<CsvHitReader>(path, geometry, policy);
 }
 
 std::unique_ptr<HitWriter> CreateCsvHitWriter(const std::string& path,

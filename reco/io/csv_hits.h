@@ -10,7 +10,8 @@
 namespace sdhcal {
 
 /// Streams a hits CSV with strict validation (see docs/FORMAT.md for every rule).
-std::unique_ptr<HitReader> OpenCsvHitReader(const std::string& path, const Geometry& geometry);
+std::unique_ptr<HitReader> OpenCsvHitReader(const std::string& path, const Geometry& geometry,
+                                            OutOfGeometry policy = OutOfGeometry::kError);
 
 /// Writes a hits CSV atomically (temporary file renamed on Close()).
 std::unique_ptr<HitWriter> CreateCsvHitWriter(const std::string& path,

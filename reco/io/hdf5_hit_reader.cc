@@ -28,8 +28,8 @@ struct Column1D {
 
 class Hdf5HitReader final : public HitReader {
  public:
-  Hdf5HitReader(const std::string& path, const Geometry& geometry)
-      : HitReader(path), geometry_(geometry), pads_(geometry) {
+  Hdf5HitReader(const std::string& path, const Geometry& geometry, OutOfGeometry policy)
+      : HitReader(path, policy), geometry_(geometry), pads_(geometry) {
     SilenceHdf5();
     if (H5Fis_hdf5(path.c_str()) <= 0) {
       std::FILE* f = std::fopen(path.c_str(), "rb");
@@ -75,21 +75,27 @@ class Hdf5HitReader final : public HitReader {
     const size_t begin = batch_offsets_[e] - batch_offsets_[0];
     const size_t end = batch_offsets_[e + 1] - batch_offsets_[0];
     event->hits.resize(end - begin);
+    size_t kept = 0;  // hits stored so far (fewer than read when some are dropped)
     for (size_t h = begin; h < end; ++h) {
-      Hit& hit = event->hits[h - begin];
+      Hit& hit = event->hits[kept];
       hit.i = col_[0][h];
       hit.j = col_[1][h];
       hit.k = col_[2][h];
       hit.threshold = col_[3][h];
       hit.segment = has_segment_ ? seg_[h] : -1;
-      if (hit.i >= geometry_.n_pads_x || hit.j >= geometry_.n_pads_y ||
-          hit.k >= geometry_.n_layers || hit.threshold < 1 || hit.threshold > 3 ||
-          hit.segment < -1 || !pads_.Insert(hit)) {
-        event->hits.resize(h - begin);
+      const bool outside = hit.i >= geometry_.n_pads_x || hit.j >= geometry_.n_pads_y ||
+                           hit.k >= geometry_.n_layers;
+      if (outside && DropOutOfGeometry()) continue;
+      if (outside || hit.threshold < 1 || hit.threshold > 3 || hit.segment < -1 ||
+          !pads_.Insert(hit)) {
+        const Hit bad = hit;
+        event->hits.resize(kept);
         pads_.Clear(event->hits);
-        BadHit(hit, batch_offsets_[0] + h, event->event);
+        BadHit(bad, batch_offsets_[0] + h, event->event);
       }
+      ++kept;
     }
+    event->hits.resize(kept);
     pads_.Clear(event->hits);
     return true;
   }
@@ -106,15 +112,15 @@ class Hdf5HitReader final : public HitReader {
     if (h.i >= geometry_.n_pads_x) {
       where = "/hits/i";
       reason = "i=" + std::to_string(h.i) + " is outside 0 … " +
-               std::to_string(geometry_.n_pads_x - 1);
+               std::to_string(geometry_.n_pads_x - 1) + kOutOfGeometryHint;
     } else if (h.j >= geometry_.n_pads_y) {
       where = "/hits/j";
       reason = "j=" + std::to_string(h.j) + " is outside 0 … " +
-               std::to_string(geometry_.n_pads_y - 1);
+               std::to_string(geometry_.n_pads_y - 1) + kOutOfGeometryHint;
     } else if (h.k >= geometry_.n_layers) {
       where = "/hits/k";
       reason = "k=" + std::to_string(h.k) + " is outside 0 … " +
-               std::to_string(geometry_.n_layers - 1);
+               std::to_string(geometry_.n_layers - 1) + kOutOfGeometryHint;
     } else if (h.threshold < 1 || h.threshold > 3) {
       where = "/hits/threshold";
       reason = "threshold=" + std::to_string(h.threshold) + " is outside 1 … 3";
@@ -348,8 +354,9 @@ class Hdf5HitReader final : public HitReader {
 
 }  // namespace
 
-std::unique_ptr<HitReader> OpenHdf5HitReader(const std::string& path, const Geometry& geometry) {
-  return std::make_unique<Hdf5HitReader>(path, geometry);
+std::unique_ptr<HitReader> OpenHdf5HitReader(const std::string& path, const Geometry& geometry,
+                                             OutOfGeometry policy) {
+  return std::make_unique<Hdf5HitReader>(path, geometry, policy);
 }
 
 }  // namespace sdhcal

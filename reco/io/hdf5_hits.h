@@ -12,7 +12,8 @@ namespace sdhcal {
 
 /// Reads an sdhcal-hits HDF5 file in event batches of at most kHdf5BatchHits hits (one larger
 /// event is read alone), so memory stays bounded whatever the file size.
-std::unique_ptr<HitReader> OpenHdf5HitReader(const std::string& path, const Geometry& geometry);
+std::unique_ptr<HitReader> OpenHdf5HitReader(const std::string& path, const Geometry& geometry,
+                                             OutOfGeometry policy = OutOfGeometry::kError);
 
 /// Writes an sdhcal-hits HDF5 file atomically (temporary file renamed on Close()).
 std::unique_ptr<HitWriter> CreateHdf5HitWriter(const std::string& path,

@@ -1,5 +1,7 @@
 #include "reco/io/hit_io.h"
 
+#include <stdexcept>
+
 #include "reco/io/csv_hits.h"
 #include "reco/io/hdf5_hits.h"
 #include "reco/io/input_error.h"
@@ -25,15 +27,35 @@ HitFormat FormatOf(const std::string& path) {
 
 bool IsHitFile(const std::string& path) { return FormatOf(path) != HitFormat::kUnknown; }
 
+OutOfGeometry ParseOutOfGeometry(const std::string& text) {
+  if (text == "error") return OutOfGeometry::kError;
+  if (text == "drop") return OutOfGeometry::kDrop;
+  throw std::invalid_argument("--out_of_geometry='" + text + "': expected error or drop");
+}
+
+const char* OutOfGeometryName(OutOfGeometry policy) {
+  return policy == OutOfGeometry::kDrop ? "drop" : "error";
+}
+
+uint64_t CountOutOfGeometry(const std::string& path, const Geometry& geometry,
+                            const HitReaderOptions& options) {
+  const std::unique_ptr<HitReader> reader = OpenHitReader(path, geometry, options);
+  Event event;
+  while (reader->Next(&event)) {
+  }
+  return reader->dropped_out_of_geometry();
+}
+
 std::unique_ptr<HitReader> OpenHitReader(const std::string& path, const Geometry& geometry,
                                          const HitReaderOptions& options) {
   switch (FormatOf(path)) {
     case HitFormat::kCsv:
-      return OpenCsvHitReader(path, geometry);
+      return OpenCsvHitReader(path, geometry, options.out_of_geometry);
     case HitFormat::kHdf5:
-      return OpenHdf5HitReader(path, geometry);
+      return OpenHdf5HitReader(path, geometry, options.out_of_geometry);
     case HitFormat::kLcio:
-      return OpenLcioHitReader(path, geometry, options.lcio_collection);
+      return OpenLcioHitReader(path, geometry, options.lcio_collection,
+                               options.out_of_geometry);
     case HitFormat::kUnknown:
       break;
   }

@@ -40,8 +40,9 @@ std::string JoinNumbers(const std::vector<T>& v) {
 
 class LcioHitReader final : public HitReader {
  public:
-  LcioHitReader(const std::string& path, const Geometry& geometry, std::string collection)
-      : HitReader(path), sio_(path), geometry_(geometry), pads_(geometry),
+  LcioHitReader(const std::string& path, const Geometry& geometry, std::string collection,
+                OutOfGeometry policy)
+      : HitReader(path, policy), sio_(path), geometry_(geometry), pads_(geometry),
         collection_(std::move(collection)) {
     ReadPreamble();
   }
@@ -265,9 +266,10 @@ class LcioHitReader final : public HitReader {
                   static_cast<long long>(in.body_offset() + (p - (in.data() + in.pos()))));
       };
       if (!geometry_.Contains(i, j, k)) {
+        if (DropOutOfGeometry()) continue;
         fail("pad (i=" + std::to_string(i) + ", j=" + std::to_string(j) + ", k=" +
              std::to_string(k) + ") is outside the geometry (0-based; I, J, K in the file are " +
-             "1-based)");
+             "1-based)" + kOutOfGeometryHint);
       }
       if (!(energy == 1.0f || energy == 2.0f || energy == 3.0f)) {
         fail("energy " + FormatDouble(energy) + " is not a threshold 1, 2 or 3");
@@ -317,8 +319,9 @@ class LcioHitReader final : public HitReader {
 }  // namespace
 
 std::unique_ptr<HitReader> OpenLcioHitReader(const std::string& path, const Geometry& geometry,
-                                             const std::string& collection) {
-  return std::make_unique<LcioHitReader>(path, geometry, collection);
+                                             const std::string& collection,
+                                             OutOfGeometry policy) {
+  return std::make_unique<LcioHitReader>(path, geometry, collection, policy);
 }
 
 }  // namespace sdhcal

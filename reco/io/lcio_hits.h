@@ -16,7 +16,8 @@ namespace sdhcal {
 /// first run header (run number and its parameters). Other collections and record types are
 /// skipped. Errors name the file, the record index and its byte offset.
 std::unique_ptr<HitReader> OpenLcioHitReader(const std::string& path, const Geometry& geometry,
-                                             const std::string& collection);
+                                             const std::string& collection,
+                                             OutOfGeometry policy = OutOfGeometry::kError);
 
 /// Writes an .slcio file atomically: an LCRunHeader record (run number, metadata as string
 /// parameters), then per event an LCEventHeader and an LCEvent record holding one
