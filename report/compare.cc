@@ -58,14 +58,6 @@ std::vector<CompareInput> ParseCompareInputs(const std::string& text) {
   return out;
 }
 
-void BinnedCounts::Fill(double v) {
-  if (counts.empty() || std::isnan(v)) return;
-  const double t = (v - lo) / (hi - lo) * bins();
-  const int b = t < 0 ? 0 : t >= bins() ? bins() - 1 : static_cast<int>(t);
-  ++counts[b];
-  ++entries;
-}
-
 const SampleEnergy* CompareResult::Find(size_t s, double energy_gev) const {
   if (s >= samples.size()) return nullptr;
   const auto it = samples[s].find(energy_gev);

@@ -43,20 +43,6 @@ struct CompareConfig {
   std::string particle;             ///< only events of this particle column value ("" = all)
 };
 
-/// Equal bins over [lo, hi); values ≥ hi go to the last bin and values < lo to the first,
-/// so every entry is counted.
-struct BinnedCounts {
-  double lo = 0, hi = 1;
-  std::vector<int64_t> counts;
-  int64_t entries = 0;
-  BinnedCounts() = default;
-  BinnedCounts(double lo_, double hi_, int bins) : lo(lo_), hi(hi_), counts(bins, 0) {}
-  int bins() const { return static_cast<int>(counts.size()); }
-  double BinLo(int b) const { return lo + (hi - lo) * b / bins(); }
-  double BinHi(int b) const { return lo + (hi - lo) * (b + 1) / bins(); }
-  void Fill(double v);
-};
-
 /// One observable of one sample at one energy.
 struct ObservableData {
   BinnedCounts hist;

@@ -1,11 +1,13 @@
 // Small output helpers shared by the separation and comparison reports: CSV numbers, energy
-// labels and the common HTML page frame (one style across the toolkit). File-name tags of
-// energies are report_figures.h's EnergyTag.
+// labels, the common HTML page frame (one style across the toolkit), sample colours and the
+// overlay-with-ratio figure. File-name tags of energies are report_figures.h's EnergyTag.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "report/compare_stats.h"
+#include "report/plot.h"
 
 namespace sdhcal::report {
 
@@ -27,5 +29,29 @@ std::string EnergyLabel(double energy_gev);
 std::string HtmlPageStart(const std::string& title);
 /// Closes the page opened by HtmlPageStart.
 std::string HtmlPageEnd();
+
+/// Colour and marker of sample number s in comparison figures (the palette in order).
+const std::string& SampleColor(size_t s);
+plot::Marker SampleMarker(size_t s);
+
+/// One sample of an overlay figure: a value with its error per equal bin over [lo, hi).
+struct OverlaySeries {
+  std::string label;  ///< legend entry
+  double lo = 0, hi = 1;
+  std::vector<Measured> values;  ///< per bin (NaN drawn at 0); empty: the sample is missing
+};
+
+/// Samples overlaid with a ratio panel below (paper figs. 11–13 style, 600 × 540 px):
+/// series[0] is the reference, drawn filled; the ratio panel's note reads
+/// "sample / <reference_name>". Each series is a step histogram with error bars where the
+/// value is finite and non-zero (side by side within the bin, by sample number), and the
+/// bottom panel shows series[s] / series[0] bin by bin (Ratio, independent samples) for
+/// s ≥ 1 where both values are finite and non-zero, if both have the same binning. Its y
+/// range is the points ± errors clamped to [0, 3]. A missing series (no values) is not
+/// drawn but keeps its colour and place. `x` gives the x label and shown range, `y` the top
+/// panel's y axis.
+plot::Figure OverlayRatioFigure(const std::string& title, const plot::Axis& x,
+                                const plot::Axis& y, const std::vector<OverlaySeries>& series,
+                                const std::string& reference_name);
 
 }  // namespace sdhcal::report

@@ -35,14 +35,6 @@ const ObservableText& Text(Observable o) {
   return kText[static_cast<int>(o)];
 }
 
-const std::string& Color(size_t s) { return plot::Palette()[s % plot::Palette().size()]; }
-
-plot::Marker MarkerOf(size_t s) {
-  static const plot::Marker kMarkers[] = {plot::Marker::kCircle, plot::Marker::kSquare,
-                                          plot::Marker::kTriangle, plot::Marker::kDiamond};
-  return kMarkers[s % 4];
-}
-
 // The data of sample s at energy e for observable o, or nullptr when missing or empty.
 const ObservableData* DataAt(const CompareResult& r, size_t s, double e, Observable o) {
   const SampleEnergy* cell = r.Find(s, e);
@@ -68,83 +60,25 @@ std::pair<double, double> ShownRange(const CompareResult& r, Observable o, doubl
   return {any->lo, any->BinHi(std::min(any->bins() - 1, std::max(last + 1, 4)))};
 }
 
-// Ratio-panel y range: the points ± errors, clamped to [0, 3] (a few near-empty bins must
-// not squash the panel).
-void RatioRange(plot::Panel* p) {
-  double lo = 1, hi = 1;
-  for (const auto& g : p->graphs) {
-    for (size_t i = 0; i < g.y.size(); ++i) {
-      if (!std::isfinite(g.y[i])) continue;
-      lo = std::min(lo, g.y[i] - g.y_err[i]);
-      hi = std::max(hi, g.y[i] + g.y_err[i]);
-    }
-  }
-  const double pad = 0.05 * (hi - lo) + 0.02;
-  p->y.min = std::max(0.0, lo - pad);
-  p->y.max = std::min(3.0, hi + pad);
-}
-
 }  // namespace
 
 std::string ObservableName(Observable o) { return Text(o).name; }
 
 plot::Figure DistributionFigure(const CompareResult& r, Observable o, double e) {
   const ObservableText& text = Text(o);
-  plot::Figure fig(std::string(text.title) + ", " + EnergyLabel(e), 600, 540);
-  plot::Panel& top = fig.AddPanel(2.3);
-  plot::Panel& bottom = fig.AddPanel(1.0);
   const auto [x_lo, x_hi] = ShownRange(r, o, e);
-  top.x = {text.x_label, x_lo, x_hi};
-  top.y = {text.y_label};
-  top.y.include_zero = true;
-  bottom.x = top.x;
-  bottom.y = {"ratio"};
-  if (!r.labels.empty()) bottom.notes.push_back("sample / " + r.labels[0]);
-  bottom.hlines.push_back({1.0, plot::kGray, true});
-  bottom.legend = plot::LegendPosition::kNone;
-  const ObservableData* ref = DataAt(r, 0, e, o);
+  plot::Axis y{text.y_label};
+  y.include_zero = true;
+  std::vector<OverlaySeries> series(r.labels.size());
   for (size_t s = 0; s < r.labels.size(); ++s) {
     const ObservableData* d = DataAt(r, s, e, o);
-    if (!d) continue;
-    const DistributionSeries series =
-        NormalisedWithRatio(d->hist, s > 0 && ref ? &ref->hist : nullptr);
-    plot::Hist h;
-    h.lo = d->hist.lo;
-    h.hi = d->hist.hi;
-    h.color = Color(s);
-    h.filled = s == 0;
-    h.label = r.labels[s] + " (" + std::to_string(d->hist.entries) + " " + text.entries + ")";
-    plot::Graph errors, ratio;
-    errors.color = ratio.color = Color(s);
-    errors.marker = plot::Marker::kNone;
-    ratio.marker = MarkerOf(s);
-    // Error bars and ratio points of the samples side by side within the bin (±15 % of
-    // its width) so that they do not hide each other.
-    const double n_samples = static_cast<double>(r.labels.size());
-    const double shift = n_samples > 1 ? 0.3 * (s / (n_samples - 1) - 0.5) : 0.0;
-    const double ratio_shift =  // among the samples of the ratio panel (all but the first)
-        n_samples > 2 ? 0.3 * ((s - 1.0) / (n_samples - 2) - 0.5) : 0.0;
-    for (int b = 0; b < d->hist.bins(); ++b) {
-      const double mid = 0.5 * (series.lo[b] + series.hi[b]), width = series.hi[b] - series.lo[b];
-      const double centre = mid + shift * width;
-      h.counts.push_back(series.fraction[b].value);
-      if (series.counts[b] > 0) {
-        errors.x.push_back(centre);
-        errors.y.push_back(series.fraction[b].value);
-        errors.y_err.push_back(series.fraction[b].error);
-      }
-      if (std::isfinite(series.ratio[b].value)) {
-        ratio.x.push_back(mid + ratio_shift * width);
-        ratio.y.push_back(series.ratio[b].value);
-        ratio.y_err.push_back(series.ratio[b].error);
-      }
-    }
-    top.hists.push_back(h);
-    top.graphs.push_back(errors);
-    if (s > 0) bottom.graphs.push_back(ratio);
+    if (!d) continue;  // a missing sample keeps its colour
+    series[s] = {r.labels[s] + " (" + std::to_string(d->hist.entries) + " " + text.entries + ")",
+                 d->hist.lo, d->hist.hi, NormalisedWithRatio(d->hist, nullptr).fraction};
   }
-  RatioRange(&bottom);
-  return fig;
+  return OverlayRatioFigure(std::string(text.title) + ", " + EnergyLabel(e),
+                            {text.x_label, x_lo, x_hi}, y, series,
+                            r.labels.empty() ? std::string() : r.labels[0]);
 }
 
 std::string DistributionCsv(const CompareResult& r, Observable o, double e) {
@@ -185,8 +119,8 @@ plot::Figure MeansFigure(const CompareResult& r, Observable o) {
   for (size_t s = 0; s < r.labels.size(); ++s) {
     plot::Graph mean, diff;
     mean.label = r.labels[s];
-    mean.color = diff.color = Color(s);
-    mean.marker = diff.marker = MarkerOf(s);
+    mean.color = diff.color = SampleColor(s);
+    mean.marker = diff.marker = SampleMarker(s);
     mean.line = true;
     for (double e : r.energies) {
       const ObservableData* d = DataAt(r, s, e, o);

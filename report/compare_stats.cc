@@ -59,4 +59,91 @@ double RunningMean::MeanError() const {
   return n_ >= 2 ? StdDev() / std::sqrt(static_cast<double>(n_)) : kNaN;
 }
 
+void RunningMean::Merge(const RunningMean& other) {
+  if (other.n_ == 0) return;
+  if (n_ == 0) {
+    *this = other;
+    return;
+  }
+  const double na = static_cast<double>(n_), nb = static_cast<double>(other.n_);
+  const double d = other.mean_ - mean_;
+  n_ += other.n_;
+  sum_ += other.sum_;
+  mean_ += d * nb / (na + nb);
+  m2_ += other.m2_ + d * d * na * nb / (na + nb);
+}
+
+void BinnedCounts::Fill(double v) {
+  if (counts.empty() || std::isnan(v)) return;
+  const double t = (v - lo) / (hi - lo) * bins();
+  const int b = t < 0 ? 0 : t >= bins() ? bins() - 1 : static_cast<int>(t);
+  ++counts[b];
+  ++entries;
+}
+
+namespace {
+
+void RequireSameBinning(const BinnedCounts& a, const BinnedCounts& b, const char* what) {
+  if (a.lo != b.lo || a.hi != b.hi || a.bins() != b.bins()) {
+    throw std::invalid_argument(std::string(what) + ": the two histograms have different binnings");
+  }
+}
+
+}  // namespace
+
+void BinnedCounts::Merge(const BinnedCounts& other) {
+  RequireSameBinning(*this, other, "BinnedCounts::Merge");
+  for (int b = 0; b < bins(); ++b) counts[b] += other.counts[b];
+  entries += other.entries;
+}
+
+Chi2 ShapeChi2(const BinnedCounts& a, const BinnedCounts& reference) {
+  RequireSameBinning(a, reference, "ShapeChi2");
+  if (a.entries == 0 || reference.entries == 0) return {};
+  const double na = static_cast<double>(a.entries), nr = static_cast<double>(reference.entries);
+  Chi2 out{0.0, -1};
+  for (int b = 0; b < a.bins(); ++b) {
+    const double ca = static_cast<double>(a.counts[b]);
+    const double cr = static_cast<double>(reference.counts[b]);
+    if (ca == 0 && cr == 0) continue;
+    const double d = ca / na - cr / nr;
+    out.chi2 += d * d / (ca / (na * na) + cr / (nr * nr));
+    ++out.ndf;
+  }
+  out.ndf = std::max(out.ndf, 0);  // one filled bin: identical shapes, nothing to test
+  return out;
+}
+
+Chi2 PointsChi2(std::span<const Measured> a, std::span<const Measured> reference) {
+  if (a.size() != reference.size()) {
+    throw std::invalid_argument("PointsChi2: the two series have different lengths");
+  }
+  Chi2 out{0.0, 0};
+  for (size_t i = 0; i < a.size(); ++i) {
+    const double var = a[i].error * a[i].error + reference[i].error * reference[i].error;
+    if (!std::isfinite(a[i].value) || !std::isfinite(reference[i].value) || !(var > 0)) {
+      continue;
+    }
+    const double d = a[i].value - reference[i].value;
+    out.chi2 += d * d / var;
+    ++out.ndf;
+  }
+  if (out.ndf == 0) out.chi2 = kNaN;
+  return out;
+}
+
+double KolmogorovDistance(const BinnedCounts& a, const BinnedCounts& reference) {
+  RequireSameBinning(a, reference, "KolmogorovDistance");
+  if (a.entries == 0 || reference.entries == 0) return kNaN;
+  int64_t sa = 0, sr = 0;
+  double d = 0;
+  for (int b = 0; b < a.bins(); ++b) {
+    sa += a.counts[b];
+    sr += reference.counts[b];
+    d = std::max(d, std::abs(static_cast<double>(sa) / a.entries -
+                             static_cast<double>(sr) / reference.entries));
+  }
+  return d;
+}
+
 }  // namespace sdhcal::report

@@ -1,10 +1,13 @@
-// Statistics behind the track-observable figures (paper §3.3, §4): binomial fractions,
-// running means, and ratios / relative differences with propagated statistical errors.
-// Shared by the e/π separation and the sample comparison.
+// Statistics behind the comparison figures (paper §3.3, §4): binomial fractions, running
+// means, binned counts, ratios / relative differences with propagated statistical errors, and
+// the χ² and Kolmogorov distances between two samples. Shared by the e/π separation, the
+// track-observable comparison and the hit-level comparison.
 #pragma once
 
 #include <cstdint>
 #include <limits>
+#include <span>
+#include <vector>
 
 namespace sdhcal::report {
 
@@ -54,6 +57,9 @@ class RunningMean {
   /// σ/√n; NaN for fewer than 2 values.
   double MeanError() const;
   Measured ToMeasured() const { return {Mean(), MeanError()}; }
+  /// Adds the values of `other` as if they had been Add()ed here after this stream's
+  /// (Chan et al.'s pairwise update; the mean stays Σv/n).
+  void Merge(const RunningMean& other);
 
  private:
   int64_t n_ = 0;
@@ -61,5 +67,48 @@ class RunningMean {
   double mean_ = 0;  // Welford's running mean (for m2_)
   double m2_ = 0;
 };
+
+/// Equal bins over [lo, hi); values ≥ hi go to the last bin and values < lo to the first,
+/// so every entry is counted.
+struct BinnedCounts {
+  double lo = 0, hi = 1;
+  std::vector<int64_t> counts;
+  int64_t entries = 0;
+  BinnedCounts() = default;
+  BinnedCounts(double lo_, double hi_, int bins) : lo(lo_), hi(hi_), counts(bins, 0) {}
+  int bins() const { return static_cast<int>(counts.size()); }
+  double BinLo(int b) const { return lo + (hi - lo) * b / bins(); }
+  double BinHi(int b) const { return lo + (hi - lo) * (b + 1) / bins(); }
+  void Fill(double v);
+  /// Adds the counts of `other`; throws std::invalid_argument when the binnings differ.
+  void Merge(const BinnedCounts& other);
+};
+
+/// A χ² between two samples with its number of degrees of freedom. NaN / 0 when no bin
+/// can be compared.
+struct Chi2 {
+  double chi2 = kNaN;
+  int ndf = 0;
+  /// χ²/ndf; NaN when ndf = 0.
+  double PerNdf() const { return ndf > 0 ? chi2 / ndf : kNaN; }
+};
+
+/// Shape χ² of two histograms with the same binning, each normalised to unit area with
+/// Poisson errors: Σ_b (a_b/A − r_b/R)² / (a_b/A² + r_b/R²) over the bins where either has
+/// entries, ndf = (those bins) − 1. Zero for identical shapes (also for A ≠ R). An empty
+/// histogram gives {NaN, 0}. Throws std::invalid_argument when the binnings differ.
+Chi2 ShapeChi2(const BinnedCounts& a, const BinnedCounts& reference);
+
+/// χ² of two series of independent measurements, point by point:
+/// Σ (a_i − r_i)² / (σ_a,i² + σ_r,i²) over the points where both values are finite and
+/// the summed variance is positive; ndf = those points. Throws std::invalid_argument when
+/// the sizes differ.
+Chi2 PointsChi2(std::span<const Measured> a, std::span<const Measured> reference);
+
+/// Kolmogorov distance of two histograms with the same binning: the largest difference of
+/// their normalised cumulative sums at the bin edges, in [0, 1] (exact for integer values in
+/// unit bins; else a lower bound of the unbinned distance). NaN when either is empty. Throws
+/// std::invalid_argument when the binnings differ.
+double KolmogorovDistance(const BinnedCounts& a, const BinnedCounts& reference);
 
 }  // namespace sdhcal::report

@@ -12,8 +12,9 @@
 #include "tools/common_flags.h"
 
 DEFINE_string(samples, "",
-              "Compare: LABEL=FEATURES.csv:TRACKS.csv,... (the first label is the reference; "
-              "a label may repeat, e.g. once per energy)");
+              "Samples to compare, the first is the reference. compare: "
+              "LABEL=FEATURES.csv:TRACKS.csv,... (a label may repeat, e.g. once per energy); "
+              "compare-hits: NAME=HITS_FILE,... (.csv, .h5 or .slcio)");
 DEFINE_string(compare_particle, "",
               "Compare: only events of this particle column value (empty: all)");
 DEFINE_int32(compare_max_tracks, 40, "Compare: track-count histogram range 0 ... N (last bin: >= N)");
