@@ -149,9 +149,10 @@ std::vector<HitSample> ReadHitSamples(const std::vector<HitSampleInput>& inputs,
   std::vector<HitSample> out;
   out.reserve(inputs.size());
   for (const HitSampleInput& in : inputs) {
-    out.push_back({in.name, in.path,
-                   ReadHitObservables(in.path, geometry, config.observables, options,
-                                      config.max_events)});
+    uint64_t dropped = 0;
+    HitObservables obs = ReadHitObservables(in.path, geometry, config.observables, options,
+                                            config.max_events, &dropped);
+    out.push_back({in.name, in.path, std::move(obs), dropped});
   }
   return out;
 }
@@ -229,7 +230,9 @@ std::string IndexHtml(const std::vector<HitSample>& samples,
       "has entries (ndf = bins − 1), or, for the threshold fractions against layer, the "
       "per-layer fractions with binomial errors (ndf = layers). KS is the largest difference "
       "of the binned cumulative distributions. Ratios are to the reference, with errors "
-      "of independent samples.</p>\n<h2>Summary (summary.csv)</h2>\n<table>\n<tr><th>sample"
+      "of independent samples. dropped_out_of_geometry counts the hits on pads outside the "
+      "geometry that the reader skipped (--out_of_geometry=drop); they are in no "
+      "observable.</p>\n<h2>Summary (summary.csv)</h2>\n<table>\n<tr><th>sample"
       "</th><th>observable</th><th>value</th><th>ratio</th><th>χ²/ndf (ndf)</th><th>KS</th>"
       "</tr>\n";
   for (const HitSummaryRow& r : rows) {

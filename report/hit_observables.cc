@@ -248,11 +248,13 @@ HitObservableComparison CompareHitObservable(const HitObservables& sample,
 
 HitObservables ReadHitObservables(const std::string& path, const Geometry& geometry,
                                   const HitObservablesConfig& config,
-                                  const HitReaderOptions& options, int64_t max_events) {
+                                  const HitReaderOptions& options, int64_t max_events,
+                                  uint64_t* dropped_out_of_geometry) {
   HitObservables obs(geometry, config);
   const std::unique_ptr<HitReader> reader = OpenHitReader(path, geometry, options);
   Event event;
   while ((max_events == 0 || obs.events() < max_events) && reader->Next(&event)) obs.Add(event);
+  if (dropped_out_of_geometry) *dropped_out_of_geometry = reader->dropped_out_of_geometry();
   return obs;
 }
 
@@ -282,6 +284,11 @@ std::vector<HitSummaryRow> HitSummary(const std::vector<HitSample>& samples) {
     using H = const HitObservables&;
     add("events", [](H h) { return Measured{static_cast<double>(h.events()), 0.0}; }, {});
     add("hits", [](H h) { return Measured{static_cast<double>(h.hits()), 0.0}; }, {});
+    HitSummaryRow dropped;
+    dropped.sample = samples[s].name;
+    dropped.observable = "dropped_out_of_geometry";
+    dropped.value = {static_cast<double>(samples[s].dropped_out_of_geometry), 0.0};
+    rows.push_back(dropped);
     add("mean_nhit", [](H h) { return h.MeanNhit(); }, O::kNhit);
     add("rms_nhit", [](H h) { return h.RmsNhitMeasured(); }, {});
     add("rms_over_mean_nhit", [](H h) { return h.RelativeRmsNhitMeasured(); }, {});

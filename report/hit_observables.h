@@ -152,16 +152,20 @@ HitObservableComparison CompareHitObservable(const HitObservables& sample,
 
 /// Streams the events of hit file `path` (.csv, .h5, .slcio; OpenHitReader with `options`)
 /// into observables: the first `max_events` events, or all for 0. Memory stays bounded.
-/// Throws InputError naming the file on a missing or malformed file.
+/// Throws InputError naming the file on a missing or malformed file. When
+/// `dropped_out_of_geometry` is given, it receives the number of hits the reader skipped as
+/// outside the geometry (OutOfGeometry::kDrop; 0 under kError, which throws instead).
 HitObservables ReadHitObservables(const std::string& path, const Geometry& geometry,
                                   const HitObservablesConfig& config,
-                                  const HitReaderOptions& options, int64_t max_events);
+                                  const HitReaderOptions& options, int64_t max_events,
+                                  uint64_t* dropped_out_of_geometry = nullptr);
 
 /// One sample of a comparison: a name, its file and its observables.
 struct HitSample {
   std::string name;
   std::string path;
   HitObservables observables;
+  uint64_t dropped_out_of_geometry = 0;  ///< hits the reader skipped (not in observables)
 };
 
 /// One row of the comparison table: a scalar observable of a sample, its ratio to the
@@ -175,7 +179,8 @@ struct HitSummaryRow {
   double ks = kNaN;        ///< Kolmogorov distance of that distribution (NaN: none)
 };
 
-/// The table, sample by sample, rows in this order: events, hits, mean_nhit, rms_nhit,
+/// The table, sample by sample, rows in this order: events, hits, dropped_out_of_geometry
+/// (no ratio), mean_nhit, rms_nhit,
 /// rms_over_mean_nhit, n1_fraction, n2_fraction, n3_fraction, mean_fired_layers,
 /// mean_hit_layer, mean_event_mean_layer, mean_hit_radius_cm, mean_hits_per_fired_layer,
 /// n2_fraction_vs_layer, n3_fraction_vs_layer (the last two: no value, χ² only).

@@ -53,8 +53,7 @@ int RunCompareHits() {
   }
   const Geometry geometry = GeometryFromFlags();
   const std::vector<report::HitSampleInput> inputs = report::ParseHitSamples(FLAGS_samples);
-  HitReaderOptions options;
-  options.lcio_collection = FLAGS_lcio_collection;
+  const HitReaderOptions options = HitReaderOptionsFromFlags();
   const std::vector<report::HitSample> samples =
       report::ReadHitSamples(inputs, geometry, config, options);
   report::WriteHitComparison(samples, FLAGS_output_dir);
@@ -72,12 +71,13 @@ SDHCAL_REGISTER_COMMAND(Command{
     .summary = "compare hit-level observables of hit files: Nhit, thresholds, profiles, χ², KS",
     .usage = "sdhcal compare-hits --samples=NAME=FILE,NAME=FILE,... --output_dir=DIR\n"
              "  [--events=N per sample (default: all)] [--lcio_collection=HCALEndcap]\n"
+             "  [--out_of_geometry=error|drop]"
              "  [--compare_hits_nhit_bin=10] [--compare_hits_radial_max_cm=40]",
-    .flags = Flags({{"samples", "output_dir", "events", "lcio_collection",
+    .flags = Flags({{"samples", "output_dir", "events",
                      "compare_hits_nhit_bin", "compare_hits_nhit_max",
                      "compare_hits_radial_max_cm", "compare_hits_per_fired_layer_bin",
                      "compare_hits_per_fired_layer_max"},
-                    kGeometryFlags}),
+                    kHitReaderFlags, kGeometryFlags}),
     .run = RunCompareHits,
     .order = 75,
 });

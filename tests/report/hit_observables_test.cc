@@ -197,12 +197,14 @@ TEST(HitObservablesTest, SummaryRowsAndRatios) {
   samples.push_back({"ref", "a.csv", PoissonSample(50, 3, 300)});
   samples.push_back({"sim", "b.csv", PoissonSample(50, 3, 300)});
   const std::vector<HitSummaryRow> rows = HitSummary(samples);
-  ASSERT_EQ(rows.size(), 30u);
-  EXPECT_EQ(rows[2].observable, "mean_nhit");
-  EXPECT_TRUE(std::isnan(rows[2].ratio.value));  // the reference
-  EXPECT_DOUBLE_EQ(rows[15 + 2].ratio.value, 1.0);
-  EXPECT_EQ(rows[15 + 2].chi2.chi2, 0);
-  EXPECT_EQ(rows[15 + 2].ks, 0);
+  ASSERT_EQ(rows.size(), 32u);
+  EXPECT_EQ(rows[3].observable, "mean_nhit");
+  EXPECT_TRUE(std::isnan(rows[3].ratio.value));  // the reference
+  EXPECT_DOUBLE_EQ(rows[16 + 3].ratio.value, 1.0);
+  EXPECT_EQ(rows[16 + 3].chi2.chi2, 0);
+  EXPECT_EQ(rows[16 + 3].ks, 0);
+  EXPECT_EQ(rows[16 + 2].observable, "dropped_out_of_geometry");
+  EXPECT_EQ(rows[16 + 2].value.value, 0);
 }
 
 }  // namespace
