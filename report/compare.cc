@@ -29,8 +29,14 @@ struct TrackValues {
 
 }  // namespace
 
-std::vector<CompareInput> ParseCompareInputs(const std::string& text) {
-  std::vector<CompareInput> out;
+std::invalid_argument BadSampleItem(const std::string& item, const std::string& why,
+                                    const std::string& expected) {
+  return std::invalid_argument("--samples: bad item '" + item + "' (" + why + "; expected " +
+                               expected + ")");
+}
+
+std::vector<LabelledItem> SplitSampleList(const std::string& text, const std::string& expected) {
+  std::vector<LabelledItem> out;
   size_t start = 0;
   while (start <= text.size()) {
     size_t end = text.find(',', start);
@@ -38,23 +44,33 @@ std::vector<CompareInput> ParseCompareInputs(const std::string& text) {
     const std::string item = Trim(text.substr(start, end - start));
     start = end + 1;
     if (item.empty()) continue;
-    const auto bad = [&](const std::string& why) {
-      return std::invalid_argument("--samples: bad item '" + item + "' (" + why +
-                                   "; expected LABEL=FEATURES.csv:TRACKS.csv)");
-    };
     const size_t eq = item.find('=');
-    if (eq == std::string::npos) throw bad("no '='");
-    const std::string files = item.substr(eq + 1);
-    const size_t colon = files.find(':');
-    if (colon == std::string::npos) throw bad("no ':' between the two files");
-    if (files.find(':', colon + 1) != std::string::npos) throw bad("more than one ':'");
-    CompareInput in{Trim(item.substr(0, eq)), Trim(files.substr(0, colon)),
-                    Trim(files.substr(colon + 1))};
-    if (in.label.empty()) throw bad("empty label");
-    if (in.features.empty() || in.tracks.empty()) throw bad("empty file name");
+    if (eq == std::string::npos) throw BadSampleItem(item, "no '='", expected);
+    LabelledItem in{item, Trim(item.substr(0, eq)), Trim(item.substr(eq + 1))};
+    if (in.label.empty()) throw BadSampleItem(item, "empty label", expected);
     out.push_back(in);
   }
   if (out.empty()) throw std::invalid_argument("--samples lists no sample");
+  return out;
+}
+
+std::vector<CompareInput> ParseCompareInputs(const std::string& text) {
+  constexpr const char* kExpected = "LABEL=FEATURES.csv:TRACKS.csv";
+  std::vector<CompareInput> out;
+  for (const LabelledItem& it : SplitSampleList(text, kExpected)) {
+    const size_t colon = it.value.find(':');
+    if (colon == std::string::npos) {
+      throw BadSampleItem(it.item, "no ':' between the two files", kExpected);
+    }
+    if (it.value.find(':', colon + 1) != std::string::npos) {
+      throw BadSampleItem(it.item, "more than one ':'", kExpected);
+    }
+    CompareInput in{it.label, Trim(it.value.substr(0, colon)), Trim(it.value.substr(colon + 1))};
+    if (in.features.empty() || in.tracks.empty()) {
+      throw BadSampleItem(it.item, "empty file name", kExpected);
+    }
+    out.push_back(in);
+  }
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <map>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,6 +26,22 @@ struct CompareInput {
   std::string features;  ///< features CSV (sdhcal reco --features)
   std::string tracks;    ///< tracks CSV of the same reco run (sdhcal reco --tracks)
 };
+
+/// One item of a --samples list, split at its first '='.
+struct LabelledItem {
+  std::string item;   ///< the whole item, trimmed (for messages)
+  std::string label;  ///< before the '=', trimmed, never empty
+  std::string value;  ///< after the '=', trimmed
+};
+
+/// The error for a bad --samples item: "--samples: bad item 'ITEM' (WHY; expected EXPECTED)".
+std::invalid_argument BadSampleItem(const std::string& item, const std::string& why,
+                                    const std::string& expected);
+
+/// Splits a --samples list "LABEL=VALUE,…" into its non-empty items. Throws
+/// std::invalid_argument (BadSampleItem with `expected`) for an item without '=' or with an
+/// empty label, and for a list without items.
+std::vector<LabelledItem> SplitSampleList(const std::string& text, const std::string& expected);
 
 /// Parses "LABEL=F.csv:T.csv,LABEL=…". Throws std::invalid_argument naming the bad item
 /// (missing '=' or ':', empty parts, more than one ':').

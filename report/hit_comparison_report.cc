@@ -9,16 +9,11 @@
 #include <utility>
 
 #include "reco/io/atomic_file.h"
+#include "report/compare.h"
 #include "report/compare_output.h"
 
 namespace sdhcal::report {
 namespace {
-
-std::string Trim(const std::string& s) {
-  const size_t a = s.find_first_not_of(" \t");
-  if (a == std::string::npos) return "";
-  return s.substr(a, s.find_last_not_of(" \t") + 1 - a);
-}
 
 struct FigureText {
   const char* title;
@@ -111,29 +106,17 @@ std::string Chi2Text(const Chi2& c) {
 }  // namespace
 
 std::vector<HitSampleInput> ParseHitSamples(const std::string& text) {
+  constexpr const char* kExpected = "NAME=FILE";
   std::vector<HitSampleInput> out;
-  size_t start = 0;
-  while (start <= text.size()) {
-    size_t end = text.find(',', start);
-    if (end == std::string::npos) end = text.size();
-    const std::string item = Trim(text.substr(start, end - start));
-    start = end + 1;
-    if (item.empty()) continue;
-    const auto bad = [&](const std::string& why) {
-      return std::invalid_argument("--samples: bad item '" + item + "' (" + why +
-                                   "; expected NAME=FILE)");
-    };
-    const size_t eq = item.find('=');
-    if (eq == std::string::npos) throw bad("no '='");
-    HitSampleInput in{Trim(item.substr(0, eq)), Trim(item.substr(eq + 1))};
-    if (in.name.empty()) throw bad("empty name");
-    if (in.path.empty()) throw bad("empty file name");
+  for (const LabelledItem& it : SplitSampleList(text, kExpected)) {
+    if (it.value.empty()) throw BadSampleItem(it.item, "empty file name", kExpected);
     for (const HitSampleInput& seen : out) {
-      if (seen.name == in.name) throw bad("the name '" + in.name + "' is used twice");
+      if (seen.name == it.label) {
+        throw BadSampleItem(it.item, "the name '" + it.label + "' is used twice", kExpected);
+      }
     }
-    out.push_back(in);
+    out.push_back({it.label, it.value});
   }
-  if (out.empty()) throw std::invalid_argument("--samples lists no sample (NAME=FILE,...)");
   return out;
 }
 

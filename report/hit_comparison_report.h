@@ -20,8 +20,8 @@ struct HitSampleInput {
   std::string path;
 };
 
-/// Parses "NAME=FILE,NAME=FILE,...". Throws std::invalid_argument naming --samples and the
-/// bad item (no '=', empty name or file, a repeated name) or an empty list.
+/// Parses "NAME=FILE,NAME=FILE,..." (SplitSampleList). Throws std::invalid_argument naming
+/// --samples and the bad item (no '=', empty name or file, a repeated name) or an empty list.
 std::vector<HitSampleInput> ParseHitSamples(const std::string& text);
 
 /// Settings of one comparison. Defaults are the command's flag defaults.

@@ -89,7 +89,7 @@ TEST_F(CompareHitsCliTest, ErrorsAreOneLine) {
   const std::filesystem::path never = dir_ / "never";
   const std::string to = " --output_dir=" + never.string();
   ExpectOneLineError("--samples=pi5" + to, "--samples: bad item 'pi5' (no '='", never);
-  ExpectOneLineError("--samples==x.csv" + to, "empty name", never);
+  ExpectOneLineError("--samples==x.csv" + to, "empty label", never);
   ExpectOneLineError("--samples=a=" + (dir_ / "pi5.csv").string() + ",a=" +
                          (dir_ / "pi5.csv").string() + to,
                      "used twice", never);
