@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "tests/report/svg_xml.h"
 #include "tests/test_files.h"
 
 namespace sdhcal {
@@ -55,6 +56,14 @@ TEST_F(CompareHitsCliTest, WritesEveryOutputDeterministically) {
     EXPECT_NE(std::find(files.begin(), files.end(), name), files.end()) << name;
   }
   EXPECT_EQ(files.size(), 11u);  // no temporaries left
+  for (const std::string& name : files) {
+    if (name.ends_with(".svg")) {
+      testing::XmlElement root;
+      std::string error;
+      EXPECT_TRUE(testing::ParseXml(ReadText(std::filesystem::path(a) / name), &root, &error))
+          << name << ": " << error;
+    }
+  }
   const std::string csv = ReadText(std::filesystem::path(a) / "summary.csv");
   EXPECT_EQ(csv.rfind("sample,observable,value,error,ratio,ratio_error,chi2,ndf,chi2_ndf,ks\n", 0),
             0u);
