@@ -80,7 +80,7 @@ const RangeTable& Cascade::range_table(Species s) const {
 }
 
 bool Cascade::Inside(const Vec3& p) const {
-  return p.z >= 0 && p.z <= (geometry_.n_layers - 1) * geometry_.layer_pitch_cm && p.x >= 0 &&
+  return p.z >= std::min(0.0, em_.z_front_cm) && p.z <= (geometry_.n_layers - 1) * geometry_.layer_pitch_cm && p.x >= 0 &&
          p.x <= geometry_.WidthX() && p.y >= 0 && p.y <= geometry_.WidthY();
 }
 
@@ -115,6 +115,7 @@ void Cascade::Run(Species primary, double kinetic_gev, const Vec3& pos, const Ve
         ctx.geometry = &geometry_;
         ctx.material = &material_;
         ctx.range = &table;
+        ctx.z_front_cm = em_.z_front_cm;
         ctx.lambda_cm = muon ? 0.0
                              : lambda_i * (p.species == Species::kProton
                                                ? model_.nucleon_lambda_factor

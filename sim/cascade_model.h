@@ -11,9 +11,10 @@ namespace sdhcal::sim {
 struct CascadeModel {
   std::string name = "baseline";
   // --- Interaction lengths.
-  /// Charged-pion inelastic length over λ_I (PDG iron: 20.42 cm / 16.77 cm ≈ 1.22; the issue's
-  /// "about 1.2 λ_I for pions").
-  double pion_lambda_factor = 1.22;
+  /// Charged-pion inelastic length over λ_I. PDG iron gives 20.42 cm / 16.77 cm ≈ 1.22; 1.05
+  /// reproduces the longitudinal profile of the Geant4 + SimDigital reference, whose layers
+  /// also hold glass, PCB and cassette material (docs/SIMULATION.md, tuning record).
+  double pion_lambda_factor = 1.05;
   /// Nucleon inelastic length over λ_I.
   double nucleon_lambda_factor = 1.0;
   // --- Meson production in an inelastic interaction with available energy E.
@@ -30,14 +31,14 @@ struct CascadeModel {
   /// Probability that a charged-pion projectile's leading particle is a π0 (charge exchange).
   double charge_exchange_probability = 0.08;
   /// Mean transverse momentum of produced particles, GeV (p_T ~ p_T exp(−2 p_T / <p_T>)).
-  double mean_pt_gev = 0.35;
+  double mean_pt_gev = 0.5;
   /// Below this available energy an interaction produces no mesons, only nuclear break-up.
   double meson_threshold_gev = 0.3;
   // --- Nuclear break-up.
   /// Intranuclear-cascade (knock-on) nucleons: mean count k0 + k1 ln(1 + E/GeV), exponential
   /// kinetic-energy spectrum, emitted at large angles (cos θ = 2 u^forward − 1).
-  double knockon_k0 = 3.5;
-  double knockon_k1 = 2.0;
+  double knockon_k0 = 6.0;
+  double knockon_k1 = 3.0;
   double knockon_mean_gev = 0.12;
   double knockon_forward = 0.6;
   /// Fraction of knock-on nucleons that are protons (Z/A of iron).
@@ -54,10 +55,11 @@ struct CascadeModel {
   /// Neutrons above this kinetic energy interact again as hadrons; below, they only make
   /// sparse isolated hits (capture and de-excitation photons, Compton electrons).
   double neutron_cascade_cut_gev = 0.1;
-  /// Mean number of sparse hits (single gap crossings) per slow neutron.
-  double neutron_sparse_hits = 0.08;
+  /// Mean number of sparse hits (single gap crossings) per slow neutron (0.17 and 17 cm: the
+  /// far radial tail of the Geant4 + SimDigital reference at 5 GeV).
+  double neutron_sparse_hits = 0.17;
   /// Mean distance from the neutron's origin to a sparse hit, cm.
-  double neutron_sparse_distance_cm = 12.0;
+  double neutron_sparse_distance_cm = 17.0;
   // --- Tracking.
   /// Charged hadrons below this kinetic energy are not tracked (range ≪ 1 mm).
   double charged_cut_gev = 0.002;

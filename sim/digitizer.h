@@ -21,10 +21,12 @@ struct DigitizerConfig {
   std::vector<std::pair<int, double>> layer_efficiency;
   /// Dead ASICs as (layer, ASIC index within the layer, Geometry::Asic): they fire nothing.
   std::vector<std::pair<int, int>> dead_asics;
-  /// Mean avalanche charge of one MIP, pC (a few pC in the 2012 prototype).
-  double charge_mean_pc = 1.8;
-  /// Polya (gamma) shape parameter of the avalanche charge (1 = exponential).
-  double polya_shape = 2.0;
+  /// Mean avalanche charge of one MIP, pC. SimDigital's production value is ≈ 5.56 pC with
+  /// effective thresholds 0.114 / 6.1 / 16.8 pC; with our nominal 0.114 / 5 / 15 pC, 5.3 pC
+  /// gives the reference's threshold-2/3 fractions (docs/SIMULATION.md, tuning record).
+  double charge_mean_pc = 5.3;
+  /// Polya (gamma) shape parameter of the avalanche charge (1 = exponential; SimDigital 2.3).
+  double polya_shape = 2.3;
   /// Mean number of pads fired by one perpendicular MIP (SPEC §6 and paper §3.1: about 1.7).
   /// The induction width is solved for at construction to reproduce it.
   double mip_multiplicity = 1.7;

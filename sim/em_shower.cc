@@ -93,14 +93,15 @@ EmShowerSummary GenerateEmShower(const EmShowerConfig& config, const Material& m
                  : static_cast<int>(std::ceil(zk - 1e-9)) - 1;
   const int step = uz > 0 ? 1 : -1;
   const double t_end = std::max(3.0 * t_max, t_max + 12.0);
-  for (; k >= 0 && k < nk; k += step) {
+  const int k_front = static_cast<int>(std::ceil(std::min(0.0, config.z_front_cm) / pitch - 1e-9));
+  for (; k >= k_front && k < nk; k += step) {
     const double path = (k * pitch - start.z) * inv_uz;  // cm along the axis
     const double t = path * steel_fraction / x0;         // depth in X0 of steel
     if (t > t_end) break;
     const double log_g = log_norm + (alpha - 1.0) * std::log(t) - beta * t;
     const double mean = n_scale * std::exp(log_g);
     const int64_t n = rng.Poisson(mean);
-    if (n == 0) continue;
+    if (n == 0 || k < 0) continue;  // k < 0: a passive plane of the front absorber
     const Vec3 axis = start + dir * path;
     const double tau = t / t_max;
     const double r_core = (z1 + z2 * tau) * r_m;

@@ -18,7 +18,7 @@ struct EmShowerConfig {
   /// Charged particles crossing a plane at depth t (X0) = scale · (E / E_c) · g(t), with g the
   /// normalised longitudinal profile: Rossi's total track length E/E_c X0 (approximation B)
   /// times this factor for the particles that actually reach a gap.
-  double track_length_scale = 0.75;
+  double track_length_scale = 0.56;
   /// Molière radius used for the lateral profile, in units of the material's R_M: the
   /// shower also spreads through the 6 mm gaps (pitch / absorber = 1.31) and their glass and
   /// PCB; tuned to 1.6. 0 means exactly pitch / absorber.
@@ -27,6 +27,9 @@ struct EmShowerConfig {
   bool fluctuations = true;
   /// Showers below this energy (GeV) are not simulated.
   double min_energy_gev = 0.0005;
+  /// Front face of the absorber, cm (≤ 0; TransportContext::z_front_cm): planes before gap 0
+  /// are passive, and the shower ends there going backwards.
+  double z_front_cm = 0.0;
 };
 
 /// What one sub-shower left in the gaps (for its truth pseudo-segment).

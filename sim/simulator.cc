@@ -74,8 +74,12 @@ Simulator::Simulator(const SimConfig& config, const Geometry& geometry)
   if (!(config.em_track_length_scale > 0)) {
     throw std::invalid_argument("EM track-length scale must be positive");
   }
+  if (config.front_absorber_layers < 0 || config.front_absorber_layers > 10) {
+    throw std::invalid_argument("front absorber layers must be in 0 … 10");
+  }
   sim::EmShowerConfig em;
   em.track_length_scale = config.em_track_length_scale;
+  em.z_front_cm = -config.front_absorber_layers * geometry.layer_pitch_cm;
   cascade_ = std::make_unique<sim::Cascade>(ModelFor(config), em, MaterialFor(geometry), geometry);
   digitizer_ = std::make_unique<sim::Digitizer>(DigitizerFor(config), geometry);
 }
@@ -92,7 +96,8 @@ void Simulator::Generate(uint64_t event_number, SimEvent* out, SimScratch* scrat
   const double bx = config_.beam_x_cm.value_or(0.5 * geometry_.WidthX());
   const double by = config_.beam_y_cm.value_or(0.5 * geometry_.WidthY());
   sim::Vec3 pos{bx + config_.beam_sigma_cm * rng.Normal(),
-                by + config_.beam_sigma_cm * rng.Normal(), 0.0};
+                by + config_.beam_sigma_cm * rng.Normal(),
+                -config_.front_absorber_layers * geometry_.layer_pitch_cm};
   const double th = config_.beam_theta_deg * kDegree, ph = config_.beam_phi_deg * kDegree;
   const sim::Vec3 dir{std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
 
@@ -154,6 +159,7 @@ RunMetadata Simulator::Metadata() const {
   m.Set("beam_sigma_cm", FormatDouble(c.beam_sigma_cm));
   m.Set("beam_theta_deg", FormatDouble(c.beam_theta_deg));
   m.Set("beam_phi_deg", FormatDouble(c.beam_phi_deg));
+  m.Set("front_absorber_layers", std::to_string(c.front_absorber_layers));
   m.Set("efficiency", FormatDouble(c.efficiency));
   m.Set("layer_efficiency", FormatLayerEfficiencies(c.layer_efficiency));
   m.Set("dead_asics", FormatDeadAsics(c.dead_asics));

@@ -39,8 +39,9 @@ TransportResult TransportCharged(const TransportContext& ctx, Vec3 pos, Vec3 dir
     r.kinetic_gev = fate == Fate::kStopped ? 0.0 : t;
     return r;
   };
-  // A particle outside the stack (before gap 0 or after the last gap) leaves at once.
-  if (pos.z < -1e-9 || pos.z > (nk - 1) * pitch + 1e-9) return finish(Fate::kEscaped);
+  // A particle outside the stack (before the front face or after the last gap) leaves at once.
+  const double z_front = std::min(0.0, ctx.z_front_cm);
+  if (pos.z < z_front - 1e-9 || pos.z > (nk - 1) * pitch + 1e-9) return finish(Fate::kEscaped);
   if (!(t > table.kinetic_floor())) return finish(Fate::kStopped);
 
   for (int guard = 0; guard < 100000; ++guard) {
@@ -105,7 +106,12 @@ TransportResult TransportCharged(const TransportContext& ctx, Vec3 pos, Vec3 dir
       return finish(Fate::kEscaped);
     }
     if (reaches_plane) {
-      if (k_next < 0 || k_next >= nk) return finish(Fate::kEscaped);
+      if (k_next >= nk || k_next * pitch < z_front - 1e-9) return finish(Fate::kEscaped);
+      if (k_next < 0) {  // a passive plane of the front absorber
+        if (dir.z < 0 && k_next * pitch <= z_front + 1e-9) return finish(Fate::kEscaped);
+        if (!(t > table.kinetic_floor())) return finish(Fate::kStopped);
+        continue;
+      }
       const double path_factor = std::min(ctx.max_path_factor, 1.0 / std::fabs(dir.z));
       const double ion = table.RelativeDedx(std::max(t, table.kinetic_floor() * 1.0001));
       crossings->push_back({segment, k_next, static_cast<float>(pos.x),
@@ -115,7 +121,8 @@ TransportResult TransportCharged(const TransportContext& ctx, Vec3 pos, Vec3 dir
       r.last_layer = std::max(r.last_layer, k_next);
       ++r.crossings;
       // Leaving through the first or last gap: there is no material beyond.
-      if ((k_next == nk - 1 && dir.z > 0) || (k_next == 0 && dir.z < 0)) {
+      if ((k_next == nk - 1 && dir.z > 0) ||
+          (k_next == 0 && dir.z < 0 && z_front > -1e-9)) {
         return finish(Fate::kEscaped);
       }
     }

@@ -2,7 +2,8 @@
 // a homogenised medium (2 cm of steel per 2.6131 cm layer pitch), Bethe–Bloch energy loss
 // from CSDA range tables, Highland multiple scattering, and exponential inelastic
 // interactions. Positions in cm (x, y in the pad frame, z along the beam, gap k at z = k ·
-// pitch); the material lies between gap 0 and the last gap.
+// pitch); the material lies between the front face (gap 0, or passive planes before it)
+// and the last gap.
 #pragma once
 
 #include <cstdint>
@@ -28,6 +29,9 @@ struct TransportContext {
   double lateral_margin_cm = 30.0;
   /// Cap on the path-length factor 1/|cos θ| of the gas ionisation.
   double max_path_factor = 5.0;
+  /// Front face of the absorber, cm (≤ 0): material also lies between it and gap 0, and the
+  /// planes k < 0 in it are passive (no crossings).
+  double z_front_cm = 0.0;
 };
 
 struct TransportResult {

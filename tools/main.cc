@@ -55,8 +55,11 @@ std::string FlagName(const std::string& arg) {
   if (arg.size() < 2 || arg[0] != '-') return "";
   size_t start = arg[1] == '-' ? 2 : 1;
   std::string name = arg.substr(start, arg.find('=') - start);
-  if (name.rfind("no", 0) == 0 && !gflags::GetCommandLineFlagInfo(name.c_str(), nullptr) &&
-      gflags::GetCommandLineFlagInfo(name.substr(2).c_str(), nullptr)) {
+  // GetCommandLineFlagInfo writes into its second argument, so it must not be null (it was,
+  // and --noise_hits crashed).
+  gflags::CommandLineFlagInfo info;
+  if (name.rfind("no", 0) == 0 && !gflags::GetCommandLineFlagInfo(name.c_str(), &info) &&
+      gflags::GetCommandLineFlagInfo(name.substr(2).c_str(), &info) && info.type == "bool") {
     name = name.substr(2);  // --nogrow style booleans
   }
   return name;

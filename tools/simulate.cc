@@ -31,14 +31,17 @@ DEFINE_double(beam_y, 0.0, "Beam spot centre y, cm (default: detector centre)");
 DEFINE_double(beam_sigma, 1.0, "Beam spot RMS in x and y, cm");
 DEFINE_double(beam_theta_deg, 0.0, "Beam polar angle to the z axis, degrees");
 DEFINE_double(beam_phi_deg, 0.0, "Beam azimuth in the (x, y) plane, degrees");
+DEFINE_int32(front_absorber_layers, 1,
+             "Layers of absorber in front of layer 0; the beam starts at z = -N * layer pitch "
+             "(0 ... 10; 1 as in the Geant4 + SimDigital reference)");
 DEFINE_string(model, "baseline", "Cascade parameter set: baseline, high_multiplicity, high_pt");
 DEFINE_double(mip_multiplicity, 1.7, "Mean pads fired by a perpendicular MIP (tunes induction)");
 DEFINE_double(noise_hits, 1.0, "Mean random noise hits per event");
-DEFINE_double(charge_mean_pc, 1.8, "Mean avalanche charge of one MIP, pC");
-DEFINE_double(polya_shape, 2.0, "Polya (gamma) shape of the avalanche charge");
+DEFINE_double(charge_mean_pc, 5.3, "Mean avalanche charge of one MIP, pC");
+DEFINE_double(polya_shape, 2.3, "Polya (gamma) shape of the avalanche charge");
 DEFINE_double(multiplicity_scale, 1.0, "Scales the model's secondary-meson multiplicity");
 DEFINE_double(pt_scale, 1.0, "Scales the model's mean transverse momentum");
-DEFINE_double(em_scale, 0.75, "Charged track length of EM showers, in units of E/E_c X0");
+DEFINE_double(em_scale, 0.56, "Charged track length of EM showers, in units of E/E_c X0");
 
 namespace sdhcal::tools {
 namespace {
@@ -59,6 +62,7 @@ SimConfig ConfigFromFlags() {
   c.beam_sigma_cm = FLAGS_beam_sigma;
   c.beam_theta_deg = FLAGS_beam_theta_deg;
   c.beam_phi_deg = FLAGS_beam_phi_deg;
+  c.front_absorber_layers = FLAGS_front_absorber_layers;
   c.efficiency = FLAGS_efficiency;
   c.layer_efficiency = ParseLayerEfficiencies(FLAGS_layer_efficiency);
   c.dead_asics = ParseDeadAsics(FLAGS_dead_asics);
@@ -141,7 +145,7 @@ SDHCAL_REGISTER_COMMAND(Command{
              "--beam_sigma=CM] [--beam_theta_deg=D --beam_phi_deg=D] [--model=NAME] [--threads=N]",
     .flags = Flags({{"particle", "energy", "events", "first_event", "seed", "run", "output",
                      "truth", "efficiency", "layer_efficiency", "dead_asics", "beam_x", "beam_y",
-                     "beam_sigma", "beam_theta_deg", "beam_phi_deg", "model", "mip_multiplicity",
+                     "beam_sigma", "beam_theta_deg", "beam_phi_deg", "front_absorber_layers", "model", "mip_multiplicity",
                      "noise_hits", "charge_mean_pc", "polya_shape", "multiplicity_scale",
                      "pt_scale", "em_scale", "threads"},
                     kGeometryFlags}),
