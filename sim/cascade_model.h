@@ -55,9 +55,9 @@ struct CascadeModel {
   /// Neutrons above this kinetic energy interact again as hadrons; below, they only make
   /// sparse isolated hits (capture and de-excitation photons, Compton electrons).
   double neutron_cascade_cut_gev = 0.1;
-  /// Mean number of sparse hits (single gap crossings) per slow neutron (0.17 and 17 cm: the
+  /// Mean number of sparse hits (single gap crossings) per slow neutron (0.2 and 17 cm: the
   /// far radial tail of the Geant4 + SimDigital reference at 5 GeV).
-  double neutron_sparse_hits = 0.17;
+  double neutron_sparse_hits = 0.2;
   /// Mean distance from the neutron's origin to a sparse hit, cm.
   double neutron_sparse_distance_cm = 17.0;
   // --- Tracking.

@@ -21,8 +21,9 @@ struct EmShowerConfig {
   double track_length_scale = 0.56;
   /// Molière radius used for the lateral profile, in units of the material's R_M: the
   /// shower also spreads through the 6 mm gaps (pitch / absorber = 1.31) and their glass and
-  /// PCB; tuned to 1.6. 0 means exactly pitch / absorber.
-  double moliere_scale = 1.6;
+  /// PCB; tuned to 1.3 on the radial profile of the Geant4 + SimDigital reference (π− 10 GeV
+  /// core). 0 means exactly pitch / absorber.
+  double moliere_scale = 1.3;
   /// Sample GFlash's correlated fluctuations of T_max and the profile shape per shower.
   bool fluctuations = true;
   /// Showers below this energy (GeV) are not simulated.
