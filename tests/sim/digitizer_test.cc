@@ -52,7 +52,10 @@ TEST(DigitizerTest, SingleMipGivesMultiplicity17AndEfficiency096) {
   const MipStats s = FireMips(d, g, 10, 40000, 1);
   EXPECT_NEAR(s.multiplicity, 1.70, 0.03);
   EXPECT_NEAR(s.efficiency, 0.96, 0.005);
-  EXPECT_LT(s.high_fraction, 0.05);  // a single MIP rarely crosses 5 pC
+  // With the SimDigital-like charge (gamma, 5.3 pC, shape 2.3) about one hit in five of a
+  // single MIP crosses 5 pC, as in the reference's first layers (docs/SIMULATION.md).
+  EXPECT_GT(s.high_fraction, 0.10);
+  EXPECT_LT(s.high_fraction, 0.30);
 }
 
 TEST(DigitizerTest, MultiplicityFollowsTheSetting) {

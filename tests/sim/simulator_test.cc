@@ -65,10 +65,16 @@ TEST(SimulatorTest, HitsAreSortedUniqueAndTruthIsConsistent) {
         EXPECT_LE(ev.segments[s].first_layer, ev.segments[s].last_layer);
       }
       ASSERT_FALSE(ev.segments.empty());
-      // Segment 0 is the beam particle, entering at z = 0 and crossing gap 0.
-      EXPECT_EQ(ev.segments[0].z0_cm, 0.0);
-      EXPECT_EQ(ev.segments[0].first_layer, 0);
-      EXPECT_NEAR(ev.segments[0].energy_gev, 40.0, 1e-9);
+      // Segment 0 is the beam particle, starting at the front face of the absorber (one
+      // layer pitch before gap 0) and crossing gap 0, unless it interacted in that front
+      // absorber: then it crossed no gap and is not a segment.
+      if (ev.segments[0].z0_cm == -Geometry{}.layer_pitch_cm) {
+        EXPECT_LE(ev.segments[0].first_layer, 2);  // an e− shower may fire layer 0 nowhere
+        EXPECT_NEAR(ev.segments[0].energy_gev, 40.0, 1e-9);
+      } else {
+        EXPECT_NE(std::string(particle), "mu-");
+        EXPECT_GT(ev.segments[0].z0_cm, -Geometry{}.layer_pitch_cm);
+      }
     }
     if (std::string(particle) == "mu-") {
       EXPECT_EQ(ev.segments.size(), 1u);
