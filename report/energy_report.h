@@ -23,10 +23,11 @@ struct ReportConfig {
   int bootstrap = 200;
   uint64_t seed = 20120601;  ///< bootstrap seed (each energy derives its own stream)
   int threads = 1;           ///< energies are processed in parallel; output does not change
-  /// Published points drawn on the resolution figure: (E_beam GeV, R/E). Default: the SDHCAL
-  /// 2012 prototype's ≈ 8 % at 80 GeV (as quoted in issue 5; CALICE, JINST 2016).
-  std::vector<std::pair<double, double>> reference_resolution = {{80.0, 0.08}};
-  std::string reference_label = "SDHCAL 2012 data (≈8 % at 80 GeV)";
+  /// Published points drawn on the resolution figure: (E_beam GeV, R/E), with their legend
+  /// label. Default: none. A figure shows only what is measured or sourced, so set them only
+  /// with a citable source.
+  std::vector<std::pair<double, double>> reference_resolution;
+  std::string reference_label;
   double evolution_nhit_max = 0;  ///< fig. 7 N range, hits; 0 = the largest N in the data
   bool per_energy_figures = true;  ///< ereco_<E>gev.svg per beam energy
 };
