@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <random>
 
-#include "reco/io/hit_io.h"
+#include "io/hit_io.h"
 
 namespace sdhcal {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "reco/features.h"
+#include "core/features.h"
 
 namespace sdhcal::calib {
 

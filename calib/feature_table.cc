@@ -1,7 +1,7 @@
 #include "calib/feature_table.h"
 
-#include "reco/io/features_csv.h"
-#include "reco/io/input_error.h"
+#include "io/features_csv.h"
+#include "io/input_error.h"
 
 namespace sdhcal::calib {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "reco/features.h"
+#include "core/features.h"
 
 namespace sdhcal::calib {
 

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reco/features.h"
+#include "core/features.h"
 
 namespace sdhcal::calib {
 

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "reco/event.h"
-#include "reco/geometry.h"
+#include "core/event.h"
+#include "core/geometry.h"
 
 namespace sdhcal {
 

@@ -4,8 +4,8 @@
 #include <span>
 
 #include "reco/clustering.h"
-#include "reco/event.h"
-#include "reco/features.h"
+#include "core/event.h"
+#include "core/features.h"
 #include "reco/track.h"
 
 namespace sdhcal {

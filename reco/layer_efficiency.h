@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "reco/geometry.h"
+#include "core/geometry.h"
 #include "reco/reconstruct_event.h"
 
 namespace sdhcal {

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "reco/clustering.h"
-#include "reco/event.h"
-#include "reco/geometry.h"
+#include "core/event.h"
+#include "core/geometry.h"
 #include "reco/track.h"
 
 namespace sdhcal {

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "reco/cleaning.h"
-#include "reco/geometry.h"
+#include "core/geometry.h"
 #include "reco/growth.h"
 #include "reco/hough_config.h"
 #include "reco/isolation.h"

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <memory>
 
-#include "reco/parallel.h"
+#include "core/parallel.h"
 
 namespace sdhcal {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "reco/geometry.h"
-#include "reco/io/hit_io.h"
+#include "core/geometry.h"
+#include "io/hit_io.h"
 #include "reco/reco_config.h"
 #include "reco/reconstruct_event.h"
 

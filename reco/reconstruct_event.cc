@@ -43,7 +43,7 @@ void EventReco::Clear() {
 }
 
 void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoConfig& config,
-                      RecoScratch* s, EventReco* out) {
+                      RecoScratch* s, EventReco* out, RecoDiagnostics* diagnostics) {
   out->Clear();
   PrepareBinnings(geometry, config.hough, s);
   const HoughConfig& hough = config.hough;
@@ -70,6 +70,11 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
   }
   FillAccumulator(*s->zx_binning, s->z, s->x, hough.min_votes, &s->first);
   FindPeaks(s->first, &s->peaks);
+  if (diagnostics) {
+    diagnostics->zx_accumulator = s->first;
+    diagnostics->zx_binning = *s->zx_binning;
+    diagnostics->zx_peaks = s->peaks;
+  }
   // The (z, y) transform of all candidates, which step 5 uses to skip most of its work.
   BuildZyIndex(*s->zy_binning, s->z, s->y, hough.min_votes, &s->zy_index);
   s->used.assign(out->candidates.size(), 0);

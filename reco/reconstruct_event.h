@@ -5,13 +5,14 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "reco/clustering.h"
-#include "reco/event.h"
-#include "reco/features.h"
-#include "reco/geometry.h"
+#include "core/event.h"
+#include "core/features.h"
+#include "core/geometry.h"
 #include "reco/hough_accumulator.h"
 #include "reco/hough_binning.h"
 #include "reco/hough_peaks.h"
@@ -43,8 +44,18 @@ struct EventReco {
   void Clear();
 };
 
-/// Per-thread buffers. After ReconstructEvent, `first` holds the event's (z, x) accumulator
-/// (points = EventReco::candidates in order) for displays; `zx_binning` gives its axes.
+/// Optional outputs of ReconstructEvent for displays and studies, filled only when asked
+/// for (a null RecoDiagnostics* costs nothing).
+struct RecoDiagnostics {
+  /// The (z, x) accumulator of the first transform (points = EventReco::candidates in order).
+  HoughAccumulator zx_accumulator;
+  /// Its θ and ρ axes (engaged once filled).
+  std::optional<HoughBinning> zx_binning;
+  /// The candidate peaks found in it, in decreasing votes (before any track is accepted).
+  std::vector<HoughPeak> zx_peaks;
+};
+
+/// Per-thread buffers: internal to ReconstructEvent, not outputs (see RecoDiagnostics).
 struct RecoScratch {
   ClusterScratch cluster;
   HoughAccumulator first;
@@ -66,9 +77,10 @@ struct RecoScratch {
 /// → per peak, in decreasing votes: collect unused clusters (±1 ρ bin), (z, y) transform,
 /// topological cleaning, fit, growth, observables → features. The config must have passed
 /// ValidateRecoConfig for this geometry. Throws std::invalid_argument for a hit outside the
-/// geometry.
+/// geometry. With a non-null `diagnostics`, the (z, x) accumulator, its binning and its peaks
+/// are copied there.
 void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoConfig& config,
-                      RecoScratch* scratch, EventReco* out);
+                      RecoScratch* scratch, EventReco* out, RecoDiagnostics* diagnostics = nullptr);
 
 /// Convenience form returning a fresh EventReco.
 EventReco ReconstructEvent(const Event& event, const Geometry& geometry,

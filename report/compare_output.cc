@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "reco/event.h"
-#include "report/plot.h"
+#include "core/event.h"
+#include "plot/plot.h"
 
 namespace sdhcal::report {
 
@@ -37,22 +37,6 @@ std::string ParticleLabel(const std::string& particle) {
 }
 
 std::string EnergyLabel(double energy_gev) { return FormatDouble(energy_gev) + " GeV"; }
-
-std::string HtmlPageStart(const std::string& title) {
-  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>" +
-         plot::EscapeXml(title) +
-         "</title>\n<style>\n"
-         "body{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;margin:2em;"
-         "max-width:1500px;color:#222}\n"
-         "table{border-collapse:collapse;margin:0.6em 0}td,th{border:1px solid #bbb;"
-         "padding:3px 8px;text-align:right;font-size:13px}th{background:#eef}\n"
-         ".small{font-size:12px;color:#555}.figs{display:flex;flex-wrap:wrap;gap:12px}\n"
-         ".figs div{border:1px solid #ddd;padding:4px}h2{border-bottom:1px solid #ccc}\n"
-         "</style>\n</head>\n<body>\n<h1>" +
-         plot::EscapeXml(title) + "</h1>\n";
-}
-
-std::string HtmlPageEnd() { return "</body>\n</html>\n"; }
 
 const std::string& SampleColor(size_t s) { return plot::Palette()[s % plot::Palette().size()]; }
 

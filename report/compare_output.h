@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "report/compare_stats.h"
-#include "report/plot.h"
+#include "analysis/compare_stats.h"
+#include "plot/plot.h"
 
 namespace sdhcal::report {
 
@@ -23,12 +23,6 @@ std::string ParticleLabel(const std::string& particle);
 
 /// Display form of a beam energy: 10 → "10 GeV".
 std::string EnergyLabel(double energy_gev);
-
-/// The head of a self-contained HTML page (no scripts, no network) with the toolkit's
-/// style, an <h1> with `title` (escaped), ready for the body.
-std::string HtmlPageStart(const std::string& title);
-/// Closes the page opened by HtmlPageStart.
-std::string HtmlPageEnd();
 
 /// Colour and marker of sample number s in comparison figures (the palette in order).
 const std::string& SampleColor(size_t s);

@@ -5,8 +5,10 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "reco/event.h"
-#include "reco/io/atomic_file.h"
+#include "core/event.h"
+#include "io/atomic_file.h"
+#include "report/figure_file.h"
+#include "plot/html_page.h"
 #include "report/compare_output.h"
 #include "report/report_figures.h"
 
@@ -168,7 +170,7 @@ void WriteCompareReport(const CompareResult& r, const std::string& output_dir) {
   const auto at = [&](const std::string& name) { return (fs::path(output_dir) / name).string(); };
   const Observable all[] = {Observable::kTracks, Observable::kLength, Observable::kAngle};
 
-  std::string html = HtmlPageStart("HT track observables: sample comparison");
+  std::string html = plot::HtmlPageStart({.title = "HT track observables: sample comparison"});
   html += "<p>Samples: ";
   for (size_t s = 0; s < r.labels.size(); ++s) {
     html += (s ? ", " : "") + std::string("<b>") + plot::EscapeXml(r.labels[s]) + "</b>" +
@@ -200,7 +202,7 @@ void WriteCompareReport(const CompareResult& r, const std::string& output_dir) {
   for (Observable o : all) {
     const std::string stem = "means_" + ObservableName(o);
     const plot::Figure fig = MeansFigure(r, o);
-    fig.Save(at(stem + ".svg"));
+    SaveFigure(fig, at(stem + ".svg"));
     WriteFileAtomically(at(stem + ".csv"), MeansCsv(r, o));
     html += "<div>" + fig.ToSvg() + "<p class=\"small\"><a href=\"" + stem + ".svg\">" + stem +
             ".svg</a>, <a href=\"" + stem + ".csv\">" + stem + ".csv</a></p></div>\n";
@@ -213,14 +215,14 @@ void WriteCompareReport(const CompareResult& r, const std::string& output_dir) {
     for (double e : r.energies) {
       const std::string stem = ObservableName(o) + "_" + EnergyTag(e);
       const plot::Figure fig = DistributionFigure(r, o, e);
-      fig.Save(at(stem + ".svg"));
+      SaveFigure(fig, at(stem + ".svg"));
       WriteFileAtomically(at(stem + ".csv"), DistributionCsv(r, o, e));
       html += "<div>" + fig.ToSvg() + "<p class=\"small\"><a href=\"" + stem + ".svg\">" +
               stem + ".svg</a>, <a href=\"" + stem + ".csv\">" + stem + ".csv</a></p></div>\n";
     }
     html += "</div>\n";
   }
-  html += HtmlPageEnd();
+  html += plot::HtmlPageEnd();
   WriteFileAtomically(at("index.html"), html);
 }
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "report/compare.h"
-#include "report/plot.h"
+#include "analysis/compare.h"
+#include "plot/plot.h"
 
 namespace sdhcal::report {
 

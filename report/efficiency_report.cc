@@ -7,8 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reco/io/atomic_file.h"
-#include "report/plot.h"
+#include "io/atomic_file.h"
+#include "plot/html_page.h"
+#include "plot/plot.h"
+#include "report/figure_file.h"
 
 namespace sdhcal {
 namespace {
@@ -167,21 +169,21 @@ void WriteEfficiencyReport(const EfficiencyMap& map, const EfficiencyRunInfo& in
   WriteAsicsCsv(map, at("asics.csv"));
   WriteSummaryJson(map, s, info, at("summary.json"));
   const plot::Figure eff = LayerFigure(map, s, true), mult = LayerFigure(map, s, false);
-  eff.Save(at("efficiency_layers.svg"));
-  mult.Save(at("multiplicity_layers.svg"));
+  report::SaveFigure(eff, at("efficiency_layers.svg"));
+  report::SaveFigure(mult, at("multiplicity_layers.svg"));
   std::string overview;
   for (int k = 0; k < map.geometry().n_layers; ++k) {
     const std::string name = "asics/layer_" + std::string(k < 10 ? "0" : "") +
                              std::to_string(k) + ".svg";
-    AsicFigure(map, k, 420).Save(at(name));
+    report::SaveFigure(AsicFigure(map, k, 420), at(name));
     overview += "<a href=\"" + name + "\">" + AsicFigure(map, k, 200).ToSvg() + "</a>\n";
   }
   std::string html =
-      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>SDHCAL layer efficiency"
-      "</title>\n<style>body{font-family:sans-serif;margin:2em;max-width:1400px}"
-      "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 8px;"
-      "text-align:right}.maps svg{margin:2px}</style></head><body>\n"
-      "<h1>Layer efficiency and pad multiplicity from HT tracks</h1>\n<p>" +
+      plot::HtmlPageStart({.title = "SDHCAL layer efficiency",
+                           .heading = "Layer efficiency and pad multiplicity from HT tracks",
+                           .max_width_px = 1400,
+                           .extra_css = ".maps svg{margin:2px}"}) +
+      "<p>" +
       std::to_string(info.events) + " events, " + std::to_string(map.tracks_used()) +
       " high-quality tracks (χ²/ndf &lt; 1 in both views). Mean ε = " +
       Fixed(s.mean_efficiency, 4) + " (RMS " + Fixed(s.rms_efficiency, 4) + "), mean μ = " +
@@ -201,7 +203,7 @@ void WriteEfficiencyReport(const EfficiencyMap& map, const EfficiencyRunInfo& in
             Fixed(c.Multiplicity(), 3) + "</td><td>" + Fixed(c.MultiplicityError(), 3) +
             "</td></tr>\n";
   }
-  html += "</table>\n</body></html>\n";
+  html += "</table>\n" + plot::HtmlPageEnd();
   WriteFileAtomically(at("index.html"), html);
 }
 

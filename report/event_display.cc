@@ -222,13 +222,22 @@ std::string EventDisplaySvg(const Event& event, const Geometry& geometry, const 
   return plot::GridSvg(figures, 2, config.title);
 }
 
+std::string EventDisplaySvg(const Event& event, const Geometry& geometry, const EventReco& reco,
+                            const RecoDiagnostics* diagnostics, const EventDisplayConfig& config) {
+  if (!diagnostics || !diagnostics->zx_binning) {
+    return EventDisplaySvg(event, geometry, reco, nullptr, nullptr, {}, config);
+  }
+  return EventDisplaySvg(event, geometry, reco, &diagnostics->zx_accumulator,
+                         &*diagnostics->zx_binning, diagnostics->zx_peaks, config);
+}
+
 std::string DisplayEvent(const Event& event, const Geometry& geometry,
                          const RecoConfig& reco_config, const EventDisplayConfig& config) {
   RecoScratch scratch;
   EventReco reco;
-  ReconstructEvent(event, geometry, reco_config, &scratch, &reco);
-  return EventDisplaySvg(event, geometry, reco, &scratch.first, scratch.zx_binning.get(),
-                         scratch.peaks, config);
+  RecoDiagnostics diagnostics;
+  ReconstructEvent(event, geometry, reco_config, &scratch, &reco, &diagnostics);
+  return EventDisplaySvg(event, geometry, reco, &diagnostics, config);
 }
 
 }  // namespace sdhcal::report

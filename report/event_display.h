@@ -8,14 +8,14 @@
 #include <span>
 #include <string>
 
-#include "reco/event.h"
-#include "reco/geometry.h"
+#include "core/event.h"
+#include "core/geometry.h"
 #include "reco/hough_accumulator.h"
 #include "reco/hough_binning.h"
 #include "reco/hough_peaks.h"
 #include "reco/reco_config.h"
 #include "reco/reconstruct_event.h"
-#include "report/plot.h"
+#include "plot/plot.h"
 
 namespace sdhcal::report {
 
@@ -45,7 +45,13 @@ std::string EventDisplaySvg(const Event& event, const Geometry& geometry, const 
                             const HoughAccumulator* accumulator, const HoughBinning* binning,
                             std::span<const HoughPeak> peaks, const EventDisplayConfig& config);
 
-/// Reconstructs `event` with `reco_config` and returns its display.
+/// The same with the accumulator, binning and peaks taken from ReconstructEvent's
+/// diagnostics output (null: no heat map).
+std::string EventDisplaySvg(const Event& event, const Geometry& geometry, const EventReco& reco,
+                            const RecoDiagnostics* diagnostics, const EventDisplayConfig& config);
+
+/// Reconstructs `event` with `reco_config` (collecting its diagnostics) and returns its
+/// display.
 std::string DisplayEvent(const Event& event, const Geometry& geometry,
                          const RecoConfig& reco_config, const EventDisplayConfig& config);
 

@@ -8,8 +8,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include "reco/io/atomic_file.h"
-#include "report/compare.h"
+#include "io/atomic_file.h"
+#include "analysis/compare.h"
+#include "plot/html_page.h"
 #include "report/compare_output.h"
 
 namespace sdhcal::report {
@@ -197,7 +198,7 @@ namespace {
 std::string IndexHtml(const std::vector<HitSample>& samples,
                       const std::vector<HitSummaryRow>& rows,
                       const std::vector<std::pair<std::string, std::string>>& figures) {
-  std::string html = HtmlPageStart("Hit-level comparison");
+  std::string html = plot::HtmlPageStart({.title = "Hit-level comparison"});
   html += "<p>Samples: ";
   for (size_t s = 0; s < samples.size(); ++s) {
     html += (s ? ", " : "") + std::string("<b>") + plot::EscapeXml(samples[s].name) + "</b> (" +
@@ -229,7 +230,7 @@ std::string IndexHtml(const std::vector<HitSample>& samples,
     html += "<div>" + svg + "<p class=\"small\"><a href=\"" + stem + ".svg\">" + stem +
             ".svg</a></p></div>\n";
   }
-  html += "</div>\n" + HtmlPageEnd();
+  html += "</div>\n" + plot::HtmlPageEnd();
   return html;
 }
 

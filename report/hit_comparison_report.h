@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "reco/geometry.h"
-#include "reco/io/hit_io.h"
-#include "report/hit_observables.h"
-#include "report/plot.h"
+#include "core/geometry.h"
+#include "io/hit_io.h"
+#include "analysis/hit_observables.h"
+#include "plot/plot.h"
 
 namespace sdhcal::report {
 

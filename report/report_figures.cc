@@ -7,7 +7,7 @@
 
 #include "calib/selection.h"
 #include "fit/gaussian_fit.h"
-#include "reco/event.h"
+#include "core/event.h"
 
 namespace sdhcal::report {
 namespace {

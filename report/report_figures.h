@@ -8,8 +8,8 @@
 
 #include "calib/constants.h"
 #include "calib/feature_table.h"
-#include "report/energy_report.h"
-#include "report/plot.h"
+#include "analysis/energy_report.h"
+#include "plot/plot.h"
 
 namespace sdhcal::report {
 

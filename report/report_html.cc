@@ -3,8 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "reco/io/atomic_file.h"
-#include "report/plot.h"
+#include "io/atomic_file.h"
+#include "plot/html_page.h"
+#include "plot/plot.h"
 
 namespace sdhcal::report {
 namespace {
@@ -60,16 +61,11 @@ std::string ConstantsTable(const calib::CalibrationConstants& c) {
 std::string IndexHtml(const EnergyReport& report, const calib::CalibrationConstants& standard,
                       const calib::CalibrationConstants& ht, const ReportConfig& config,
                       const ReportFigures& figures) {
-  std::string s =
-      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-      "<title>sdhcal energy report</title>\n<style>\n"
-      "body{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;margin:2em;max-width:1400px;"
-      "color:#222}\n"
-      "table{border-collapse:collapse;margin:0.6em 0}td,th{border:1px solid #bbb;"
-      "padding:3px 8px;text-align:right;font-size:13px}th{background:#eef}\n"
-      ".small{font-size:12px;color:#555}.figs{display:flex;flex-wrap:wrap;gap:12px}\n"
-      ".figs div{border:1px solid #ddd;padding:4px}h2{border-bottom:1px solid #ccc}\n"
-      "</style>\n</head>\n<body>\n<h1>SDHCAL energy reconstruction: standard vs HT-weighted</h1>\n";
+  std::string s = plot::HtmlPageStart(
+      {.title = "sdhcal energy report",
+       .heading = "SDHCAL energy reconstruction: standard vs HT-weighted",
+       .max_width_px = 1400,
+       .meta_self_closing = false});
   s += "<p>Standard estimate E = α(N)N1 + β(N)N2 + γ(N)N3 (paper eq. 3) and the HT-weighted "
        "estimate E = α′(N)N′1 + β′(N)N′2 + γ′(N)N′3 + c·N_HT (eq. 2), evaluated on the " +
        report.evaluation_half + " event numbers (" + std::to_string(report.events_evaluated) +
@@ -137,7 +133,7 @@ std::string IndexHtml(const EnergyReport& report, const calib::CalibrationConsta
                                       F("%g", sel.fiducial_min_cm) + ", " +
                                       F("%g", sel.fiducial_max_cm) + "] cm)"
                                 : std::string("not applied (no shower-centre columns)")) +
-       ".</p>\n</body>\n</html>\n";
+       ".</p>\n" + plot::HtmlPageEnd();
   return s;
 }
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "calib/constants.h"
-#include "report/energy_report.h"
+#include "analysis/energy_report.h"
 #include "report/report_figures.h"
 
 namespace sdhcal::report {

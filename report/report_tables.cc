@@ -3,8 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include "calib/selection.h"
-#include "reco/event.h"
-#include "reco/io/atomic_file.h"
+#include "core/event.h"
+#include "io/atomic_file.h"
 
 namespace sdhcal::report {
 namespace {
@@ -121,17 +121,13 @@ void WriteSummaryJson(const std::string& path, const EnergyReport& report,
   WriteFileAtomically(path, SummaryJson(report, standard, ht));
 }
 
-void WriteEnergiesCsv(const std::string& path, const calib::FeatureTable& table,
-                      const calib::CalibrationConstants& standard,
-                      const calib::CalibrationConstants& ht) {
-  const calib::SelectionFilter filter(standard.selection, table.extra_columns);
+void WriteEnergiesCsv(const std::string& path, const EnergyReport& report) {
   AtomicFile file(path);
   std::string buf = "run,event,energy_gev,e_std,e_ht\n";
-  for (const auto& f : table.rows) {
-    if (!filter.Pass(f) || !calib::InEvaluation(standard.train, f.event)) continue;
-    buf += std::to_string(f.run) + "," + std::to_string(f.event) + "," +
-           FormatDouble(f.energy_gev) + "," + FormatDouble(standard.Evaluate(f)) + "," +
-           FormatDouble(ht.Evaluate(f)) + "\n";
+  for (const EventEnergy& e : report.energies) {
+    buf += std::to_string(e.run) + "," + std::to_string(e.event) + "," +
+           FormatDouble(e.energy_gev) + "," + FormatDouble(e.e_std) + "," +
+           FormatDouble(e.e_ht) + "\n";
     if (buf.size() > (1 << 16)) {
       file.Write(buf);
       buf.clear();

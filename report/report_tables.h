@@ -5,7 +5,7 @@
 
 #include "calib/constants.h"
 #include "calib/feature_table.h"
-#include "report/energy_report.h"
+#include "analysis/energy_report.h"
 
 namespace sdhcal::report {
 
@@ -21,9 +21,7 @@ void WriteSummaryJson(const std::string& path, const EnergyReport& report,
                       const calib::CalibrationConstants& ht);
 
 /// energies.csv: run,event,energy_gev,e_std,e_ht for every selected event of the evaluation
-/// half (the events behind the summary), in input order.
-void WriteEnergiesCsv(const std::string& path, const calib::FeatureTable& table,
-                      const calib::CalibrationConstants& standard,
-                      const calib::CalibrationConstants& ht);
+/// half (the events behind the summary, EnergyReport::energies), in input order.
+void WriteEnergiesCsv(const std::string& path, const EnergyReport& report);
 
 }  // namespace sdhcal::report

@@ -7,10 +7,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reco/event.h"
-#include "reco/io/atomic_file.h"
+#include "core/event.h"
+#include "io/atomic_file.h"
+#include "report/figure_file.h"
+#include "plot/html_page.h"
 #include "report/compare_output.h"
-#include "report/plot.h"
+#include "plot/plot.h"
 
 namespace sdhcal::report {
 namespace {
@@ -359,9 +361,9 @@ SeparationResult WriteSeparationReport(const std::vector<EventFeatures>& feature
   WriteFileAtomically(at("track_counts.csv"), TrackCountsCsv(r));
   const plot::Figure counts = TrackCountFigure(r, config);
   const plot::Figure selection = SelectionFigure(r, config);
-  counts.Save(at("track_counts.svg"));
-  selection.Save(at("selection.svg"));
-  std::string html = HtmlPageStart("Electron/pion separation with HT tracks");
+  SaveFigure(counts, at("track_counts.svg"));
+  SaveFigure(selection, at("selection.svg"));
+  std::string html = plot::HtmlPageStart({.title = "Electron/pion separation with HT tracks"});
   html += "<p>" + std::to_string(features.size()) +
           " events. An electromagnetic shower has almost no track segments, a hadronic "
           "shower several (paper §3.3, fig. 10). Tables: <a href=\"separation.csv\">"
@@ -372,7 +374,7 @@ SeparationResult WriteSeparationReport(const std::vector<EventFeatures>& feature
   html += "<h2>Figures</h2>\n<div class=\"figs\">\n<div>" + counts.ToSvg() +
           "<p class=\"small\">track_counts.svg</p></div>\n<div>" + selection.ToSvg() +
           "<p class=\"small\">selection.svg</p></div>\n</div>\n";
-  html += HtmlPageEnd();
+  html += plot::HtmlPageEnd();
   WriteFileAtomically(at("index.html"), html);
   return r;
 }

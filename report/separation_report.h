@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "reco/features.h"
-#include "report/separation.h"
+#include "core/features.h"
+#include "analysis/separation.h"
 
 namespace sdhcal::report {
 

@@ -6,12 +6,12 @@
 #include <cstdint>
 #include <vector>
 
-#include "reco/geometry.h"
+#include "core/geometry.h"
 #include "sim/cascade_model.h"
 #include "sim/crossing.h"
 #include "sim/em_shower.h"
 #include "sim/materials.h"
-#include "sim/random.h"
+#include "core/random.h"
 #include "sim/transport.h"
 #include "sim/vec3.h"
 

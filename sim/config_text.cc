@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "reco/event.h"
+#include "core/event.h"
 
 namespace sdhcal {
 namespace {

@@ -7,10 +7,10 @@
 #include <utility>
 #include <vector>
 
-#include "reco/event.h"
-#include "reco/geometry.h"
+#include "core/event.h"
+#include "core/geometry.h"
 #include "sim/crossing.h"
-#include "sim/random.h"
+#include "core/random.h"
 
 namespace sdhcal::sim {
 

@@ -6,10 +6,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "reco/geometry.h"
+#include "core/geometry.h"
 #include "sim/crossing.h"
 #include "sim/materials.h"
-#include "sim/random.h"
+#include "core/random.h"
 #include "sim/vec3.h"
 
 namespace sdhcal::sim {

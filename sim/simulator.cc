@@ -92,7 +92,7 @@ void Simulator::Generate(uint64_t event_number, SimEvent* out) const {
 }
 
 void Simulator::Generate(uint64_t event_number, SimEvent* out, SimScratch* scratch) const {
-  sim::Rng rng(config_.seed, event_number);
+  Rng rng(config_.seed, event_number);
   const double bx = config_.beam_x_cm.value_or(0.5 * geometry_.WidthX());
   const double by = config_.beam_y_cm.value_or(0.5 * geometry_.WidthY());
   sim::Vec3 pos{bx + config_.beam_sigma_cm * rng.Normal(),

@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "reco/event.h"
-#include "reco/geometry.h"
-#include "sim/truth.h"
+#include "core/event.h"
+#include "core/geometry.h"
+#include "core/truth.h"
 
 namespace sdhcal {
 

@@ -6,8 +6,8 @@
 
 #include <gflags/gflags.h>
 
-#include "reco/geometry.h"
-#include "reco/io/hit_io.h"
+#include "core/geometry.h"
+#include "io/hit_io.h"
 
 DECLARE_int32(layers);
 DECLARE_double(layer_pitch_cm);

@@ -4,8 +4,8 @@
 
 #include <cstdio>
 
-#include "reco/io/hit_io.h"
-#include "reco/io/input_error.h"
+#include "io/hit_io.h"
+#include "io/input_error.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
 

@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "reco/event.h"
-#include "reco/io/atomic_file.h"
+#include "core/event.h"
+#include "io/atomic_file.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "reco/io/atomic_file.h"
-#include "reco/io/hit_io.h"
+#include "io/atomic_file.h"
+#include "io/hit_io.h"
 #include "reco/reconstruct_event.h"
 #include "report/compare_output.h"
 #include "report/event_display.h"

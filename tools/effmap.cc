@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "reco/layer_efficiency.h"
-#include "reco/parallel.h"
+#include "core/parallel.h"
 #include "reco/reco_pipeline.h"
 #include "sim/config_text.h"
 #include "report/efficiency_report.h"

@@ -13,11 +13,12 @@
 #include <string>
 #include <vector>
 
-#include "reco/features.h"
-#include "reco/io/input_error.h"
-#include "reco/io/features_csv.h"
-#include "reco/io/tracks_csv.h"
-#include "reco/parallel.h"
+#include "core/features.h"
+#include "io/input_error.h"
+#include "io/features_csv.h"
+#include "io/tracks_csv.h"
+#include "reco/track_record.h"
+#include "core/parallel.h"
 #include "reco/reco_pipeline.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "reco/io/features_csv.h"
+#include "io/features_csv.h"
 #include "report/separation_report.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"

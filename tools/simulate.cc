@@ -12,11 +12,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "reco/io/hit_io.h"
-#include "reco/parallel.h"
+#include "io/hit_io.h"
+#include "core/parallel.h"
 #include "sim/config_text.h"
 #include "sim/simulator.h"
-#include "sim/truth_csv.h"
+#include "io/truth_csv.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
 

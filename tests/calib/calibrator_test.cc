@@ -97,7 +97,7 @@ TEST(CalibratorTest, RobustLossResistsOutliers) {
   sc.events = 20000;
   FeatureTable table = MakeSyntheticTable(sc);
   // 3 % of events lose half their hits' worth of energy (leakage-like tail).
-  fit::Rng rng(9);
+  sdhcal::testing::SampleRng rng(9);
   for (auto& f : table.rows) {
     if (rng.Uniform() < 0.03) f.energy_gev *= 2.0;
   }

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "calib/calibrator.h"
-#include "reco/io/input_error.h"
+#include "io/input_error.h"
 #include "tests/calib/synthetic_features.h"
 
 namespace sdhcal::calib {

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "calib/constants.h"
-#include "fit/random.h"
+#include "tests/sample_rng.h"
 #include "fit/two_step_gaussian.h"
-#include "reco/io/input_error.h"
+#include "io/input_error.h"
 
 namespace sdhcal::calib {
 namespace {
@@ -24,7 +24,7 @@ double Response(double e) {
 // Rows per beam energy whose "model energy" (extra[0]) is Gaussian around E · r(E).
 std::vector<EventFeatures> MakeRows(const std::vector<double>& energies, int per_energy,
                                     double relative_sigma, uint64_t seed) {
-  fit::Rng rng(seed);
+  sdhcal::testing::SampleRng rng(seed);
   std::vector<EventFeatures> rows;
   for (double e : energies) {
     for (int i = 0; i < per_energy; ++i) {

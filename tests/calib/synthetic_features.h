@@ -7,7 +7,7 @@
 
 #include "calib/energy_model.h"
 #include "calib/feature_table.h"
-#include "fit/random.h"
+#include "tests/sample_rng.h"
 
 namespace sdhcal::calib::testing {
 
@@ -31,7 +31,7 @@ struct SyntheticConfig {
 /// Events at nominal energies 10, 20, …, 80 GeV (cycled). Counts: Nhit ≈ 24 E^0.85 with 8 %
 /// scatter, threshold fractions that grow with E, ~10 % of hits on tracks.
 inline FeatureTable MakeSyntheticTable(const SyntheticConfig& cfg) {
-  fit::Rng rng(cfg.seed);
+  sdhcal::testing::SampleRng rng(cfg.seed);
   FeatureTable table;
   for (int i = 0; i < cfg.events; ++i) {
     const double e_nom = 10.0 * (1 + i % 8);

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "fit/random.h"
+#include "tests/sample_rng.h"
 #include "fit/two_step_gaussian.h"
 
 namespace sdhcal::fit {
@@ -32,7 +32,7 @@ TEST(GaussianFitTest, PullsOfSampledNormalsAreStandard) {
   double sum_pm = 0, sum_pm2 = 0, sum_ps = 0, sum_ps2 = 0;
   int within_mean = 0, within_sigma = 0;
   for (int seed = 0; seed < kSeeds; ++seed) {
-    Rng rng(1000 + seed);
+    sdhcal::testing::SampleRng rng(1000 + seed);
     std::vector<double> v(kEvents);
     for (double& x : v) x = mu + sigma * rng.Normal();
     GaussianFit g = FitGaussian(HistogramFromSample(v));
@@ -83,7 +83,7 @@ TEST(TwoStepGaussianTest, PureGaussianSecondFitPullsAreStandard) {
   const int kSeeds = 200;
   double sum_ps = 0, sum_ps2 = 0, sum_pm = 0;
   for (int seed = 0; seed < kSeeds; ++seed) {
-    Rng rng(5000 + seed);
+    sdhcal::testing::SampleRng rng(5000 + seed);
     std::vector<double> v(4000);
     for (double& x : v) x = 20 + 3 * rng.Normal();
     TwoStepResult r = FitTwoStepGaussian(v);
@@ -109,7 +109,7 @@ TEST(TwoStepGaussianTest, OneSidedTailReturnsCoreSigma) {
   double sum_pull_sigma = 0, sum_pull_mean = 0;
   const int kSeeds = 40;
   for (int seed = 0; seed < kSeeds; ++seed) {
-    Rng rng(77 + seed);
+    sdhcal::testing::SampleRng rng(77 + seed);
     std::vector<double> v;
     for (int i = 0; i < 20000; ++i) {
       if (rng.Uniform() < 0.15) {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "fit/random.h"
+#include "tests/sample_rng.h"
 
 namespace sdhcal::fit {
 namespace {
@@ -21,7 +21,7 @@ TEST(HistogramTest, FillsBinsAndOverflow) {
 }
 
 TEST(HistogramTest, SampleRuleFollowsFreedmanDiaconisAndKeepsAll) {
-  Rng rng(7);
+  sdhcal::testing::SampleRng rng(7);
   std::vector<double> v(8000);
   for (double& x : v) x = 50 + 5 * rng.Normal();
   Histogram h = HistogramFromSample(v);

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "fit/random.h"
+#include "tests/sample_rng.h"
 
 namespace sdhcal::fit {
 namespace {
@@ -28,7 +28,7 @@ TEST(ResolutionCurveTest, NoisyPointsRecoverParametersWithinErrors) {
   const int kSeeds = 100;
   double sum_chi2 = 0;
   for (int seed = 0; seed < kSeeds; ++seed) {
-    Rng rng(seed + 5);
+    sdhcal::testing::SampleRng rng(seed + 5);
     std::vector<ResolutionPoint> pts;
     for (double e = 10; e <= 80; e += 10) {
       const double err = 0.003;

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <string>
 
-#include "reco/io/hit_io.h"
-#include "reco/io/input_error.h"
+#include "io/hit_io.h"
+#include "io/input_error.h"
 
 namespace sdhcal::fuzz {
 

@@ -4,7 +4,7 @@
 #include <numbers>
 #include <vector>
 
-#include "reco/geometry.h"
+#include "core/geometry.h"
 #include "reco/hough_accumulator.h"
 #include "reco/hough_binning.h"
 #include "reco/hough_peaks.h"

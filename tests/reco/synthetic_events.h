@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "reco/event.h"
-#include "reco/geometry.h"
+#include "core/event.h"
+#include "core/geometry.h"
 
 namespace sdhcal::testing {
 

@@ -1,7 +1,7 @@
 // Sample comparison (paper §4, figs. 11–14): ratio and error propagation (closed form and a
 // toy Monte Carlo), normalised distributions, reading features + tracks in step, and the
 // report files (well-formed SVG holding the expected series).
-#include "report/compare.h"
+#include "analysis/compare.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -19,9 +19,10 @@
 #include <string>
 #include <vector>
 
-#include "reco/io/features_csv.h"
-#include "reco/io/input_error.h"
-#include "reco/io/tracks_csv.h"
+#include "core/event.h"
+#include "io/features_csv.h"
+#include "io/input_error.h"
+#include "io/tracks_csv.h"
 #include "report/compare_report.h"
 #include "tests/report/svg_xml.h"
 

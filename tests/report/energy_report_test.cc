@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "fit/random.h"
+#include "tests/sample_rng.h"
 #include "report/energy_chain.h"
 #include "report/report_tables.h"
 #include "tests/calib/synthetic_features.h"
@@ -36,7 +36,7 @@ CalibrationConstants Constants(EnergyModel model) {
 }
 
 calib::FeatureTable Table(uint64_t seed) {
-  fit::Rng rng(seed);
+  sdhcal::testing::SampleRng rng(seed);
   calib::FeatureTable t;
   uint64_t event = 0;
   for (double e : {10.0, 20.0, 40.0, 80.0}) {

@@ -12,8 +12,8 @@
 #include <sstream>
 
 #include "calib/constants.h"
-#include "fit/random.h"
-#include "reco/io/features_csv.h"
+#include "tests/sample_rng.h"
+#include "io/features_csv.h"
 
 namespace sdhcal {
 namespace {
@@ -42,7 +42,7 @@ class ReportCliTest : public ::testing::Test {
     std::filesystem::create_directories(dir_);
     // Hit counts ∝ E with 60 %/√E scatter, thresholds 80/15/5 %, 10 % of hits on tracks.
     FeaturesWriter w(dir_ + "/f.csv");
-    fit::Rng rng(11);
+    sdhcal::testing::SampleRng rng(11);
     uint64_t event = 0;
     for (double e : {10.0, 30.0, 50.0, 80.0}) {
       for (int i = 0; i < 1500; ++i) {

@@ -1,6 +1,6 @@
 // e/π separation (paper §3.3): counting, rejection and efficiency arithmetic on hand-made
 // features, the Wilson bounds, and the report files (well-formed SVG with the expected series).
-#include "report/separation.h"
+#include "analysis/separation.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

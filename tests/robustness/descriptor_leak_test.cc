@@ -7,9 +7,9 @@
 #include <functional>
 #include <string>
 
-#include "reco/io/features_csv.h"
-#include "reco/io/input_error.h"
-#include "reco/io/tracks_csv.h"
+#include "io/features_csv.h"
+#include "io/input_error.h"
+#include "io/tracks_csv.h"
 #include "tests/robustness/robust_files.h"
 
 namespace sdhcal::robust {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "reco/io/features_csv.h"
+#include "io/features_csv.h"
 #include "tests/robustness/robust_files.h"
 
 namespace sdhcal::robust {

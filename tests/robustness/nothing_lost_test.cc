@@ -18,7 +18,7 @@
 #include <thread>
 #include <vector>
 
-#include "reco/io/features_csv.h"
+#include "io/features_csv.h"
 #include "tests/robustness/robust_files.h"
 
 namespace sdhcal::robust {

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "calib/constants.h"
-#include "reco/io/hit_io.h"
-#include "sim/truth_csv.h"
+#include "io/hit_io.h"
+#include "io/truth_csv.h"
 #include "tests/test_files.h"
 
 namespace sdhcal::robust {

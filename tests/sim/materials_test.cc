@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "reco/geometry.h"
+#include "core/geometry.h"
 #include "sim/transport.h"
 
 namespace sdhcal::sim {

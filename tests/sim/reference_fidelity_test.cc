@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <string>
 
-#include "report/hit_observables.h"
+#include "analysis/hit_observables.h"
 #include "sim/simulator.h"
 
 namespace sdhcal {

@@ -1,0 +1,80 @@
+#include "io/hit_io.h"
+
+#include <stdexcept>
+
+#include "io/csv_hits.h"
+#include "io/hdf5_hits.h"
+#include "io/input_error.h"
+#include "io/lcio_hits.h"
+
+namespace sdhcal {
+namespace {
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+enum class HitFormat { kCsv, kHdf5, kLcio, kUnknown };
+
+HitFormat FormatOf(const std::string& path) {
+  if (EndsWith(path, ".csv")) return HitFormat::kCsv;
+  if (EndsWith(path, ".h5") || EndsWith(path, ".hdf5")) return HitFormat::kHdf5;
+  if (EndsWith(path, ".slcio")) return HitFormat::kLcio;
+  return HitFormat::kUnknown;
+}
+
+}  // namespace
+
+bool IsHitFile(const std::string& path) { return FormatOf(path) != HitFormat::kUnknown; }
+
+OutOfGeometry ParseOutOfGeometry(const std::string& text) {
+  if (text == "error") return OutOfGeometry::kError;
+  if (text == "drop") return OutOfGeometry::kDrop;
+  throw std::invalid_argument("--out_of_geometry='" + text + "': expected error or drop");
+}
+
+const char* OutOfGeometryName(OutOfGeometry policy) {
+  return policy == OutOfGeometry::kDrop ? "drop" : "error";
+}
+
+uint64_t CountOutOfGeometry(const std::string& path, const Geometry& geometry,
+                            const HitReaderOptions& options) {
+  const std::unique_ptr<HitReader> reader = OpenHitReader(path, geometry, options);
+  Event event;
+  while (reader->Next(&event)) {
+  }
+  return reader->dropped_out_of_geometry();
+}
+
+std::unique_ptr<HitReader> OpenHitReader(const std::string& path, const Geometry& geometry,
+                                         const HitReaderOptions& options) {
+  switch (FormatOf(path)) {
+    case HitFormat::kCsv:
+      return OpenCsvHitReader(path, geometry, options.out_of_geometry);
+    case HitFormat::kHdf5:
+      return OpenHdf5HitReader(path, geometry, options.out_of_geometry);
+    case HitFormat::kLcio:
+      return OpenLcioHitReader(path, geometry, options.lcio_collection,
+                               options.out_of_geometry);
+    case HitFormat::kUnknown:
+      break;
+  }
+  throw InputError(path + ": unknown hit file extension (expected .csv, .h5 or .slcio)");
+}
+
+std::unique_ptr<HitWriter> CreateHitWriter(const std::string& path, const RunMetadata& metadata,
+                                           bool with_segment) {
+  switch (FormatOf(path)) {
+    case HitFormat::kCsv:
+      return CreateCsvHitWriter(path, metadata, with_segment);
+    case HitFormat::kHdf5:
+      return CreateHdf5HitWriter(path, metadata, with_segment);
+    case HitFormat::kLcio:
+      return CreateLcioHitWriter(path, metadata, with_segment);
+    case HitFormat::kUnknown:
+      break;
+  }
+  throw OutputError(path + ": unknown hit file extension (expected .csv, .h5 or .slcio)");
+}
+
+}  // namespace sdhcal

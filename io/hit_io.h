@@ -1,0 +1,93 @@
+// Streaming hit readers and writers, chosen by file extension (.csv, .h5; SPEC §7).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "core/event.h"
+#include "core/geometry.h"
+
+namespace sdhcal {
+
+/// What a reader does with a hit on a pad outside the geometry (i, j, k beyond the pad
+/// matrix or the layers), e.g. the slightly wider simulated layers of some Geant4 files.
+enum class OutOfGeometry {
+  kError,  ///< the file is refused with an error naming the hit and the flag
+  kDrop,   ///< the hit is skipped and counted (HitReader::dropped_out_of_geometry)
+};
+
+/// Parses "error" or "drop"; throws std::invalid_argument naming --out_of_geometry otherwise.
+OutOfGeometry ParseOutOfGeometry(const std::string& text);
+/// "error" or "drop".
+const char* OutOfGeometryName(OutOfGeometry policy);
+
+/// A stream of events from one file. Never holds the whole file in memory.
+class HitReader {
+ public:
+  virtual ~HitReader() = default;
+  /// Run metadata read from the file header (available right after opening).
+  virtual const RunMetadata& metadata() const = 0;
+  /// True when the file carries the per-hit truth `segment`.
+  virtual bool has_segment() const = 0;
+  /// Reads the next event into *event (reusing its storage). Returns false at the end.
+  /// Throws InputError naming the file and location on malformed input.
+  virtual bool Next(Event* event) = 0;
+  const std::string& path() const { return path_; }
+  /// Hits skipped so far because their pad lies outside the geometry (OutOfGeometry::kDrop).
+  uint64_t dropped_out_of_geometry() const { return dropped_; }
+
+ protected:
+  HitReader(std::string path, OutOfGeometry policy)
+      : path_(std::move(path)), out_of_geometry_(policy) {}
+  /// For a hit outside the geometry: under kDrop counts it and returns true (skip it);
+  /// under kError returns false, and the reader throws its error with kOutOfGeometryHint.
+  bool DropOutOfGeometry() {
+    if (out_of_geometry_ != OutOfGeometry::kDrop) return false;
+    ++dropped_;
+    return true;
+  }
+  /// Appended to a reader's out-of-geometry error, so the message names the way out.
+  static constexpr const char* kOutOfGeometryHint =
+      " (--out_of_geometry=drop skips and counts such hits)";
+  std::string path_;
+  OutOfGeometry out_of_geometry_;
+  uint64_t dropped_ = 0;
+};
+
+/// Writes events to a temporary file; Close() renames it into place. Destroying a writer
+/// that was not closed deletes the temporary file, so failures leave nothing behind.
+class HitWriter {
+ public:
+  virtual ~HitWriter() = default;
+  /// Appends one event. Event numbers must increase. Throws OutputError on I/O failure.
+  virtual void Write(const Event& event) = 0;
+  /// Finishes the file and renames it onto its final path.
+  virtual void Close() = 0;
+};
+
+/// Options shared by the readers.
+struct HitReaderOptions {
+  std::string lcio_collection = "SDHCAL_HIT";  ///< collection read from .slcio files
+  OutOfGeometry out_of_geometry = OutOfGeometry::kError;  ///< hits on pads outside the geometry
+};
+
+/// Reads every event of `path` once and returns the number of hits outside the geometry
+/// (0 under kError, which throws at the first one instead). Lets a command record the count
+/// in an output header that is written before the events.
+uint64_t CountOutOfGeometry(const std::string& path, const Geometry& geometry,
+                            const HitReaderOptions& options);
+
+/// Opens `path` by extension (.csv, .h5). Validates indices against `geometry`.
+/// Throws InputError for a missing file, unknown extension or bad header.
+std::unique_ptr<HitReader> OpenHitReader(const std::string& path, const Geometry& geometry,
+                                         const HitReaderOptions& options = {});
+
+/// Creates a writer for `path` by extension (.csv, .h5). `with_segment` adds the truth column.
+std::unique_ptr<HitWriter> CreateHitWriter(const std::string& path, const RunMetadata& metadata,
+                                           bool with_segment);
+
+/// True when `path` has an extension that OpenHitReader understands.
+bool IsHitFile(const std::string& path);
+
+}  // namespace sdhcal

@@ -1,0 +1,36 @@
+// A reusable set of pads for the "same pad twice in one event" check: one bit per pad,
+// cleared by walking the event's hits, so the cost is O(hits), not O(pads).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/event.h"
+#include "core/geometry.h"
+
+namespace sdhcal {
+
+class PadSet {
+ public:
+  explicit PadSet(const Geometry& g)
+      : nx_(g.n_pads_x), ny_(g.n_pads_y), bits_((g.NumPads() + 63) / 64, 0) {}
+  /// Inserts the pad; returns false when it was already present.
+  bool Insert(const Hit& h) {
+    const uint32_t idx = (uint32_t(h.k) * ny_ + h.j) * nx_ + h.i;
+    uint64_t& word = bits_[idx >> 6];
+    const uint64_t bit = uint64_t{1} << (idx & 63);
+    if (word & bit) return false;
+    word |= bit;
+    return true;
+  }
+  /// Removes every pad of `hits` (which must be the pads inserted since the last Clear).
+  void Clear(const std::vector<Hit>& hits) {
+    for (const Hit& h : hits) bits_[((uint32_t(h.k) * ny_ + h.j) * nx_ + h.i) >> 6] = 0;
+  }
+
+ private:
+  uint32_t nx_, ny_;
+  std::vector<uint64_t> bits_;
+};
+
+}  // namespace sdhcal
