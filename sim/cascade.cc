@@ -23,15 +23,24 @@ Vec3 EmissionDirection(const Vec3& u, double p, double pt, Rng& rng) {
 
 int Pdg(Species s) {
   switch (s) {
-    case Species::kPiPlus: return 211;
-    case Species::kPiMinus: return -211;
-    case Species::kPi0: return 111;
-    case Species::kProton: return 2212;
-    case Species::kNeutron: return 2112;
-    case Species::kPhoton: return 22;
-    case Species::kElectron: return 11;
-    case Species::kMuMinus: return 13;
-    case Species::kMuPlus: return -13;
+    case Species::kPiPlus:
+      return 211;
+    case Species::kPiMinus:
+      return -211;
+    case Species::kPi0:
+      return 111;
+    case Species::kProton:
+      return 2212;
+    case Species::kNeutron:
+      return 2112;
+    case Species::kPhoton:
+      return 22;
+    case Species::kElectron:
+      return 11;
+    case Species::kMuMinus:
+      return 13;
+    case Species::kMuPlus:
+      return -13;
   }
   return 0;
 }
@@ -39,14 +48,21 @@ int Pdg(Species s) {
 double Mass(Species s) {
   switch (s) {
     case Species::kPiPlus:
-    case Species::kPiMinus: return kPionMass;
-    case Species::kPi0: return kPi0Mass;
-    case Species::kProton: return kProtonMass;
-    case Species::kNeutron: return kNeutronMass;
-    case Species::kPhoton: return 0.0;
-    case Species::kElectron: return kElectronMass;
+    case Species::kPiMinus:
+      return kPionMass;
+    case Species::kPi0:
+      return kPi0Mass;
+    case Species::kProton:
+      return kProtonMass;
+    case Species::kNeutron:
+      return kNeutronMass;
+    case Species::kPhoton:
+      return 0.0;
+    case Species::kElectron:
+      return kElectronMass;
     case Species::kMuMinus:
-    case Species::kMuPlus: return kMuonMass;
+    case Species::kMuPlus:
+      return kMuonMass;
   }
   return 0.0;
 }
@@ -55,11 +71,14 @@ int Charge(Species s) {
   switch (s) {
     case Species::kPiPlus:
     case Species::kProton:
-    case Species::kMuPlus: return 1;
+    case Species::kMuPlus:
+      return 1;
     case Species::kPiMinus:
     case Species::kElectron:
-    case Species::kMuMinus: return -1;
-    default: return 0;
+    case Species::kMuMinus:
+      return -1;
+    default:
+      return 0;
   }
 }
 
@@ -80,22 +99,20 @@ const RangeTable& Cascade::range_table(Species s) const {
 }
 
 bool Cascade::Inside(const Vec3& p) const {
-  return p.z >= std::min(0.0, em_.z_front_cm) && p.z <= (geometry_.n_layers - 1) * geometry_.layer_pitch_cm && p.x >= 0 &&
+  return p.z >= std::min(0.0, em_.z_front_cm) &&
+         p.z <= (geometry_.n_layers - 1) * geometry_.layer_pitch_cm && p.x >= 0 &&
          p.x <= geometry_.WidthX() && p.y >= 0 && p.y <= geometry_.WidthY();
 }
 
-void Cascade::Run(Species primary, double kinetic_gev, const Vec3& pos, const Vec3& dir,
-                  Rng& rng, std::vector<GapCrossing>* crossings,
-                  std::vector<SegmentDraft>* segments, CascadeStats* stats) const {
-  const double pitch = geometry_.layer_pitch_cm;
-  const double steel_fraction = geometry_.absorber_cm / pitch;
-  const double lambda_i = material_.lambda_i_cm;
+void Cascade::Run(Species primary, double kinetic_gev, const Vec3& pos, const Vec3& dir, Rng& rng,
+                  std::vector<GapCrossing>* crossings, std::vector<SegmentDraft>* segments,
+                  CascadeStats* stats) const {
   std::vector<Particle> stack;
   stack.reserve(256);
   stack.push_back({primary, kinetic_gev, pos, dir});
   bool is_primary = true;
   int followed = 0;
-
+  Output out{crossings, segments, stats};
   while (!stack.empty() && followed < model_.max_particles) {
     const Particle p = stack.back();
     stack.pop_back();
@@ -107,125 +124,156 @@ void Cascade::Run(Species primary, double kinetic_gev, const Vec3& pos, const Ve
       case Species::kPiMinus:
       case Species::kProton:
       case Species::kMuMinus:
-      case Species::kMuPlus: {
-        if (p.kinetic_gev < model_.charged_cut_gev) break;
-        const bool muon = p.species == Species::kMuMinus || p.species == Species::kMuPlus;
-        const RangeTable& table = range_table(p.species);
-        TransportContext ctx;
-        ctx.geometry = &geometry_;
-        ctx.material = &material_;
-        ctx.range = &table;
-        ctx.z_front_cm = em_.z_front_cm;
-        ctx.lambda_cm = muon ? 0.0
-                             : lambda_i * (p.species == Species::kProton
-                                               ? model_.nucleon_lambda_factor
-                                               : model_.pion_lambda_factor);
-        const int32_t seg = static_cast<int32_t>(segments->size());
-        SegmentDraft draft;
-        draft.pdg = Pdg(p.species);
-        draft.energy_gev = p.kinetic_gev + table.mass();
-        draft.start = p.pos;
-        const size_t before = crossings->size();
-        // The beam particle starts on gap 0 and crosses it.
-        const int k0 = static_cast<int>(std::lround(p.pos.z / pitch));
-        if (primary_here && std::fabs(p.pos.z - k0 * pitch) < 1e-9 && k0 >= 0 &&
-            k0 < geometry_.n_layers) {
-          crossings->push_back({seg, k0, static_cast<float>(p.pos.x),
-                                static_cast<float>(p.pos.y),
-                                static_cast<float>(table.RelativeDedx(p.kinetic_gev) /
-                                                   std::max(std::fabs(p.dir.z), 0.2))});
-          draft.first_layer = draft.last_layer = k0;
-        }
-        const TransportResult r =
-            TransportCharged(ctx, p.pos, p.dir, p.kinetic_gev, seg, rng, crossings);
-        draft.end = r.end;
-        if (r.first_layer >= 0) {
-          draft.first_layer = draft.first_layer < 0 ? r.first_layer
-                                                    : std::min(draft.first_layer, r.first_layer);
-          draft.last_layer = std::max(draft.last_layer, r.last_layer);
-        }
-        draft.crossings = static_cast<int>(crossings->size() - before);
-        segments->push_back(draft);
-        if (r.fate == Fate::kEscaped) stats->escaped_gev += r.kinetic_gev;
-        if (r.fate == Fate::kInteracted) {
-          if (primary_here) stats->first_interaction_z_cm = r.end.z;
-          Interact(p.species, r.kinetic_gev, r.end, r.dir, rng, &stack);
-        }
+      case Species::kMuPlus:
+        FollowCharged(p, primary_here, rng, &stack, out);
         break;
-      }
-      case Species::kNeutron: {
-        if (p.kinetic_gev > model_.neutron_cascade_cut_gev) {
-          const double d = rng.Exponential() * lambda_i * model_.nucleon_lambda_factor /
-                           steel_fraction;
-          const Vec3 end = p.pos + p.dir * d;
-          if (Inside(end)) {
-            Interact(Species::kNeutron, p.kinetic_gev, end, p.dir, rng, &stack);
-          } else {
-            stats->escaped_gev += p.kinetic_gev;
-          }
-        } else {
-          SparseNeutronHits(p.pos, rng, crossings, segments);
-        }
+      case Species::kNeutron:
+        FollowNeutron(p, rng, &stack, out);
         break;
-      }
-      case Species::kPhoton: {
-        if (p.kinetic_gev < model_.photon_cut_gev) break;
-        const double d = rng.Exponential() * kConversionLengthX0 * material_.x0_cm / steel_fraction;
-        const Vec3 start = p.pos + p.dir * d;
-        if (!Inside(start)) {
-          stats->escaped_gev += p.kinetic_gev;
-          break;
-        }
-        stats->em_energy_gev += p.kinetic_gev;
-        const int32_t seg = static_cast<int32_t>(segments->size());
-        const EmShowerSummary s = GenerateEmShower(em_, material_, geometry_, p.kinetic_gev,
-                                                   start, p.dir, seg, false, rng, crossings);
-        SegmentDraft draft;
-        draft.pdg = 22;
-        draft.energy_gev = p.kinetic_gev;
-        draft.start = start;
-        draft.end = s.crossings > 0 ? s.end : start;
-        draft.first_layer = s.first_layer;
-        draft.last_layer = s.last_layer;
-        draft.crossings = s.crossings;
-        segments->push_back(draft);
+      case Species::kPhoton:
+        FollowPhoton(p, rng, out);
         break;
-      }
-      case Species::kElectron: {
-        const double energy = p.kinetic_gev + kElectronMass;
-        stats->em_energy_gev += energy;
-        const int32_t seg = static_cast<int32_t>(segments->size());
-        const EmShowerSummary s = GenerateEmShower(em_, material_, geometry_, energy, p.pos,
-                                                   p.dir, seg, primary_here, rng, crossings);
-        SegmentDraft draft;
-        draft.pdg = 11;
-        draft.energy_gev = energy;
-        draft.start = p.pos;
-        draft.end = s.crossings > 0 ? s.end : p.pos;
-        draft.first_layer = s.first_layer;
-        draft.last_layer = s.last_layer;
-        draft.crossings = s.crossings;
-        segments->push_back(draft);
+      case Species::kElectron:
+        FollowElectron(p, primary_here, rng, out);
         break;
-      }
-      case Species::kPi0: {
-        // Two-body decay, isotropic in the rest frame.
-        const double e = p.kinetic_gev + kPi0Mass;
-        const double beta = std::sqrt(std::max(0.0, 1.0 - (kPi0Mass / e) * (kPi0Mass / e)));
-        const double c = rng.Uniform(-1.0, 1.0);
-        const double phi = kTwoPi * rng.Uniform();
-        for (int n = 0; n < 2; ++n) {
-          const double cs = n == 0 ? c : -c;
-          const double e_gamma = 0.5 * e * (1.0 + beta * cs);
-          const double cos_lab = (cs + beta) / (1.0 + beta * cs);
-          stack.push_back({Species::kPhoton, e_gamma, p.pos,
-                           Rotate(p.dir, cos_lab, n == 0 ? phi : phi + 0.5 * kTwoPi)});
-        }
+      case Species::kPi0:
+        DecayPi0(p, rng, &stack);
         break;
-      }
     }
   }
   stats->particles = followed;
+}
+
+void Cascade::FollowCharged(const Particle& p, bool primary_here, Rng& rng,
+                            std::vector<Particle>* stack, const Output& out) const {
+  const double pitch = geometry_.layer_pitch_cm;
+  const double lambda_i = material_.lambda_i_cm;
+  std::vector<GapCrossing>* crossings = out.crossings;
+  std::vector<SegmentDraft>* segments = out.segments;
+  CascadeStats* stats = out.stats;
+  if (p.kinetic_gev < model_.charged_cut_gev) return;
+  const bool muon = p.species == Species::kMuMinus || p.species == Species::kMuPlus;
+  const RangeTable& table = range_table(p.species);
+  TransportContext ctx;
+  ctx.geometry = &geometry_;
+  ctx.material = &material_;
+  ctx.range = &table;
+  ctx.z_front_cm = em_.z_front_cm;
+  ctx.lambda_cm = muon ? 0.0
+                       : lambda_i * (p.species == Species::kProton ? model_.nucleon_lambda_factor
+                                                                   : model_.pion_lambda_factor);
+  const int32_t seg = static_cast<int32_t>(segments->size());
+  SegmentDraft draft;
+  draft.pdg = Pdg(p.species);
+  draft.energy_gev = p.kinetic_gev + table.mass();
+  draft.start = p.pos;
+  const size_t before = crossings->size();
+  // The beam particle starts on gap 0 and crosses it.
+  const int k0 = static_cast<int>(std::lround(p.pos.z / pitch));
+  if (primary_here && std::fabs(p.pos.z - k0 * pitch) < 1e-9 && k0 >= 0 &&
+      k0 < geometry_.n_layers) {
+    crossings->push_back({seg, k0, static_cast<float>(p.pos.x), static_cast<float>(p.pos.y),
+                          static_cast<float>(table.RelativeDedx(p.kinetic_gev) /
+                                             std::max(std::fabs(p.dir.z), 0.2))});
+    draft.first_layer = draft.last_layer = k0;
+  }
+  const TransportResult r = TransportCharged(ctx, p.pos, p.dir, p.kinetic_gev, seg, rng, crossings);
+  draft.end = r.end;
+  if (r.first_layer >= 0) {
+    draft.first_layer =
+        draft.first_layer < 0 ? r.first_layer : std::min(draft.first_layer, r.first_layer);
+    draft.last_layer = std::max(draft.last_layer, r.last_layer);
+  }
+  draft.crossings = static_cast<int>(crossings->size() - before);
+  segments->push_back(draft);
+  if (r.fate == Fate::kEscaped) stats->escaped_gev += r.kinetic_gev;
+  if (r.fate == Fate::kInteracted) {
+    if (primary_here) stats->first_interaction_z_cm = r.end.z;
+    Interact(p.species, r.kinetic_gev, r.end, r.dir, rng, stack);
+  }
+}
+
+void Cascade::FollowNeutron(const Particle& p, Rng& rng, std::vector<Particle>* stack,
+                            const Output& out) const {
+  const double steel_fraction = geometry_.absorber_cm / geometry_.layer_pitch_cm;
+  const double lambda_i = material_.lambda_i_cm;
+  std::vector<GapCrossing>* crossings = out.crossings;
+  std::vector<SegmentDraft>* segments = out.segments;
+  CascadeStats* stats = out.stats;
+  if (p.kinetic_gev > model_.neutron_cascade_cut_gev) {
+    const double d = rng.Exponential() * lambda_i * model_.nucleon_lambda_factor / steel_fraction;
+    const Vec3 end = p.pos + p.dir * d;
+    if (Inside(end)) {
+      Interact(Species::kNeutron, p.kinetic_gev, end, p.dir, rng, stack);
+    } else {
+      stats->escaped_gev += p.kinetic_gev;
+    }
+  } else {
+    SparseNeutronHits(p.pos, rng, crossings, segments);
+  }
+}
+
+void Cascade::FollowPhoton(const Particle& p, Rng& rng, const Output& out) const {
+  const double steel_fraction = geometry_.absorber_cm / geometry_.layer_pitch_cm;
+  std::vector<GapCrossing>* crossings = out.crossings;
+  std::vector<SegmentDraft>* segments = out.segments;
+  CascadeStats* stats = out.stats;
+  if (p.kinetic_gev < model_.photon_cut_gev) return;
+  const double d = rng.Exponential() * kConversionLengthX0 * material_.x0_cm / steel_fraction;
+  const Vec3 start = p.pos + p.dir * d;
+  if (!Inside(start)) {
+    stats->escaped_gev += p.kinetic_gev;
+    return;
+  }
+  stats->em_energy_gev += p.kinetic_gev;
+  const int32_t seg = static_cast<int32_t>(segments->size());
+  const EmShowerSummary s = GenerateEmShower(em_, material_, geometry_, p.kinetic_gev, start, p.dir,
+                                             seg, false, rng, crossings);
+  SegmentDraft draft;
+  draft.pdg = 22;
+  draft.energy_gev = p.kinetic_gev;
+  draft.start = start;
+  draft.end = s.crossings > 0 ? s.end : start;
+  draft.first_layer = s.first_layer;
+  draft.last_layer = s.last_layer;
+  draft.crossings = s.crossings;
+  segments->push_back(draft);
+}
+
+void Cascade::FollowElectron(const Particle& p, bool primary_here, Rng& rng,
+                             const Output& out) const {
+  std::vector<GapCrossing>* crossings = out.crossings;
+  std::vector<SegmentDraft>* segments = out.segments;
+  CascadeStats* stats = out.stats;
+  const double energy = p.kinetic_gev + kElectronMass;
+  stats->em_energy_gev += energy;
+  const int32_t seg = static_cast<int32_t>(segments->size());
+  const EmShowerSummary s = GenerateEmShower(em_, material_, geometry_, energy, p.pos, p.dir, seg,
+                                             primary_here, rng, crossings);
+  SegmentDraft draft;
+  draft.pdg = 11;
+  draft.energy_gev = energy;
+  draft.start = p.pos;
+  draft.end = s.crossings > 0 ? s.end : p.pos;
+  draft.first_layer = s.first_layer;
+  draft.last_layer = s.last_layer;
+  draft.crossings = s.crossings;
+  segments->push_back(draft);
+}
+
+void Cascade::DecayPi0(const Particle& p, Rng& rng, std::vector<Particle>* stack) const {
+  // Two-body decay, isotropic in the rest frame.
+  const double e = p.kinetic_gev + kPi0Mass;
+  const double beta = std::sqrt(std::max(0.0, 1.0 - (kPi0Mass / e) * (kPi0Mass / e)));
+  const double c = rng.Uniform(-1.0, 1.0);
+  const double phi = kTwoPi * rng.Uniform();
+  for (int n = 0; n < 2; ++n) {
+    const double cs = n == 0 ? c : -c;
+    const double e_gamma = 0.5 * e * (1.0 + beta * cs);
+    const double cos_lab = (cs + beta) / (1.0 + beta * cs);
+    stack->push_back({Species::kPhoton, e_gamma, p.pos,
+                      Rotate(p.dir, cos_lab, n == 0 ? phi : phi + 0.5 * kTwoPi)});
+  }
 }
 
 void Cascade::SparseNeutronHits(const Vec3& pos, Rng& rng, std::vector<GapCrossing>* crossings,
@@ -297,13 +345,14 @@ void Cascade::Interact(Species projectile, double kinetic_gev, const Vec3& pos, 
   {
     const double mass = Mass(lead);
     const double p = std::sqrt(t_lead * (t_lead + 2.0 * mass));
-    stack->push_back({lead, t_lead, pos, EmissionDirection(dir, p, SamplePt(m.mean_pt_gev, rng), rng)});
+    stack->push_back(
+        {lead, t_lead, pos, EmissionDirection(dir, p, SamplePt(m.mean_pt_gev, rng), rng)});
   }
   // Produced mesons share the rest (total energies, flat on the simplex).
   const double e_rest = e_mes - t_lead;
   const double ln = std::log(e_mes);
-  const double mean_n = std::max(0.0, m.multiplicity_a + m.multiplicity_b * ln +
-                                          m.multiplicity_c * ln * ln);
+  const double mean_n =
+      std::max(0.0, m.multiplicity_a + m.multiplicity_b * ln + m.multiplicity_c * ln * ln);
   const int64_t n_mes = std::max<int64_t>(1, rng.Poisson(mean_n));
   double weights[256];
   const int count = static_cast<int>(std::min<int64_t>(n_mes, 256));
@@ -311,10 +360,10 @@ void Cascade::Interact(Species projectile, double kinetic_gev, const Vec3& pos, 
   for (int n = 0; n < count; ++n) sum_w += (weights[n] = rng.Exponential());
   for (int n = 0; n < count; ++n) {
     const double u = rng.Uniform();
-    const Species s = u < m.pi0_probability
-                          ? Species::kPi0
-                          : (u < 0.5 * (1.0 + m.pi0_probability) ? Species::kPiPlus
-                                                                 : Species::kPiMinus);
+    const Species s =
+        u < m.pi0_probability
+            ? Species::kPi0
+            : (u < 0.5 * (1.0 + m.pi0_probability) ? Species::kPiPlus : Species::kPiMinus);
     const double mass = Mass(s);
     const double en = e_rest * weights[n] / sum_w;
     if (en <= mass) continue;  // below the pion mass: absorbed (invisible)

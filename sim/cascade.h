@@ -64,6 +64,22 @@ class Cascade {
     double kinetic_gev;
     Vec3 pos, dir;
   };
+  // Where one particle's results go.
+  struct Output {
+    std::vector<GapCrossing>* crossings;
+    std::vector<SegmentDraft>* segments;
+    CascadeStats* stats;
+  };
+  // One particle of the stack, by kind: charged hadrons and muons are transported (and may
+  // interact), neutrons interact or leave sparse hits, photons convert into an EM shower,
+  // electrons shower at once, π0 decay into two photons.
+  void FollowCharged(const Particle& p, bool primary, Rng& rng, std::vector<Particle>* stack,
+                     const Output& out) const;
+  void FollowNeutron(const Particle& p, Rng& rng, std::vector<Particle>* stack,
+                     const Output& out) const;
+  void FollowPhoton(const Particle& p, Rng& rng, const Output& out) const;
+  void FollowElectron(const Particle& p, bool primary, Rng& rng, const Output& out) const;
+  void DecayPi0(const Particle& p, Rng& rng, std::vector<Particle>* stack) const;
   void Interact(Species projectile, double kinetic_gev, const Vec3& pos, const Vec3& dir,
                 Rng& rng, std::vector<Particle>* stack) const;
   void SparseNeutronHits(const Vec3& pos, Rng& rng, std::vector<GapCrossing>* crossings,

@@ -42,8 +42,8 @@ Digitizer::Digitizer(const DigitizerConfig& config, const Geometry& geometry)
   layer_eff_.assign(nk, config.efficiency);
   for (const auto& [k, e] : config.layer_efficiency) {
     if (k < 0 || k >= nk) {
-      throw std::invalid_argument("layer efficiency: layer " + std::to_string(k) +
-                                  " outside 0 … " + std::to_string(nk - 1));
+      throw std::invalid_argument("layer efficiency: layer " + std::to_string(k) + " outside 0 … " +
+                                  std::to_string(nk - 1));
     }
     if (!(e >= 0.0 && e <= 1.0)) {
       throw std::invalid_argument("layer efficiency of layer " + std::to_string(k) +
@@ -55,8 +55,8 @@ Digitizer::Digitizer(const DigitizerConfig& config, const Geometry& geometry)
   for (const auto& [k, a] : config.dead_asics) {
     if (k < 0 || k >= nk || a < 0 || a >= asics_per_layer_) {
       throw std::invalid_argument("dead ASIC " + std::to_string(k) + ":" + std::to_string(a) +
-                                  " outside layers 0 … " + std::to_string(nk - 1) +
-                                  ", ASICs 0 … " + std::to_string(asics_per_layer_ - 1));
+                                  " outside layers 0 … " + std::to_string(nk - 1) + ", ASICs 0 … " +
+                                  std::to_string(asics_per_layer_ - 1));
     }
     dead_[static_cast<size_t>(k) * asics_per_layer_ + a] = 1;
   }
@@ -143,31 +143,34 @@ void Digitizer::MipResponse(double width_cm, double* multiplicity, double* p_det
   *multiplicity = sum_p > 0 ? sum_m / sum_p : 0.0;
 }
 
+void DigitizerScratch::Touch(int32_t index) {
+  const int32_t w = index >> 6;
+  touched_bits[w] |= uint64_t{1} << (index & 63);
+  lo_word = std::min(lo_word, w);
+  hi_word = std::max(hi_word, w);
+}
+
 void Digitizer::Digitize(const std::vector<GapCrossing>& crossings, Rng& rng,
                          DigitizerScratch* scratch, std::vector<Hit>* hits) const {
   const Geometry& g = geometry_;
-  const int nx = g.n_pads_x, ny = g.n_pads_y, nk = g.n_layers;
   if (scratch->pads.size() != static_cast<size_t>(g.NumPads())) {
     scratch->pads.assign(g.NumPads(), DigitizerScratch::Pad{});
     scratch->touched_bits.assign((g.NumPads() + 63) / 64, 0);
   }
-  auto& pads = scratch->pads;
-  auto& bits = scratch->touched_bits;
-  const int n_cells = config_.table_cells;
-  const double inv_pitch = 1.0 / g.pad_pitch_cm;
-  const double shape = config_.polya_shape;
-  const double scale = config_.charge_mean_pc / shape;
-  int32_t lo_word = INT32_MAX, hi_word = -1;  // range of touched bitmap words
-  auto touch = [&](int32_t index) {
-    const int32_t w = index >> 6;
-    bits[w] |= uint64_t{1} << (index & 63);
-    lo_word = std::min(lo_word, w);
-    hi_word = std::max(hi_word, w);
-  };
+  scratch->lo_word = INT32_MAX;
+  scratch->hi_word = -1;
+  OrderByLayer(crossings, scratch);
+  for (const int32_t n : scratch->order) Avalanche(crossings[n], rng, scratch);
+  AddNoise(rng, scratch);
+  CollectHits(scratch, hits);
+}
 
+void Digitizer::OrderByLayer(const std::vector<GapCrossing>& crossings,
+                             DigitizerScratch* scratch) const {
   // Process the crossings layer by layer (stable, so each segment's crossings stay
   // contiguous within a layer): the pads touched together then share one layer's slab of
   // the scratch table, which stays in cache.
+  const int nk = geometry_.n_layers;
   auto& order = scratch->order;
   auto& start = scratch->layer_start;
   start.assign(nk + 2, 0);
@@ -180,75 +183,91 @@ void Digitizer::Digitize(const std::vector<GapCrossing>& crossings, Rng& rng,
     const int k = crossings[n].layer;
     if (k >= 0 && k < nk) order[start[k + 1]++] = static_cast<int32_t>(n);
   }
-  for (const int32_t n : order) {
-    const GapCrossing& c = crossings[n];
-    if (rng.Uniform() >= avalanche_prob_[c.layer]) continue;  // inefficient
-    const double u = c.x_cm * inv_pitch, v = c.y_cm * inv_pitch;
-    const double fi = std::floor(u), fj = std::floor(v);
-    if (fi < -1 || fj < -1 || fi > nx || fj > ny) continue;
-    const int i = static_cast<int>(fi), j = static_cast<int>(fj);
-    const int cx = std::min(n_cells - 1, static_cast<int>((u - fi) * n_cells));
-    const int cy = std::min(n_cells - 1, static_cast<int>((v - fj) * n_cells));
-    double factor = 1.0;
-    if (c.ionisation != 1.f) {
-      factor = std::min(config_.max_charge_factor,
-                        std::pow(static_cast<double>(c.ionisation), config_.ionisation_exponent));
+}
+
+void Digitizer::Avalanche(const GapCrossing& c, Rng& rng, DigitizerScratch* scratch) const {
+  const Geometry& g = geometry_;
+  const int nx = g.n_pads_x, ny = g.n_pads_y;
+  const int n_cells = config_.table_cells;
+  const double inv_pitch = 1.0 / g.pad_pitch_cm;
+  if (rng.Uniform() >= avalanche_prob_[c.layer]) return;  // inefficient
+  const double u = c.x_cm * inv_pitch, v = c.y_cm * inv_pitch;
+  const double fi = std::floor(u), fj = std::floor(v);
+  if (fi < -1 || fj < -1 || fi > nx || fj > ny) return;
+  const int i = static_cast<int>(fi), j = static_cast<int>(fj);
+  const int cx = std::min(n_cells - 1, static_cast<int>((u - fi) * n_cells));
+  const int cy = std::min(n_cells - 1, static_cast<int>((v - fj) * n_cells));
+  double factor = 1.0;
+  if (c.ionisation != 1.f) {
+    factor = std::min(config_.max_charge_factor,
+                      std::pow(static_cast<double>(c.ionisation), config_.ionisation_exponent));
+  }
+  const double shape = config_.polya_shape;
+  const double scale = config_.charge_mean_pc / shape;
+  const float q = static_cast<float>(rng.Gamma(shape) * scale * factor);
+  const size_t cell = static_cast<size_t>(cy) * n_cells + cx;
+  const int32_t layer_base = c.layer * ny * nx;
+  auto& pads = scratch->pads;
+  for (uint32_t s = share_begin_[cell]; s < share_begin_[cell + 1]; ++s) {
+    const Share& sh = shares_[s];
+    const int ii = i + sh.di, jj = j + sh.dj;
+    if (ii < 0 || ii >= nx || jj < 0 || jj >= ny) continue;
+    const float dq = q * sh.fraction;
+    const int32_t index = layer_base + jj * nx + ii;
+    DigitizerScratch::Pad& p = pads[index];
+    if (p.current_seg == -2) {
+      scratch->Touch(index);
+      p.current_seg = c.segment;
+      p.current_q = dq;
+    } else if (p.current_seg == c.segment) {
+      p.current_q += dq;
+    } else {
+      p.current_seg = c.segment;
+      p.current_q = dq;
     }
-    const float q = static_cast<float>(rng.Gamma(shape) * scale * factor);
-    const size_t cell = static_cast<size_t>(cy) * n_cells + cx;
-    const int32_t layer_base = c.layer * ny * nx;
-    for (uint32_t s = share_begin_[cell]; s < share_begin_[cell + 1]; ++s) {
-      const Share& sh = shares_[s];
-      const int ii = i + sh.di, jj = j + sh.dj;
-      if (ii < 0 || ii >= nx || jj < 0 || jj >= ny) continue;
-      const float dq = q * sh.fraction;
-      const int32_t index = layer_base + jj * nx + ii;
-      DigitizerScratch::Pad& p = pads[index];
-      if (p.current_seg == -2) {
-        touch(index);
-        p.current_seg = c.segment;
-        p.current_q = dq;
-      } else if (p.current_seg == c.segment) {
-        p.current_q += dq;
-      } else {
-        p.current_seg = c.segment;
-        p.current_q = dq;
-      }
-      p.charge += dq;
-      if (p.current_q > p.best_q) {
-        p.best_q = p.current_q;
-        p.best_seg = p.current_seg;
-      }
+    p.charge += dq;
+    if (p.current_q > p.best_q) {
+      p.best_q = p.current_q;
+      p.best_seg = p.current_seg;
     }
   }
+}
 
+void Digitizer::AddNoise(Rng& rng, DigitizerScratch* scratch) const {
   // Noise: uniformly random pads fire at the first threshold.
+  const Geometry& g = geometry_;
+  const int nx = g.n_pads_x, ny = g.n_pads_y, nk = g.n_layers;
   const int64_t n_noise = rng.Poisson(config_.noise_hits_per_event);
   for (int64_t n = 0; n < n_noise; ++n) {
     const int i = std::min(nx - 1, static_cast<int>(rng.Uniform() * nx));
     const int j = std::min(ny - 1, static_cast<int>(rng.Uniform() * ny));
     const int k = std::min(nk - 1, static_cast<int>(rng.Uniform() * nk));
     const int32_t index = (k * ny + j) * nx + i;
-    DigitizerScratch::Pad& p = pads[index];
+    DigitizerScratch::Pad& p = scratch->pads[index];
     if (p.current_seg == -2) {
-      touch(index);
+      scratch->Touch(index);
       p.current_seg = -1;
     }
     p.noise = true;
   }
+}
 
-  // Walk the touched pads in PadIndex order, i.e. sorted by (k, j, i).
+void Digitizer::CollectHits(DigitizerScratch* scratch, std::vector<Hit>* hits) const {
+  // Walk the touched pads in PadIndex order, i.e. sorted by (k, j, i), and reset them.
+  const Geometry& g = geometry_;
+  const int nx = g.n_pads_x, ny = g.n_pads_y;
   const float t1 = static_cast<float>(g.thresholds_pc[0]);
   const float t2 = static_cast<float>(g.thresholds_pc[1]);
   const float t3 = static_cast<float>(g.thresholds_pc[2]);
+  auto& bits = scratch->touched_bits;
   hits->clear();
-  for (int32_t w = lo_word; w <= hi_word; ++w) {
+  for (int32_t w = scratch->lo_word; w <= scratch->hi_word; ++w) {
     uint64_t word = bits[w];
     bits[w] = 0;
     while (word) {
       const int32_t index = (w << 6) + std::countr_zero(word);
       word &= word - 1;
-      DigitizerScratch::Pad& p = pads[index];
+      DigitizerScratch::Pad& p = scratch->pads[index];
       const int i = index % nx, j = (index / nx) % ny, k = index / (nx * ny);
       if (!IsDead(i, j, k)) {
         Hit h;

@@ -62,6 +62,9 @@ class DigitizerScratch {
   std::vector<uint64_t> touched_bits;  // one bit per pad, in PadIndex order
   std::vector<int32_t> order;          // crossings stably sorted by layer
   std::vector<int32_t> layer_start;
+  int32_t lo_word = 0, hi_word = -1;   // range of touched bitmap words
+  /// Marks pad `index` as touched.
+  void Touch(int32_t index);
 };
 
 class Digitizer {
@@ -95,6 +98,12 @@ class Digitizer {
   void BuildTable(double width_cm, std::vector<float>* table) const;
   // Mean multiplicity and detection probability for induction width d (exact in the charge).
   void MipResponse(double width_cm, double* multiplicity, double* p_detect) const;
+  // The steps of Digitize: crossings in layer order, one avalanche induced on the pads,
+  // random noise pads, then the touched pads turned into hits (and reset).
+  void OrderByLayer(const std::vector<GapCrossing>& crossings, DigitizerScratch* scratch) const;
+  void Avalanche(const GapCrossing& crossing, Rng& rng, DigitizerScratch* scratch) const;
+  void AddNoise(Rng& rng, DigitizerScratch* scratch) const;
+  void CollectHits(DigitizerScratch* scratch, std::vector<Hit>* hits) const;
 
   DigitizerConfig config_;
   Geometry geometry_;
