@@ -12,6 +12,49 @@ double SampleRadius(double r_scale, Rng& rng) {
   return r_scale * std::sqrt(u / (1.0 - u));
 }
 
+// Correlated log-normal fluctuations of T_max and α (GFlash), y = E / E_c.
+void Fluctuate(double ln_y, Rng& rng, double* t_max, double* alpha) {
+  const double s_t = 1.0 / (-1.4 + 1.26 * ln_y);
+  const double s_a = 1.0 / (-0.58 + 0.86 * ln_y);
+  const double rho = std::clamp(0.705 - 0.023 * ln_y, -1.0, 1.0);
+  const double z1 = rng.Normal(), z2 = rng.Normal();
+  *t_max *= std::exp(s_t * z1 - 0.5 * s_t * s_t);
+  *alpha *= std::exp(s_a * (rho * z1 + std::sqrt(1.0 - rho * rho) * z2) - 0.5 * s_a * s_a);
+  *alpha = std::max(*alpha, 1.1);
+  *t_max = std::max(*t_max, 0.3);
+}
+
+// GFlash lateral parameters (homogeneous media; E in GeV, Z of the absorber).
+struct Lateral {
+  double z1, z2, k1, k2, k3, k4, p1, p2, p3;
+};
+Lateral LateralParameters(double z_num, double ln_e) {
+  Lateral l;
+  l.z1 = 0.0251 + 0.00319 * ln_e;
+  l.z2 = 0.1162 - 0.000381 * z_num;
+  l.k1 = 0.659 - 0.00309 * z_num;
+  l.k2 = 0.645;
+  l.k3 = -2.59;
+  l.k4 = 0.3585 + 0.0421 * ln_e;
+  l.p1 = 2.632 - 0.00094 * z_num;
+  l.p2 = 0.401 + 0.00187 * z_num;
+  l.p3 = std::max(1.313 - 0.0686 * ln_e, 0.2);
+  return l;
+}
+
+// A transverse offset of length r in the plane (e1, e2) at a uniform azimuth, drawn without
+// trigonometry from a random point of the unit disc.
+Vec3 TransverseOffset(double r, const Vec3& e1, const Vec3& e2, Rng& rng) {
+  double a, b, q;
+  do {
+    a = 2.0 * rng.Uniform() - 1.0;
+    b = 2.0 * rng.Uniform() - 1.0;
+    q = a * a + b * b;
+  } while (q >= 1.0 || q == 0.0);
+  const double inv_q = r / q;
+  return e1 * ((a * a - b * b) * inv_q) + e2 * (2.0 * a * b * inv_q);
+}
+
 }  // namespace
 
 void EmProfileParameters(const Material& material, double energy_gev, double* t_max,
@@ -41,27 +84,12 @@ EmShowerSummary GenerateEmShower(const EmShowerConfig& config, const Material& m
 
   double t_max, alpha;
   EmProfileParameters(material, energy_gev, &t_max, &alpha);
-  if (config.fluctuations && ln_y > 2.0) {
-    // Correlated log-normal fluctuations of T and α (GFlash).
-    const double s_t = 1.0 / (-1.4 + 1.26 * ln_y);
-    const double s_a = 1.0 / (-0.58 + 0.86 * ln_y);
-    const double rho = std::clamp(0.705 - 0.023 * ln_y, -1.0, 1.0);
-    const double z1 = rng.Normal(), z2 = rng.Normal();
-    t_max *= std::exp(s_t * z1 - 0.5 * s_t * s_t);
-    alpha *= std::exp(s_a * (rho * z1 + std::sqrt(1.0 - rho * rho) * z2) - 0.5 * s_a * s_a);
-    alpha = std::max(alpha, 1.1);
-    t_max = std::max(t_max, 0.3);
-  }
+  if (config.fluctuations && ln_y > 2.0) Fluctuate(ln_y, rng, &t_max, &alpha);
   const double beta = (alpha - 1.0) / t_max;
   const double log_norm = alpha * std::log(beta) - LogGamma(alpha);
   const double n_scale = config.track_length_scale * y;
 
-  // GFlash lateral parameters (homogeneous media; E in GeV, Z of the absorber).
-  const double z_num = material.atomic_number;
-  const double z1 = 0.0251 + 0.00319 * ln_e, z2 = 0.1162 - 0.000381 * z_num;
-  const double k1 = 0.659 - 0.00309 * z_num, k2 = 0.645, k3 = -2.59, k4 = 0.3585 + 0.0421 * ln_e;
-  const double p1 = 2.632 - 0.00094 * z_num, p2 = 0.401 + 0.00187 * z_num;
-  const double p3 = std::max(1.313 - 0.0686 * ln_e, 0.2);
+  const Lateral lat = LateralParameters(material.atomic_number, ln_e);
 
   Vec3 e1, e2;
   OrthonormalBasis(dir, &e1, &e2);
@@ -104,21 +132,14 @@ EmShowerSummary GenerateEmShower(const EmShowerConfig& config, const Material& m
     if (n == 0 || k < 0) continue;  // k < 0: a passive plane of the front absorber
     const Vec3 axis = start + dir * path;
     const double tau = t / t_max;
-    const double r_core = (z1 + z2 * tau) * r_m;
-    const double r_tail = k1 * (std::exp(k3 * (tau - k2)) + std::exp(k4 * (tau - k2))) * r_m;
-    const double w = (p2 - tau) / p3;
-    const double p_core = std::clamp(p1 * std::exp(w - std::exp(w)), 0.0, 1.0);
+    const double r_core = (lat.z1 + lat.z2 * tau) * r_m;
+    const double r_tail =
+        lat.k1 * (std::exp(lat.k3 * (tau - lat.k2)) + std::exp(lat.k4 * (tau - lat.k2))) * r_m;
+    const double w = (lat.p2 - tau) / lat.p3;
+    const double p_core = std::clamp(lat.p1 * std::exp(w - std::exp(w)), 0.0, 1.0);
     for (int64_t m = 0; m < n; ++m) {
       const double r = SampleRadius(rng.Uniform() < p_core ? r_core : r_tail, rng);
-      // Uniform azimuth without trigonometry: a random point of the unit disc.
-      double a, b, q;
-      do {
-        a = 2.0 * rng.Uniform() - 1.0;
-        b = 2.0 * rng.Uniform() - 1.0;
-        q = a * a + b * b;
-      } while (q >= 1.0 || q == 0.0);
-      const double inv_q = r / q;
-      const Vec3 o = e1 * ((a * a - b * b) * inv_q) + e2 * (2.0 * a * b * inv_q);
+      const Vec3 o = TransverseOffset(r, e1, e2, rng);
       // Project the transverse offset along the axis back onto the gap plane.
       const Vec3 p = axis + o - dir * (o.z / stretch_uz);
       crossings->push_back(

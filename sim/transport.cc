@@ -14,6 +14,63 @@ int NextPlane(double z, double dz, double pitch) {
   return INT_MIN;
 }
 
+namespace {
+
+// Multiple scattering over a step of length s (cm) with Highland width theta0: correlated
+// angle and lateral displacement per projected plane (PDG RPP eq. 34.20).
+void Scatter(double theta0, double s, Rng& rng, Vec3* dir, Vec3* displacement) {
+  if (!(theta0 > 0)) return;
+  Vec3 e1, e2;
+  OrthonormalBasis(*dir, &e1, &e2);
+  const double a1 = rng.Normal(), a2 = rng.Normal(), b1 = rng.Normal(), b2 = rng.Normal();
+  const double tx = theta0 * a2, ty = theta0 * b2;
+  const double yx = s * theta0 * (a1 * 0.28867513459481287 + a2 * 0.5);
+  const double yy = s * theta0 * (b1 * 0.28867513459481287 + b2 * 0.5);
+  *dir = (*dir + e1 * tx + e2 * ty).Unit();
+  *displacement = *displacement + e1 * yx + e2 * yy;
+}
+
+// Shortens *s (the step cap on entry) to the distance to plane k_next when that is closer;
+// returns whether the step reaches the plane.
+bool StepToPlane(double z, double dz, int k_next, double pitch, double* s) {
+  if (k_next == INT_MIN) return false;
+  const double d = (k_next * pitch - z) / dz;
+  if (d > *s) return false;
+  *s = d;
+  return true;
+}
+
+// What ends first over a step of `steel` cm of steel: the interaction, the range, or the step.
+struct StepEnd {
+  double steel;  // steel actually crossed, cm
+  Fate fate;     // kInteracted or kStopped when the step ends the particle
+  bool ends;
+};
+StepEnd FirstEnd(double steel, double to_interaction, double range) {
+  if (to_interaction < steel && to_interaction < range) {
+    return {to_interaction, Fate::kInteracted, true};
+  }
+  if (range < steel) return {range, Fate::kStopped, true};
+  return {steel, Fate::kEscaped, false};
+}
+
+// The crossing of gap k at pos, with the ionisation of kinetic energy t along dir.
+void RecordCrossing(const TransportContext& ctx, int32_t segment, int k, const Vec3& pos,
+                    const Vec3& dir, double t, std::vector<GapCrossing>* crossings,
+                    TransportResult* r) {
+  const RangeTable& table = *ctx.range;
+  const double path_factor = std::min(ctx.max_path_factor, 1.0 / std::fabs(dir.z));
+  const double ion = table.RelativeDedx(std::max(t, table.kinetic_floor() * 1.0001));
+  crossings->push_back({segment, k, static_cast<float>(pos.x), static_cast<float>(pos.y),
+                        static_cast<float>(ion * path_factor)});
+  if (r->first_layer < 0) r->first_layer = k;
+  r->first_layer = std::min(r->first_layer, k);
+  r->last_layer = std::max(r->last_layer, k);
+  ++r->crossings;
+}
+
+}  // namespace
+
 TransportResult TransportCharged(const TransportContext& ctx, Vec3 pos, Vec3 dir,
                                  double kinetic_gev, int32_t segment, Rng& rng,
                                  std::vector<GapCrossing>* crossings) {
@@ -47,50 +104,21 @@ TransportResult TransportCharged(const TransportContext& ctx, Vec3 pos, Vec3 dir
   for (int guard = 0; guard < 100000; ++guard) {
     const int k_next = NextPlane(pos.z, dir.z, pitch);
     double s = max_step;
-    bool reaches_plane = false;
-    if (k_next != INT_MIN) {
-      const double d = (k_next * pitch - pos.z) / dir.z;
-      if (d <= max_step) {
-        s = d;
-        reaches_plane = true;
-      }
-    }
+    const bool reaches_plane = StepToPlane(pos.z, dir.z, k_next, pitch, &s);
     const double steel = f * s;
     const double range = table.Range(t);
     const double p = std::sqrt(t * (t + 2.0 * mass));
     const double beta = p / (t + mass);
-
-    // What ends first: the interaction, the range, or the step?
-    double steel_taken = steel;
-    Fate fate = Fate::kEscaped;
-    bool ends = false;
-    if (to_interaction < steel && to_interaction < range) {
-      steel_taken = to_interaction;
-      fate = Fate::kInteracted;
-      ends = true;
-    } else if (range < steel) {
-      steel_taken = range;
-      fate = Fate::kStopped;
-      ends = true;
-    }
+    const StepEnd end = FirstEnd(steel, to_interaction, range);
+    const double steel_taken = end.steel;
+    const Fate fate = end.fate;
+    const bool ends = end.ends;
     const double s_taken = ends ? steel_taken / f : s;
 
-    // Multiple scattering over the step: correlated angle and lateral displacement per
-    // projected plane (PDG RPP eq. 34.20).
     Vec3 new_dir = dir;
     Vec3 displacement = dir * s_taken;
     if (ctx.multiple_scattering) {
-      const double theta0 = HighlandTheta0(p, beta, steel_taken / x0);
-      if (theta0 > 0) {
-        Vec3 e1, e2;
-        OrthonormalBasis(dir, &e1, &e2);
-        const double a1 = rng.Normal(), a2 = rng.Normal(), b1 = rng.Normal(), b2 = rng.Normal();
-        const double tx = theta0 * a2, ty = theta0 * b2;
-        const double yx = s_taken * theta0 * (a1 * 0.28867513459481287 + a2 * 0.5);
-        const double yy = s_taken * theta0 * (b1 * 0.28867513459481287 + b2 * 0.5);
-        new_dir = (dir + e1 * tx + e2 * ty).Unit();
-        displacement = displacement + e1 * yx + e2 * yy;
-      }
+      Scatter(HighlandTheta0(p, beta, steel_taken / x0), s_taken, rng, &new_dir, &displacement);
     }
     to_interaction -= steel_taken;
     t = ends && fate == Fate::kStopped ? 0.0 : table.KineticAtRange(range - steel_taken);
@@ -112,14 +140,7 @@ TransportResult TransportCharged(const TransportContext& ctx, Vec3 pos, Vec3 dir
         if (!(t > table.kinetic_floor())) return finish(Fate::kStopped);
         continue;
       }
-      const double path_factor = std::min(ctx.max_path_factor, 1.0 / std::fabs(dir.z));
-      const double ion = table.RelativeDedx(std::max(t, table.kinetic_floor() * 1.0001));
-      crossings->push_back({segment, k_next, static_cast<float>(pos.x),
-                            static_cast<float>(pos.y), static_cast<float>(ion * path_factor)});
-      if (r.first_layer < 0) r.first_layer = k_next;
-      r.first_layer = std::min(r.first_layer, k_next);
-      r.last_layer = std::max(r.last_layer, k_next);
-      ++r.crossings;
+      RecordCrossing(ctx, segment, k_next, pos, dir, t, crossings, &r);
       // Leaving through the first or last gap: there is no material beyond.
       if ((k_next == nk - 1 && dir.z > 0) ||
           (k_next == 0 && dir.z < 0 && z_front > -1e-9)) {
