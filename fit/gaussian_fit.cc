@@ -40,6 +40,58 @@ double Gaussian(double x, double amplitude, double mean, double sigma) {
   return amplitude * std::exp(-0.5 * u * u);
 }
 
+namespace {
+
+// Start values (amplitude, mean, σ) from the bins (centre, count) of the fit range: their mean
+// and RMS, with the width capped by the half-maximum width around the peak so that a long
+// tail does not start the fit on a broad, wrong solution.
+void StartValues(const std::vector<std::pair<double, double>>& bins, double bin_width,
+                 double sw, double swx, double swxx, double peak, double p[3]) {
+  const double mean0 = swx / sw;
+  const double rms0 = std::sqrt(std::max(swxx / sw - mean0 * mean0, 0.0));
+  size_t peak_index = 0;
+  for (size_t i = 0; i < bins.size(); ++i) {
+    if (bins[i].second == peak) peak_index = i;
+  }
+  size_t left = peak_index, right = peak_index;
+  while (left > 0 && bins[left - 1].second > 0.5 * peak) --left;
+  while (right + 1 < bins.size() && bins[right + 1].second > 0.5 * peak) ++right;
+  const double fwhm_sigma = (bins[right].first - bins[left].first + bin_width) / 2.3548;
+  const double sigma0 = rms0 > 0 ? std::min(rms0, fwhm_sigma) : bin_width;
+  const double start_mean = std::abs(mean0 - bins[peak_index].first) > sigma0
+                                ? bins[peak_index].first
+                                : mean0;
+  p[0] = peak;
+  p[1] = start_mean;
+  p[2] = sigma0;
+}
+
+// The parameters' covariance (dense SVD: robust to rank deficiency) and errors into *out;
+// false when it cannot be computed.
+bool Errors(ceres::Problem* problem, double p[3], GaussianFit* out) {
+  ceres::Covariance::Options cov_options;
+  cov_options.algorithm_type = ceres::DENSE_SVD;
+  cov_options.num_threads = 1;
+  ceres::Covariance covariance(cov_options);
+  std::vector<std::pair<const double*, const double*>> blocks = {{p, p}};
+  if (!covariance.Compute(blocks, problem) ||
+      !covariance.GetCovarianceBlock(p, p, out->covariance.data())) {
+    return false;
+  }
+  out->amplitude_error = std::sqrt(std::max(out->covariance[0], 0.0));
+  out->mean_error = std::sqrt(std::max(out->covariance[4], 0.0));
+  out->sigma_error = std::sqrt(std::max(out->covariance[8], 0.0));
+  if (p[2] < 0) {  // sigma enters squared: flip the sign of its covariance terms
+    out->covariance[2] = -out->covariance[2];
+    out->covariance[5] = -out->covariance[5];
+    out->covariance[6] = -out->covariance[6];
+    out->covariance[7] = -out->covariance[7];
+  }
+  return true;
+}
+
+}  // namespace
+
 GaussianFit FitGaussian(const Histogram& h, double range_lo, double range_hi,
                         const GaussianFitConfig& config) {
   GaussianFit out;
@@ -62,23 +114,8 @@ GaussianFit FitGaussian(const Histogram& h, double range_lo, double range_hi,
     out.message = "only " + std::to_string(out.bins_used) + " non-empty bins in the fit range";
     return out;
   }
-  // Start: the range's mean and RMS, with the width capped by the half-maximum width around
-  // the peak so that a long tail does not start the fit on a broad, wrong solution.
-  const double mean0 = swx / sw;
-  const double rms0 = std::sqrt(std::max(swxx / sw - mean0 * mean0, 0.0));
-  size_t peak_index = 0;
-  for (size_t i = 0; i < bins.size(); ++i) {
-    if (bins[i].second == peak) peak_index = i;
-  }
-  size_t left = peak_index, right = peak_index;
-  while (left > 0 && bins[left - 1].second > 0.5 * peak) --left;
-  while (right + 1 < bins.size() && bins[right + 1].second > 0.5 * peak) ++right;
-  const double fwhm_sigma = (bins[right].first - bins[left].first + h.width()) / 2.3548;
-  const double sigma0 = rms0 > 0 ? std::min(rms0, fwhm_sigma) : h.width();
-  const double start_mean = std::abs(mean0 - bins[peak_index].first) > sigma0
-                                ? bins[peak_index].first
-                                : mean0;
-  double p[3] = {peak, start_mean, sigma0};
+  double p[3];
+  StartValues(bins, h.width(), sw, swx, swxx, peak, p);
 
   ceres::Problem problem;
   for (const auto& [x, n] : bins) {
@@ -108,24 +145,9 @@ GaussianFit FitGaussian(const Histogram& h, double range_lo, double range_hi,
   }
   out.chi2 = chi2;
 
-  ceres::Covariance::Options cov_options;
-  cov_options.algorithm_type = ceres::DENSE_SVD;
-  cov_options.num_threads = 1;
-  ceres::Covariance covariance(cov_options);
-  std::vector<std::pair<const double*, const double*>> blocks = {{p, p}};
-  if (!covariance.Compute(blocks, &problem) ||
-      !covariance.GetCovarianceBlock(p, p, out.covariance.data())) {
+  if (!Errors(&problem, p, &out)) {
     out.message = "covariance is not computable (degenerate fit)";
     return out;
-  }
-  out.amplitude_error = std::sqrt(std::max(out.covariance[0], 0.0));
-  out.mean_error = std::sqrt(std::max(out.covariance[4], 0.0));
-  out.sigma_error = std::sqrt(std::max(out.covariance[8], 0.0));
-  if (p[2] < 0) {  // sigma enters squared: flip the sign of its covariance terms
-    out.covariance[2] = -out.covariance[2];
-    out.covariance[5] = -out.covariance[5];
-    out.covariance[6] = -out.covariance[6];
-    out.covariance[7] = -out.covariance[7];
   }
   out.ok = summary.termination_type == ceres::CONVERGENCE && out.sigma > 0 &&
            std::isfinite(out.mean_error) && std::isfinite(out.sigma_error);

@@ -53,6 +53,50 @@ class SquaredResolutionResidual : public ceres::SizedCostFunction<1, 3> {
   const double e_, y_, inv_err_;
 };
 
+// Start: y² = A/E + B + C/E², linear in (A, B, C), error of y² ≈ 2 y err.
+Eigen::Vector3d LinearStart(const std::vector<ResolutionPoint>& points) {
+  Eigen::MatrixXd m(points.size(), 3);
+  Eigen::VectorXd v(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    const auto& p = points[i];
+    const double w = 1.0 / (2 * std::max(std::abs(p.relative), 1e-6) * p.error);
+    m.row(i) << w / p.energy_gev, w, w / (p.energy_gev * p.energy_gev);
+    v(i) = w * p.relative * p.relative;
+  }
+  return m.colPivHouseholderQr().solve(v);
+}
+
+ceres::Solver::Options SolverOptions() {
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = 500;
+  options.function_tolerance = 1e-12;
+  options.gradient_tolerance = 1e-14;
+  options.parameter_tolerance = 1e-12;
+  options.logging_type = ceres::SILENT;
+  return options;
+}
+
+// Stage 1 of the fit: (A, B, C) ≥ 0 from the start in sq, with their covariance; false when
+// Ceres gives no usable solution (then *summary says why).
+bool FitSquaredTerms(const std::vector<ResolutionPoint>& points,
+                     const ceres::Solver::Options& options,
+                     const ceres::Covariance::Options& cov_options, double sq[3],
+                     std::array<double, 9>* sq_cov, ceres::Solver::Summary* summary) {
+  ceres::Problem squared;
+  for (const auto& p : points) {
+    squared.AddResidualBlock(new SquaredResolutionResidual(p.energy_gev, p.relative, p.error),
+                             nullptr, sq);
+  }
+  for (int i = 0; i < 3; ++i) squared.SetParameterLowerBound(sq, i, 0.0);
+  ceres::Solve(options, &squared, summary);
+  if (!summary->IsSolutionUsable()) return false;
+  ceres::Covariance covariance(cov_options);
+  std::vector<std::pair<const double*, const double*>> blocks = {{sq, sq}};
+  if (covariance.Compute(blocks, &squared)) covariance.GetCovarianceBlock(sq, sq, sq_cov->data());
+  return true;
+}
+
 }  // namespace
 
 double ResolutionCurve(double a, double b, double c, double e) {
@@ -72,48 +116,20 @@ ResolutionCurveFit FitResolutionCurve(const std::vector<ResolutionPoint>& points
       return out;
     }
   }
-  // Start: y² = A/E + B + C/E², linear in (A, B, C), error of y² ≈ 2 y err.
-  Eigen::MatrixXd m(points.size(), 3);
-  Eigen::VectorXd v(points.size());
-  for (size_t i = 0; i < points.size(); ++i) {
-    const auto& p = points[i];
-    const double w = 1.0 / (2 * std::max(std::abs(p.relative), 1e-6) * p.error);
-    m.row(i) << w / p.energy_gev, w, w / (p.energy_gev * p.energy_gev);
-    v(i) = w * p.relative * p.relative;
-  }
-  const Eigen::Vector3d abc2 = m.colPivHouseholderQr().solve(v);
-
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_QR;
-  options.max_num_iterations = 500;
-  options.function_tolerance = 1e-12;
-  options.gradient_tolerance = 1e-14;
-  options.parameter_tolerance = 1e-12;
-  options.logging_type = ceres::SILENT;
+  const Eigen::Vector3d abc2 = LinearStart(points);
+  const ceres::Solver::Options options = SolverOptions();
+  ceres::Covariance::Options cov_options;
+  cov_options.algorithm_type = ceres::DENSE_SVD;
+  cov_options.null_space_rank = -1;  // pseudo-inverse if a term is unconstrained
 
   // Stage 1: the squared terms (A, B, C) = (a², b², c²) with A, B, C >= 0. The curve is smooth
   // there, so a term that wants to vanish converges onto its bound instead of creeping to 0.
   double sq[3] = {std::max(abc2(0), 0.0), std::max(abc2(1), 0.0), std::max(abc2(2), 0.0)};
-  ceres::Problem squared;
-  for (const auto& p : points) {
-    squared.AddResidualBlock(new SquaredResolutionResidual(p.energy_gev, p.relative, p.error),
-                             nullptr, sq);
-  }
-  for (int i = 0; i < 3; ++i) squared.SetParameterLowerBound(sq, i, 0.0);
+  std::array<double, 9> sq_cov{};
   ceres::Solver::Summary summary;
-  ceres::Solve(options, &squared, &summary);
-  if (!summary.IsSolutionUsable()) {
+  if (!FitSquaredTerms(points, options, cov_options, sq, &sq_cov, &summary)) {
     out.message = "Ceres: " + summary.message;
     return out;
-  }
-  std::array<double, 9> sq_cov{};
-  ceres::Covariance::Options cov_options;
-  cov_options.algorithm_type = ceres::DENSE_SVD;
-  cov_options.null_space_rank = -1;  // pseudo-inverse if a term is unconstrained
-  {
-    ceres::Covariance covariance(cov_options);
-    std::vector<std::pair<const double*, const double*>> blocks = {{sq, sq}};
-    if (covariance.Compute(blocks, &squared)) covariance.GetCovarianceBlock(sq, sq, sq_cov.data());
   }
 
   // Stage 2: (a, b, c) from the square roots, for the errors of a, b and c themselves.

@@ -10,6 +10,7 @@
 
 #include "core/event.h"
 #include "io/atomic_file.h"
+#include "io/csv_fields.h"
 #include "io/input_error.h"
 #include "io/line_reader.h"
 
@@ -28,21 +29,6 @@ void AppendUint(std::string& out, uint64_t v) {
   char buf[24];
   auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);
   out.append(buf, p);
-}
-
-// Splits one CSV line on commas (no quoting: no field of this format contains a comma).
-void SplitFields(std::string_view line, std::vector<std::string_view>& fields) {
-  fields.clear();
-  size_t start = 0;
-  while (true) {
-    const size_t comma = line.find(',', start);
-    if (comma == std::string_view::npos) {
-      fields.push_back(line.substr(start));
-      return;
-    }
-    fields.push_back(line.substr(start, comma - start));
-    start = comma + 1;
-  }
 }
 
 // Parses the fields of one data row; `where` builds the error prefix.
@@ -139,7 +125,7 @@ EventFeatures ParseRow(const RowParser& p, size_t n_extra) {
 std::vector<std::string> ParseHeader(const std::string& path, long line_no,
                                      std::string_view line) {
   std::vector<std::string_view> fields;
-  SplitFields(line, fields);
+  SplitCsvFields(line, &fields);
   const auto& fixed = FeatureColumns();
   if (fields.size() < fixed.size()) {
     throw InputError::AtLine(path, line_no,
@@ -262,7 +248,7 @@ std::vector<std::string> ReadFeatures(const std::string& path,
       header = ParseHeader(path, line_no, line);
       continue;
     }
-    SplitFields(line, fields);
+    SplitCsvFields(line, &fields);
     if (fields.size() != header.size()) {
       throw InputError::AtLine(path, line_no,
                                "row has " + std::to_string(fields.size()) +

@@ -8,6 +8,7 @@
 
 #include "core/event.h"
 #include "io/atomic_file.h"
+#include "io/csv_fields.h"
 #include "io/input_error.h"
 #include "io/line_reader.h"
 
@@ -106,15 +107,7 @@ void ReadTracks(const std::string& path, const std::function<void(const TrackRec
   while (in.Next(&line)) {
     line_no = in.line();
     if (line.empty() || line[0] == '#') continue;
-    f.clear();
-    size_t start = 0;
-    while (true) {
-      const size_t comma = line.find(',', start);
-      f.emplace_back(line.data() + start,
-                     (comma == std::string_view::npos ? line.size() : comma) - start);
-      if (comma == std::string_view::npos) break;
-      start = comma + 1;
-    }
+    SplitCsvFields(line, &f);
     if (!header_seen) {
       bool ok = f.size() == cols.size();
       for (size_t c = 0; ok && c < cols.size(); ++c) ok = f[c] == cols[c];

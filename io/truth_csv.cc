@@ -8,6 +8,7 @@
 
 #include "core/event.h"
 #include "io/atomic_file.h"
+#include "io/csv_fields.h"
 #include "io/input_error.h"
 #include "io/line_reader.h"
 
@@ -101,15 +102,7 @@ void ReadTruth(const std::string& path, const std::function<void(const TruthSegm
       have_header = true;
       continue;
     }
-    fields.clear();
-    size_t start = 0;
-    while (true) {
-      const size_t comma = line.find(',', start);
-      fields.emplace_back(line.data() + start,
-                          (comma == std::string_view::npos ? line.size() : comma) - start);
-      if (comma == std::string_view::npos) break;
-      start = comma + 1;
-    }
+    SplitCsvFields(line, &fields);
     if (fields.size() != 13) {
       throw InputError::AtLine(path, line_no,
                                "expected 13 fields, found " + std::to_string(fields.size()));

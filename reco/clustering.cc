@@ -18,21 +18,13 @@ void Clusters::Clear() {
   layer_begin.clear();
 }
 
-void BuildClusters(const Event& event, const Geometry& geometry, ClusterScratch* s,
-                   Clusters* out) {
-  out->Clear();
+namespace {
+
+// Counting sort of the hits by layer (stable: input order within a layer): s->order lists
+// hit indices layer by layer, s->layer_count[k] is where layer k starts.
+void SortByLayer(const Event& event, const Geometry& geometry, ClusterScratch* s) {
   const int n_layers = geometry.n_layers;
   const int n_hits = static_cast<int>(event.hits.size());
-  // Grid of one layer with a one-pad border, so the 8 neighbours need no bounds check.
-  const int stride = geometry.n_pads_x + 2;
-  const size_t grid_size = static_cast<size_t>(stride) * (geometry.n_pads_y + 2);
-  if (s->grid.size() != grid_size) {
-    s->grid.assign(grid_size, 0);
-    s->grid_hit.assign(grid_size, 0);
-    s->stamp = 0;
-  }
-
-  // Counting sort of the hits by layer (stable: input order within a layer).
   s->layer_count.assign(n_layers + 1, 0);
   for (const Hit& h : event.hits) {
     if (!geometry.Contains(h.i, h.j, h.k)) {
@@ -43,14 +35,105 @@ void BuildClusters(const Event& event, const Geometry& geometry, ClusterScratch*
     ++s->layer_count[h.k + 1];
   }
   for (int k = 0; k < n_layers; ++k) s->layer_count[k + 1] += s->layer_count[k];
-  out->layer_begin.assign(n_layers + 1, 0);
   s->order.resize(n_hits);
-  {
-    // layer_count[k] is now the start of layer k; use a moving cursor copy.
-    s->stack.assign(s->layer_count.begin(), s->layer_count.end());
-    for (int h = 0; h < n_hits; ++h) s->order[s->stack[event.hits[h].k]++] = h;
+  // layer_count[k] is now the start of layer k; use a moving cursor copy.
+  s->stack.assign(s->layer_count.begin(), s->layer_count.end());
+  for (int h = 0; h < n_hits; ++h) s->order[s->stack[event.hits[h].k]++] = h;
+}
+
+// The 8-connected cluster of layer k grown from hit `seed` over the pads stamped `occupied`
+// (each visited pad is set to 0); its hits are appended to out->hit_index.
+Cluster GrowCluster(const Event& event, const Geometry& geometry, int k, int seed, int stride,
+                    uint32_t occupied, ClusterScratch* s, Clusters* out) {
+  const Hit& hs = event.hits[seed];
+  const int seed_cell = (hs.j + 1) * stride + (hs.i + 1);
+  Cluster c;
+  c.layer = k;
+  c.z_cm = geometry.Z(k);
+  c.hit_begin = static_cast<int>(out->hit_index.size());
+  int min_i = hs.i, max_i = hs.i, min_j = hs.j, max_j = hs.j;
+  long sum_i = 0, sum_j = 0;
+  s->grid[seed_cell] = 0;
+  s->stack.clear();
+  s->stack.push_back(seed_cell);
+  while (!s->stack.empty()) {
+    const int cell = s->stack.back();
+    s->stack.pop_back();
+    const int hit = static_cast<int>(s->grid_hit[cell]);
+    const Hit& h = event.hits[hit];
+    out->hit_index.push_back(hit);
+    sum_i += h.i;
+    sum_j += h.j;
+    min_i = std::min<int>(min_i, h.i);
+    max_i = std::max<int>(max_i, h.i);
+    min_j = std::min<int>(min_j, h.j);
+    max_j = std::max<int>(max_j, h.j);
+    ++c.n_threshold[std::clamp<int>(h.threshold, 1, 3) - 1];
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        const int nb = cell + dj * stride + di;
+        if (s->grid[nb] == occupied) {
+          s->grid[nb] = 0;
+          s->stack.push_back(nb);
+        }
+      }
+    }
   }
-  out->hit_index.reserve(n_hits);
+  c.hit_end = static_cast<int>(out->hit_index.size());
+  c.n_hits = c.hit_end - c.hit_begin;
+  c.x_cm = geometry.X(static_cast<double>(sum_i) / c.n_hits);
+  c.y_cm = geometry.Y(static_cast<double>(sum_j) / c.n_hits);
+  c.size_i = max_i - min_i + 1;
+  c.size_j = max_j - min_j + 1;
+  return c;
+}
+
+// Repeated pads of the layer's hits order[begin, end): attach each to the cluster holding its
+// pad's first copy. Rare, so a linear search over the layer's clusters is fine.
+void AttachRepeatedPads(const Event& event, int begin, int end, int stride,
+                        int layer_first_cluster, const ClusterScratch& s, Clusters* out) {
+  for (int o = begin; o < end; ++o) {
+    const int hit = s.order[o];
+    const Hit& h = event.hits[hit];
+    const int cell = (h.j + 1) * stride + (h.i + 1);
+    const int first = static_cast<int>(s.grid_hit[cell]);
+    if (first == hit) continue;
+    for (int ci = layer_first_cluster; ci < static_cast<int>(out->clusters.size()); ++ci) {
+      Cluster& c = out->clusters[ci];
+      bool holds = false;
+      for (int x = c.hit_begin; x < c.hit_end && !holds; ++x) holds = out->hit_index[x] == first;
+      if (!holds) continue;
+      // Insert at the cluster's end; shift later clusters' ranges.
+      out->hit_index.insert(out->hit_index.begin() + c.hit_end, hit);
+      ++c.hit_end;
+      ++c.n_hits;
+      ++c.n_threshold[std::clamp<int>(h.threshold, 1, 3) - 1];
+      for (int cj = ci + 1; cj < static_cast<int>(out->clusters.size()); ++cj) {
+        ++out->clusters[cj].hit_begin;
+        ++out->clusters[cj].hit_end;
+      }
+      break;
+    }
+  }
+}
+
+}  // namespace
+
+void BuildClusters(const Event& event, const Geometry& geometry, ClusterScratch* s,
+                   Clusters* out) {
+  out->Clear();
+  const int n_layers = geometry.n_layers;
+  // Grid of one layer with a one-pad border, so the 8 neighbours need no bounds check.
+  const int stride = geometry.n_pads_x + 2;
+  const size_t grid_size = static_cast<size_t>(stride) * (geometry.n_pads_y + 2);
+  if (s->grid.size() != grid_size) {
+    s->grid.assign(grid_size, 0);
+    s->grid_hit.assign(grid_size, 0);
+    s->stamp = 0;
+  }
+  SortByLayer(event, geometry, s);
+  out->layer_begin.assign(n_layers + 1, 0);
+  out->hit_index.reserve(event.hits.size());
 
   for (int k = 0; k < n_layers; ++k) {
     out->layer_begin[k] = static_cast<int>(out->clusters.size());
@@ -79,75 +162,12 @@ void BuildClusters(const Event& event, const Geometry& geometry, ClusterScratch*
       if (s->grid[seed_cell] != occupied || s->grid_hit[seed_cell] != static_cast<uint32_t>(seed)) {
         continue;  // already clustered, or a repeated pad (handled below)
       }
-      Cluster c;
-      c.layer = k;
-      c.z_cm = geometry.Z(k);
-      c.hit_begin = static_cast<int>(out->hit_index.size());
-      int min_i = hs.i, max_i = hs.i, min_j = hs.j, max_j = hs.j;
-      long sum_i = 0, sum_j = 0;
-      s->grid[seed_cell] = 0;
-      s->stack.clear();
-      s->stack.push_back(seed_cell);
-      while (!s->stack.empty()) {
-        const int cell = s->stack.back();
-        s->stack.pop_back();
-        const int hit = static_cast<int>(s->grid_hit[cell]);
-        const Hit& h = event.hits[hit];
-        out->hit_index.push_back(hit);
-        sum_i += h.i;
-        sum_j += h.j;
-        min_i = std::min<int>(min_i, h.i);
-        max_i = std::max<int>(max_i, h.i);
-        min_j = std::min<int>(min_j, h.j);
-        max_j = std::max<int>(max_j, h.j);
-        ++c.n_threshold[std::clamp<int>(h.threshold, 1, 3) - 1];
-        for (int dj = -1; dj <= 1; ++dj) {
-          for (int di = -1; di <= 1; ++di) {
-            const int nb = cell + dj * stride + di;
-            if (s->grid[nb] == occupied) {
-              s->grid[nb] = 0;
-              s->stack.push_back(nb);
-            }
-          }
-        }
-      }
-      c.hit_end = static_cast<int>(out->hit_index.size());
-      c.n_hits = c.hit_end - c.hit_begin;
-      c.x_cm = geometry.X(static_cast<double>(sum_i) / c.n_hits);
-      c.y_cm = geometry.Y(static_cast<double>(sum_j) / c.n_hits);
-      c.size_i = max_i - min_i + 1;
-      c.size_j = max_j - min_j + 1;
-      out->clusters.push_back(c);
+      out->clusters.push_back(GrowCluster(event, geometry, k, seed, stride, occupied, s, out));
     }
-    // Repeated pads: attach each to the cluster holding its pad's first copy. Rare, so a
-    // linear search over the layer's clusters is fine.
     const int clustered = static_cast<int>(out->hit_index.size());
-    const int layer_hits = end - begin;
     const int first_hit_of_layer = out->clusters[layer_first_cluster].hit_begin;
-    if (clustered - first_hit_of_layer != layer_hits) {
-      for (int o = begin; o < end; ++o) {
-        const int hit = s->order[o];
-        const Hit& h = event.hits[hit];
-        const int cell = (h.j + 1) * stride + (h.i + 1);
-        const int first = static_cast<int>(s->grid_hit[cell]);
-        if (first == hit) continue;
-        for (int ci = layer_first_cluster; ci < static_cast<int>(out->clusters.size()); ++ci) {
-          Cluster& c = out->clusters[ci];
-          bool holds = false;
-          for (int x = c.hit_begin; x < c.hit_end && !holds; ++x) holds = out->hit_index[x] == first;
-          if (!holds) continue;
-          // Insert at the cluster's end; shift later clusters' ranges.
-          out->hit_index.insert(out->hit_index.begin() + c.hit_end, hit);
-          ++c.hit_end;
-          ++c.n_hits;
-          ++c.n_threshold[std::clamp<int>(h.threshold, 1, 3) - 1];
-          for (int cj = ci + 1; cj < static_cast<int>(out->clusters.size()); ++cj) {
-            ++out->clusters[cj].hit_begin;
-            ++out->clusters[cj].hit_end;
-          }
-          break;
-        }
-      }
+    if (clustered - first_hit_of_layer != end - begin) {
+      AttachRepeatedPads(event, begin, end, stride, layer_first_cluster, *s, out);
     }
   }
   out->layer_begin[n_layers] = static_cast<int>(out->clusters.size());

@@ -65,6 +65,31 @@ bool ConfirmInZY(const Clusters& clusters, const HoughBinning& binning_zy,
   return true;
 }
 
+namespace {
+
+// The fullest bin of one θ′ row over the points whose bits are set in `members` (ties: the
+// lowest bin), counted in `count` (all zero on entry and on return).
+void BestBinOfRow(const int16_t* bins, const uint64_t* members, int point_words, const int* pts,
+                  uint16_t* count, int* row_best, int* row_bin) {
+  for (int k = 0; k < point_words; ++k) {
+    for (uint64_t b = members[k]; b; b &= b - 1) {
+      const int bin = bins[pts[k * 64 + std::countr_zero(b)]];
+      const int c = ++count[bin];
+      if (c > *row_best || (c == *row_best && bin < *row_bin)) {
+        *row_best = c;
+        *row_bin = bin;
+      }
+    }
+  }
+  for (int k = 0; k < point_words; ++k) {
+    for (uint64_t b = members[k]; b; b &= b - 1) {
+      count[bins[pts[k * 64 + std::countr_zero(b)]]] = 0;
+    }
+  }
+}
+
+}  // namespace
+
 bool ConfirmInZYIndexed(const ZyIndex& x, const HoughConfig& config, std::vector<int>* points,
                         SecondTransformScratch* s, HoughPeak* peak) {
   const int votes = config.min_votes;
@@ -111,23 +136,9 @@ bool ConfirmInZYIndexed(const ZyIndex& x, const HoughConfig& config, std::vector
       const int r = std::countr_zero(left);
       const int row = w * 64 + r;
       const int16_t* bins = x.bins.data() + static_cast<size_t>(row) * x.n_points;
-      const uint64_t* members = row_points + r * point_words;
       int row_best = 0, row_bin = 0;
-      for (int k = 0; k < point_words; ++k) {
-        for (uint64_t b = members[k]; b; b &= b - 1) {
-          const int bin = bins[pts[k * 64 + std::countr_zero(b)]];
-          const int c = ++count[bin];
-          if (c > row_best || (c == row_best && bin < row_bin)) {
-            row_best = c;
-            row_bin = bin;
-          }
-        }
-      }
-      for (int k = 0; k < point_words; ++k) {
-        for (uint64_t b = members[k]; b; b &= b - 1) {
-          count[bins[pts[k * 64 + std::countr_zero(b)]]] = 0;
-        }
-      }
+      BestBinOfRow(bins, row_points + r * point_words, point_words, pts, count, &row_best,
+                   &row_bin);
       if (row_best > best_count) {
         best_count = row_best;
         best_row = row;
