@@ -170,7 +170,8 @@ void WriteCompareReport(const CompareResult& r, const std::string& output_dir) {
   const auto at = [&](const std::string& name) { return (fs::path(output_dir) / name).string(); };
   const Observable all[] = {Observable::kTracks, Observable::kLength, Observable::kAngle};
 
-  std::string html = plot::HtmlPageStart({.title = "HT track observables: sample comparison"});
+  std::string html =
+      plot::HtmlPageStart(plot::HtmlPage("HT track observables: sample comparison"));
   html += "<p>Samples: ";
   for (size_t s = 0; s < r.labels.size(); ++s) {
     html += (s ? ", " : "") + std::string("<b>") + plot::EscapeXml(r.labels[s]) + "</b>" +

@@ -178,12 +178,12 @@ void WriteEfficiencyReport(const EfficiencyMap& map, const EfficiencyRunInfo& in
     report::SaveFigure(AsicFigure(map, k, 420), at(name));
     overview += "<a href=\"" + name + "\">" + AsicFigure(map, k, 200).ToSvg() + "</a>\n";
   }
+  plot::HtmlPage page("SDHCAL layer efficiency");
+  page.heading = "Layer efficiency and pad multiplicity from HT tracks";
+  page.max_width_px = 1400;
+  page.extra_css = ".maps svg{margin:2px}";
   std::string html =
-      plot::HtmlPageStart({.title = "SDHCAL layer efficiency",
-                           .heading = "Layer efficiency and pad multiplicity from HT tracks",
-                           .max_width_px = 1400,
-                           .extra_css = ".maps svg{margin:2px}"}) +
-      "<p>" +
+      plot::HtmlPageStart(page) + "<p>" +
       std::to_string(info.events) + " events, " + std::to_string(map.tracks_used()) +
       " high-quality tracks (χ²/ndf &lt; 1 in both views). Mean ε = " +
       Fixed(s.mean_efficiency, 4) + " (RMS " + Fixed(s.rms_efficiency, 4) + "), mean μ = " +

@@ -37,9 +37,9 @@ struct EventDisplayConfig {
 std::vector<int> TrackOfHit(const Event& event, const EventReco& reco);
 
 /// The display as one SVG document: z–x and z–y on top, x–y and the accumulator below.
-/// `accumulator` and `binning` are the first (z, x) transform of the event (RecoScratch::first
-/// and RecoScratch::zx_binning after ReconstructEvent); `peaks` the candidate peaks found in
-/// it (RecoScratch::peaks, may be empty). With a null accumulator, or
+/// `accumulator` and `binning` are the first (z, x) transform of the event and `peaks` the
+/// candidate peaks found in it (RecoDiagnostics::zx_accumulator, zx_binning and zx_peaks of
+/// ReconstructEvent; peaks may be empty). With a null accumulator, or
 /// show_accumulator = false, the heat map is left out. Units: cm; θ is shown in degrees.
 std::string EventDisplaySvg(const Event& event, const Geometry& geometry, const EventReco& reco,
                             const HoughAccumulator* accumulator, const HoughBinning* binning,

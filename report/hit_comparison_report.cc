@@ -198,7 +198,7 @@ namespace {
 std::string IndexHtml(const std::vector<HitSample>& samples,
                       const std::vector<HitSummaryRow>& rows,
                       const std::vector<std::pair<std::string, std::string>>& figures) {
-  std::string html = plot::HtmlPageStart({.title = "Hit-level comparison"});
+  std::string html = plot::HtmlPageStart(plot::HtmlPage("Hit-level comparison"));
   html += "<p>Samples: ";
   for (size_t s = 0; s < samples.size(); ++s) {
     html += (s ? ", " : "") + std::string("<b>") + plot::EscapeXml(samples[s].name) + "</b> (" +

@@ -61,11 +61,11 @@ std::string ConstantsTable(const calib::CalibrationConstants& c) {
 std::string IndexHtml(const EnergyReport& report, const calib::CalibrationConstants& standard,
                       const calib::CalibrationConstants& ht, const ReportConfig& config,
                       const ReportFigures& figures) {
-  std::string s = plot::HtmlPageStart(
-      {.title = "sdhcal energy report",
-       .heading = "SDHCAL energy reconstruction: standard vs HT-weighted",
-       .max_width_px = 1400,
-       .meta_self_closing = false});
+  plot::HtmlPage page("sdhcal energy report");
+  page.heading = "SDHCAL energy reconstruction: standard vs HT-weighted";
+  page.max_width_px = 1400;
+  page.meta_self_closing = false;
+  std::string s = plot::HtmlPageStart(page);
   s += "<p>Standard estimate E = α(N)N1 + β(N)N2 + γ(N)N3 (paper eq. 3) and the HT-weighted "
        "estimate E = α′(N)N′1 + β′(N)N′2 + γ′(N)N′3 + c·N_HT (eq. 2), evaluated on the " +
        report.evaluation_half + " event numbers (" + std::to_string(report.events_evaluated) +

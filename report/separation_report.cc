@@ -9,10 +9,10 @@
 
 #include "core/event.h"
 #include "io/atomic_file.h"
-#include "report/figure_file.h"
 #include "plot/html_page.h"
-#include "report/compare_output.h"
 #include "plot/plot.h"
+#include "report/compare_output.h"
+#include "report/figure_file.h"
 
 namespace sdhcal::report {
 namespace {
@@ -28,14 +28,6 @@ Json FractionJson(const Fraction& f) {
               {"error", JsonNumber(f.error)},
               {"wilson_lower", JsonNumber(f.lower)},
               {"wilson_upper", JsonNumber(f.upper)}};
-}
-
-const SeparationReference* PaperAt(const SeparationConfig& c, int min_tracks, double e) {
-  if (min_tracks != 1) return nullptr;  // the paper quotes the ≥ 1 track selection only
-  for (const SeparationReference& r : c.paper) {
-    if (r.energy_gev == e) return &r;
-  }
-  return nullptr;
 }
 
 std::string Percent(double v, int digits = 1) {
@@ -65,7 +57,7 @@ std::string SeparationCsv(const SeparationResult& r, const SeparationConfig& c) 
       "hadron_efficiency_err,hadron_efficiency_lo,hadron_efficiency_hi,"
       "paper_electron_rejection,paper_hadron_efficiency_min\n";
   for (const SeparationPoint& p : r.points) {
-    const SeparationReference* paper = PaperAt(c, r.min_tracks, p.energy_gev);
+    const SeparationReference* paper = PaperReference(c, r.min_tracks, p.energy_gev);
     s += CsvNumber(p.energy_gev) + "," + std::to_string(r.min_tracks) + "," +
          std::to_string(p.electron_rejection.total) + "," + FractionCsv(p.electron_rejection) +
          "," + std::to_string(p.hadron_efficiency.total) + "," +
@@ -126,7 +118,7 @@ Json SeparationJson(const SeparationResult& r, const SeparationConfig& c) {
   j["hadron"] = c.hadron;
   j["points"] = Json::array();
   for (const SeparationPoint& p : r.points) {
-    const SeparationReference* paper = PaperAt(c, r.min_tracks, p.energy_gev);
+    const SeparationReference* paper = PaperReference(c, r.min_tracks, p.energy_gev);
     Json point{{"energy_gev", p.energy_gev},
                {"electron_rejection", FractionJson(p.electron_rejection)},
                {"hadron_efficiency", FractionJson(p.hadron_efficiency)}};
@@ -304,7 +296,7 @@ std::string HtmlTables(const SeparationResult& r, const SeparationConfig& c) {
       " rejection</th><th>paper</th><th>" + plot::EscapeXml(c.hadron) + " events</th><th>" +
       plot::EscapeXml(c.hadron) + " efficiency</th><th>paper</th></tr>\n";
   for (const SeparationPoint& p : r.points) {
-    const SeparationReference* paper = PaperAt(c, r.min_tracks, p.energy_gev);
+    const SeparationReference* paper = PaperReference(c, r.min_tracks, p.energy_gev);
     s += "<tr><td>" + FormatDouble(p.energy_gev) + "</td><td>" +
          std::to_string(p.electron_rejection.total) + "</td><td>" +
          plot::EscapeXml(PercentWithError(p.electron_rejection)) + "</td><td>" +
@@ -363,7 +355,8 @@ SeparationResult WriteSeparationReport(const std::vector<EventFeatures>& feature
   const plot::Figure selection = SelectionFigure(r, config);
   SaveFigure(counts, at("track_counts.svg"));
   SaveFigure(selection, at("selection.svg"));
-  std::string html = plot::HtmlPageStart({.title = "Electron/pion separation with HT tracks"});
+  std::string html =
+      plot::HtmlPageStart(plot::HtmlPage("Electron/pion separation with HT tracks"));
   html += "<p>" + std::to_string(features.size()) +
           " events. An electromagnetic shower has almost no track segments, a hadronic "
           "shower several (paper §3.3, fig. 10). Tables: <a href=\"separation.csv\">"
@@ -387,7 +380,7 @@ std::string FormatSeparationTable(const SeparationResult& r, const SeparationCon
                 (c.hadron + " ev").c_str(), (c.hadron + " efficiency").c_str(), "paper");
   s += line;
   for (const SeparationPoint& p : r.points) {
-    const SeparationReference* paper = PaperAt(c, r.min_tracks, p.energy_gev);
+    const SeparationReference* paper = PaperReference(c, r.min_tracks, p.energy_gev);
     std::snprintf(line, sizeof line, "%8s  %8lld  %-22s %-8s  %8lld  %-22s %-8s\n",
                   FormatDouble(p.energy_gev).c_str(),
                   static_cast<long long>(p.electron_rejection.total),

@@ -67,6 +67,12 @@ TEST(EnergyReportTest, RecoversKnownLinearityResolutionAndDifferences) {
   ASSERT_EQ(r.points.size(), 4u);
   EXPECT_EQ(r.evaluation_half, "odd");
   EXPECT_EQ(r.events_evaluated, 6000);
+  // Each evaluated event's energies are computed once and carried (energies.csv's rows).
+  ASSERT_EQ(r.energies.size(), 6000u);
+  for (const EventEnergy& e : r.energies) {
+    EXPECT_EQ(e.event % 2, 1u);
+    EXPECT_GT(e.energy_gev, 0);
+  }
   for (const auto& p : r.points) {
     ASSERT_TRUE(p.standard.ok && p.ht.ok);
     EXPECT_EQ(p.events, 1500);

@@ -132,6 +132,28 @@ TEST(EventDisplayTest, DrawsTrackHitsInTheHighlightColour) {
   EXPECT_EQ(CountXml(root, [](const XmlElement& e) { return e.name == "svg"; }), 1 + 3);
 }
 
+TEST(EventDisplayTest, DiagnosticsOutputIsTheFirstTransformAndChangesNothingElse) {
+  const KnownEvent k = MuonWithNoise();
+  RecoScratch scratch;
+  EventReco plain, with;
+  ReconstructEvent(k.event, k.geometry, RecoConfig{}, &scratch, &plain);
+  RecoDiagnostics diagnostics;
+  ReconstructEvent(k.event, k.geometry, RecoConfig{}, &scratch, &with, &diagnostics);
+  EXPECT_EQ(plain.features.nhit, with.features.nhit);
+  EXPECT_EQ(plain.track_clusters, with.track_clusters);
+  ASSERT_EQ(plain.tracks.size(), with.tracks.size());
+  ASSERT_TRUE(diagnostics.zx_binning.has_value());
+  EXPECT_EQ(diagnostics.zx_accumulator.n_points, static_cast<int>(with.candidates.size()));
+  EXPECT_EQ(diagnostics.zx_accumulator.counts, scratch.first.counts);
+  EXPECT_FALSE(diagnostics.zx_peaks.empty());
+  const EventDisplayConfig config;
+  EXPECT_EQ(EventDisplaySvg(k.event, k.geometry, with, &diagnostics, config),
+            DisplayEvent(k.event, k.geometry, RecoConfig{}, config));
+  EXPECT_EQ(EventDisplaySvg(k.event, k.geometry, with, &diagnostics, config),
+            EventDisplaySvg(k.event, k.geometry, with, &scratch.first, scratch.zx_binning.get(),
+                            scratch.peaks, config));
+}
+
 TEST(EventDisplayTest, EmptyEventStillDraws) {
   const Geometry g;
   Event empty;

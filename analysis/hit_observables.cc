@@ -1,4 +1,4 @@
-#include "report/hit_observables.h"
+#include "analysis/hit_observables.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,12 +1,12 @@
-#include "report/compare.h"
+#include "analysis/compare.h"
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 #include <stdexcept>
 
-#include "reco/io/features_csv.h"
-#include "reco/io/input_error.h"
+#include "io/features_csv.h"
+#include "io/input_error.h"
 
 namespace sdhcal::report {
 namespace {

@@ -13,9 +13,9 @@
 #include <utility>
 #include <vector>
 
-#include "reco/features.h"
-#include "reco/io/tracks_csv.h"
-#include "report/compare_stats.h"
+#include "core/features.h"
+#include "io/tracks_csv.h"
+#include "analysis/compare_stats.h"
 
 namespace sdhcal::report {
 

@@ -2,7 +2,9 @@
 // comparisons) is a Figure of vertically stacked Panels sharing the x axis. A panel holds
 // histograms, graphs with error bars, sampled curves, reference lines, a legend, text notes,
 // or a heat map with its colour bar. One style: sans-serif text, the palette below, labelled
-// axes with units, 1-2-5 ticks. Output is deterministic text (fixed 2-decimal coordinates).
+// axes with units, 1-2-5 ticks thinned until their labels cannot collide. Output is
+// deterministic text (fixed 2-decimal coordinates). Each element has its renderer in
+// svg_elements.h; plot/ depends on the standard library only.
 #pragma once
 
 #include <cmath>
@@ -10,6 +12,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sdhcal::plot {
@@ -120,10 +123,8 @@ class Figure {
   int height() const { return height_; }  ///< px
 
   /// The SVG document (standalone, with an XML declaration-free <svg> root so that it can
-  /// also be inlined into HTML).
+  /// also be inlined into HTML). Files are written by report/figure_file.h (SaveFigure).
   std::string ToSvg() const;
-  /// Writes ToSvg() atomically to `path`.
-  void Save(const std::string& path) const;
 
  private:
   std::string title_;

@@ -1,4 +1,4 @@
-#include "report/plot_axes.h"
+#include "plot/plot_axes.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -80,8 +80,6 @@ std::pair<double, double> Resolve(const Axis& a, Range data, bool exact_data) {
   return {lo, hi};
 }
 
-
-
 std::vector<double> AxisTicks(double lo, double hi, bool log, double* step) {
   if (!log) {
     auto t = NiceTicks(lo, hi);
@@ -100,6 +98,47 @@ std::vector<double> AxisTicks(double lo, double hi, bool log, double* step) {
   }
   *step = 0;  // log labels use %g
   return t;
+}
+
+double LabelWidth(const std::string& text, int font_px) {
+  // DejaVu Sans advance widths: digits 0.636 em, '.' 0.318 em, '-' 0.361 em, 'e' 0.615 em.
+  double em = 0;
+  for (char ch : text) em += (ch == '.' || ch == '-' || ch == '+') ? 0.37 : 0.64;
+  return em * font_px;
+}
+
+bool LabelsCollide(const std::vector<double>& ticks, double step, double lo, double hi,
+                   bool log, const LabelSpace& space) {
+  const Transform t{lo, hi, 0, space.length_px, log};
+  for (size_t i = 1; i < ticks.size(); ++i) {
+    const double distance = std::abs(t(ticks[i]) - t(ticks[i - 1]));
+    const double needed =
+        space.horizontal ? 0.5 * (LabelWidth(TickLabel(ticks[i - 1], step), space.font_px) +
+                                  LabelWidth(TickLabel(ticks[i], step), space.font_px)) + 2
+                         : space.font_px;
+    if (distance < needed) return true;
+  }
+  return false;
+}
+
+std::vector<double> LabelledTicks(double lo, double hi, bool log, const LabelSpace& space,
+                                  double* step) {
+  std::vector<double> ticks = AxisTicks(lo, hi, log, step);
+  if (log) {
+    if (!LabelsCollide(ticks, *step, lo, hi, log, space)) return ticks;
+    std::vector<double> decades;
+    for (double v : ticks) {
+      const double l = std::log10(v);
+      if (std::abs(l - std::round(l)) < 1e-9) decades.push_back(v);
+    }
+    return decades;
+  }
+  for (int target = 5; target >= 1 && LabelsCollide(ticks, *step, lo, hi, log, space);
+       --target) {
+    ticks = NiceTicks(lo, hi, target);
+    *step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
+  }
+  return ticks;
 }
 
 }  // namespace axes

@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "reco/event.h"
-#include "reco/geometry.h"
-#include "reco/io/hit_io.h"
-#include "report/compare_stats.h"
+#include "core/event.h"
+#include "core/geometry.h"
+#include "io/hit_io.h"
+#include "analysis/compare_stats.h"
 
 namespace sdhcal::report {
 

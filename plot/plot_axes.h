@@ -1,5 +1,5 @@
-// Axis arithmetic of the SVG plots (report/plot.h): data ranges, axis limits, ticks and the
-// data-to-pixel transform. Internal to report/; the public tick helpers are in plot.h.
+// Axis arithmetic of the SVG plots (plot/plot.h): data ranges, axis limits, ticks and the
+// data-to-pixel transform. Internal to plot/; the public tick helpers are in plot.h.
 #pragma once
 
 #include <algorithm>
@@ -8,7 +8,9 @@
 #include <utility>
 #include <vector>
 
-#include "report/plot.h"
+#include <string>
+
+#include "plot/plot.h"
 
 namespace sdhcal::plot::axes {
 
@@ -46,5 +48,26 @@ struct Transform {
 
 /// Tick positions for [lo, hi]; *step is the linear tick step (0 on a log axis).
 std::vector<double> AxisTicks(double lo, double hi, bool log, double* step);
+
+/// The room the tick labels of one axis have.
+struct LabelSpace {
+  double length_px = 0;     ///< pixel length of the axis
+  bool horizontal = true;   ///< labels side by side (x axis) or stacked (y axis, colour bar)
+  int font_px = 11;         ///< label font size
+};
+
+/// Estimated width in px of `text` in the figures' sans-serif font of `font_px`.
+double LabelWidth(const std::string& text, int font_px);
+
+/// True if two neighbouring tick labels of `ticks` would touch or overlap: side by side, the
+/// gap between their estimated extents is under 2 px; stacked, their centres are closer than
+/// the font size.
+bool LabelsCollide(const std::vector<double>& ticks, double step, double lo, double hi,
+                   bool log, const LabelSpace& space);
+
+/// AxisTicks, thinned until no two labels collide: fewer 1-2-5 ticks on a linear axis,
+/// decades only on a log axis. Equal to AxisTicks whenever its labels already fit.
+std::vector<double> LabelledTicks(double lo, double hi, bool log, const LabelSpace& space,
+                                  double* step);
 
 }  // namespace sdhcal::plot::axes

@@ -1,4 +1,4 @@
-#include "report/separation.h"
+#include "analysis/separation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -90,6 +90,15 @@ SeparationResult ComputeSeparation(const std::vector<EventFeatures>& features,
   r.points = Evaluate(r, config, config.min_tracks);
   for (int n = 1; n <= config.scan_max_tracks; ++n) r.scan.push_back(Evaluate(r, config, n));
   return r;
+}
+
+const SeparationReference* PaperReference(const SeparationConfig& config, int min_tracks,
+                                          double energy_gev) {
+  if (min_tracks != 1) return nullptr;
+  for (const SeparationReference& r : config.paper) {
+    if (r.energy_gev == energy_gev) return &r;
+  }
+  return nullptr;
 }
 
 }  // namespace sdhcal::report

@@ -1,12 +1,12 @@
 // HitObservables and the comparison statistics on hand-built events with known answers.
-#include "report/hit_observables.h"
+#include "analysis/hit_observables.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 
-#include "fit/random.h"
+#include "tests/sample_rng.h"
 
 namespace sdhcal::report {
 namespace {
@@ -95,7 +95,7 @@ TEST(HitObservablesTest, BadConfigIsRejected) {
 // Poisson(mean) hits per event at random pads, thresholds 80/15/5 %.
 HitObservables PoissonSample(double mean, uint64_t seed, int events) {
   HitObservables obs{Geometry{}};
-  fit::Rng rng(seed);
+  sdhcal::testing::SampleRng rng(seed);
   for (int n = 0; n < events; ++n) {
     int count = 0;
     for (double p = rng.Uniform(); p > std::exp(-mean); p *= rng.Uniform()) ++count;
@@ -148,7 +148,7 @@ TEST(HitObservablesTest, DifferentPoissonMeansGiveALargeChi2) {
 TEST(HitObservablesTest, MergeEqualsOneStream) {
   const Geometry g;
   HitObservables all(g), first(g), second(g);
-  fit::Rng rng(1);
+  sdhcal::testing::SampleRng rng(1);
   for (int n = 0; n < 50; ++n) {
     Event e = SquareEvent();
     e.hits.erase(e.hits.begin() + static_cast<long>(1 + rng.Below(4)), e.hits.end());

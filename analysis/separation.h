@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "reco/features.h"
-#include "report/compare_stats.h"
+#include "core/features.h"
+#include "analysis/compare_stats.h"
 
 namespace sdhcal::report {
 
@@ -68,6 +68,11 @@ struct SeparationResult {
   /// The sample of (particle, energy), or nullptr.
   const TrackCountSample* Find(const std::string& particle, double energy_gev) const;
 };
+
+/// The paper's reference point at `energy_gev` (exact match), or nullptr; always nullptr
+/// unless min_tracks = 1 (the paper quotes the ≥ 1 track selection only).
+const SeparationReference* PaperReference(const SeparationConfig& config, int min_tracks,
+                                          double energy_gev);
 
 /// Fraction of the sample's events with at least n tracks (binomial error, Wilson interval).
 Fraction FractionWithTracks(const TrackCountSample& sample, int n);

@@ -1,0 +1,148 @@
+#include "analysis/energy_report.h"
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+#include "calib/selection.h"
+#include "core/random.h"
+#include "core/parallel.h"
+
+namespace sdhcal::report {
+namespace {
+
+struct Sample {
+  std::vector<double> e_std, e_ht;
+};
+
+double Relative(double a, double b) { return b != 0 ? (a - b) / b : 0.0; }
+
+void ComputePoint(double energy, const Sample& sample, const ReportConfig& config,
+                  EnergyPoint& p) {
+  p.energy_gev = energy;
+  p.events = static_cast<int64_t>(sample.e_std.size());
+  p.standard = fit::FitTwoStepGaussian(sample.e_std, config.two_step);
+  p.ht = fit::FitTwoStepGaussian(sample.e_ht, config.two_step);
+  p.linearity_std = Relative(p.standard.mean, energy);
+  p.linearity_std_err = p.standard.mean_error / energy;
+  p.linearity_ht = Relative(p.ht.mean, energy);
+  p.linearity_ht_err = p.ht.mean_error / energy;
+  p.delta_e = Relative(p.ht.mean, p.standard.mean);
+  p.delta_r = Relative(p.ht.sigma, p.standard.sigma);
+  p.delta_rres = Relative(p.ht.relative, p.standard.relative);
+  // A failed recipe (too few events, no convergence) leaves its derived numbers undefined:
+  // NaN in the tables ("nan" in CSV, null in JSON), skipped by the figures and curve fits.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (!p.standard.ok) p.linearity_std = p.linearity_std_err = nan;
+  if (!p.ht.ok) p.linearity_ht = p.linearity_ht_err = nan;
+  if (!p.standard.ok || !p.ht.ok) {
+    p.delta_e = p.delta_e_err = p.delta_r = p.delta_r_err = p.delta_rres = p.delta_rres_err = nan;
+    return;
+  }
+
+  // Bootstrap: resample events (the pair e_std, e_ht together) and refit both methods.
+  const size_t n = sample.e_std.size();
+  if (config.bootstrap <= 1 || n < 10) return;
+  Rng rng = Rng::FromState(config.seed ^ (static_cast<uint64_t>(std::llround(energy * 1000)) *
+                                           0x9E3779B97F4A7C15ull));
+  std::vector<double> bs(n), bh(n);
+  std::vector<double> replicas[3];
+  for (int b = 0; b < config.bootstrap; ++b) {
+    for (size_t i = 0; i < n; ++i) {
+      const size_t k = rng.Below(n);
+      bs[i] = sample.e_std[k];
+      bh[i] = sample.e_ht[k];
+    }
+    const fit::TwoStepResult rs = fit::FitTwoStepGaussian(bs, config.two_step);
+    const fit::TwoStepResult rh = fit::FitTwoStepGaussian(bh, config.two_step);
+    if (!rs.ok || !rh.ok) continue;
+    replicas[0].push_back(Relative(rh.mean, rs.mean));
+    replicas[1].push_back(Relative(rh.sigma, rs.sigma));
+    replicas[2].push_back(Relative(rh.relative, rs.relative));
+  }
+  const int used = static_cast<int>(replicas[0].size());
+  p.bootstrap_used = used;
+  if (used < 2) return;
+  // Robust spread: half the 15.87 %–84.13 % quantile range (the σ of a Gaussian), so that a
+  // rare replica whose fit lands on a side solution does not dominate.
+  double err[3];
+  for (int q = 0; q < 3; ++q) {
+    err[q] = 0.5 * (fit::Quantile(replicas[q], 0.8413) - fit::Quantile(replicas[q], 0.1587));
+  }
+  p.delta_e_err = err[0];
+  p.delta_r_err = err[1];
+  p.delta_rres_err = err[2];
+}
+
+std::vector<fit::ResolutionPoint> CurvePoints(const std::vector<EnergyPoint>& points,
+                                              bool ht) {
+  std::vector<fit::ResolutionPoint> out;
+  for (const auto& p : points) {
+    const fit::TwoStepResult& r = ht ? p.ht : p.standard;
+    if (r.ok && r.relative_error > 0) out.push_back({p.energy_gev, r.relative, r.relative_error});
+  }
+  return out;
+}
+
+}  // namespace
+
+EnergyReport ComputeEnergyReport(const calib::FeatureTable& table,
+                                 const calib::CalibrationConstants& standard,
+                                 const calib::CalibrationConstants& ht,
+                                 const ReportConfig& config) {
+  if (standard.model != calib::EnergyModel::kStandard) {
+    throw std::invalid_argument("the --standard constants are for the '" +
+                                calib::ModelName(standard.model) + "' model");
+  }
+  if (ht.model != calib::EnergyModel::kHtWeighted) {
+    throw std::invalid_argument("the --ht constants are for the '" +
+                                calib::ModelName(ht.model) + "' model");
+  }
+  if (standard.train != ht.train) {
+    throw std::invalid_argument("the two constants files were trained on different halves (" +
+                                calib::SplitName(standard.train) + " vs " +
+                                calib::SplitName(ht.train) + ")");
+  }
+  if (calib::SelectionToJson(standard.selection, false) !=
+      calib::SelectionToJson(ht.selection, false)) {
+    throw std::invalid_argument("the two constants files used different event selections");
+  }
+  EnergyReport report;
+  report.evaluation_half =
+      standard.train == calib::TrainingSplit::kAll
+          ? "all"
+          : calib::SplitName(standard.train == calib::TrainingSplit::kEven
+                                 ? calib::TrainingSplit::kOdd
+                                 : calib::TrainingSplit::kEven);
+  const calib::SelectionFilter filter(standard.selection, table.extra_columns);
+  report.fiducial_applied = filter.fiducial_applied();
+  std::map<double, Sample> by_energy;
+  report.events_read = static_cast<int64_t>(table.rows.size());
+  for (const auto& f : table.rows) {
+    if (!filter.Pass(f)) continue;
+    ++report.events_selected;
+    if (!calib::InEvaluation(standard.train, f.event)) continue;
+    ++report.events_evaluated;
+    const EventEnergy& e = report.energies.emplace_back(
+        EventEnergy{f.run, f.event, f.energy_gev, standard.Evaluate(f), ht.Evaluate(f)});
+    Sample& s = by_energy[f.energy_gev];
+    s.e_std.push_back(e.e_std);
+    s.e_ht.push_back(e.e_ht);
+  }
+  if (by_energy.empty()) {
+    throw std::invalid_argument("no event of the features passes the selection in the " +
+                                report.evaluation_half + " half");
+  }
+  std::vector<std::pair<double, const Sample*>> work;
+  for (const auto& [e, s] : by_energy) work.emplace_back(e, &s);
+  report.points.resize(work.size());
+  ParallelFor(work.size(), ResolveThreads(config.threads), [&](size_t i, int) {
+    ComputePoint(work[i].first, *work[i].second, config, report.points[i]);
+  });
+  report.curve_std = fit::FitResolutionCurve(CurvePoints(report.points, false));
+  report.curve_ht = fit::FitResolutionCurve(CurvePoints(report.points, true));
+  return report;
+}
+
+}  // namespace sdhcal::report
