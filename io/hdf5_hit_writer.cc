@@ -32,6 +32,7 @@ class AppendColumn {
     Handle space(H5Screate_simple(1, &zero, &unlimited), H5Sclose);
     Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
     H5Pset_chunk(dcpl.get(), 1, &chunk_);
+    H5Pset_obj_track_times(dcpl.get(), false);  // no timestamps: the same events, the same bytes
     dataset_ = Handle(H5Dcreate2(parent, name, file_type, space.get(), H5P_DEFAULT, dcpl.get(),
                                  H5P_DEFAULT),
                       H5Dclose);
@@ -77,6 +78,10 @@ class Hdf5HitWriter final : public HitWriter {
     try {
       Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
       H5Pset_attr_creation_order(fcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
+      // HDF5 stamps every object header with its creation time by default, so two runs on
+      // the same input differed in a few bytes; without the times the file is a function of
+      // its content alone.
+      H5Pset_obj_track_times(fcpl.get(), false);
       file_ = Handle(H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT),
                      H5Fclose);
       if (!file_.ok()) throw OutputError(path + ": cannot create HDF5 output");
@@ -93,9 +98,11 @@ class Hdf5HitWriter final : public HitWriter {
         }
         WriteStringAttribute(k, v);
       }
-      Handle hits(H5Gcreate2(file_.get(), "/hits", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+      Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+      H5Pset_obj_track_times(gcpl.get(), false);
+      Handle hits(H5Gcreate2(file_.get(), "/hits", H5P_DEFAULT, gcpl.get(), H5P_DEFAULT),
                   H5Gclose);
-      Handle events(H5Gcreate2(file_.get(), "/events", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+      Handle events(H5Gcreate2(file_.get(), "/events", H5P_DEFAULT, gcpl.get(), H5P_DEFAULT),
                     H5Gclose);
       for (int c = 0; c < 4; ++c) {
         cols_[c] = AppendColumn<uint8_t>(file_.get(), kHitColumns[c], H5T_STD_U8LE,

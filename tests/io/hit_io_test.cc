@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <random>
+#include <thread>
 
 #include "io/csv_hits.h"
 #include "io/hdf5_hits.h"
@@ -75,6 +77,17 @@ void ExpectSameEvents(const std::vector<Event>& a, const std::vector<Event>& b) 
     EXPECT_EQ(a[e].run, b[e].run);
     ASSERT_EQ(a[e].hits, b[e].hits) << "event " << a[e].event;
   }
+}
+
+// HDF5 stamps object headers with their creation time unless told not to: the same events
+// written a second apart must still give the same bytes (outputs are deterministic).
+TEST(HitIoTest, Hdf5BytesDependOnlyOnTheContent) {
+  const auto dir = ScratchDir();
+  const auto events = RandomEvents(20, 30, 5, true);
+  WriteAll((dir / "a.h5").string(), events, true);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  WriteAll((dir / "b.h5").string(), events, true);
+  EXPECT_EQ(ReadText(dir / "a.h5"), ReadText(dir / "b.h5"));
 }
 
 TEST(HitIoTest, CsvRoundTripKeepsEventsAndMetadata) {
