@@ -20,8 +20,8 @@ const std::vector<Event>& Sample(const std::string& particle, double energy_gev)
   auto& events = cache[{particle, energy_gev}];
   if (events.empty()) {
     SimConfig config;
-    config.particle = particle;
-    config.energy_gev = energy_gev;
+    config.beam.particle = particle;
+    config.beam.energy_gev = energy_gev;
     config.seed = 20120101;
     const Simulator sim(config, Geometry());
     SimEvent ev;

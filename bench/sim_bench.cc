@@ -9,8 +9,8 @@ namespace {
 
 void Simulate(benchmark::State& state, const std::string& particle, double energy) {
   sdhcal::SimConfig c;
-  c.particle = particle;
-  c.energy_gev = energy;
+  c.beam.particle = particle;
+  c.beam.energy_gev = energy;
   const sdhcal::Simulator sim(c, sdhcal::Geometry{});
   sdhcal::SimScratch scratch;
   sdhcal::SimEvent ev;

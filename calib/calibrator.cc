@@ -193,30 +193,16 @@ std::vector<double> SolveClosedForm(const std::vector<const EventFeatures*>& row
   return std::vector<double>(p.data(), p.data() + np);
 }
 
-CalibrationResult Calibrate(const FeatureTable& table, const CalibConfig& config) {
+namespace {
+
+// The distinct beam energies of the training rows (when few) into c->energies_gev; returns
+// the starting parameters: config.start, or alpha0 = beta0 = gamma0 (= c) = Σ E / Σ N.
+std::vector<double> StartingValues(const CalibConfig& config,
+                                   const std::vector<const EventFeatures*>& rows,
+                                   CalibrationConstants* out) {
+  CalibrationConstants& c = *out;
   const EnergyModel model = config.model;
   const int np = NumParameters(model);
-  if (!(config.n_scale > 0)) throw std::invalid_argument("n_scale must be > 0");
-  if (config.chunk_events < 1) throw std::invalid_argument("chunk_events must be >= 1");
-  CalibrationResult result;
-  CalibrationConstants& c = result.constants;
-  c.model = model;
-  c.n_scale = config.n_scale;
-  c.names = ParameterNames(model);
-  c.train = config.train;
-  c.selection = config.selection;
-  c.loss = config.loss;
-  c.loss_scale = config.loss_scale;
-  c.events_read = static_cast<int64_t>(table.rows.size());
-  const std::vector<const EventFeatures*> rows =
-      SelectTraining(table, config, &c.events_selected, &c.fiducial_applied);
-  c.events_training = static_cast<int64_t>(rows.size());
-  if (rows.size() <= static_cast<size_t>(np)) {
-    throw std::invalid_argument(
-        "only " + std::to_string(rows.size()) + " training events pass the selection (read " +
-        std::to_string(c.events_read) + ", selected " + std::to_string(c.events_selected) +
-        "); need more than " + std::to_string(np));
-  }
   std::vector<double> energies;  // distinct values, tracked while there are few
   bool few_energies = true;
   double sum_e = 0, sum_n = 0;
@@ -248,11 +234,15 @@ CalibrationResult Calibrate(const FeatureTable& table, const CalibConfig& config
     if (model == EnergyModel::kHtWeighted) p[9] = w0;
   }
 
-  const std::unique_ptr<ceres::LossFunction> loss = MakeLoss(config.loss, config.loss_scale);
-  const bool compress = config.compress_blocks && !loss;
-  ceres::Problem::Options problem_options;
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  ceres::Problem problem(problem_options);
+  return p;
+}
+
+// One residual block per chunk of events (QR-compressed with loss none); returns them.
+std::vector<const ceres::CostFunction*> AddResidualBlocks(
+    const CalibConfig& config, const std::vector<const EventFeatures*>& rows,
+    ceres::LossFunction* loss, bool compress, std::vector<double>* params,
+    ceres::Problem* problem) {
+  const EnergyModel model = config.model;
   std::vector<const ceres::CostFunction*> costs;  // owned by `problem`
   for (size_t begin = 0; begin < rows.size(); begin += config.chunk_events) {
     const int count =
@@ -260,11 +250,19 @@ CalibrationResult Calibrate(const FeatureTable& table, const CalibConfig& config
     ceres::CostFunction* cost =
         compress ? static_cast<ceres::CostFunction*>(
                        new CompressedChunkResidual(model, config.n_scale, &rows[begin], count))
-                 : new EventChunkResidual(model, config.n_scale, &rows[begin], count, loss.get());
-    problem.AddResidualBlock(cost, nullptr, p.data());
+                 : new EventChunkResidual(model, config.n_scale, &rows[begin], count, loss);
+    problem->AddResidualBlock(cost, nullptr, params->data());
     costs.push_back(cost);
   }
 
+  return costs;
+}
+
+// Solves the problem (DENSE_QR, near-undamped LM) and records the solver in *c; throws
+// std::runtime_error when Ceres fails.
+ceres::Solver::Summary Solve(const CalibConfig& config, bool compress, ceres::Problem* problem,
+                             CalibrationResult* result) {
+  CalibrationConstants& c = result->constants;
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.max_num_iterations = config.max_iterations;
@@ -279,9 +277,9 @@ CalibrationResult Calibrate(const FeatureTable& table, const CalibConfig& config
   options.num_threads = 1;  // deterministic sums whatever --threads
   options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
-  result.brief_report = summary.BriefReport();
-  result.full_report = summary.FullReport();
+  ceres::Solve(options, problem, &summary);
+  result->brief_report = summary.BriefReport();
+  result->full_report = summary.FullReport();
   c.termination = summary.message;
   c.iterations = static_cast<int>(summary.iterations.size()) - 1;
   c.solver = std::string("ceres ") + ceres::LinearSolverTypeToString(options.linear_solver_type) +
@@ -290,22 +288,21 @@ CalibrationResult Calibrate(const FeatureTable& table, const CalibConfig& config
   if (!summary.IsSolutionUsable() || summary.termination_type == ceres::FAILURE) {
     throw std::runtime_error("Ceres failed: " + summary.message);
   }
-  c.values = p;
+  return summary;
+}
 
-  double chi2 = 0;
-  for (const EventFeatures* f : rows) {
-    const double d = f->energy_gev - EvaluateEnergy(model, p, config.n_scale, *f);
-    chi2 += d * d / f->energy_gev;
-  }
-  c.chi2 = chi2;
-  c.ndf = static_cast<int64_t>(rows.size()) - np;
-
+// The covariance (JᵀJ)⁻¹ at the solution `p`, scaled by the fit's χ²/ndf, and the errors.
+void ComputeCovariance(const std::vector<const ceres::CostFunction*>& costs, bool compress,
+                       double final_cost, ceres::Problem* problem, std::vector<double>& p,
+                       CalibrationConstants* out) {
+  CalibrationConstants& c = *out;
+  const int np = static_cast<int>(p.size());
   // Covariance (JᵀJ)⁻¹ at the solution by ceres::Covariance, DENSE_SVD. With one residual per
   // event, each block's Jacobian at the solution is first reduced to its R factor (same JᵀJ),
   // so that the SVD works on blocks × np rows instead of events × np.
   std::vector<double> p_cov = p;
   ceres::Problem reduced;
-  ceres::Problem* cov_problem = &problem;
+  ceres::Problem* cov_problem = problem;
   double* cov_block = p.data();
   if (!compress) {
     std::vector<double> res, jac;
@@ -336,11 +333,59 @@ CalibrationResult Calibrate(const FeatureTable& table, const CalibConfig& config
         "thresholds populated and several beam energies present?)");
   }
   // Scale by the fit's own scatter: 2·cost/ndf = χ²/ndf for loss none.
-  const double scale = c.ndf > 0 ? 2.0 * summary.final_cost / c.ndf : 1.0;
+  const double scale = c.ndf > 0 ? 2.0 * final_cost / c.ndf : 1.0;
   c.covariance_scaled = true;
   for (double& v : c.covariance) v *= scale;
   c.errors.resize(np);
   for (int k = 0; k < np; ++k) c.errors[k] = std::sqrt(std::max(c.covariance[k * np + k], 0.0));
+}
+
+}  // namespace
+
+CalibrationResult Calibrate(const FeatureTable& table, const CalibConfig& config) {
+  const EnergyModel model = config.model;
+  const int np = NumParameters(model);
+  if (!(config.n_scale > 0)) throw std::invalid_argument("n_scale must be > 0");
+  if (config.chunk_events < 1) throw std::invalid_argument("chunk_events must be >= 1");
+  CalibrationResult result;
+  CalibrationConstants& c = result.constants;
+  c.model = model;
+  c.n_scale = config.n_scale;
+  c.names = ParameterNames(model);
+  c.train = config.train;
+  c.selection = config.selection;
+  c.loss = config.loss;
+  c.loss_scale = config.loss_scale;
+  c.events_read = static_cast<int64_t>(table.rows.size());
+  const std::vector<const EventFeatures*> rows =
+      SelectTraining(table, config, &c.events_selected, &c.fiducial_applied);
+  c.events_training = static_cast<int64_t>(rows.size());
+  if (rows.size() <= static_cast<size_t>(np)) {
+    throw std::invalid_argument(
+        "only " + std::to_string(rows.size()) + " training events pass the selection (read " +
+        std::to_string(c.events_read) + ", selected " + std::to_string(c.events_selected) +
+        "); need more than " + std::to_string(np));
+  }
+  std::vector<double> p = StartingValues(config, rows, &c);
+
+  const std::unique_ptr<ceres::LossFunction> loss = MakeLoss(config.loss, config.loss_scale);
+  const bool compress = config.compress_blocks && !loss;
+  ceres::Problem::Options problem_options;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  const std::vector<const ceres::CostFunction*> costs =
+      AddResidualBlocks(config, rows, loss.get(), compress, &p, &problem);
+  const ceres::Solver::Summary summary = Solve(config, compress, &problem, &result);
+  c.values = p;
+
+  double chi2 = 0;
+  for (const EventFeatures* f : rows) {
+    const double d = f->energy_gev - EvaluateEnergy(model, p, config.n_scale, *f);
+    chi2 += d * d / f->energy_gev;
+  }
+  c.chi2 = chi2;
+  c.ndf = static_cast<int64_t>(rows.size()) - np;
+  ComputeCovariance(costs, compress, summary.final_cost, &problem, p, &c);
 
   if (config.linearity_degree > 0) {
     c.linearity = FitLinearityCorrection(

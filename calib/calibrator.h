@@ -37,6 +37,11 @@ struct CalibConfig {
   /// model (calib/linearity_correction.h); 0 = none, the paper's calibration as it stands.
   int linearity_degree = 0;
   fit::TwoStepConfig linearity_peak_fit;  ///< how those peaks are fitted
+
+  /// Throws std::invalid_argument naming the field (and its `sdhcal calibrate` flag) and the
+  /// valid range: n_scale, loss_scale > 0; chunk_events, max_iterations >= 1;
+  /// linearity_degree in 0 … 6; a fiducial square with max > min.
+  void Validate() const;
 };
 
 struct CalibrationResult {

@@ -147,10 +147,12 @@ void WriteConstantsJson(const std::string& path, const CalibrationConstants& c) 
   WriteFileAtomically(path, ConstantsToJsonText(c));
 }
 
-CalibrationConstants ConstantsFromJsonText(const std::string& text, const std::string& path) {
-  Json j;
+namespace {
+
+// Parses `text`, turning nlohmann's errors into InputError with the file and line.
+Json ParseConstantsText(const std::string& text, const std::string& path) {
   try {
-    j = Json::parse(text);
+    return Json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     const size_t byte = std::min<size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
     long line = 1;
@@ -174,7 +176,11 @@ CalibrationConstants ConstantsFromJsonText(const std::string& text, const std::s
     if (line > 0) throw InputError::AtLine(path, line, "invalid JSON: " + reason);
     throw InputError(path + ": invalid JSON: " + reason);
   }
-  CalibrationConstants c;
+}
+
+// format, version, model, n_scale and the parameter names.
+void ReadModel(const Json& j, const std::string& path, CalibrationConstants* out) {
+  CalibrationConstants& c = *out;
   if (Text(j, "", "format", path) != kFormat) {
     Fail(path, "/format", std::string("expected \"") + kFormat + "\"");
   }
@@ -189,6 +195,11 @@ CalibrationConstants ConstantsFromJsonText(const std::string& text, const std::s
   c.n_scale = Number(j, "", "n_scale", path);
   if (!(c.n_scale > 0)) Fail(path, "/n_scale", "must be > 0");
   c.names = ParameterNames(c.model);
+}
+
+// The parameter values, their errors and the covariance matrix.
+void ReadParameters(const Json& j, const std::string& path, CalibrationConstants* out) {
+  CalibrationConstants& c = *out;
   const size_t n = c.names.size();
   const Json& params = Field(j, "", "parameters", path);
   if (!params.is_object()) Fail(path, "/parameters", "expected an object");
@@ -221,6 +232,11 @@ CalibrationConstants ConstantsFromJsonText(const std::string& text, const std::s
       c.covariance.push_back(v);
     }
   }
+}
+
+// χ², ndf, the event counts, the training half, the selection, the energies and the fit.
+void ReadFitRecord(const Json& j, const std::string& path, CalibrationConstants* out) {
+  CalibrationConstants& c = *out;
   const Json& scaled = Field(j, "", "covariance_scaled_by_chi2_ndf", path);
   if (!scaled.is_boolean()) Fail(path, "/covariance_scaled_by_chi2_ndf", "expected true/false");
   c.covariance_scaled = scaled.get<bool>();
@@ -266,6 +282,11 @@ CalibrationConstants ConstantsFromJsonText(const std::string& text, const std::s
   c.solver = Text(fit, "/fit", "solver", path);
   c.termination = Text(fit, "/fit", "termination", path);
   c.iterations = static_cast<int>(Integer(fit, "/fit", "iterations", path));
+}
+
+// The optional linearity correction.
+void ReadLinearity(const Json& j, const std::string& path, CalibrationConstants* out) {
+  CalibrationConstants& c = *out;
   // Optional: files written before the correction existed have no such key.
   if (auto it = j.find("linearity_correction"); it != j.end() && !it->is_null()) {
     const std::string ptr = "/linearity_correction";
@@ -305,6 +326,17 @@ CalibrationConstants ConstantsFromJsonText(const std::string& text, const std::s
                           Integer(points[k], pp, "events", path)});
     }
   }
+}
+
+}  // namespace
+
+CalibrationConstants ConstantsFromJsonText(const std::string& text, const std::string& path) {
+  const Json j = ParseConstantsText(text, path);
+  CalibrationConstants c;
+  ReadModel(j, path, &c);
+  ReadParameters(j, path, &c);
+  ReadFitRecord(j, path, &c);
+  ReadLinearity(j, path, &c);
   return c;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 
 namespace sdhcal {
 
@@ -47,6 +48,13 @@ struct Geometry {
   /// Absorber thickness per layer in interaction and radiation lengths (0.119 λ_I, 1.14 X0).
   double LayerLambda() const { return absorber_cm / lambda_i_cm; }
   double LayerX0() const { return absorber_cm / x0_cm; }
+
+  /// Throws std::invalid_argument naming the field, its flag and the valid range: counts in
+  /// 1 … 255, lengths finite and > 0, three increasing thresholds > 0.
+  void Validate() const;
 };
+
+/// "0.114,5,15": the thresholds as the --thresholds_pc flag and the run metadata write them.
+std::string FormatThresholds(const Geometry& geometry);
 
 }  // namespace sdhcal

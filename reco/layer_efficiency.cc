@@ -3,10 +3,36 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "reco/track_fit.h"
 
 namespace sdhcal {
+
+void EfficiencyConfig::Validate(const Geometry& geometry) const {
+  const auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("efficiency settings: " + what);
+  };
+  require(search_radius_cm > 0 && std::isfinite(search_radius_cm),
+          "search_radius_cm (--eff_radius_cm) must be > 0");
+  require(edge_margin_cm >= 0, "edge_margin_cm (--eff_edge_margin_cm) must be >= 0");
+  require(busy_radius_cm >= 0, "busy_radius_cm (--eff_busy_radius_cm) must be >= 0");
+  require(min_layers_each_side >= 1,
+          "min_layers_each_side (--eff_min_layers_each_side) must be >= 1");
+  require(asic_margin_cm >= 0, "asic_margin_cm (--eff_asic_margin_cm) must be >= 0");
+  for (const int k : dead_layers) {
+    require(k >= 0 && k < geometry.n_layers,
+            "dead_layers (--dead_layers): bad layer '" + std::to_string(k) + "' (layers 0 … " +
+                std::to_string(geometry.n_layers - 1) + ")");
+  }
+  for (const auto& [k, a] : dead_asics) {
+    require(k >= 0 && k < geometry.n_layers && a >= 0 && a < geometry.AsicsPerLayer(),
+            "dead_asics (--dead_asics): " + std::to_string(k) + ":" + std::to_string(a) +
+                " is outside the detector (layers 0 … " + std::to_string(geometry.n_layers - 1) +
+                ", ASICs 0 … " + std::to_string(geometry.AsicsPerLayer() - 1) + ")");
+  }
+}
 
 double EfficiencyCell::Efficiency() const {
   return tracks > 0 ? static_cast<double>(efficient) / tracks

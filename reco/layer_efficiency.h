@@ -39,6 +39,11 @@ struct EfficiencyConfig {
   double asic_margin_cm = 2.0;
   std::vector<int> dead_layers;                   ///< 0-based layers excluded entirely
   std::vector<std::pair<int, int>> dead_asics;    ///< (layer, asic) pairs excluded
+
+  /// Throws std::invalid_argument naming the field (and its --eff_* / --dead_* flag) and
+  /// the valid range: radii and margins >= 0 (the search radius > 0), at least one layer
+  /// each side, dead layers and ASICs inside `geometry`.
+  void Validate(const Geometry& geometry) const;
 };
 
 /// Counts for one layer or one (layer, ASIC) cell.

@@ -26,11 +26,17 @@ struct RecoConfig {
   TrimConfig trim;  ///< off by default (not in the paper)
   FitConfig fit;
   ObservablesConfig observables;
+
+  /// Throws std::invalid_argument naming the setting (field and --ht_* flag) and its valid
+  /// range when the config is unusable with `geometry`: non-positive sizes or counts, or a
+  /// ρ axis that does not contain every line through the detector (ρ of the detector's
+  /// corners at every θ sample, both views).
+  void Validate(const Geometry& geometry) const;
 };
 
-/// Throws std::invalid_argument naming the setting when `config` is unusable with
-/// `geometry`: non-positive sizes or counts, or a ρ axis that does not contain every line
-/// through the detector (ρ of the detector's corners at every θ sample, both views).
-void ValidateRecoConfig(const RecoConfig& config, const Geometry& geometry);
+/// The same as config.Validate(geometry).
+inline void ValidateRecoConfig(const RecoConfig& config, const Geometry& geometry) {
+  config.Validate(geometry);
+}
 
 }  // namespace sdhcal

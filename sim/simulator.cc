@@ -30,11 +30,8 @@ sim::Material MaterialFor(const Geometry& g) {
   return m;
 }
 
-sim::CascadeModel ModelFor(const SimConfig& c) {
+sim::CascadeModel ModelFor(const CascadeTuning& c) {
   sim::CascadeModel m = sim::ModelByName(c.model);
-  if (!(c.multiplicity_scale > 0) || !(c.pt_scale > 0)) {
-    throw std::invalid_argument("multiplicity and pt scales must be positive");
-  }
   m.multiplicity_a *= c.multiplicity_scale;
   m.multiplicity_b *= c.multiplicity_scale;
   m.multiplicity_c *= c.multiplicity_scale;
@@ -42,16 +39,8 @@ sim::CascadeModel ModelFor(const SimConfig& c) {
   return m;
 }
 
-sim::DigitizerConfig DigitizerFor(const SimConfig& c) {
-  sim::DigitizerConfig d;
-  d.efficiency = c.efficiency;
-  d.layer_efficiency = c.layer_efficiency;
-  d.dead_asics = c.dead_asics;
-  d.mip_multiplicity = c.mip_multiplicity;
-  d.noise_hits_per_event = c.noise_hits_per_event;
-  d.charge_mean_pc = c.charge_mean_pc;
-  d.polya_shape = c.polya_shape;
-  return d;
+void Require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("simulation settings: " + what);
 }
 
 }  // namespace
@@ -59,29 +48,60 @@ sim::DigitizerConfig DigitizerFor(const SimConfig& c) {
 SimScratch::SimScratch() : digitizer(std::make_unique<sim::DigitizerScratch>()) {}
 SimScratch::~SimScratch() = default;
 
+void SimConfig::Validate(const Geometry& geometry) const {
+  const double mass = sim::Mass(ParseParticle(beam.particle));
+  Require(beam.energy_gev > mass && std::isfinite(beam.energy_gev),
+          "beam.energy_gev (--energy) must exceed the particle mass (" + FormatDouble(mass) +
+              " GeV), got " + FormatDouble(beam.energy_gev));
+  Require(beam.sigma_cm >= 0 && std::isfinite(beam.sigma_cm),
+          "beam.sigma_cm (--beam_sigma) must be >= 0");
+  Require(std::isfinite(beam.theta_deg) && std::fabs(beam.theta_deg) < 90.0,
+          "beam.theta_deg (--beam_theta_deg) must be in (-90, 90) degrees");
+  Require(std::isfinite(beam.phi_deg), "beam.phi_deg (--beam_phi_deg) must be finite");
+  Require(beam.front_absorber_layers >= 0 && beam.front_absorber_layers <= 10,
+          "beam.front_absorber_layers (--front_absorber_layers) must be in 0 … 10");
+  sim::ModelByName(cascade.model);  // throws for an unknown model, listing the known ones
+  Require(cascade.multiplicity_scale > 0,
+          "cascade.multiplicity_scale (--multiplicity_scale) must be > 0");
+  Require(cascade.pt_scale > 0, "cascade.pt_scale (--pt_scale) must be > 0");
+  Require(cascade.em_track_length_scale > 0,
+          "cascade.em_track_length_scale (--em_scale) must be > 0");
+  const sim::DigitizerConfig& d = digitizer;
+  Require(d.efficiency >= 0 && d.efficiency <= 1,
+          "digitizer.efficiency (--efficiency) must be in [0, 1]");
+  Require(d.charge_mean_pc > 0, "digitizer.charge_mean_pc (--charge_mean_pc) must be > 0");
+  Require(d.polya_shape > 0, "digitizer.polya_shape (--polya_shape) must be > 0");
+  Require(d.noise_hits_per_event >= 0,
+          "digitizer.noise_hits_per_event (--noise_hits) must be >= 0");
+  Require(d.mip_multiplicity > 0, "digitizer.mip_multiplicity (--mip_multiplicity) must be > 0");
+  for (const auto& [k, e] : d.layer_efficiency) {
+    Require(k >= 0 && k < geometry.n_layers && e >= 0 && e <= 1,
+            "digitizer.layer_efficiency (--layer_efficiency): " + std::to_string(k) + ":" +
+                FormatDouble(e) + " needs a layer in 0 … " +
+                std::to_string(geometry.n_layers - 1) + " and an efficiency in [0, 1]");
+  }
+  for (const auto& [k, a] : d.dead_asics) {
+    Require(k >= 0 && k < geometry.n_layers && a >= 0 && a < geometry.AsicsPerLayer(),
+            "digitizer.dead_asics (--dead_asics): " + std::to_string(k) + ":" +
+                std::to_string(a) + " is outside the detector (layers 0 … " +
+                std::to_string(geometry.n_layers - 1) + ", ASICs 0 … " +
+                std::to_string(geometry.AsicsPerLayer() - 1) + ")");
+  }
+}
+
 Simulator::Simulator(const SimConfig& config, const Geometry& geometry)
     : config_(config), geometry_(geometry) {
-  const sim::Species s = ParseParticle(config.particle);
+  geometry.Validate();
+  config.Validate(geometry);
+  const sim::Species s = ParseParticle(config.beam.particle);
   primary_ = static_cast<int>(s);
   primary_mass_ = sim::Mass(s);
-  if (!(config.energy_gev > primary_mass_) || !std::isfinite(config.energy_gev)) {
-    throw std::invalid_argument("beam energy must exceed the particle mass");
-  }
-  if (!(config.beam_sigma_cm >= 0) || !std::isfinite(config.beam_theta_deg) ||
-      !std::isfinite(config.beam_phi_deg) || !(std::fabs(config.beam_theta_deg) < 90.0)) {
-    throw std::invalid_argument("beam sigma must be >= 0 and |theta| < 90 degrees");
-  }
-  if (!(config.em_track_length_scale > 0)) {
-    throw std::invalid_argument("EM track-length scale must be positive");
-  }
-  if (config.front_absorber_layers < 0 || config.front_absorber_layers > 10) {
-    throw std::invalid_argument("front absorber layers must be in 0 … 10");
-  }
   sim::EmShowerConfig em;
-  em.track_length_scale = config.em_track_length_scale;
-  em.z_front_cm = -config.front_absorber_layers * geometry.layer_pitch_cm;
-  cascade_ = std::make_unique<sim::Cascade>(ModelFor(config), em, MaterialFor(geometry), geometry);
-  digitizer_ = std::make_unique<sim::Digitizer>(DigitizerFor(config), geometry);
+  em.track_length_scale = config.cascade.em_track_length_scale;
+  em.z_front_cm = -config.beam.front_absorber_layers * geometry.layer_pitch_cm;
+  cascade_ = std::make_unique<sim::Cascade>(ModelFor(config.cascade), em, MaterialFor(geometry),
+                                            geometry);
+  digitizer_ = std::make_unique<sim::Digitizer>(config.digitizer, geometry);
 }
 
 Simulator::~Simulator() = default;
@@ -93,12 +113,12 @@ void Simulator::Generate(uint64_t event_number, SimEvent* out) const {
 
 void Simulator::Generate(uint64_t event_number, SimEvent* out, SimScratch* scratch) const {
   Rng rng(config_.seed, event_number);
-  const double bx = config_.beam_x_cm.value_or(0.5 * geometry_.WidthX());
-  const double by = config_.beam_y_cm.value_or(0.5 * geometry_.WidthY());
-  sim::Vec3 pos{bx + config_.beam_sigma_cm * rng.Normal(),
-                by + config_.beam_sigma_cm * rng.Normal(),
-                -config_.front_absorber_layers * geometry_.layer_pitch_cm};
-  const double th = config_.beam_theta_deg * kDegree, ph = config_.beam_phi_deg * kDegree;
+  const double bx = config_.beam.x_cm.value_or(0.5 * geometry_.WidthX());
+  const double by = config_.beam.y_cm.value_or(0.5 * geometry_.WidthY());
+  sim::Vec3 pos{bx + config_.beam.sigma_cm * rng.Normal(),
+                by + config_.beam.sigma_cm * rng.Normal(),
+                -config_.beam.front_absorber_layers * geometry_.layer_pitch_cm};
+  const double th = config_.beam.theta_deg * kDegree, ph = config_.beam.phi_deg * kDegree;
   const sim::Vec3 dir{std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
 
   auto& crossings = scratch->crossings;
@@ -106,7 +126,7 @@ void Simulator::Generate(uint64_t event_number, SimEvent* out, SimScratch* scrat
   crossings.clear();
   drafts.clear();
   sim::CascadeStats stats;
-  cascade_->Run(static_cast<sim::Species>(primary_), config_.energy_gev - primary_mass_, pos,
+  cascade_->Run(static_cast<sim::Species>(primary_), config_.beam.energy_gev - primary_mass_, pos,
                 dir, rng, &crossings, &drafts, &stats);
 
   // Number the segments that crossed a gap 0 … n−1 in creation order.
@@ -149,27 +169,27 @@ RunMetadata Simulator::Metadata() const {
   const Geometry& g = geometry_;
   RunMetadata m;
   m.Set("run", std::to_string(c.run));
-  m.Set("particle", c.particle);
-  m.Set("energy_gev", FormatDouble(c.energy_gev));
+  m.Set("particle", c.beam.particle);
+  m.Set("energy_gev", FormatDouble(c.beam.energy_gev));
   m.Set("seed", std::to_string(c.seed));
   m.Set("generator", "sdhcal-sim");
-  m.Set("model", c.model);
-  m.Set("beam_x_cm", FormatDouble(c.beam_x_cm.value_or(0.5 * g.WidthX())));
-  m.Set("beam_y_cm", FormatDouble(c.beam_y_cm.value_or(0.5 * g.WidthY())));
-  m.Set("beam_sigma_cm", FormatDouble(c.beam_sigma_cm));
-  m.Set("beam_theta_deg", FormatDouble(c.beam_theta_deg));
-  m.Set("beam_phi_deg", FormatDouble(c.beam_phi_deg));
-  m.Set("front_absorber_layers", std::to_string(c.front_absorber_layers));
-  m.Set("efficiency", FormatDouble(c.efficiency));
-  m.Set("layer_efficiency", FormatLayerEfficiencies(c.layer_efficiency));
-  m.Set("dead_asics", FormatDeadAsics(c.dead_asics));
-  m.Set("mip_multiplicity", FormatDouble(c.mip_multiplicity));
-  m.Set("noise_hits_per_event", FormatDouble(c.noise_hits_per_event));
-  m.Set("charge_mean_pc", FormatDouble(c.charge_mean_pc));
-  m.Set("polya_shape", FormatDouble(c.polya_shape));
-  m.Set("multiplicity_scale", FormatDouble(c.multiplicity_scale));
-  m.Set("pt_scale", FormatDouble(c.pt_scale));
-  m.Set("em_track_length_scale", FormatDouble(c.em_track_length_scale));
+  m.Set("model", c.cascade.model);
+  m.Set("beam_x_cm", FormatDouble(c.beam.x_cm.value_or(0.5 * g.WidthX())));
+  m.Set("beam_y_cm", FormatDouble(c.beam.y_cm.value_or(0.5 * g.WidthY())));
+  m.Set("beam_sigma_cm", FormatDouble(c.beam.sigma_cm));
+  m.Set("beam_theta_deg", FormatDouble(c.beam.theta_deg));
+  m.Set("beam_phi_deg", FormatDouble(c.beam.phi_deg));
+  m.Set("front_absorber_layers", std::to_string(c.beam.front_absorber_layers));
+  m.Set("efficiency", FormatDouble(c.digitizer.efficiency));
+  m.Set("layer_efficiency", FormatLayerEfficiencies(c.digitizer.layer_efficiency));
+  m.Set("dead_asics", FormatDeadAsics(c.digitizer.dead_asics));
+  m.Set("mip_multiplicity", FormatDouble(c.digitizer.mip_multiplicity));
+  m.Set("noise_hits_per_event", FormatDouble(c.digitizer.noise_hits_per_event));
+  m.Set("charge_mean_pc", FormatDouble(c.digitizer.charge_mean_pc));
+  m.Set("polya_shape", FormatDouble(c.digitizer.polya_shape));
+  m.Set("multiplicity_scale", FormatDouble(c.cascade.multiplicity_scale));
+  m.Set("pt_scale", FormatDouble(c.cascade.pt_scale));
+  m.Set("em_track_length_scale", FormatDouble(c.cascade.em_track_length_scale));
   m.Set("induction_width_cm", FormatDouble(digitizer_->induction_width_cm()));
   m.Set("layers", std::to_string(g.n_layers));
   m.Set("layer_pitch_cm", FormatDouble(g.layer_pitch_cm));

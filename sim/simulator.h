@@ -12,46 +12,53 @@
 #include "core/event.h"
 #include "core/geometry.h"
 #include "core/truth.h"
+#include "sim/digitizer.h"
 
 namespace sdhcal {
 
 namespace sim {
 class Cascade;
-class Digitizer;
-class DigitizerScratch;
 struct GapCrossing;
 struct SegmentDraft;
 }  // namespace sim
 
-/// Every setting of a simulated run. Defaults are the SDHCAL 2012 beam-test conditions.
-struct SimConfig {
+/// The beam: particle, energy, and a Gaussian spot at the absorber's front face with
+/// direction (θ, φ) from the z axis.
+struct BeamConfig {
   std::string particle = "pi-";  ///< "pi-", "pi+", "e-", "mu-", "mu+" or "proton"
   double energy_gev = 10.0;      ///< beam energy (total energy), GeV
-  uint64_t seed = 1;             ///< run seed; event n is seeded from (seed, n)
-  int64_t run = 1;               ///< run number written to the events and the metadata
-  // Beam: Gaussian spot at the absorber's front face, direction (θ, φ) from the z axis.
-  std::optional<double> beam_x_cm;  ///< spot centre x, cm; unset = detector centre
-  std::optional<double> beam_y_cm;  ///< spot centre y, cm; unset = detector centre
-  double beam_sigma_cm = 1.0;       ///< spot RMS in x and y, cm
-  double beam_theta_deg = 0.0;      ///< polar angle of the beam to z, degrees
-  double beam_phi_deg = 0.0;        ///< azimuth of the beam in the (x, y) plane, degrees
+  std::optional<double> x_cm;    ///< spot centre x, cm; unset = detector centre
+  std::optional<double> y_cm;    ///< spot centre y, cm; unset = detector centre
+  double sigma_cm = 1.0;         ///< spot RMS in x and y, cm
+  double theta_deg = 0.0;        ///< polar angle of the beam to z, degrees
+  double phi_deg = 0.0;          ///< azimuth of the beam in the (x, y) plane, degrees
   /// Layers of absorber (each one layer pitch deep, 2 cm of steel) in front of gap 0: the
   /// beam starts at z = −front_absorber_layers · pitch. 1 as in the Geant4 + SimDigital
   /// reference, whose gun sits one pitch before the first gap (docs/SIMULATION.md).
   int front_absorber_layers = 1;
-  // GRPC digitisation (SPEC §6).
-  double efficiency = 0.96;  ///< detection efficiency of a MIP, every layer
-  std::vector<std::pair<int, double>> layer_efficiency;  ///< (layer, efficiency) overrides
-  std::vector<std::pair<int, int>> dead_asics;           ///< (layer, ASIC) that fire nothing
-  double mip_multiplicity = 1.7;      ///< mean pads fired by a perpendicular MIP (paper §3.1)
-  double noise_hits_per_event = 1.0;  ///< mean random noise hits per event (paper §4)
-  double charge_mean_pc = 5.3;        ///< mean avalanche charge of one MIP, pC
-  double polya_shape = 2.3;           ///< Polya (gamma) shape of the avalanche charge
-  // Cascade.
-  std::string model = "baseline";  ///< named cascade parameter set (sim/cascade_model.h)
-  double multiplicity_scale = 1.0;  ///< multiplies the model's secondary-meson multiplicity
-  double pt_scale = 1.0;            ///< multiplies the model's mean transverse momentum
+};
+
+/// Tuning of the hadronic cascade and the EM showers.
+struct CascadeTuning {
+  std::string model = "baseline";       ///< named cascade parameter set (sim/cascade_model.h)
+  double multiplicity_scale = 1.0;      ///< multiplies the model's secondary-meson multiplicity
+  double pt_scale = 1.0;                ///< multiplies the model's mean transverse momentum
   double em_track_length_scale = 0.56;  ///< multiplies the EM showers' charged track length
+};
+
+/// Every setting of a simulated run, one struct per part as RecoConfig has one per stage.
+/// Defaults are the SDHCAL 2012 beam-test conditions.
+struct SimConfig {
+  BeamConfig beam;
+  sim::DigitizerConfig digitizer;  ///< GRPC digitisation (SPEC §6)
+  CascadeTuning cascade;
+  uint64_t seed = 1;  ///< run seed; event n is seeded from (seed, n)
+  int64_t run = 1;    ///< run number written to the events and the metadata
+
+  /// Throws std::invalid_argument naming the setting (field and flag of `sdhcal simulate`)
+  /// and its valid range: a known particle above its mass, |θ| < 90°, a known model,
+  /// positive scales, efficiencies in [0, 1], layers and ASICs inside `geometry`.
+  void Validate(const Geometry& geometry) const;
 };
 
 /// One simulated event with its truth.

@@ -8,38 +8,56 @@
 #include "calib/calibrator.h"
 #include "calib/constants.h"
 #include "calib/feature_table.h"
+#include "core/event.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
+#include "tools/steps.h"
 
-DEFINE_string(method, "standard", "Energy model: standard (9 parameters) or ht (10 parameters)");
-DEFINE_string(train, "even", "Training half by event number: even, odd or all (SPEC §5)");
-DEFINE_string(loss, "none", "Robust loss per event: none, huber or cauchy");
-DEFINE_double(loss_scale, 1.0,
+namespace {
+const sdhcal::calib::CalibConfig kCalib;  // the defaults of every flag below
+const sdhcal::calib::EventSelection& kSelection = kCalib.selection;
+const std::string kMethod = sdhcal::calib::ModelName(kCalib.model);
+const std::string kTrain = sdhcal::calib::SplitName(kCalib.train);
+const std::string kLoss = sdhcal::calib::LossName(kCalib.loss);
+const std::string kFiducial = sdhcal::calib::FiducialModeName(kSelection.fiducial);
+const std::string kCentreColumns = kSelection.centre_x_column + "," + kSelection.centre_y_column;
+const std::string kFiducialCm = sdhcal::FormatDouble(kSelection.fiducial_min_cm) + "," +
+                                sdhcal::FormatDouble(kSelection.fiducial_max_cm);
+}  // namespace
+
+DEFINE_string(method, kMethod.c_str(),
+              "Energy model: standard (9 parameters) or ht (10 parameters)");
+DEFINE_string(train, kTrain.c_str(), "Training half by event number: even, odd or all (SPEC §5)");
+DEFINE_string(loss, kLoss.c_str(), "Robust loss per event: none, huber or cauchy");
+DEFINE_double(loss_scale, kCalib.loss_scale,
               "Residual (E_beam-E)/sqrt(E_beam) in sqrt(GeV) where huber/cauchy start to "
               "down-weight");
 DEFINE_string(start, "",
               "Starting values: 'name=value,...' (others 0), or a constants JSON of the same "
               "model; default alpha0=beta0=gamma0(=c)=sum(E)/sum(N)");
-DEFINE_double(n_scale, 1e-3, "Scale of N in the quadratics, x = N * n_scale (SPEC §5: 1/1000)");
-DEFINE_int32(chunk_events, 4096, "Events per Ceres residual block");
-DEFINE_int32(linearity_degree, 0,
+DEFINE_double(n_scale, kCalib.n_scale,
+              "Scale of N in the quadratics, x = N * n_scale (SPEC §5: 1/1000)");
+DEFINE_int32(chunk_events, kCalib.chunk_events, "Events per Ceres residual block");
+DEFINE_int32(linearity_degree, kCalib.linearity_degree,
              "Degree of the linearity correction fitted to the training peaks after the model "
              "(docs/CALIBRATION.md); 0 = none, the paper's calibration as it stands");
 DEFINE_bool(full_report, false, "Print Ceres' FullReport instead of the BriefReport");
-DEFINE_string(select_particle, "", "Keep only this particle column value (empty: any)");
-DEFINE_int32(select_min_tracks, 1,
+DEFINE_string(select_particle, kSelection.particle.c_str(),
+              "Keep only this particle column value (empty: any)");
+DEFINE_int32(select_min_tracks, kSelection.min_tracks,
              "Minimum number of HT tracks (>= 1 rejects 99% of EM showers, paper §3.3)");
-DEFINE_bool(select_shower_start, true,
+DEFINE_bool(select_shower_start, kSelection.require_shower_start,
             "Require a shower start (events without one are muon-like)");
-DEFINE_int32(select_max_shower_start, -1,
+DEFINE_int32(select_max_shower_start, kSelection.max_shower_start,
              "Reject showers starting after this layer (0-based; -1 = off): containment");
-DEFINE_double(select_max_track_fraction, 0.6,
+DEFINE_double(select_max_track_fraction, kSelection.max_track_hit_fraction,
               "Reject muon-like events with N_HT/Nhit above this (1 = off)");
-DEFINE_string(select_fiducial, "auto",
+DEFINE_string(select_fiducial, kFiducial.c_str(),
               "Fiducial cut on the shower centre: off, auto (if the centre columns exist) or on");
-DEFINE_string(select_centre_columns, "cog_x_cm,cog_y_cm",
+DEFINE_string(select_centre_columns, kCentreColumns.c_str(),
               "Extra feature columns holding the shower centre x,y in cm");
-DEFINE_string(select_fiducial_cm, "10,90", "Fiducial square: min,max in cm for x and y");
+DEFINE_string(select_fiducial_cm, kFiducialCm.c_str(),
+              "Fiducial square: min,max in cm for x and y");
 
 namespace sdhcal::tools {
 namespace {
@@ -101,34 +119,30 @@ calib::EventSelection SelectionFromFlags() {
   if (box.size() != 2) throw std::invalid_argument("--select_fiducial_cm needs min,max");
   s.fiducial_min_cm = ParseNumber(box[0], "--select_fiducial_cm");
   s.fiducial_max_cm = ParseNumber(box[1], "--select_fiducial_cm");
-  if (!(s.fiducial_max_cm > s.fiducial_min_cm)) {
-    throw std::invalid_argument("--select_fiducial_cm: max must exceed min");
-  }
   return s;
 }
 
-int RunCalibrate() {
+CalibrateOptions CalibrateOptionsFromFlags() {
   RequireFlag("features", FLAGS_features);
   RequireFlag("output", FLAGS_output);
-  calib::CalibConfig config;
+  CalibrateOptions o;
+  o.features = SplitList(FLAGS_features);
+  o.output = FLAGS_output;
+  calib::CalibConfig& config = o.config;
   config.model = calib::ParseModelName(FLAGS_method);
   config.train = calib::ParseSplit(FLAGS_train);
   config.loss = calib::ParseLoss(FLAGS_loss);
   config.loss_scale = FLAGS_loss_scale;
-  if (!(config.loss_scale > 0)) throw std::invalid_argument("--loss_scale must be > 0");
   config.n_scale = FLAGS_n_scale;
   config.chunk_events = FLAGS_chunk_events;
   config.selection = SelectionFromFlags();
-  if (FLAGS_linearity_degree < 0 || FLAGS_linearity_degree > 6) {
-    throw std::invalid_argument("--linearity_degree must be 0..6");
-  }
   config.linearity_degree = FLAGS_linearity_degree;
   config.start = StartValues(config.model);
-  const calib::FeatureTable table = calib::ReadFeatureTable(SplitList(FLAGS_features));
-  const calib::CalibrationResult result = calib::Calibrate(table, config);
-  calib::WriteConstantsJson(FLAGS_output, result.constants);
-  const calib::CalibrationConstants& c = result.constants;
-  std::printf("%s\n", FLAGS_full_report ? result.full_report.c_str() : result.brief_report.c_str());
+  o.full_report = FLAGS_full_report;
+  return o;
+}
+
+void PrintConstants(const calib::CalibrationConstants& c) {
   std::printf("model %s: %lld events read, %lld selected, %lld in the %s training half; "
               "chi2/ndf = %.5g/%lld = %.4g GeV\n",
               calib::ModelName(c.model).c_str(), static_cast<long long>(c.events_read),
@@ -147,11 +161,21 @@ int RunCalibrate() {
     }
     std::printf(" before correction\n");
   }
-  std::printf("wrote %s\n", FLAGS_output.c_str());
-  return 0;
 }
 
 }  // namespace
+
+void Calibrate(const CalibrateOptions& options) {
+  options.config.Validate();
+  const calib::FeatureTable table = calib::ReadFeatureTable(options.features);
+  const calib::CalibrationResult result = calib::Calibrate(table, options.config);
+  calib::WriteConstantsJson(options.output, result.constants);
+  std::printf("%s\n", options.full_report ? result.full_report.c_str()
+                                          : result.brief_report.c_str());
+  PrintConstants(result.constants);
+  std::printf("wrote %s\n", options.output.c_str());
+}
+
 
 SDHCAL_REGISTER_COMMAND(Command{
     .name = "calibrate",
@@ -163,7 +187,7 @@ SDHCAL_REGISTER_COMMAND(Command{
               "chunk_events", "linearity_degree", "full_report", "select_particle", "select_min_tracks",
               "select_shower_start", "select_max_shower_start", "select_max_track_fraction", "select_fiducial",
               "select_centre_columns", "select_fiducial_cm"},
-    .run = RunCalibrate,
+    .run = [] { Calibrate(CalibrateOptionsFromFlags()); return 0; },
     .order = 50,
 });
 

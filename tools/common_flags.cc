@@ -1,22 +1,33 @@
 #include "tools/common_flags.h"
 
+#include <glog/logging.h>
+
 #include <cstdio>
 #include <stdexcept>
 
 #include "tools/command.h"
+#include "tools/steps.h"
 
-DEFINE_int32(layers, 48, "Number of active layers (SPEC §2)");
-DEFINE_double(layer_pitch_cm, 2.6131, "Distance between active layers, cm");
-DEFINE_int32(pads_x, 96, "Pads per layer along x");
-DEFINE_int32(pads_y, 96, "Pads per layer along y");
-DEFINE_double(pad_pitch_cm, 1.0408, "Pad pitch, cm");
-DEFINE_int32(asic_pads, 8, "Pads per ASIC side (an ASIC reads N x N pads)");
-DEFINE_double(absorber_cm, 2.0, "Steel absorber per layer, cm");
-DEFINE_double(lambda_i_cm, 16.77, "Nuclear interaction length of the absorber, cm");
-DEFINE_double(x0_cm, 1.757, "Radiation length of the absorber, cm");
-DEFINE_string(thresholds_pc, "0.114,5,15", "The three GRPC thresholds, pC");
-DEFINE_int32(threads, 0, "Worker threads (0 = all cores); outputs do not depend on it");
-DEFINE_string(lcio_collection, "SDHCAL_HIT", "CalorimeterHit collection read from .slcio files");
+namespace {
+const sdhcal::Geometry kGeometry;  // the defaults of the geometry flags
+const std::string kThresholds = sdhcal::FormatThresholds(kGeometry);
+const sdhcal::HitReaderOptions kReader;
+const sdhcal::tools::RecoOptions kReco;
+const sdhcal::tools::SimulateOptions kSimulate;
+}  // namespace
+
+DEFINE_int32(layers, kGeometry.n_layers, "Number of active layers (SPEC §2)");
+DEFINE_double(layer_pitch_cm, kGeometry.layer_pitch_cm, "Distance between active layers, cm");
+DEFINE_int32(pads_x, kGeometry.n_pads_x, "Pads per layer along x");
+DEFINE_int32(pads_y, kGeometry.n_pads_y, "Pads per layer along y");
+DEFINE_double(pad_pitch_cm, kGeometry.pad_pitch_cm, "Pad pitch, cm");
+DEFINE_int32(asic_pads, kGeometry.asic_pads, "Pads per ASIC side (an ASIC reads N x N pads)");
+DEFINE_double(absorber_cm, kGeometry.absorber_cm, "Steel absorber per layer, cm");
+DEFINE_double(lambda_i_cm, kGeometry.lambda_i_cm, "Nuclear interaction length of the absorber, cm");
+DEFINE_double(x0_cm, kGeometry.x0_cm, "Radiation length of the absorber, cm");
+DEFINE_string(thresholds_pc, kThresholds.c_str(), "The three GRPC thresholds, pC");
+DEFINE_int32(threads, kReco.threads, "Worker threads (0 = all cores); outputs do not depend on it");
+DEFINE_string(lcio_collection, kReader.lcio_collection.c_str(), "CalorimeterHit collection read from .slcio files");
 DEFINE_string(out_of_geometry, "error",
               "Hits on pads outside the geometry: error (refuse the file) or drop (skip them; "
               "the count is printed and recorded in the output's metadata)");
@@ -33,11 +44,11 @@ DEFINE_string(features, "",
               "and separation (comma-separated list)");
 DEFINE_string(truth, "",
               "Truth-segment CSV (SPEC §7): optional output of simulate, input of evaluate");
-DEFINE_int32(batch_events, 2048,
+DEFINE_int32(batch_events, kReco.batch_events,
               "Events held in memory and reconstructed per batch");
-DEFINE_int64(events, 1000,
+DEFINE_int64(events, kSimulate.events,
               "Number of events to simulate (demo: per pion energy, default 4000)");
-DEFINE_uint64(seed, 1,
+DEFINE_uint64(seed, kSimulate.sim.seed,
               "Run seed; event n is seeded from (seed, n)");
 DEFINE_string(dead_asics, "",
               "Dead ASICs K:A,... (layer, ASIC = (j/8)*12 + i/8, 0-based): simulated by simulate, "
@@ -70,9 +81,9 @@ HitReaderOptions HitReaderOptionsFromFlags() {
 
 void ReportOutOfGeometry(const char* command, const HitReader& reader) {
   if (reader.dropped_out_of_geometry() == 0 && FLAGS_out_of_geometry != "drop") return;
-  std::fprintf(stderr, "sdhcal %s: %s: %llu hits outside the geometry dropped (--out_of_geometry=drop)\n",
-               command, reader.path().c_str(),
-               static_cast<unsigned long long>(reader.dropped_out_of_geometry()));
+  LOG(WARNING) << "sdhcal " << command << ": " << reader.path() << ": "
+               << reader.dropped_out_of_geometry()
+               << " hits outside the geometry dropped (--out_of_geometry=drop)";
 }
 
 void RequireFlag(const char* name, const std::string& value) {
@@ -90,14 +101,6 @@ Geometry GeometryFromFlags() {
   g.absorber_cm = FLAGS_absorber_cm;
   g.lambda_i_cm = FLAGS_lambda_i_cm;
   g.x0_cm = FLAGS_x0_cm;
-  if (g.n_layers < 1 || g.n_layers > 255 || g.n_pads_x < 1 || g.n_pads_x > 255 ||
-      g.n_pads_y < 1 || g.n_pads_y > 255) {
-    throw std::invalid_argument("--layers, --pads_x and --pads_y must be in 1 … 255");
-  }
-  if (g.asic_pads < 1 || !(g.layer_pitch_cm > 0) || !(g.pad_pitch_cm > 0) ||
-      !(g.absorber_cm > 0) || !(g.lambda_i_cm > 0) || !(g.x0_cm > 0)) {
-    throw std::invalid_argument("geometry sizes and lengths must be positive");
-  }
   const auto items = SplitList(FLAGS_thresholds_pc);
   if (items.size() != 3) throw std::invalid_argument("--thresholds_pc needs three values");
   for (int t = 0; t < 3; ++t) {
@@ -107,9 +110,7 @@ Geometry GeometryFromFlags() {
       throw std::invalid_argument("--thresholds_pc: bad value '" + items[t] + "'");
     }
   }
-  if (!(g.thresholds_pc[0] < g.thresholds_pc[1] && g.thresholds_pc[1] < g.thresholds_pc[2])) {
-    throw std::invalid_argument("--thresholds_pc must increase");
-  }
+  g.Validate();
   return g;
 }
 

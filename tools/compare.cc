@@ -10,47 +10,58 @@
 #include "report/compare_report.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
+#include "tools/steps.h"
 
 DEFINE_string(samples, "",
               "Samples to compare, the first is the reference. compare: "
               "LABEL=FEATURES.csv:TRACKS.csv,... (a label may repeat, e.g. once per energy); "
               "compare-hits: NAME=HITS_FILE,... (.csv, .h5 or .slcio)");
-DEFINE_string(compare_particle, "",
+namespace {
+const sdhcal::report::CompareConfig kCompare;  // the defaults of the flags below
+}  // namespace
+
+DEFINE_string(compare_particle, kCompare.particle.c_str(),
               "Compare: only events of this particle column value (empty: all)");
-DEFINE_int32(compare_max_tracks, 40, "Compare: track-count histogram range 0 ... N (last bin: >= N)");
-DEFINE_double(compare_length_bin, 0.2, "Compare: track-length bin width, lambda_I");
-DEFINE_double(compare_length_max, 10.0, "Compare: track-length axis end, lambda_I");
-DEFINE_double(compare_angle_bin_deg, 5.0, "Compare: angle psi bin width, degrees");
+DEFINE_int32(compare_max_tracks, kCompare.max_tracks, "Compare: track-count histogram range 0 ... N (last bin: >= N)");
+DEFINE_double(compare_length_bin, kCompare.length_bin_lambda, "Compare: track-length bin width, lambda_I");
+DEFINE_double(compare_length_max, kCompare.length_max_lambda, "Compare: track-length axis end, lambda_I");
+DEFINE_double(compare_angle_bin_deg, kCompare.angle_bin_deg, "Compare: angle psi bin width, degrees");
 
 namespace sdhcal::tools {
 namespace {
 
-int RunCompare() {
+CompareOptions CompareOptionsFromFlags() {
   RequireFlag("samples", FLAGS_samples);
   RequireFlag("output_dir", FLAGS_output_dir);
-  report::CompareConfig config;
-  config.particle = FLAGS_compare_particle;
-  config.max_tracks = FLAGS_compare_max_tracks;
-  config.length_bin_lambda = FLAGS_compare_length_bin;
-  config.length_max_lambda = FLAGS_compare_length_max;
-  config.angle_bin_deg = FLAGS_compare_angle_bin_deg;
-  const std::vector<report::CompareInput> inputs = report::ParseCompareInputs(FLAGS_samples);
-  const report::CompareResult r = report::ReadCompareSamples(inputs, config);
-  if (r.energies.empty()) {
-    throw std::invalid_argument("compare: no events in the samples" +
-                                (config.particle.empty()
-                                     ? std::string()
-                                     : " with particle '" + config.particle + "'"));
-  }
-  report::WriteCompareReport(r, FLAGS_output_dir);
-  std::printf("sdhcal compare: %zu samples, %zu beam energies (reference: %s)\n%s"
-              "report: %s/index.html\n",
-              r.labels.size(), r.energies.size(), r.labels[0].c_str(),
-              report::FormatCompareTable(r).c_str(), FLAGS_output_dir.c_str());
-  return 0;
+  CompareOptions o;
+  o.samples = FLAGS_samples;
+  o.output_dir = FLAGS_output_dir;
+  o.config.particle = FLAGS_compare_particle;
+  o.config.max_tracks = FLAGS_compare_max_tracks;
+  o.config.length_bin_lambda = FLAGS_compare_length_bin;
+  o.config.length_max_lambda = FLAGS_compare_length_max;
+  o.config.angle_bin_deg = FLAGS_compare_angle_bin_deg;
+  return o;
 }
 
 }  // namespace
+
+void Compare(const CompareOptions& o) {
+  const std::vector<report::CompareInput> inputs = report::ParseCompareInputs(o.samples);
+  const report::CompareResult r = report::ReadCompareSamples(inputs, o.config);
+  if (r.energies.empty()) {
+    throw std::invalid_argument("compare: no events in the samples" +
+                                (o.config.particle.empty()
+                                     ? std::string()
+                                     : " with particle '" + o.config.particle + "'"));
+  }
+  report::WriteCompareReport(r, o.output_dir);
+  std::printf("sdhcal compare: %zu samples, %zu beam energies (reference: %s)\n%s"
+              "report: %s/index.html\n",
+              r.labels.size(), r.energies.size(), r.labels[0].c_str(),
+              report::FormatCompareTable(r).c_str(), o.output_dir.c_str());
+}
+
 
 SDHCAL_REGISTER_COMMAND(Command{
     .name = "compare",
@@ -60,7 +71,7 @@ SDHCAL_REGISTER_COMMAND(Command{
              "  [--compare_length_max=10] [--compare_angle_bin_deg=5]",
     .flags = {"samples", "output_dir", "compare_particle", "compare_max_tracks",
               "compare_length_bin", "compare_length_max", "compare_angle_bin_deg"},
-    .run = RunCompare,
+    .run = [] { Compare(CompareOptionsFromFlags()); return 0; },
     .order = 70,
 });
 

@@ -48,15 +48,12 @@ int RunConvert() {
   }
   writer->Close();
   ReportOutOfGeometry("convert", *reader);
-  std::fprintf(stderr, "sdhcal convert: %llu events, %llu hits: %s -> %s\n",
-               static_cast<unsigned long long>(events), static_cast<unsigned long long>(hits),
-               FLAGS_input.c_str(), FLAGS_output.c_str());
+  LOG(INFO) << "sdhcal convert: " << events << " events, " << hits << " hits: " << FLAGS_input
+            << " -> " << FLAGS_output;
   if (csv_output && empty > 0) {
-    std::fprintf(stderr,
-                 "sdhcal convert: note: %llu of the %llu events have no hits; a CSV has one row "
-                 "per hit, so they are not in %s (use .h5 to keep them)\n",
-                 static_cast<unsigned long long>(empty), static_cast<unsigned long long>(events),
-                 FLAGS_output.c_str());
+    LOG(WARNING) << "sdhcal convert: note: " << empty << " of the " << events
+                 << " events have no hits; a CSV has one row per hit, so they are not in "
+                 << FLAGS_output << " (use .h5 to keep them)";
   }
   return 0;
 }

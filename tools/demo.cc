@@ -1,12 +1,11 @@
-// `sdhcal demo`: the whole chain on simulated runs. It runs the same sub-commands a user
-// would, prints each command line so the chain can be repeated by hand, and writes an index
-// page linking the energy report, the efficiency maps and the other outputs.
+// `sdhcal demo`: the whole chain on simulated runs. It calls each sub-command's typed entry
+// point (tools/steps.h), prints the equivalent command line first so that the chain can be
+// repeated by hand, and writes an index page linking the energy report, the efficiency maps
+// and the other outputs.
 #include <gflags/gflags.h>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -14,60 +13,24 @@
 
 #include "core/event.h"
 #include "io/atomic_file.h"
+#include "sim/config_text.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
+#include "tools/progress.h"
+#include "tools/steps.h"
 
 namespace sdhcal::tools {
 namespace {
 
 using FlagList = std::vector<std::pair<std::string, std::string>>;
 
-// Runs sub-command `name` with `flags` set on top of the current flags (restored after).
-void RunStep(const std::string& name, const FlagList& flags) {
-  const Command* command = FindCommand(name);
-  if (!command) throw std::logic_error("demo: no sub-command '" + name + "'");
-  std::string line = "sdhcal " + name;
+// Prints the command line equivalent to the step about to run.
+void Announce(const std::string& command, const FlagList& flags) {
+  std::string line = "sdhcal " + command;
   for (const auto& [flag, value] : flags) line += " --" + flag + "=" + value;
   std::printf("\n$ %s\n", line.c_str());
   std::fflush(stdout);
-  gflags::FlagSaver saver;
-  for (const auto& [flag, value] : flags) {
-    if (gflags::SetCommandLineOption(flag.c_str(), value.c_str()).empty()) {
-      throw std::logic_error("demo: cannot set --" + flag + "=" + value);
-    }
-  }
-  const int rc = command->run();
-  std::fflush(stdout);
-  if (rc != 0) throw std::runtime_error("demo: step failed: " + line);
 }
-
-// The headline table from the report's summary.csv: linearity and resolution per energy.
-void PrintHeadline(const std::string& summary_csv) {
-  std::ifstream in(summary_csv);
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> names = SplitList(line);
-  auto column = [&](const char* name) {
-    for (size_t c = 0; c < names.size(); ++c) {
-      if (names[c] == name) return c;
-    }
-    throw std::runtime_error(summary_csv + ": no column " + name);
-  };
-  const size_t e = column("energy_gev"), ls = column("linearity_std"), lh = column("linearity_ht"),
-               rs = column("rres_std"), rse = column("rres_std_err"), rh = column("rres_ht"),
-               rhe = column("rres_ht_err"), dr = column("delta_rres"), dre = column("delta_rres_err");
-  std::printf("\nHeadline (evaluation half):\n  E_beam  linearity std / HT      R/E std [%%]      "
-              "R/E HT [%%]     Δ(R/E)/(R/E) [%%]\n");
-  while (std::getline(in, line)) {
-    const std::vector<std::string> v = SplitList(line);
-    auto num = [&](size_t c) { return 100 * std::stod(v.at(c)); };
-    std::printf("  %4s GeV  %+6.2f %% / %+6.2f %%   %5.2f +- %4.2f   %5.2f +- %4.2f   %+6.2f +- %5.2f\n",
-                v.at(e).c_str(), num(ls), num(lh), num(rs), num(rse), num(rh), num(rhe), num(dr),
-                num(dre));
-  }
-}
-
-bool Has(const std::string& name) { return FindCommand(name) != nullptr; }
 
 std::string Join(const std::vector<std::string>& items, const std::string& sep = ",") {
   std::string out;
@@ -75,156 +38,262 @@ std::string Join(const std::vector<std::string>& items, const std::string& sep =
   return out;
 }
 
-int RunDemo() {
-  namespace fs = std::filesystem;
-  const std::string dir = FLAGS_output_dir.empty() ? "demo-output" : FLAGS_output_dir;
-  const bool events_given = !gflags::GetCommandLineFlagInfoOrDie("events").is_default;
-  const int64_t events = events_given ? FLAGS_events : 4000;
-  if (events < 10) throw std::invalid_argument("--events must be at least 10");
-  const int64_t small = std::max<int64_t>(10, events / 4);  // side samples
-  const std::string threads = std::to_string(FLAGS_threads);
-  const uint64_t seed = FLAGS_seed;
-  for (const char* sub : {"runs", "features", "tracks", "constants"}) {
-    fs::create_directories(fs::path(dir) / sub);
+// The headline table from the report's result: linearity and resolution per energy.
+void PrintHeadline(const report::EnergyReport& r) {
+  std::printf("\nHeadline (evaluation half):\n  E_beam  linearity std / HT      R/E std [%%]      "
+              "R/E HT [%%]     Δ(R/E)/(R/E) [%%]\n");
+  for (const report::EnergyPoint& p : r.points) {
+    std::printf("  %4s GeV  %+6.2f %% / %+6.2f %%   %5.2f +- %4.2f   %5.2f +- %4.2f   %+6.2f +- %5.2f\n",
+                FormatDouble(p.energy_gev).c_str(), 100 * p.linearity_std, 100 * p.linearity_ht,
+                100 * p.standard.relative, 100 * p.standard.relative_error, 100 * p.ht.relative,
+                100 * p.ht.relative_error, 100 * p.delta_rres, 100 * p.delta_rres_err);
   }
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto at = [&](const std::string& rel) { return (fs::path(dir) / rel).string(); };
+}
 
-  // One simulated run plus its reconstruction; returns the run's name.
-  int run_number = 100;
-  std::vector<std::string> pion_features, all_features;
-  auto simulate_and_reconstruct = [&](const std::string& particle, int energy,
-                                      const std::string& tag, int64_t n, FlagList extra) {
-    const std::string name = particle + "_" + std::to_string(energy) + "gev" + tag;
-    FlagList flags = {{"particle", particle},
-                      {"energy", std::to_string(energy)},
-                      {"events", std::to_string(n)},
-                      {"seed", std::to_string(seed + run_number)},
-                      {"run", std::to_string(run_number)},
-                      {"output", at("runs/" + name + ".h5")},
-                      {"threads", threads}};
-    flags.insert(flags.end(), extra.begin(), extra.end());
-    ++run_number;
-    RunStep("simulate", flags);
-    RunStep("reco", {{"input", at("runs/" + name + ".h5")},
-                     {"features", at("features/" + name + ".csv")},
-                     {"tracks", at("tracks/" + name + ".csv")},
-                     {"threads", threads}});
-    all_features.push_back(at("features/" + name + ".csv"));
-    return name;
-  };
+// The demo's plan: where it writes, how many events, which seed and threads.
+class Demo {
+ public:
+  Demo(std::string dir, int64_t events, uint64_t seed, int threads)
+      : dir_(std::move(dir)),
+        events_(events),
+        small_(std::max<int64_t>(10, events / 4)),
+        seed_(seed),
+        threads_(threads) {}
 
+  int Run();
+
+ private:
+  std::string At(const std::string& rel) const {
+    return (std::filesystem::path(dir_) / rel).string();
+  }
+  std::string SimulateAndReconstruct(const std::string& particle, int energy,
+                                     const std::string& tag, int64_t n, bool faulty,
+                                     const std::string& model);
+  void SimulateRuns();
+  void EfficiencyMaps();
+  report::EnergyReport CalibrateAndReport();
+  void SeparationAndComparison();
+  void WriteIndex() const;
+
+  const std::string dir_;
+  const int64_t events_, small_;  // per pion energy; side samples
+  const uint64_t seed_;
+  const int threads_;
+  int run_number_ = 100;
+  std::vector<std::string> pion_features_, separation_features_;
+  std::string mu_eff_, pi_eff_;
+};
+
+// Layers simulated at 0.80, 0.90 and 0.70 and one dead ASIC (the efficiency-map runs).
+const char kFaultyLayers[] = "10:0.80,20:0.90,30:0.70";
+const char kFaultyAsics[] = "15:78";
+
+// One simulated run plus its reconstruction; returns the run's name.
+std::string Demo::SimulateAndReconstruct(const std::string& particle, int energy,
+                                         const std::string& tag, int64_t n, bool faulty,
+                                         const std::string& model) {
+  const std::string name = particle + "_" + std::to_string(energy) + "gev" + tag;
+  SimulateOptions sim;
+  sim.sim.beam.particle = particle;
+  sim.sim.beam.energy_gev = energy;
+  sim.events = n;
+  sim.sim.seed = seed_ + run_number_;
+  sim.sim.run = run_number_;
+  sim.output = At("runs/" + name + ".h5");
+  sim.threads = threads_;
+  FlagList flags = {{"particle", particle},
+                    {"energy", std::to_string(energy)},
+                    {"events", std::to_string(n)},
+                    {"seed", std::to_string(sim.sim.seed)},
+                    {"run", std::to_string(run_number_)},
+                    {"output", sim.output},
+                    {"threads", std::to_string(threads_)}};
+  if (faulty) {
+    sim.sim.digitizer.layer_efficiency = ParseLayerEfficiencies(kFaultyLayers);
+    sim.sim.digitizer.dead_asics = ParseDeadAsics(kFaultyAsics);
+    flags.push_back({"layer_efficiency", kFaultyLayers});
+    flags.push_back({"dead_asics", kFaultyAsics});
+  }
+  if (!model.empty()) {
+    sim.sim.cascade.model = model;
+    flags.push_back({"model", model});
+  }
+  ++run_number_;
+  Announce("simulate", flags);
+  Simulate(sim);
+
+  RecoOptions reco;
+  reco.inputs = {sim.output};
+  reco.features = At("features/" + name + ".csv");
+  reco.tracks = At("tracks/" + name + ".csv");
+  reco.threads = threads_;
+  Announce("reco", {{"input", sim.output},
+                    {"features", reco.features},
+                    {"tracks", reco.tracks},
+                    {"threads", std::to_string(threads_)}});
+  Reco(reco);
+  return name;
+}
+
+void Demo::SimulateRuns() {
   // 1. Pion runs at 10 … 80 GeV: the calibration sample (paper §3.2).
   for (int e = 10; e <= 80; e += 10) {
-    simulate_and_reconstruct("pi-", e, "", events, {});
-    pion_features.push_back(all_features.back());
+    pion_features_.push_back(At("features/" + SimulateAndReconstruct("pi-", e, "", events_,
+                                                                     false, "") + ".csv"));
   }
   // 2. Electrons and muons: e/π separation (paper §3.3) and the muon cross-check.
-  std::vector<std::string> separation_features;
   for (int e : {10, 30, 50}) {
-    simulate_and_reconstruct("e-", e, "", small, {});
-    separation_features.push_back(all_features.back());
-    separation_features.push_back(at("features/pi-_" + std::to_string(e) + "gev.csv"));
+    separation_features_.push_back(
+        At("features/" + SimulateAndReconstruct("e-", e, "", small_, false, "") + ".csv"));
+    separation_features_.push_back(At("features/pi-_" + std::to_string(e) + "gev.csv"));
   }
-  // 3. Efficiency maps: layers simulated at 0.80, 0.90 and 0.70 and one dead ASIC, seen
-  //    with beam muons and with the tracks inside 40 GeV pion showers (paper §3.1).
-  const FlagList faulty = {{"layer_efficiency", "10:0.80,20:0.90,30:0.70"},
-                           {"dead_asics", "15:78"}};
-  const std::string mu_eff = simulate_and_reconstruct("mu-", 40, "_faulty", small, faulty);
-  const std::string pi_eff = simulate_and_reconstruct("pi-", 40, "_faulty", events, faulty);
-  RunStep("effmap", {{"input", at("runs/" + mu_eff + ".h5")},
-                     {"output_dir", at("effmap_muons")},
-                     {"dead_asics", "15:78"},
-                     {"threads", threads}});
-  RunStep("effmap", {{"input", at("runs/" + pi_eff + ".h5")},
-                     {"output_dir", at("effmap_pions")},
-                     {"dead_asics", "15:78"},
-                     {"threads", threads}});
-  // 4. A second cascade model, compared with the baseline as the paper compares Geant4
-  //    physics lists (paper §4).
-  if (Has("compare")) {
-    for (int e : {10, 30, 50, 80}) {
-      simulate_and_reconstruct("pi-", e, "_high_multiplicity", small,
-                               {{"model", "high_multiplicity"}});
-    }
+  // 3. Efficiency runs, seen with beam muons and with the tracks inside 40 GeV pion
+  //    showers (paper §3.1).
+  mu_eff_ = SimulateAndReconstruct("mu-", 40, "_faulty", small_, true, "");
+  pi_eff_ = SimulateAndReconstruct("pi-", 40, "_faulty", events_, true, "");
+}
+
+void Demo::EfficiencyMaps() {
+  for (const auto& [run, out] : {std::pair{mu_eff_, "effmap_muons"}, {pi_eff_, "effmap_pions"}}) {
+    EffmapOptions eff;
+    eff.inputs = {At("runs/" + run + ".h5")};
+    eff.output_dir = At(out);
+    eff.efficiency.dead_asics = ParseDeadAsics(kFaultyAsics);
+    eff.threads = threads_;
+    Announce("effmap", {{"input", eff.inputs[0]},
+                        {"output_dir", eff.output_dir},
+                        {"dead_asics", kFaultyAsics},
+                        {"threads", std::to_string(threads_)}});
+    Effmap(eff);
   }
-  // 5. Calibration of both energy models on the even events, report on the odd ones. The
-  //    Cauchy loss fits the core of the E_reco distributions, which is what the two-step
-  //    Gaussian reads; the plain χ² of SPEC §5 (--loss=none) centres their means instead.
-  //    Either way the fit is a regression of E_beam on the hit counts and bends the ends of
-  //    the energy range by ±3 %; the cubic linearity correction fitted to the training peaks
-  //    undoes that. report_uncorrected/ shows the models without it (docs/CALIBRATION.md).
+}
+
+// 5. Calibration of both energy models on the even events, report on the odd ones. The
+//    Cauchy loss fits the core of the E_reco distributions, which is what the two-step
+//    Gaussian reads; the plain χ² of SPEC §5 (--loss=none) centres their means instead.
+//    Either way the fit is a regression of E_beam on the hit counts and bends the ends of
+//    the energy range by ±3 %; the cubic linearity correction fitted to the training peaks
+//    undoes that. report_uncorrected/ shows the models without it (docs/CALIBRATION.md).
+report::EnergyReport Demo::CalibrateAndReport() {
   for (const char* method : {"standard", "ht"}) {
-    RunStep("calibrate", {{"features", Join(pion_features)},
-                          {"method", method},
-                          {"loss", "cauchy"},
-                          {"linearity_degree", "3"},
-                          {"output", at(std::string("constants/") + method + ".json")}});
+    CalibrateOptions cal;
+    cal.features = pion_features_;
+    cal.config.model = calib::ParseModelName(method);
+    cal.config.loss = calib::LossKind::kCauchy;
+    cal.config.linearity_degree = 3;
+    cal.output = At(std::string("constants/") + method + ".json");
+    Announce("calibrate", {{"features", Join(pion_features_)},
+                           {"method", method},
+                           {"loss", "cauchy"},
+                           {"linearity_degree", "3"},
+                           {"output", cal.output}});
+    Calibrate(cal);
   }
+  report::EnergyReport corrected_report;
   for (const bool corrected : {false, true}) {
-    RunStep("report", {{"features", Join(pion_features)},
-                       {"standard", at("constants/standard.json")},
-                       {"ht", at("constants/ht.json")},
-                       {"linearity_correction", corrected ? "true" : "false"},
-                       {"output_dir", at(corrected ? "report" : "report_uncorrected")},
-                       {"threads", threads}});
+    ReportOptions rep;
+    rep.features = pion_features_;
+    rep.standard = At("constants/standard.json");
+    rep.ht = At("constants/ht.json");
+    rep.linearity_correction = corrected;
+    rep.output_dir = At(corrected ? "report" : "report_uncorrected");
+    rep.config.threads = threads_;
+    Announce("report", {{"features", Join(pion_features_)},
+                        {"standard", rep.standard},
+                        {"ht", rep.ht},
+                        {"linearity_correction", corrected ? "true" : "false"},
+                        {"output_dir", rep.output_dir},
+                        {"threads", std::to_string(threads_)}});
+    report::EnergyReport r = Report(rep);
+    if (corrected) corrected_report = std::move(r);
   }
-  if (Has("separation")) {
-    RunStep("separation",
-            {{"features", Join(separation_features)}, {"output_dir", at("separation")}});
-  }
-  if (Has("compare")) {
-    // One LABEL=FEATURES:TRACKS item per model and energy.
-    std::vector<std::string> samples;
-    for (const std::string tag : {"", "_high_multiplicity"}) {
-      for (int e : {10, 30, 50, 80}) {
-        const std::string n = "pi-_" + std::to_string(e) + "gev" + tag;
-        samples.push_back((tag.empty() ? "baseline" : "high_multiplicity") + std::string("=") +
-                          at("features/" + n + ".csv") + ":" + at("tracks/" + n + ".csv"));
-      }
+  return corrected_report;
+}
+
+void Demo::SeparationAndComparison() {
+  SeparationOptions sep;
+  sep.features = separation_features_;
+  sep.output_dir = At("separation");
+  Announce("separation", {{"features", Join(sep.features)}, {"output_dir", sep.output_dir}});
+  Separation(sep);
+
+  // One LABEL=FEATURES:TRACKS item per model and energy.
+  std::vector<std::string> samples;
+  for (const std::string tag : {"", "_high_multiplicity"}) {
+    for (int e : {10, 30, 50, 80}) {
+      const std::string n = "pi-_" + std::to_string(e) + "gev" + tag;
+      samples.push_back((tag.empty() ? "baseline" : "high_multiplicity") + std::string("=") +
+                        At("features/" + n + ".csv") + ":" + At("tracks/" + n + ".csv"));
     }
-    RunStep("compare", {{"samples", Join(samples)}, {"output_dir", at("compare")}});
   }
+  CompareOptions cmp;
+  cmp.samples = Join(samples);
+  cmp.output_dir = At("compare");
+  Announce("compare", {{"samples", cmp.samples}, {"output_dir", cmp.output_dir}});
+  Compare(cmp);
 
-  if (Has("display")) {
-    RunStep("display", {{"input", at("runs/pi-_30gev.h5")}, {"output", at("event_display.svg")}});
-  }
+  DisplayOptions display;
+  display.input = At("runs/pi-_30gev.h5");
+  display.output = At("event_display.svg");
+  Announce("display", {{"input", display.input}, {"output", display.output}});
+  Display(display);
+}
 
-  // The front page.
-  std::string html =
+// The front page.
+void Demo::WriteIndex() const {
+  const std::string html =
       "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>sdhcal demo</title>"
       "<style>body{font-family:sans-serif;margin:2em;max-width:900px}li{margin:.4em 0}"
       "</style></head><body>\n<h1>sdhcal demo</h1>\n<p>Simulated SDHCAL runs (" +
-      std::to_string(events) +
+      std::to_string(events_) +
       " events per pion energy), reconstructed with the Hough transform and calibrated with "
       "Ceres.</p>\n<ul>\n<li><a href=\"report/index.html\">Energy calibration: linearity and "
       "resolution of the standard and HT-weighted estimates</a> (<a "
       "href=\"report_uncorrected/index.html\">without the linearity correction</a>)</li>\n<li><a "
       "href=\"effmap_muons/index.html\">Layer efficiency and multiplicity from beam muons</a>"
       "</li>\n<li><a href=\"effmap_pions/index.html\">… from the tracks inside 40 GeV pion "
-      "showers</a></li>\n";
-  if (Has("separation")) {
-    html += "<li><a href=\"separation/index.html\">Electron/pion separation with HT tracks</a>"
-            "</li>\n";
+      "showers</a></li>\n"
+      "<li><a href=\"separation/index.html\">Electron/pion separation with HT tracks</a>"
+      "</li>\n"
+      "<li><a href=\"compare/index.html\">Track observables: baseline vs "
+      "high-multiplicity cascade model</a></li>\n"
+      "<li><a href=\"event_display.svg\">Event display of a 30 GeV pion shower with its "
+      "HT tracks</a></li>\n"
+      "</ul>\n<p>Inputs and intermediate files: runs/ (hits), features/, tracks/, "
+      "constants/.</p>\n</body></html>\n";
+  WriteFileAtomically(At("index.html"), html);
+}
+
+int Demo::Run() {
+  for (const char* sub : {"runs", "features", "tracks", "constants"}) {
+    std::filesystem::create_directories(std::filesystem::path(dir_) / sub);
   }
-  if (Has("compare")) {
-    html += "<li><a href=\"compare/index.html\">Track observables: baseline vs "
-            "high-multiplicity cascade model</a></li>\n";
+  Progress clock("sdhcal demo");
+  SimulateRuns();
+  EfficiencyMaps();
+  // 4. A second cascade model, compared with the baseline as the paper compares Geant4
+  //    physics lists (paper §4).
+  for (int e : {10, 30, 50, 80}) {
+    SimulateAndReconstruct("pi-", e, "_high_multiplicity", small_, false, "high_multiplicity");
   }
-  if (Has("display")) {
-    html += "<li><a href=\"event_display.svg\">Event display of a 30 GeV pion shower with its "
-            "HT tracks</a></li>\n";
-  }
-  html += "</ul>\n<p>Inputs and intermediate files: runs/ (hits), features/, tracks/, "
-          "constants/.</p>\n</body></html>\n";
-  WriteFileAtomically(at("index.html"), html);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  PrintHeadline(at("report/summary.csv"));
+  const report::EnergyReport headline = CalibrateAndReport();
+  SeparationAndComparison();
+  WriteIndex();
+  const double seconds = clock.Seconds();
+  PrintHeadline(headline);
   std::printf("\nsdhcal demo: done in %.0f s. Open %s/index.html (energy report: "
               "%s/report/index.html)\n",
-              seconds, dir.c_str(), dir.c_str());
+              seconds, dir_.c_str(), dir_.c_str());
   return 0;
+}
+
+int RunDemo() {
+  const bool events_given = !gflags::GetCommandLineFlagInfoOrDie("events").is_default;
+  const int64_t events = events_given ? FLAGS_events : 4000;
+  if (events < 10) throw std::invalid_argument("--events must be at least 10");
+  Demo demo(FLAGS_output_dir.empty() ? "demo-output" : FLAGS_output_dir, events, FLAGS_seed,
+            FLAGS_threads);
+  return demo.Run();
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include "tools/command.h"
 #include "tools/common_flags.h"
 #include "tools/reco_flags.h"
+#include "tools/steps.h"
 
 extern char** environ;
 
@@ -77,29 +78,64 @@ void Rasterise(const std::string& svg_path, const std::string& png_path) {
   }
 }
 
-int RunDisplay() {
+DisplayOptions DisplayOptionsFromFlags() {
   RequireFlag("input", FLAGS_input);
   RequireFlag("output", FLAGS_output);
-  if (SplitList(FLAGS_input).size() != 1) {
-    throw std::invalid_argument("--input takes one hit file, got '" + FLAGS_input + "'");
+  DisplayOptions o;
+  o.input = FLAGS_input;
+  o.output = FLAGS_output;
+  o.event = FLAGS_event;
+  o.format = FLAGS_format;
+  o.geometry = GeometryFromFlags();
+  o.reco = RecoConfigFromFlags();
+  o.reader = HitReaderOptionsFromFlags();
+  return o;
+}
+
+// Writes `svg` to `output`, as SVG or rasterised to PNG.
+void WriteDisplay(const std::string& svg, const std::string& output, const std::string& format) {
+  if (format == "svg") {
+    WriteFileAtomically(output, svg);
+    return;
   }
-  std::string format = FLAGS_format;
+  const std::string tmp_svg = output + ".tmp." + std::to_string(getpid()) + ".svg";
+  const std::string tmp_png = output + ".tmp." + std::to_string(getpid()) + ".png";
+  WriteFileAtomically(tmp_svg, svg);
+  try {
+    Rasterise(tmp_svg, tmp_png);
+  } catch (...) {
+    std::filesystem::remove(tmp_svg);
+    std::filesystem::remove(tmp_png);
+    throw;
+  }
+  std::filesystem::remove(tmp_svg);
+  std::filesystem::rename(tmp_png, output);
+}
+
+}  // namespace
+
+void Display(const DisplayOptions& o) {
+  if (SplitList(o.input).size() != 1) {
+    throw std::invalid_argument("--input takes one hit file, got '" + o.input + "'");
+  }
+  std::string format = o.format;
   if (format.empty()) {
-    format = std::filesystem::path(FLAGS_output).extension() == ".png" ? "png" : "svg";
+    format = std::filesystem::path(o.output).extension() == ".png" ? "png" : "svg";
   }
   if (format != "svg" && format != "png") {
     throw std::invalid_argument("--format must be svg or png, got '" + format + "'");
   }
-  const Geometry geometry = GeometryFromFlags();
-  const RecoConfig reco_config = RecoConfigFromFlags();
-  ValidateRecoConfig(reco_config, geometry);
-  const HitReaderOptions options = HitReaderOptionsFromFlags();
-  const std::unique_ptr<HitReader> reader = OpenHitReader(FLAGS_input, geometry, options);
+  const Geometry& geometry = o.geometry;
+  const RecoConfig& reco_config = o.reco;
+  geometry.Validate();
+  reco_config.Validate(geometry);
+  const HitReaderOptions& options = o.reader;
+  const std::unique_ptr<HitReader> reader = OpenHitReader(o.input, geometry, options);
   Event event;
   uint64_t first = 0, last = 0, seen = 0;
-  if (!FindEvent(*reader, FLAGS_event, &event, &first, &last, &seen)) {
+  if (!FindEvent(*reader, o.event, &event, &first, &last, &seen)) {
     throw std::invalid_argument(
-        FLAGS_input + ": no event " + std::to_string(FLAGS_event) +
+        o.input + ": no event " + std::to_string(o.event) +
         (seen ? " (the file holds " + std::to_string(seen) + " events numbered " +
                     std::to_string(first) + " ... " + std::to_string(last) + ")"
               : " (the file holds no events)"));
@@ -111,31 +147,13 @@ int RunDisplay() {
   config.title = Title(reader->metadata(), event, reco);
   const std::string svg = report::EventDisplaySvg(event, geometry, reco, &scratch.first,
                                                   scratch.zx_binning.get(), scratch.peaks, config);
-  if (format == "svg") {
-    WriteFileAtomically(FLAGS_output, svg);
-  } else {
-    const std::string tmp_svg = FLAGS_output + ".tmp." + std::to_string(getpid()) + ".svg";
-    const std::string tmp_png = FLAGS_output + ".tmp." + std::to_string(getpid()) + ".png";
-    WriteFileAtomically(tmp_svg, svg);
-    try {
-      Rasterise(tmp_svg, tmp_png);
-    } catch (...) {
-      std::filesystem::remove(tmp_svg);
-      std::filesystem::remove(tmp_png);
-      throw;
-    }
-    std::filesystem::remove(tmp_svg);
-    std::filesystem::rename(tmp_png, FLAGS_output);
-  }
+  WriteDisplay(svg, o.output, format);
   std::printf("sdhcal display: run %lld event %llu: %zu hits, %zu clusters, %zu MIP candidates, "
               "%zu HT tracks -> %s\n",
               static_cast<long long>(event.run), static_cast<unsigned long long>(event.event),
               event.hits.size(), static_cast<size_t>(reco.clusters.size()),
-              reco.candidates.size(), reco.tracks.size(), FLAGS_output.c_str());
-  return 0;
+              reco.candidates.size(), reco.tracks.size(), o.output.c_str());
 }
-
-}  // namespace
 
 SDHCAL_REGISTER_COMMAND(Command{
     .name = "display",
@@ -143,7 +161,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .usage = "sdhcal display --input=F --event=N --output=EVENT.svg [--format=svg|png]",
     .flags = Flags({{"input", "output", "event", "format"}, kHitReaderFlags, kGeometryFlags,
                     kRecoFlags}),
-    .run = RunDisplay,
+    .run = [] { Display(DisplayOptionsFromFlags()); return 0; },
     .order = 80,
 });
 

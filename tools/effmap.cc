@@ -3,7 +3,6 @@
 #include <gflags/gflags.h>
 
 #include <charconv>
-#include <chrono>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -16,36 +15,42 @@
 #include "report/efficiency_report.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
+#include "tools/progress.h"
 #include "tools/reco_flags.h"
+#include "tools/steps.h"
 
-DEFINE_double(eff_radius_cm, 2.0, "Efficiency: cluster search radius around the intercept, cm "
-                                  "(paper §3.1: 2)");
-DEFINE_double(eff_edge_margin_cm, 2.0,
+namespace {
+const sdhcal::EfficiencyConfig kEff;  // the defaults of the flags below
+}  // namespace
+
+DEFINE_double(eff_radius_cm, kEff.search_radius_cm,
+              "Efficiency: cluster search radius around the intercept, cm (paper §3.1: 2)");
+DEFINE_double(eff_edge_margin_cm, kEff.edge_margin_cm,
               "Efficiency: skip intercepts closer than this to the active-area edge, cm");
-DEFINE_double(eff_busy_radius_cm, 5.0,
+DEFINE_double(eff_busy_radius_cm, kEff.busy_radius_cm,
               "Efficiency: radius of the busy-region veto around the intercept, cm");
-DEFINE_int32(eff_busy_max_hits, 4,
+DEFINE_int32(eff_busy_max_hits, kEff.busy_max_hits,
              "Efficiency: a crossing with more foreign hits than this within the busy radius "
              "is not counted (-1: no veto)");
-DEFINE_int32(eff_min_layers_each_side, 5,
+DEFINE_int32(eff_min_layers_each_side, kEff.min_layers_each_side,
              "Efficiency: the track needs clusters in at least N layers on each side of the "
              "tested layer, or in all layers that exist there (1: plain interpolation)");
-DEFINE_double(eff_asic_margin_cm, 2.0,
+DEFINE_double(eff_asic_margin_cm, kEff.asic_margin_cm,
               "Efficiency: the ASIC map counts intercepts at least this far inside the ASIC, cm");
 DEFINE_string(dead_layers, "", "Layers excluded from the efficiency maps, K,... (0-based)");
 
 namespace sdhcal::tools {
 namespace {
 
-int RunEffmap() {
+EffmapOptions EffmapOptionsFromFlags() {
   RequireFlag("input", FLAGS_input);
   RequireFlag("output_dir", FLAGS_output_dir);
-  const std::vector<std::string> inputs = SplitList(FLAGS_input);
-  const Geometry geometry = GeometryFromFlags();
-  const RecoConfig reco_config = RecoConfigFromFlags();
-  ValidateRecoConfig(reco_config, geometry);
-
-  EfficiencyConfig config;
+  EffmapOptions o;
+  o.inputs = SplitList(FLAGS_input);
+  o.output_dir = FLAGS_output_dir;
+  o.geometry = GeometryFromFlags();
+  o.reco = RecoConfigFromFlags();
+  EfficiencyConfig& config = o.efficiency;
   config.search_radius_cm = FLAGS_eff_radius_cm;
   config.edge_margin_cm = FLAGS_eff_edge_margin_cm;
   config.busy_radius_cm = FLAGS_eff_busy_radius_cm;
@@ -56,47 +61,19 @@ int RunEffmap() {
   for (const std::string& k : SplitList(FLAGS_dead_layers)) {
     int layer = -1;
     const auto [end, ec] = std::from_chars(k.data(), k.data() + k.size(), layer);
-    if (ec != std::errc() || end != k.data() + k.size() || layer < 0 ||
-        layer >= geometry.n_layers) {
+    if (ec != std::errc() || end != k.data() + k.size()) {
       throw std::invalid_argument("--dead_layers: bad layer '" + k + "'");
     }
     config.dead_layers.push_back(layer);
   }
-  for (auto [k, a] : config.dead_asics) {
-    if (k < 0 || k >= geometry.n_layers || a < 0 || a >= geometry.AsicsPerLayer()) {
-      throw std::invalid_argument("--dead_asics: " + std::to_string(k) + ":" +
-                                  std::to_string(a) + " is outside the detector");
-    }
-  }
-  if (!(config.search_radius_cm > 0)) throw std::invalid_argument("--eff_radius_cm must be > 0");
+  o.reader = HitReaderOptionsFromFlags();
+  o.threads = FLAGS_threads;
+  o.batch_events = FLAGS_batch_events;
+  return o;
+}
 
-  EfficiencyMap map(geometry, config);
-  RecoPipelineOptions options;
-  options.threads = ResolveThreads(FLAGS_threads);
-  options.batch_events = static_cast<size_t>(std::max(1, FLAGS_batch_events));
-  options.reader = HitReaderOptionsFromFlags();
-  // Crossings are measured on the workers, per slot, and added in file order.
-  std::vector<std::vector<LayerCrossing>> slots(options.batch_events);
-  std::vector<std::vector<int>> ids(options.batch_events);
-  RecoPipelineCallbacks callbacks;
-  callbacks.analyse = [&](size_t slot, const Event&, const EventReco& reco) {
-    map.Measure(reco, &ids[slot], &slots[slot]);
-  };
-  callbacks.commit = [&](size_t slot, const Event&) { map.Add(slots[slot]); };
-  EfficiencyRunInfo info;
-  info.inputs = inputs;
-  info.out_of_geometry_drop = options.reader.out_of_geometry == OutOfGeometry::kDrop;
-  callbacks.on_file_done = [&](const HitReader& reader) {
-    info.out_of_geometry_dropped += reader.dropped_out_of_geometry();
-    ReportOutOfGeometry("effmap", reader);
-  };
-  const auto start = std::chrono::steady_clock::now();
-  const size_t events = RunRecoPipeline(inputs, geometry, reco_config, options, callbacks);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  info.events = events;
-  WriteEfficiencyReport(map, info, FLAGS_output_dir);
+void PrintSummary(const EfficiencyMap& map, size_t events, double seconds,
+                  const std::string& output_dir) {
   const EfficiencySummary s = Summarize(map);
   std::printf(
       "sdhcal effmap: %zu events, %lld high-quality tracks, %.1f s\n"
@@ -106,11 +83,48 @@ int RunEffmap() {
       events, static_cast<long long>(map.tracks_used()), seconds, s.mean_efficiency,
       s.rms_efficiency, s.mean_multiplicity, s.rms_multiplicity, s.layers,
       static_cast<long long>(map.vetoed_busy()), static_cast<long long>(map.vetoed_edge()),
-      static_cast<long long>(map.vetoed_dead()), FLAGS_output_dir.c_str());
-  return 0;
+      static_cast<long long>(map.vetoed_dead()), output_dir.c_str());
 }
 
 }  // namespace
+
+void Effmap(const EffmapOptions& o) {
+  o.geometry.Validate();
+  o.reco.Validate(o.geometry);
+  o.efficiency.Validate(o.geometry);
+  EfficiencyMap map(o.geometry, o.efficiency);
+  RecoPipelineOptions options;
+  options.threads = ResolveThreads(o.threads);
+  options.batch_events = static_cast<size_t>(std::max(1, o.batch_events));
+  options.reader = o.reader;
+  // Crossings are measured on the workers, per slot, and added in file order.
+  std::vector<std::vector<LayerCrossing>> slots(options.batch_events);
+  std::vector<std::vector<int>> ids(options.batch_events);
+  Progress progress("sdhcal effmap");
+  size_t committed = 0;
+  RecoPipelineCallbacks callbacks;
+  callbacks.analyse = [&](size_t slot, const Event&, const EventReco& reco) {
+    map.Measure(reco, &ids[slot], &slots[slot]);
+  };
+  callbacks.commit = [&](size_t slot, const Event&) {
+    map.Add(slots[slot]);
+    progress.Update(++committed);
+  };
+  EfficiencyRunInfo info;
+  info.inputs = o.inputs;
+  info.out_of_geometry_drop = options.reader.out_of_geometry == OutOfGeometry::kDrop;
+  callbacks.on_file_done = [&](const HitReader& reader) {
+    info.out_of_geometry_dropped += reader.dropped_out_of_geometry();
+    ReportOutOfGeometry("effmap", reader);
+  };
+  const size_t events = RunRecoPipeline(o.inputs, o.geometry, o.reco, options, callbacks);
+  progress.Finish();
+  const double seconds = progress.Seconds();
+  info.events = events;
+  WriteEfficiencyReport(map, info, o.output_dir);
+  PrintSummary(map, events, seconds, o.output_dir);
+}
+
 
 SDHCAL_REGISTER_COMMAND(Command{
     .name = "effmap",
@@ -121,7 +135,7 @@ SDHCAL_REGISTER_COMMAND(Command{
                      "eff_edge_margin_cm", "eff_busy_radius_cm", "eff_busy_max_hits", "eff_min_layers_each_side", "eff_asic_margin_cm", "threads",
                      "batch_events"},
                     kHitReaderFlags, kGeometryFlags, kRecoFlags}),
-    .run = RunEffmap,
+    .run = [] { Effmap(EffmapOptionsFromFlags()); return 0; },
     .order = 60,
 });
 

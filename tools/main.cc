@@ -203,7 +203,11 @@ int Main(int argc, char** argv) {
   char** p = args.data();
   gflags::SetUsageMessage("sdhcal " + name + " (run 'sdhcal help " + name + "')");
   gflags::ParseCommandLineFlags(&n, &p, true);
+  // Messages for the user (notes, warnings, skipped events, dropped hits) go through glog to
+  // stderr as plain lines: --minloglevel=1 hides the notes, =2 the warnings too, and
+  // --v=1 adds the detail of VLOG(1). Results go to files and stdout.
   FLAGS_logtostderr = true;
+  FLAGS_log_prefix = false;
   google::InitGoogleLogging(program.c_str());
   InstallCleanupSignalHandlers();
   try {

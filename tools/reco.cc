@@ -2,30 +2,30 @@
 // optionally, the tracks CSV (SPEC §3, §7). Parallel over events; output independent of
 // --threads.
 #include <gflags/gflags.h>
-#include <unistd.h>
+#include <glog/logging.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/features.h"
-#include "io/input_error.h"
-#include "io/features_csv.h"
-#include "io/tracks_csv.h"
-#include "reco/track_record.h"
 #include "core/parallel.h"
+#include "io/features_csv.h"
+#include "io/input_error.h"
+#include "io/tracks_csv.h"
 #include "reco/reco_pipeline.h"
+#include "reco/track_record.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
+#include "tools/progress.h"
 #include "tools/reco_flags.h"
+#include "tools/steps.h"
 
 DEFINE_string(tracks, "", "Optional tracks CSV (one row per track, SPEC §7)");
-DEFINE_int64(max_event_hits, 0,
+DEFINE_int64(max_event_hits, sdhcal::tools::RecoOptions{}.max_event_hits,
              "Skip (do not reconstruct) events with more hits than this; each skipped event is "
              "counted in the summary (0 = no cap)");
 
@@ -56,116 +56,122 @@ struct FileCount {
 
 constexpr uint64_t kSkipsListed = 10;  // skipped events listed one by one on stderr
 
-int RunReco() {
-  RequireFlag("input", FLAGS_input);
-  RequireFlag("features", FLAGS_features);
-  const std::vector<std::string> inputs = SplitList(FLAGS_input);
-  if (inputs.empty()) throw std::invalid_argument("--input lists no file");
-  if (FLAGS_batch_events < 1) throw std::invalid_argument("--batch_events must be >= 1");
-  if (FLAGS_max_event_hits < 0) throw std::invalid_argument("--max_event_hits must be >= 0");
-  for (const std::string& in : inputs) {
-    if (in == FLAGS_features || in == FLAGS_tracks) {
-      throw std::invalid_argument("input '" + in + "' is also an output");
+// One run of the pipeline: the writers, the per-slot results of a batch, the counts.
+class RecoRun {
+ public:
+  explicit RecoRun(const RecoOptions& options)
+      : options_(options),
+        features_(options.features),
+        slot_features_(options.batch_events),
+        slot_tracks_(options.batch_events),
+        progress_("sdhcal reco") {
+    if (!options.tracks.empty()) tracks_.emplace(options.tracks);
+  }
+
+  // Runs every input; returns the events read.
+  size_t Run(const RecoPipelineOptions& pipeline) {
+    const size_t total = RunRecoPipeline(options_.inputs, options_.geometry, options_.config,
+                                         pipeline, Callbacks());
+    CheckLastFile();
+    // Every event read is either reconstructed (one features row) or skipped with a reason.
+    if (n_events_ + n_skipped_ != total) {
+      throw std::logic_error("reco lost events: " + std::to_string(total) + " read, " +
+                             std::to_string(n_events_) + " reconstructed, " +
+                             std::to_string(n_skipped_) + " skipped");
+    }
+    features_.Close();
+    if (tracks_) tracks_->Close();
+    progress_.Finish();
+    return total;
+  }
+
+  void PrintSummary(size_t total, int threads) const;
+
+ private:
+  // A file without a single event is refused: it is almost always a truncated transfer.
+  void CheckLastFile() const {
+    if (!files_.empty() && files_.back().read == 0) {
+      throw InputError(files_.back().path + ": no events (header only, or a truncated file?)");
     }
   }
-  const Geometry geometry = GeometryFromFlags();
-  const RecoConfig config = RecoConfigFromFlags();
-  ValidateRecoConfig(config, geometry);
-  RecoPipelineOptions options;
-  options.threads = ResolveThreads(FLAGS_threads);
-  options.batch_events = static_cast<size_t>(FLAGS_batch_events);
-  options.reader = HitReaderOptionsFromFlags();
-  options.max_event_hits = static_cast<size_t>(FLAGS_max_event_hits);
+  RecoPipelineCallbacks Callbacks();
+  void OnFile(const HitReader& reader);
+  void Skip(const Event& event);
+  void Commit(size_t slot);
 
-  FeaturesWriter features(FLAGS_features);
-  std::optional<TracksWriter> tracks;
-  if (!FLAGS_tracks.empty()) tracks.emplace(FLAGS_tracks);
+  const RecoOptions& options_;
+  FeaturesWriter features_;
+  std::optional<TracksWriter> tracks_;
+  std::vector<EventFeatures> slot_features_;
+  std::vector<std::vector<TrackRecord>> slot_tracks_;
+  std::string particle_;
+  double energy_gev_ = 0;
+  uint64_t n_events_ = 0, n_tracks_ = 0, n_skipped_ = 0;
+  std::vector<FileCount> files_;
+  Progress progress_;
+};
 
-  // Per-slot results of one batch, written in order by commit.
-  std::vector<EventFeatures> slot_features(options.batch_events);
-  std::vector<std::vector<TrackRecord>> slot_tracks(options.batch_events);
-  std::string particle;
-  double energy_gev = 0;
-  uint64_t n_events = 0, n_tracks = 0, n_skipped = 0;
-  std::vector<FileCount> files;
-  // A file without a single event is refused: it is almost always a truncated transfer.
-  const auto check_last_file = [&] {
-    if (!files.empty() && files.back().read == 0) {
-      throw InputError(files.back().path + ": no events (header only, or a truncated file?)");
-    }
-  };
-  const bool progress = isatty(STDERR_FILENO);
-  const auto start = std::chrono::steady_clock::now();
-  auto seconds = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
+void RecoRun::OnFile(const HitReader& reader) {
+  CheckLastFile();
+  VLOG(1) << "sdhcal reco: reading " << reader.path();
+  files_.push_back({reader.path()});
+  particle_ = reader.metadata().particle();
+  energy_gev_ = BeamEnergy(reader);
+  if (particle_.find_first_of(",\n\r") != std::string::npos) {
+    throw InputError(reader.path() + ": run metadata: particle '" + particle_ +
+                     "' contains a separator");
+  }
+}
 
+void RecoRun::Skip(const Event& event) {
+  ++files_.back().read;
+  ++files_.back().skipped;
+  if (++n_skipped_ <= kSkipsListed) {
+    LOG(WARNING) << "sdhcal reco: " << files_.back().path << ": skipped event " << event.event
+                 << ": " << event.hits.size()
+                 << " hits > --max_event_hits=" << options_.max_event_hits;
+  }
+}
+
+void RecoRun::Commit(size_t slot) {
+  ++files_.back().read;
+  features_.Write(slot_features_[slot]);
+  n_tracks_ += slot_features_[slot].ntracks;
+  if (tracks_) {
+    for (const TrackRecord& r : slot_tracks_[slot]) tracks_->Write(r);
+  }
+  progress_.Update(++n_events_ + n_skipped_);
+}
+
+RecoPipelineCallbacks RecoRun::Callbacks() {
   RecoPipelineCallbacks callbacks;
-  callbacks.on_file = [&](const HitReader& reader) {
-    check_last_file();
-    files.push_back({reader.path()});
-    particle = reader.metadata().particle();
-    energy_gev = BeamEnergy(reader);
-    if (particle.find_first_of(",\n\r") != std::string::npos) {
-      throw InputError(reader.path() + ": run metadata: particle '" + particle +
-                       "' contains a separator");
-    }
-  };
-  callbacks.on_file_done = [&](const HitReader& reader) {
-    ReportOutOfGeometry("reco", reader);
-  };
-  callbacks.analyse = [&](size_t slot, const Event& event, const EventReco& reco) {
-    EventFeatures& f = slot_features[slot];
+  callbacks.on_file = [this](const HitReader& reader) { OnFile(reader); };
+  callbacks.on_file_done = [](const HitReader& reader) { ReportOutOfGeometry("reco", reader); };
+  callbacks.analyse = [this](size_t slot, const Event& event, const EventReco& reco) {
+    EventFeatures& f = slot_features_[slot];
     f = reco.features;
-    f.particle = particle;
-    f.energy_gev = energy_gev;
-    std::vector<TrackRecord>& rows = slot_tracks[slot];
+    f.particle = particle_;
+    f.energy_gev = energy_gev_;
+    std::vector<TrackRecord>& rows = slot_tracks_[slot];
     rows.clear();
-    if (!tracks) return;
+    if (!tracks_) return;
     for (size_t t = 0; t < reco.tracks.size(); ++t) {
       rows.push_back(MakeTrackRecord(event.run, event.event, static_cast<int>(t), reco.tracks[t]));
     }
   };
-  callbacks.skip = [&](const Event& event, SkipReason) {
-    ++files.back().read;
-    ++files.back().skipped;
-    if (++n_skipped <= kSkipsListed) {
-      std::fprintf(stderr, "sdhcal reco: %s: skipped event %llu: %zu hits > --max_event_hits=%lld\n",
-                   files.back().path.c_str(), static_cast<unsigned long long>(event.event),
-                   event.hits.size(), static_cast<long long>(FLAGS_max_event_hits));
-    }
-  };
-  callbacks.commit = [&](size_t slot, const Event&) {
-    ++files.back().read;
-    features.Write(slot_features[slot]);
-    n_tracks += slot_features[slot].ntracks;
-    if (tracks) {
-      for (const TrackRecord& r : slot_tracks[slot]) tracks->Write(r);
-    }
-    if (++n_events % 10000 == 0 && progress) {
-      std::fprintf(stderr, "\rsdhcal reco: %llu events, %.0f events/s",
-                   static_cast<unsigned long long>(n_events), n_events / seconds());
-    }
-  };
-  n_events = 0;
-  const size_t total = RunRecoPipeline(inputs, geometry, config, options, callbacks);
-  check_last_file();
-  // Every event read is either reconstructed (one features row) or skipped with a reason.
-  if (n_events + n_skipped != total) {
-    throw std::logic_error("reco lost events: " + std::to_string(total) + " read, " +
-                           std::to_string(n_events) + " reconstructed, " +
-                           std::to_string(n_skipped) + " skipped");
+  callbacks.skip = [this](const Event& event, SkipReason) { Skip(event); };
+  callbacks.commit = [this](size_t slot, const Event&) { Commit(slot); };
+  return callbacks;
+}
+
+void RecoRun::PrintSummary(size_t total, int threads) const {
+  const double elapsed = progress_.Seconds();
+  if (n_skipped_ > kSkipsListed) {
+    LOG(WARNING) << "sdhcal reco: ... " << n_skipped_ - kSkipsListed
+                 << " more skipped events not listed";
   }
-  features.Close();
-  if (tracks) tracks->Close();
-  const double elapsed = seconds();
-  if (progress) std::fprintf(stderr, "\r\033[K");
-  if (n_skipped > kSkipsListed) {
-    std::fprintf(stderr, "sdhcal reco: ... %llu more skipped events not listed\n",
-                 static_cast<unsigned long long>(n_skipped - kSkipsListed));
-  }
-  if (files.size() > 1) {
-    for (const FileCount& f : files) {
+  if (files_.size() > 1) {
+    for (const FileCount& f : files_) {
       std::printf("  %s: %llu events read, %llu reconstructed, %llu skipped\n", f.path.c_str(),
                   static_cast<unsigned long long>(f.read),
                   static_cast<unsigned long long>(f.read - f.skipped),
@@ -173,20 +179,56 @@ int RunReco() {
     }
   }
   const std::string why =
-      FLAGS_max_event_hits > 0
-          ? " (more than --max_event_hits=" + std::to_string(FLAGS_max_event_hits) + " hits)"
+      options_.max_event_hits > 0
+          ? " (more than --max_event_hits=" + std::to_string(options_.max_event_hits) + " hits)"
           : "";
   std::printf("sdhcal reco: %zu events read = %llu reconstructed + %llu skipped%s; "
               "%llu tracks (%.3f tracks/event), %.0f events/s (%.2f s, %d threads)\n",
-              total, static_cast<unsigned long long>(n_events),
-              static_cast<unsigned long long>(n_skipped), why.c_str(),
-              static_cast<unsigned long long>(n_tracks),
-              n_events ? static_cast<double>(n_tracks) / n_events : 0.0,
-              elapsed > 0 ? total / elapsed : 0.0, elapsed, options.threads);
-  return 0;
+              total, static_cast<unsigned long long>(n_events_),
+              static_cast<unsigned long long>(n_skipped_), why.c_str(),
+              static_cast<unsigned long long>(n_tracks_),
+              n_events_ ? static_cast<double>(n_tracks_) / n_events_ : 0.0,
+              elapsed > 0 ? total / elapsed : 0.0, elapsed, threads);
+}
+
+RecoOptions RecoOptionsFromFlags() {
+  RequireFlag("input", FLAGS_input);
+  RequireFlag("features", FLAGS_features);
+  RecoOptions o;
+  o.inputs = SplitList(FLAGS_input);
+  o.features = FLAGS_features;
+  o.tracks = FLAGS_tracks;
+  o.geometry = GeometryFromFlags();
+  o.config = RecoConfigFromFlags();
+  o.reader = HitReaderOptionsFromFlags();
+  o.threads = FLAGS_threads;
+  o.batch_events = FLAGS_batch_events;
+  o.max_event_hits = FLAGS_max_event_hits;
+  return o;
 }
 
 }  // namespace
+
+void Reco(const RecoOptions& options) {
+  if (options.inputs.empty()) throw std::invalid_argument("--input lists no file");
+  if (options.batch_events < 1) throw std::invalid_argument("--batch_events must be >= 1");
+  if (options.max_event_hits < 0) throw std::invalid_argument("--max_event_hits must be >= 0");
+  for (const std::string& in : options.inputs) {
+    if (in == options.features || in == options.tracks) {
+      throw std::invalid_argument("input '" + in + "' is also an output");
+    }
+  }
+  options.geometry.Validate();
+  options.config.Validate(options.geometry);
+  RecoPipelineOptions pipeline;
+  pipeline.threads = ResolveThreads(options.threads);
+  pipeline.batch_events = static_cast<size_t>(options.batch_events);
+  pipeline.reader = options.reader;
+  pipeline.max_event_hits = static_cast<size_t>(options.max_event_hits);
+  RecoRun run(options);
+  const size_t total = run.Run(pipeline);
+  run.PrintSummary(total, pipeline.threads);
+}
 
 SDHCAL_REGISTER_COMMAND(Command{
     .name = "reco",
@@ -196,7 +238,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .flags = Flags({{"input", "features", "tracks", "batch_events", "max_event_hits", "threads",
 },
                     kHitReaderFlags, kGeometryFlags, RecoFlagNames()}),
-    .run = RunReco,
+    .run = [] { Reco(RecoOptionsFromFlags()); return 0; },
     .order = 30,
 });
 

@@ -3,53 +3,71 @@
 #include <gflags/gflags.h>
 
 #include <cstdio>
+#include <stdexcept>
 
 #include "calib/constants.h"
 #include "calib/feature_table.h"
 #include "report/energy_report.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
+#include "tools/steps.h"
 
 DEFINE_string(standard, "", "Constants JSON of the standard model (sdhcal calibrate --method=standard)");
 DEFINE_string(ht, "", "Constants JSON of the HT-weighted model (sdhcal calibrate --method=ht)");
-DEFINE_int32(bootstrap, 200, "Bootstrap replicas for the errors of dE/E and dR/R (0 = none)");
-DEFINE_uint64(bootstrap_seed, 20120601, "Seed of the bootstrap resampling");
-DEFINE_double(fit_window_sigmas, 1.5,
+namespace {
+const sdhcal::report::ReportConfig kReport;  // the defaults of the flags below
+}  // namespace
+
+DEFINE_int32(bootstrap, kReport.bootstrap,
+             "Bootstrap replicas for the errors of dE/E and dR/R (0 = none)");
+DEFINE_uint64(bootstrap_seed, kReport.seed, "Seed of the bootstrap resampling");
+DEFINE_double(fit_window_sigmas, kReport.two_step.window_sigmas,
               "Half-window of the second Gaussian fit in first-fit sigmas (paper §3.2)");
 
-DEFINE_bool(linearity_correction, true,
+DEFINE_bool(linearity_correction, sdhcal::tools::ReportOptions{}.linearity_correction,
             "Apply the linearity correction the constants carry (calibrate --linearity_degree); "
             "false reports the models as they stand");
 
 namespace sdhcal::tools {
 namespace {
 
-int RunReport() {
+ReportOptions ReportOptionsFromFlags() {
   RequireFlag("features", FLAGS_features);
   RequireFlag("standard", FLAGS_standard);
   RequireFlag("ht", FLAGS_ht);
   RequireFlag("output_dir", FLAGS_output_dir);
-  if (FLAGS_bootstrap < 0) throw std::invalid_argument("--bootstrap must be >= 0");
-  if (!(FLAGS_fit_window_sigmas > 0)) throw std::invalid_argument("--fit_window_sigmas must be > 0");
-  calib::CalibrationConstants standard = calib::ReadConstantsJson(FLAGS_standard);
-  calib::CalibrationConstants ht = calib::ReadConstantsJson(FLAGS_ht);
-  if (!FLAGS_linearity_correction) standard.linearity = ht.linearity = {};
-  const calib::FeatureTable table = calib::ReadFeatureTable(SplitList(FLAGS_features));
-  report::ReportConfig config;
-  config.bootstrap = FLAGS_bootstrap;
-  config.seed = FLAGS_bootstrap_seed;
-  config.threads = FLAGS_threads;
-  config.two_step.window_sigmas = FLAGS_fit_window_sigmas;
-  const report::EnergyReport r =
-      report::WriteReport(table, standard, ht, config, FLAGS_output_dir);
-  std::printf("%s", report::FormatSummaryTable(r).c_str());
-  std::printf("report: %s/index.html (%lld events evaluated, %s event numbers)\n",
-              FLAGS_output_dir.c_str(), static_cast<long long>(r.events_evaluated),
-              r.evaluation_half.c_str());
-  return 0;
+  ReportOptions o;
+  o.features = SplitList(FLAGS_features);
+  o.standard = FLAGS_standard;
+  o.ht = FLAGS_ht;
+  o.output_dir = FLAGS_output_dir;
+  o.linearity_correction = FLAGS_linearity_correction;
+  o.config.bootstrap = FLAGS_bootstrap;
+  o.config.seed = FLAGS_bootstrap_seed;
+  o.config.threads = FLAGS_threads;
+  o.config.two_step.window_sigmas = FLAGS_fit_window_sigmas;
+  return o;
 }
 
 }  // namespace
+
+report::EnergyReport Report(const ReportOptions& o) {
+  if (o.config.bootstrap < 0) throw std::invalid_argument("--bootstrap must be >= 0");
+  if (!(o.config.two_step.window_sigmas > 0)) {
+    throw std::invalid_argument("--fit_window_sigmas must be > 0");
+  }
+  calib::CalibrationConstants standard = calib::ReadConstantsJson(o.standard);
+  calib::CalibrationConstants ht = calib::ReadConstantsJson(o.ht);
+  if (!o.linearity_correction) standard.linearity = ht.linearity = {};
+  const calib::FeatureTable table = calib::ReadFeatureTable(o.features);
+  report::EnergyReport r = report::WriteReport(table, standard, ht, o.config, o.output_dir);
+  std::printf("%s", report::FormatSummaryTable(r).c_str());
+  std::printf("report: %s/index.html (%lld events evaluated, %s event numbers)\n",
+              o.output_dir.c_str(), static_cast<long long>(r.events_evaluated),
+              r.evaluation_half.c_str());
+  return r;
+}
+
 
 SDHCAL_REGISTER_COMMAND(Command{
     .name = "report",
@@ -57,7 +75,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .usage = "sdhcal report --features=F[,F...] --standard=C.json --ht=C.json --output_dir=DIR",
     .flags = {"features", "standard", "ht", "output_dir", "bootstrap", "bootstrap_seed",
               "fit_window_sigmas", "linearity_correction", "threads"},
-    .run = RunReport,
+    .run = [] { Report(ReportOptionsFromFlags()); return 0; },
     .order = 60,
 });
 

@@ -2,6 +2,7 @@
 // fig. 10): rejection of e− and efficiency for π− of the "≥ N tracks" selection per beam
 // energy, with the paper's numbers alongside.
 #include <gflags/gflags.h>
+#include <glog/logging.h>
 
 #include <cstdio>
 #include <stdexcept>
@@ -12,23 +13,30 @@
 #include "report/separation_report.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
+#include "tools/steps.h"
 
-DEFINE_int32(min_tracks, 1,
+namespace {
+const sdhcal::report::SeparationConfig kSeparation;  // the defaults of the flags below
+}  // namespace
+
+DEFINE_int32(min_tracks, kSeparation.min_tracks,
              "Separation: events with at least N HT tracks are tagged hadronic (paper §3.3: 1)");
 DEFINE_string(separation_energies, "",
               "Separation: beam energies (GeV) drawn in track_counts.svg, E,... (paper fig. 10: "
               "10,30,50; empty: every energy with both species)");
-DEFINE_string(electron_particle, "e-", "Separation: particle column value of the EM sample");
-DEFINE_string(hadron_particle, "pi-", "Separation: particle column value of the hadron sample");
+DEFINE_string(electron_particle, kSeparation.electron.c_str(), "Separation: particle column value of the EM sample");
+DEFINE_string(hadron_particle, kSeparation.hadron.c_str(), "Separation: particle column value of the hadron sample");
 
 namespace sdhcal::tools {
 namespace {
 
-int RunSeparation() {
+SeparationOptions SeparationOptionsFromFlags() {
   RequireFlag("features", FLAGS_features);
   RequireFlag("output_dir", FLAGS_output_dir);
-  if (FLAGS_min_tracks < 1) throw std::invalid_argument("--min_tracks must be >= 1");
-  report::SeparationConfig config;
+  SeparationOptions o;
+  o.features = SplitList(FLAGS_features);
+  o.output_dir = FLAGS_output_dir;
+  report::SeparationConfig& config = o.config;
   config.min_tracks = FLAGS_min_tracks;
   config.electron = FLAGS_electron_particle;
   config.hadron = FLAGS_hadron_particle;
@@ -45,24 +53,27 @@ int RunSeparation() {
     }
     config.figure_energies_gev.push_back(v);
   }
-  const std::vector<std::string> files = SplitList(FLAGS_features);
-  if (files.empty()) throw std::invalid_argument("--features lists no file");
-  const std::vector<EventFeatures> features = ReadAllFeatures(files);
-  const report::SeparationResult r =
-      report::WriteSeparationReport(features, config, FLAGS_output_dir);
-  if (r.points.empty()) {
-    std::fprintf(stderr,
-                 "sdhcal separation: warning: no beam energy has both %s and %s events\n",
-                 config.electron.c_str(), config.hadron.c_str());
-  }
-  std::printf("sdhcal separation: %zu events, selection >= %d HT track(s)\n%s"
-              "report: %s/index.html\n",
-              features.size(), r.min_tracks, report::FormatSeparationTable(r, config).c_str(),
-              FLAGS_output_dir.c_str());
-  return 0;
+  return o;
 }
 
 }  // namespace
+
+void Separation(const SeparationOptions& o) {
+  if (o.config.min_tracks < 1) throw std::invalid_argument("--min_tracks must be >= 1");
+  if (o.features.empty()) throw std::invalid_argument("--features lists no file");
+  const std::vector<EventFeatures> features = ReadAllFeatures(o.features);
+  const report::SeparationResult r =
+      report::WriteSeparationReport(features, o.config, o.output_dir);
+  if (r.points.empty()) {
+    LOG(WARNING) << "sdhcal separation: warning: no beam energy has both " << o.config.electron
+                 << " and " << o.config.hadron << " events";
+  }
+  std::printf("sdhcal separation: %zu events, selection >= %d HT track(s)\n%s"
+              "report: %s/index.html\n",
+              features.size(), r.min_tracks, report::FormatSeparationTable(r, o.config).c_str(),
+              o.output_dir.c_str());
+}
+
 
 SDHCAL_REGISTER_COMMAND(Command{
     .name = "separation",
@@ -72,7 +83,7 @@ SDHCAL_REGISTER_COMMAND(Command{
              "[--hadron_particle=pi-]",
     .flags = {"features", "output_dir", "min_tracks", "separation_energies",
               "electron_particle", "hadron_particle"},
-    .run = RunSeparation,
+    .run = [] { Separation(SeparationOptionsFromFlags()); return 0; },
     .order = 65,
 });
 

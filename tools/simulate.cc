@@ -3,45 +3,60 @@
 // Events are simulated in parallel batches and written in event order, so the output is
 // byte-identical for any --threads.
 #include <gflags/gflags.h>
-#include <unistd.h>
+#include <glog/logging.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <vector>
 
-#include "io/hit_io.h"
 #include "core/parallel.h"
+#include "io/hit_io.h"
+#include "io/truth_csv.h"
 #include "sim/config_text.h"
 #include "sim/simulator.h"
-#include "io/truth_csv.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
+#include "tools/progress.h"
+#include "tools/steps.h"
 
-DEFINE_string(particle, "pi-", "Beam particle: pi-, pi+, e-, mu-, mu+ or proton");
-DEFINE_double(energy, 10.0, "Beam energy (total), GeV");
-DEFINE_uint64(first_event, 0, "Number of the first event (events are numbered consecutively)");
-DEFINE_int64(run, 1, "Run number written to the events and the metadata");
-DEFINE_double(efficiency, 0.96, "GRPC detection efficiency of a MIP, every layer");
+namespace {
+const sdhcal::SimConfig kSim;  // the defaults of every flag below
+const sdhcal::tools::SimulateOptions kSimulate;
+}  // namespace
+
+DEFINE_string(particle, kSim.beam.particle.c_str(),
+              "Beam particle: pi-, pi+, e-, mu-, mu+ or proton");
+DEFINE_double(energy, kSim.beam.energy_gev, "Beam energy (total), GeV");
+DEFINE_uint64(first_event, kSimulate.first_event,
+              "Number of the first event (events are numbered consecutively)");
+DEFINE_int64(run, kSim.run, "Run number written to the events and the metadata");
+DEFINE_double(efficiency, kSim.digitizer.efficiency,
+              "GRPC detection efficiency of a MIP, every layer");
 DEFINE_string(layer_efficiency, "", "Per-layer efficiency overrides K:E,... (layer 0-based)");
 DEFINE_double(beam_x, 0.0, "Beam spot centre x, cm (default: detector centre)");
 DEFINE_double(beam_y, 0.0, "Beam spot centre y, cm (default: detector centre)");
-DEFINE_double(beam_sigma, 1.0, "Beam spot RMS in x and y, cm");
-DEFINE_double(beam_theta_deg, 0.0, "Beam polar angle to the z axis, degrees");
-DEFINE_double(beam_phi_deg, 0.0, "Beam azimuth in the (x, y) plane, degrees");
-DEFINE_int32(front_absorber_layers, 1,
+DEFINE_double(beam_sigma, kSim.beam.sigma_cm, "Beam spot RMS in x and y, cm");
+DEFINE_double(beam_theta_deg, kSim.beam.theta_deg, "Beam polar angle to the z axis, degrees");
+DEFINE_double(beam_phi_deg, kSim.beam.phi_deg, "Beam azimuth in the (x, y) plane, degrees");
+DEFINE_int32(front_absorber_layers, kSim.beam.front_absorber_layers,
              "Layers of absorber in front of layer 0; the beam starts at z = -N * layer pitch "
              "(0 ... 10; 1 as in the Geant4 + SimDigital reference)");
-DEFINE_string(model, "baseline", "Cascade parameter set: baseline, high_multiplicity, high_pt");
-DEFINE_double(mip_multiplicity, 1.7, "Mean pads fired by a perpendicular MIP (tunes induction)");
-DEFINE_double(noise_hits, 1.0, "Mean random noise hits per event");
-DEFINE_double(charge_mean_pc, 5.3, "Mean avalanche charge of one MIP, pC");
-DEFINE_double(polya_shape, 2.3, "Polya (gamma) shape of the avalanche charge");
-DEFINE_double(multiplicity_scale, 1.0, "Scales the model's secondary-meson multiplicity");
-DEFINE_double(pt_scale, 1.0, "Scales the model's mean transverse momentum");
-DEFINE_double(em_scale, 0.56, "Charged track length of EM showers, in units of E/E_c X0");
+DEFINE_string(model, kSim.cascade.model.c_str(),
+              "Cascade parameter set: baseline, high_multiplicity, high_pt");
+DEFINE_double(mip_multiplicity, kSim.digitizer.mip_multiplicity,
+              "Mean pads fired by a perpendicular MIP (tunes induction)");
+DEFINE_double(noise_hits, kSim.digitizer.noise_hits_per_event,
+              "Mean random noise hits per event");
+DEFINE_double(charge_mean_pc, kSim.digitizer.charge_mean_pc, "Mean avalanche charge of one MIP, pC");
+DEFINE_double(polya_shape, kSim.digitizer.polya_shape,
+              "Polya (gamma) shape of the avalanche charge");
+DEFINE_double(multiplicity_scale, kSim.cascade.multiplicity_scale,
+              "Scales the model's secondary-meson multiplicity");
+DEFINE_double(pt_scale, kSim.cascade.pt_scale, "Scales the model's mean transverse momentum");
+DEFINE_double(em_scale, kSim.cascade.em_track_length_scale,
+              "Charged track length of EM showers, in units of E/E_c X0");
 
 namespace sdhcal::tools {
 namespace {
@@ -51,63 +66,76 @@ bool IsDefault(const char* flag) {
   return gflags::GetCommandLineFlagInfo(flag, &info) && info.is_default;
 }
 
-SimConfig ConfigFromFlags() {
+SimConfig SimConfigFromFlags() {
   SimConfig c;
-  c.particle = FLAGS_particle;
-  c.energy_gev = FLAGS_energy;
+  c.beam.particle = FLAGS_particle;
+  c.beam.energy_gev = FLAGS_energy;
+  if (!IsDefault("beam_x")) c.beam.x_cm = FLAGS_beam_x;
+  if (!IsDefault("beam_y")) c.beam.y_cm = FLAGS_beam_y;
+  c.beam.sigma_cm = FLAGS_beam_sigma;
+  c.beam.theta_deg = FLAGS_beam_theta_deg;
+  c.beam.phi_deg = FLAGS_beam_phi_deg;
+  c.beam.front_absorber_layers = FLAGS_front_absorber_layers;
+  c.digitizer.efficiency = FLAGS_efficiency;
+  c.digitizer.layer_efficiency = ParseLayerEfficiencies(FLAGS_layer_efficiency);
+  c.digitizer.dead_asics = ParseDeadAsics(FLAGS_dead_asics);
+  c.digitizer.mip_multiplicity = FLAGS_mip_multiplicity;
+  c.digitizer.noise_hits_per_event = FLAGS_noise_hits;
+  c.digitizer.charge_mean_pc = FLAGS_charge_mean_pc;
+  c.digitizer.polya_shape = FLAGS_polya_shape;
+  c.cascade.model = FLAGS_model;
+  c.cascade.multiplicity_scale = FLAGS_multiplicity_scale;
+  c.cascade.pt_scale = FLAGS_pt_scale;
+  c.cascade.em_track_length_scale = FLAGS_em_scale;
   c.seed = FLAGS_seed;
   c.run = FLAGS_run;
-  if (!IsDefault("beam_x")) c.beam_x_cm = FLAGS_beam_x;
-  if (!IsDefault("beam_y")) c.beam_y_cm = FLAGS_beam_y;
-  c.beam_sigma_cm = FLAGS_beam_sigma;
-  c.beam_theta_deg = FLAGS_beam_theta_deg;
-  c.beam_phi_deg = FLAGS_beam_phi_deg;
-  c.front_absorber_layers = FLAGS_front_absorber_layers;
-  c.efficiency = FLAGS_efficiency;
-  c.layer_efficiency = ParseLayerEfficiencies(FLAGS_layer_efficiency);
-  c.dead_asics = ParseDeadAsics(FLAGS_dead_asics);
-  c.model = FLAGS_model;
-  c.mip_multiplicity = FLAGS_mip_multiplicity;
-  c.noise_hits_per_event = FLAGS_noise_hits;
-  c.charge_mean_pc = FLAGS_charge_mean_pc;
-  c.polya_shape = FLAGS_polya_shape;
-  c.multiplicity_scale = FLAGS_multiplicity_scale;
-  c.pt_scale = FLAGS_pt_scale;
-  c.em_track_length_scale = FLAGS_em_scale;
   return c;
 }
 
-int RunSimulate() {
+SimulateOptions SimulateOptionsFromFlags() {
   RequireFlag("output", FLAGS_output);
-  if (FLAGS_events < 0) throw std::invalid_argument("--events must be >= 0");
-  if (!IsHitFile(FLAGS_output)) {
-    throw std::invalid_argument("--output must end in .csv or .h5: " + FLAGS_output);
+  SimulateOptions o;
+  o.sim = SimConfigFromFlags();
+  o.geometry = GeometryFromFlags();
+  o.events = FLAGS_events;
+  o.first_event = FLAGS_first_event;
+  o.output = FLAGS_output;
+  o.truth = FLAGS_truth;
+  o.threads = FLAGS_threads;
+  return o;
+}
+
+}  // namespace
+
+void Simulate(const SimulateOptions& options) {
+  if (options.events < 0) throw std::invalid_argument("--events must be >= 0");
+  if (!IsHitFile(options.output)) {
+    throw std::invalid_argument("--output must end in .csv or .h5: " + options.output);
   }
-  if (!FLAGS_truth.empty() && FLAGS_truth == FLAGS_output) {
+  if (!options.truth.empty() && options.truth == options.output) {
     throw std::invalid_argument("--truth and --output are the same file");
   }
-  const Geometry geometry = GeometryFromFlags();
-  const Simulator simulator(ConfigFromFlags(), geometry);
+  options.geometry.Validate();
+  const Simulator simulator(options.sim, options.geometry);
   RunMetadata metadata = simulator.Metadata();
-  metadata.Set("events", std::to_string(FLAGS_events));
-  metadata.Set("first_event", std::to_string(FLAGS_first_event));
+  metadata.Set("events", std::to_string(options.events));
+  metadata.Set("first_event", std::to_string(options.first_event));
 
-  auto writer = CreateHitWriter(FLAGS_output, metadata, /*with_segment=*/true);
+  auto writer = CreateHitWriter(options.output, metadata, /*with_segment=*/true);
   std::unique_ptr<TruthWriter> truth;
-  if (!FLAGS_truth.empty()) truth = std::make_unique<TruthWriter>(FLAGS_truth);
+  if (!options.truth.empty()) truth = std::make_unique<TruthWriter>(options.truth);
 
-  const int threads = ResolveThreads(FLAGS_threads);
-  const size_t total = static_cast<size_t>(FLAGS_events);
+  const int threads = ResolveThreads(options.threads);
+  const size_t total = static_cast<size_t>(options.events);
   const size_t batch = static_cast<size_t>(threads) * 256;
   std::vector<SimEvent> events(std::min(batch, std::max<size_t>(total, 1)));
   std::vector<SimScratch> scratch(threads);
-  const bool progress = isatty(fileno(stderr));
-  const auto t0 = std::chrono::steady_clock::now();
+  Progress progress("sdhcal simulate", total);
   uint64_t hits = 0;
   for (size_t done = 0; done < total;) {
     const size_t n = std::min(batch, total - done);
     ParallelFor(n, threads, [&](size_t index, int worker) {
-      simulator.Generate(FLAGS_first_event + done + index, &events[index], &scratch[worker]);
+      simulator.Generate(options.first_event + done + index, &events[index], &scratch[worker]);
     });
     for (size_t e = 0; e < n; ++e) {
       writer->Write(events[e].event);
@@ -117,24 +145,17 @@ int RunSimulate() {
       }
     }
     done += n;
-    if (progress) {
-      const double dt =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::fprintf(stderr, "\rsdhcal simulate: %zu / %zu events, %.0f events/s", done, total,
-                   dt > 0 ? done / dt : 0.0);
-    }
+    progress.Update(done);
   }
   writer->Close();
   if (truth) truth->Close();
-  const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::fprintf(stderr, "%ssdhcal simulate: %zu events of %s at %s GeV, %llu hits, %.1f s -> %s\n",
-               progress ? "\n" : "", total, FLAGS_particle.c_str(),
-               FormatDouble(FLAGS_energy).c_str(), static_cast<unsigned long long>(hits), dt,
-               FLAGS_output.c_str());
-  return 0;
+  progress.Finish();
+  char line[64];
+  std::snprintf(line, sizeof line, "%.1f", progress.Seconds());
+  LOG(INFO) << "sdhcal simulate: " << total << " events of " << options.sim.beam.particle
+            << " at " << FormatDouble(options.sim.beam.energy_gev) << " GeV, " << hits
+            << " hits, " << line << " s -> " << options.output;
 }
-
-}  // namespace
 
 SDHCAL_REGISTER_COMMAND(Command{
     .name = "simulate",
@@ -149,7 +170,7 @@ SDHCAL_REGISTER_COMMAND(Command{
                      "noise_hits", "charge_mean_pc", "polya_shape", "multiplicity_scale",
                      "pt_scale", "em_scale", "threads"},
                     kGeometryFlags}),
-    .run = RunSimulate,
+    .run = [] { Simulate(SimulateOptionsFromFlags()); return 0; },
     .order = 10,
 });
 

@@ -44,8 +44,8 @@ std::vector<Event> SampleEvents(RunMetadata* meta) {
   std::vector<Event> events;
 #ifdef SDHCAL_HAVE_SIM
   SimConfig config;
-  config.particle = "pi-";
-  config.energy_gev = 20;
+  config.beam.particle = "pi-";
+  config.beam.energy_gev = 20;
   config.seed = 7;
   config.run = 730;
   const Simulator sim(config, Geometry{});

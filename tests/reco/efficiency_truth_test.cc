@@ -15,11 +15,11 @@ constexpr int kDeadLayer = 15, kDeadAsic = 78;  // ASIC (6, 6): the beam spot cr
 EfficiencyMap Measure(const std::string& particle, int events, uint64_t seed) {
   const Geometry g;
   SimConfig sim;
-  sim.particle = particle;
-  sim.energy_gev = 40;
+  sim.beam.particle = particle;
+  sim.beam.energy_gev = 40;
   sim.seed = seed;
-  sim.layer_efficiency = {{10, 0.80}, {20, 0.90}, {30, 0.70}};
-  sim.dead_asics = {{kDeadLayer, kDeadAsic}};
+  sim.digitizer.layer_efficiency = {{10, 0.80}, {20, 0.90}, {30, 0.70}};
+  sim.digitizer.dead_asics = {{kDeadLayer, kDeadAsic}};
   const Simulator simulator(sim, g);
   EfficiencyConfig config;
   config.dead_asics = {{kDeadLayer, kDeadAsic}};
@@ -71,11 +71,11 @@ TEST(EfficiencyTruthTest, ShowerTracksGiveBackTheSimulatedEfficiencies) {
 TEST(EfficiencyTruthTest, DeadAsicReadsZeroWhenNotExcluded) {
   const Geometry g;
   SimConfig sim;
-  sim.particle = "mu-";
-  sim.energy_gev = 40;
+  sim.beam.particle = "mu-";
+  sim.beam.energy_gev = 40;
   sim.seed = 9;
-  sim.beam_x_cm = sim.beam_y_cm = 54.1;  // the centre of ASIC (6, 6)
-  sim.dead_asics = {{kDeadLayer, kDeadAsic}};
+  sim.beam.x_cm = sim.beam.y_cm = 54.1;  // the centre of ASIC (6, 6)
+  sim.digitizer.dead_asics = {{kDeadLayer, kDeadAsic}};
   const Simulator simulator(sim, g);
   EfficiencyMap map(g, {});
   RecoScratch scratch;

@@ -27,8 +27,8 @@ struct Sample {
 
 std::vector<Sample> SimulatedSamples(const char* particle, double energy_gev, int events) {
   SimConfig config;
-  config.particle = particle;
-  config.energy_gev = energy_gev;
+  config.beam.particle = particle;
+  config.beam.energy_gev = energy_gev;
   config.seed = 4242;
   const Geometry g;
   const Simulator sim(config, g);

@@ -31,11 +31,11 @@ report::HitObservables ReadReference(const std::string& file, uint64_t* dropped)
 // simulation of both samples takes well under a second.
 report::HitObservables Simulate(double kinetic_gev, int events) {
   SimConfig c;
-  c.particle = "pi-";
-  c.energy_gev = kinetic_gev + kPionMassGev;
+  c.beam.particle = "pi-";
+  c.beam.energy_gev = kinetic_gev + kPionMassGev;
   c.seed = 13;
-  c.beam_sigma_cm = 0;        // detector centre = the corner of pads 47/48 in i and j
-  c.noise_hits_per_event = 0;  // SimDigital adds no noise
+  c.beam.sigma_cm = 0;        // detector centre = the corner of pads 47/48 in i and j
+  c.digitizer.noise_hits_per_event = 0;  // SimDigital adds no noise
   const Geometry g;
   const Simulator sim(c, g);
   report::HitObservables obs(g);

@@ -16,7 +16,7 @@ bool SameEvent(const SimEvent& a, const SimEvent& b) {
 
 TEST(SimulatorTest, EventsDependOnlyOnSeedAndEventNumber) {
   SimConfig c;
-  c.energy_gev = 20;
+  c.beam.energy_gev = 20;
   c.seed = 99;
   const Geometry g;
   const Simulator a(c, g), b(c, g);
@@ -37,8 +37,8 @@ TEST(SimulatorTest, HitsAreSortedUniqueAndTruthIsConsistent) {
   const Geometry g;
   for (const char* particle : {"pi-", "e-", "mu-"}) {
     SimConfig c;
-    c.particle = particle;
-    c.energy_gev = 40;
+    c.beam.particle = particle;
+    c.beam.energy_gev = 40;
     const Simulator sim(c, g);
     SimEvent ev;
     for (uint64_t e = 0; e < 30; ++e) {
@@ -92,7 +92,7 @@ TEST(SimulatorTest, HitsAreSortedUniqueAndTruthIsConsistent) {
 
 TEST(SimulatorTest, PionShowersHoldHadronTracksAndPhotonSubShowers) {
   SimConfig c;
-  c.energy_gev = 40;
+  c.beam.energy_gev = 40;
   const Simulator sim(c, Geometry{});
   SimEvent ev;
   int long_tracks = 0, photons = 0, protons = 0;
@@ -113,7 +113,7 @@ TEST(SimulatorTest, EmFractionFollowsTheHadronicShowerPowerLaw) {
   // f_em ≈ 1 − (E / 1 GeV)^−0.17 is emergent from the cascade, not imposed.
   for (double e : {10.0, 80.0}) {
     SimConfig c;
-    c.energy_gev = e;
+    c.beam.energy_gev = e;
     const Simulator sim(c, Geometry{});
     SimEvent ev;
     double sum = 0;
@@ -128,12 +128,12 @@ TEST(SimulatorTest, EmFractionFollowsTheHadronicShowerPowerLaw) {
 
 TEST(SimulatorTest, MetadataStartsWithTheWellKnownKeys) {
   SimConfig c;
-  c.particle = "mu-";
-  c.energy_gev = 50;
+  c.beam.particle = "mu-";
+  c.beam.energy_gev = 50;
   c.seed = 17;
   c.run = 730;
-  c.dead_asics = {{3, 10}, {4, 11}};
-  c.layer_efficiency = {{5, 0.8}};
+  c.digitizer.dead_asics = {{3, 10}, {4, 11}};
+  c.digitizer.layer_efficiency = {{5, 0.8}};
   const Simulator sim(c, Geometry{});
   const RunMetadata m = sim.Metadata();
   ASSERT_GE(m.entries().size(), 10u);
@@ -154,16 +154,16 @@ TEST(SimulatorTest, MetadataStartsWithTheWellKnownKeys) {
 TEST(SimulatorTest, RejectsBadSettings) {
   const Geometry g;
   SimConfig c;
-  c.particle = "kaon";
+  c.beam.particle = "kaon";
   EXPECT_THROW(Simulator(c, g), std::invalid_argument);
   c = SimConfig{};
-  c.model = "nope";
+  c.cascade.model = "nope";
   EXPECT_THROW(Simulator(c, g), std::invalid_argument);
   c = SimConfig{};
-  c.energy_gev = 0.05;
+  c.beam.energy_gev = 0.05;
   EXPECT_THROW(Simulator(c, g), std::invalid_argument);
   c = SimConfig{};
-  c.efficiency = 1.5;
+  c.digitizer.efficiency = 1.5;
   EXPECT_THROW(Simulator(c, g), std::invalid_argument);
 }
 
@@ -171,8 +171,8 @@ TEST(SimulatorTest, ModelsDifferInSecondaryMultiplicity) {
   const Geometry g;
   auto count_tracks = [&](const std::string& model) {
     SimConfig c;
-    c.energy_gev = 40;
-    c.model = model;
+    c.beam.energy_gev = 40;
+    c.cascade.model = model;
     const Simulator sim(c, g);
     SimEvent ev;
     long n = 0;

@@ -45,8 +45,8 @@ int CountClusters(const std::vector<Hit>& layer_hits) {
 
 SampleStats RunSample(const std::string& particle, double energy, int events) {
   SimConfig c;
-  c.particle = particle;
-  c.energy_gev = energy;
+  c.beam.particle = particle;
+  c.beam.energy_gev = energy;
   c.seed = 2012;
   const Geometry g;
   const Simulator sim(c, g);

@@ -1,0 +1,25 @@
+// CalibConfig::Validate: every calibration setting in its valid range, named with its flag.
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "calib/calibrator.h"
+
+namespace sdhcal::calib {
+
+void CalibConfig::Validate() const {
+  const auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("calibration settings: " + what);
+  };
+  require(n_scale > 0 && std::isfinite(n_scale), "n_scale (--n_scale) must be > 0");
+  require(loss_scale > 0 && std::isfinite(loss_scale), "loss_scale (--loss_scale) must be > 0");
+  require(chunk_events >= 1, "chunk_events (--chunk_events) must be >= 1");
+  require(max_iterations >= 1, "max_iterations must be >= 1");
+  require(linearity_degree >= 0 && linearity_degree <= 6,
+          "linearity_degree (--linearity_degree) must be in 0 … 6");
+  require(selection.fiducial_max_cm > selection.fiducial_min_cm,
+          "selection.fiducial_max_cm must exceed selection.fiducial_min_cm "
+          "(--select_fiducial_cm=min,max)");
+}
+
+}  // namespace sdhcal::calib

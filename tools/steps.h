@@ -1,0 +1,110 @@
+// The typed entry point of each sub-command the demo chains: an options struct and one
+// function. A sub-command's flags fill its options struct (tools/<name>.cc); the demo fills
+// the same structs directly, so no command rewrites global flags to call another. Each
+// function prints what the command prints (its summary on stdout, notes and warnings
+// through glog on stderr) and throws on bad input.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "analysis/energy_report.h"
+#include "analysis/compare.h"
+#include "analysis/separation.h"
+#include "calib/calibrator.h"
+#include "core/geometry.h"
+#include "io/hit_io.h"
+#include "reco/layer_efficiency.h"
+#include "reco/reco_config.h"
+#include "sim/simulator.h"
+
+namespace sdhcal::tools {
+
+/// `sdhcal simulate`.
+struct SimulateOptions {
+  SimConfig sim;
+  Geometry geometry;
+  int64_t events = 1000;     ///< events to simulate
+  uint64_t first_event = 0;  ///< number of the first event
+  std::string output;        ///< hit file, .csv or .h5
+  std::string truth;         ///< optional truth-segment CSV
+  int threads = 0;           ///< 0 = all cores
+};
+void Simulate(const SimulateOptions& options);
+
+/// `sdhcal reco`.
+struct RecoOptions {
+  std::vector<std::string> inputs;  ///< hit files, read in order
+  std::string features;             ///< features CSV (required)
+  std::string tracks;               ///< optional tracks CSV
+  Geometry geometry;
+  RecoConfig config;
+  HitReaderOptions reader;
+  int threads = 0;
+  int batch_events = 2048;     ///< events held in memory and reconstructed per batch
+  int64_t max_event_hits = 0;  ///< skip events with more hits (0 = no cap)
+};
+void Reco(const RecoOptions& options);
+
+/// `sdhcal effmap`.
+struct EffmapOptions {
+  std::vector<std::string> inputs;
+  std::string output_dir;
+  Geometry geometry;
+  RecoConfig reco;
+  EfficiencyConfig efficiency;
+  HitReaderOptions reader;
+  int threads = 0;
+  int batch_events = 2048;
+};
+void Effmap(const EffmapOptions& options);
+
+/// `sdhcal calibrate`.
+struct CalibrateOptions {
+  std::vector<std::string> features;
+  std::string output;  ///< constants JSON
+  calib::CalibConfig config;
+  bool full_report = false;  ///< print Ceres' FullReport instead of the BriefReport
+};
+void Calibrate(const CalibrateOptions& options);
+
+/// `sdhcal report`.
+struct ReportOptions {
+  std::vector<std::string> features;
+  std::string standard, ht;  ///< constants JSON of each model
+  std::string output_dir;
+  bool linearity_correction = true;  ///< apply the correction the constants carry
+  report::ReportConfig config;
+};
+/// Returns the report it wrote (the demo's headline comes from it).
+report::EnergyReport Report(const ReportOptions& options);
+
+/// `sdhcal separation`.
+struct SeparationOptions {
+  std::vector<std::string> features;
+  std::string output_dir;
+  report::SeparationConfig config;
+};
+void Separation(const SeparationOptions& options);
+
+/// `sdhcal compare`.
+struct CompareOptions {
+  std::string samples;  ///< LABEL=FEATURES.csv:TRACKS.csv,...
+  std::string output_dir;
+  report::CompareConfig config;
+};
+void Compare(const CompareOptions& options);
+
+/// `sdhcal display`.
+struct DisplayOptions {
+  std::string input, output;
+  int64_t event = -1;  ///< -1: the first event of the file
+  std::string format;  ///< svg, png or "" (from the output's extension)
+  Geometry geometry;
+  RecoConfig reco;
+  HitReaderOptions reader;
+};
+void Display(const DisplayOptions& options);
+
+}  // namespace sdhcal::tools
