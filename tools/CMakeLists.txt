@@ -2,8 +2,8 @@
 # the dispatcher (command.h), so adding a sub-command is adding a file.
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(sdhcal_tools OBJECT ${TOOL_SOURCES})
-target_link_libraries(sdhcal_tools PUBLIC reco gflags glog::glog)
-foreach(lib sim fit calib report)
+target_link_libraries(sdhcal_tools PUBLIC core io reco gflags glog::glog)
+foreach(lib sim fit calib analysis plot report)
   if(TARGET ${lib})
     target_link_libraries(sdhcal_tools PUBLIC ${lib})
   endif()
