@@ -42,6 +42,36 @@ void EventReco::Clear() {
   features = {};
 }
 
+namespace {
+
+// Appends the track of s->track (peaks in both views, its fit) to out->tracks with its
+// quality and observables, and marks its clusters and candidates as used.
+void AcceptTrack(const HoughPeak& peak, const HoughPeak& peak_zy, const TrackFit& fit,
+                 const Geometry& geometry, const RecoConfig& config, RecoScratch* s,
+                 EventReco* out) {
+  Track t;
+  t.theta = s->zx_binning->Theta(peak.theta_index);
+  t.rho_cm = s->zx_binning->RhoCentre(peak.rho_bin);
+  t.theta_p = s->zy_binning->Theta(peak_zy.theta_index);
+  t.rho_p_cm = s->zy_binning->RhoCentre(peak_zy.rho_bin);
+  t.fit = fit;
+  t.quality = fit.x.Chi2PerNdf() < config.fit.max_chi2ndf &&
+              fit.y.Chi2PerNdf() < config.fit.max_chi2ndf;
+  t.cluster_begin = static_cast<int>(out->track_clusters.size());
+  out->track_clusters.insert(out->track_clusters.end(), s->track.begin(), s->track.end());
+  t.cluster_end = static_cast<int>(out->track_clusters.size());
+  ComputeTrackObservables(out->clusters, s->track, out->incoming, geometry, config.observables,
+                          &t);
+  const int index = static_cast<int>(out->tracks.size());
+  for (const int c : s->track) out->owner[c] = index;
+  out->tracks.push_back(t);
+  for (size_t p = 0; p < out->candidates.size(); ++p) {
+    if (out->owner[out->candidates[p]] >= 0) s->used[p] = 1;
+  }
+}
+
+}  // namespace
+
 void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoConfig& config,
                       RecoScratch* s, EventReco* out, RecoDiagnostics* diagnostics) {
   out->Clear();
@@ -100,26 +130,9 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
       continue;
     }
 
-    // Accept: record the track and take its clusters out of later peaks.
-    Track t;
-    t.theta = s->zx_binning->Theta(peak.theta_index);
-    t.rho_cm = s->zx_binning->RhoCentre(peak.rho_bin);
-    t.theta_p = s->zy_binning->Theta(peak_zy.theta_index);
-    t.rho_p_cm = s->zy_binning->RhoCentre(peak_zy.rho_bin);
-    t.fit = fit;
-    t.quality = fit.x.Chi2PerNdf() < config.fit.max_chi2ndf &&
-                fit.y.Chi2PerNdf() < config.fit.max_chi2ndf;
-    t.cluster_begin = static_cast<int>(out->track_clusters.size());
-    out->track_clusters.insert(out->track_clusters.end(), s->track.begin(), s->track.end());
-    t.cluster_end = static_cast<int>(out->track_clusters.size());
-    // 8. Observables.
-    ComputeTrackObservables(clusters, s->track, out->incoming, geometry, config.observables, &t);
-    const int index = static_cast<int>(out->tracks.size());
-    for (const int c : s->track) out->owner[c] = index;
-    out->tracks.push_back(t);
-    for (size_t p = 0; p < out->candidates.size(); ++p) {
-      if (out->owner[out->candidates[p]] >= 0) s->used[p] = 1;
-    }
+    // Accept: record the track (8. with its observables) and take its clusters out of
+    // later peaks.
+    AcceptTrack(peak, peak_zy, fit, geometry, config, s, out);
   }
 
   // 9. Per-event features.

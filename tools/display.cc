@@ -142,11 +142,11 @@ void Display(const DisplayOptions& o) {
   }
   RecoScratch scratch;
   EventReco reco;
-  ReconstructEvent(event, geometry, reco_config, &scratch, &reco);
+  RecoDiagnostics diagnostics;  // the (z, x) accumulator and its peaks, for the heat map
+  ReconstructEvent(event, geometry, reco_config, &scratch, &reco, &diagnostics);
   report::EventDisplayConfig config;
   config.title = Title(reader->metadata(), event, reco);
-  const std::string svg = report::EventDisplaySvg(event, geometry, reco, &scratch.first,
-                                                  scratch.zx_binning.get(), scratch.peaks, config);
+  const std::string svg = report::EventDisplaySvg(event, geometry, reco, &diagnostics, config);
   WriteDisplay(svg, o.output, format);
   std::printf("sdhcal display: run %lld event %llu: %zu hits, %zu clusters, %zu MIP candidates, "
               "%zu HT tracks -> %s\n",
