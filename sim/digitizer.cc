@@ -80,6 +80,8 @@ Digitizer::Digitizer(const DigitizerConfig& config, const Geometry& geometry)
     (m < target ? lo : hi) = mid;
   }
   width_cm_ = 0.5 * (lo + hi);
+  inv_pitch_ = 1.0 / geometry.pad_pitch_cm;
+  gamma_scale_ = config.charge_mean_pc / config.polya_shape;
   MipResponse(width_cm_, &calibrated_multiplicity_, &p_detect_);
   avalanche_prob_.resize(nk);
   for (int k = 0; k < nk; ++k) {
@@ -189,9 +191,8 @@ void Digitizer::Avalanche(const GapCrossing& c, Rng& rng, DigitizerScratch* scra
   const Geometry& g = geometry_;
   const int nx = g.n_pads_x, ny = g.n_pads_y;
   const int n_cells = config_.table_cells;
-  const double inv_pitch = 1.0 / g.pad_pitch_cm;
   if (rng.Uniform() >= avalanche_prob_[c.layer]) return;  // inefficient
-  const double u = c.x_cm * inv_pitch, v = c.y_cm * inv_pitch;
+  const double u = c.x_cm * inv_pitch_, v = c.y_cm * inv_pitch_;
   const double fi = std::floor(u), fj = std::floor(v);
   if (fi < -1 || fj < -1 || fi > nx || fj > ny) return;
   const int i = static_cast<int>(fi), j = static_cast<int>(fj);
@@ -202,9 +203,7 @@ void Digitizer::Avalanche(const GapCrossing& c, Rng& rng, DigitizerScratch* scra
     factor = std::min(config_.max_charge_factor,
                       std::pow(static_cast<double>(c.ionisation), config_.ionisation_exponent));
   }
-  const double shape = config_.polya_shape;
-  const double scale = config_.charge_mean_pc / shape;
-  const float q = static_cast<float>(rng.Gamma(shape) * scale * factor);
+  const float q = static_cast<float>(rng.Gamma(config_.polya_shape) * gamma_scale_ * factor);
   const size_t cell = static_cast<size_t>(cy) * n_cells + cx;
   const int32_t layer_base = c.layer * ny * nx;
   auto& pads = scratch->pads;

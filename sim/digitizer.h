@@ -109,6 +109,7 @@ class Digitizer {
   Geometry geometry_;
   int asics_per_layer_ = 0;
   double width_cm_ = 0, p_detect_ = 1, calibrated_multiplicity_ = 0;
+  double inv_pitch_ = 1, gamma_scale_ = 1;  // per-avalanche constants, set once
   std::vector<double> layer_eff_;
   std::vector<double> avalanche_prob_;  // per layer: efficiency / p_detect, capped at 1
   std::vector<uint8_t> dead_;           // per (layer, ASIC)

@@ -15,7 +15,8 @@
 namespace sdhcal {
 namespace {
 
-constexpr double kPionMassGev = 0.13957;  // the reference's energies are kinetic
+// The reference's energies are kinetic; its MCParticles carry this mass (as ./dev fidelity).
+constexpr double kPionMassGev = 0.13957;
 
 const std::string kReferenceDir = std::string(SDHCAL_SHARED_DATA) + "/reference-sim";
 
