@@ -108,25 +108,20 @@ EnergyReport ComputeEnergyReport(const calib::FeatureTable& table,
       calib::SelectionToJson(ht.selection, false)) {
     throw std::invalid_argument("the two constants files used different event selections");
   }
+  const calib::CalibrationConstants* both[] = {&standard, &ht};
+  const AppliedEnergies applied = ApplyConstants(table, both, standard.selection, config.evaluate);
   EnergyReport report;
-  report.evaluation_half =
-      standard.train == calib::TrainingSplit::kAll
-          ? "all"
-          : calib::SplitName(standard.train == calib::TrainingSplit::kEven
-                                 ? calib::TrainingSplit::kOdd
-                                 : calib::TrainingSplit::kEven);
-  const calib::SelectionFilter filter(standard.selection, table.extra_columns);
-  report.fiducial_applied = filter.fiducial_applied();
+  report.evaluation_half = applied.evaluated;
+  report.fiducial_applied = applied.fiducial_applied;
+  report.events_read = applied.events_read;
+  report.events_selected = applied.events_selected;
+  report.events_evaluated = static_cast<int64_t>(applied.rows.size());
   std::map<double, Sample> by_energy;
-  report.events_read = static_cast<int64_t>(table.rows.size());
-  for (const auto& f : table.rows) {
-    if (!filter.Pass(f)) continue;
-    ++report.events_selected;
-    if (!calib::InEvaluation(standard.train, f.event)) continue;
-    ++report.events_evaluated;
+  for (size_t i = 0; i < applied.rows.size(); ++i) {
+    const AppliedEnergies::Row& r = applied.rows[i];
     const EventEnergy& e = report.energies.emplace_back(
-        EventEnergy{f.run, f.event, f.energy_gev, standard.Evaluate(f), ht.Evaluate(f)});
-    Sample& s = by_energy[f.energy_gev];
+        EventEnergy{r.run, r.event, r.energy_gev, applied.energies[0][i], applied.energies[1][i]});
+    Sample& s = by_energy[r.energy_gev];
     s.e_std.push_back(e.e_std);
     s.e_ht.push_back(e.e_ht);
   }

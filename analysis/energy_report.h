@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/apply_constants.h"
 #include "calib/constants.h"
 #include "calib/feature_table.h"
 #include "fit/resolution_curve.h"
@@ -31,6 +32,9 @@ struct ReportConfig {
   std::string reference_label;
   double evolution_nhit_max = 0;  ///< fig. 7 N range, hits; 0 = the largest N in the data
   bool per_energy_figures = true;  ///< ereco_<E>gev.svg per beam energy
+  /// Which selected events are evaluated: the half not trained on (SPEC §5), or all of them
+  /// (runs that were not in the training set, e.g. other beam energies; `--evaluate=all`).
+  EvaluationEvents evaluate = EvaluationEvents::kComplement;
 };
 
 /// One beam energy. "rres" is the relative resolution R/E_reco.

@@ -24,6 +24,10 @@ DEFINE_uint64(bootstrap_seed, kReport.seed, "Seed of the bootstrap resampling");
 DEFINE_double(fit_window_sigmas, kReport.two_step.window_sigmas,
               "Half-window of the second Gaussian fit in first-fit sigmas (paper §3.2)");
 
+DEFINE_string(evaluate, sdhcal::report::EvaluationEventsName(kReport.evaluate).c_str(),
+              "Events evaluated: complement (the half the constants were not trained on) or all "
+              "(runs outside the training set, e.g. other beam energies)");
+
 DEFINE_bool(linearity_correction, sdhcal::tools::ReportOptions{}.linearity_correction,
             "Apply the linearity correction the constants carry (calibrate --linearity_degree); "
             "false reports the models as they stand");
@@ -46,6 +50,7 @@ ReportOptions ReportOptionsFromFlags() {
   o.config.seed = FLAGS_bootstrap_seed;
   o.config.threads = FLAGS_threads;
   o.config.two_step.window_sigmas = FLAGS_fit_window_sigmas;
+  o.config.evaluate = report::ParseEvaluationEvents(FLAGS_evaluate);
   return o;
 }
 
@@ -74,7 +79,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .summary = "linearity and resolution of the standard and HT-weighted energies (HTML, SVG, CSV)",
     .usage = "sdhcal report --features=F[,F...] --standard=C.json --ht=C.json --output_dir=DIR",
     .flags = {"features", "standard", "ht", "output_dir", "bootstrap", "bootstrap_seed",
-              "fit_window_sigmas", "linearity_correction", "threads"},
+              "fit_window_sigmas", "evaluate", "linearity_correction", "threads"},
     .run = [] { Report(ReportOptionsFromFlags()); return 0; },
     .order = 60,
 });

@@ -1,0 +1,58 @@
+#include "analysis/apply_constants.h"
+
+#include <stdexcept>
+
+namespace sdhcal::report {
+
+std::string EvaluationEventsName(EvaluationEvents e) {
+  return e == EvaluationEvents::kAll ? "all" : "complement";
+}
+
+EvaluationEvents ParseEvaluationEvents(const std::string& name) {
+  if (name == "complement") return EvaluationEvents::kComplement;
+  if (name == "all") return EvaluationEvents::kAll;
+  throw std::invalid_argument("--evaluate: '" + name +
+                              "' is not one of complement (the half not trained on), all");
+}
+
+AppliedEnergies ApplyConstants(const calib::FeatureTable& table,
+                               std::span<const calib::CalibrationConstants* const> constants,
+                               const calib::EventSelection& selection, EvaluationEvents which) {
+  if (constants.empty()) throw std::invalid_argument("no constants to apply");
+  const calib::TrainingSplit train = constants[0]->train;
+  for (const calib::CalibrationConstants* c : constants) {
+    if (which == EvaluationEvents::kComplement && c->train != train) {
+      throw std::invalid_argument("the constants files were trained on different halves (" +
+                                  calib::SplitName(train) + " vs " +
+                                  calib::SplitName(c->train) + ")");
+    }
+  }
+  // The evaluated event numbers: the complement of the training half, or all of them.
+  const calib::TrainingSplit evaluated =
+      which == EvaluationEvents::kAll || train == calib::TrainingSplit::kAll
+          ? calib::TrainingSplit::kAll
+          : (train == calib::TrainingSplit::kEven ? calib::TrainingSplit::kOdd
+                                                  : calib::TrainingSplit::kEven);
+  AppliedEnergies out;
+  out.evaluated = calib::SplitName(evaluated);
+  out.energies.resize(constants.size());
+  const calib::SelectionFilter filter(selection, table.extra_columns);
+  out.fiducial_applied = filter.fiducial_applied();
+  out.events_read = static_cast<int64_t>(table.rows.size());
+  for (const auto& f : table.rows) {
+    if (!filter.Pass(f)) {
+      ++out.events_failing_selection;
+      continue;
+    }
+    ++out.events_selected;
+    if (evaluated != calib::TrainingSplit::kAll && !calib::InTraining(evaluated, f.event)) {
+      ++out.events_outside_half;
+      continue;
+    }
+    out.rows.push_back({f.run, f.event, f.energy_gev});
+    for (size_t m = 0; m < constants.size(); ++m) out.energies[m].push_back(constants[m]->Evaluate(f));
+  }
+  return out;
+}
+
+}  // namespace sdhcal::report
