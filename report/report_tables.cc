@@ -1,10 +1,13 @@
 #include "report/report_tables.h"
 
+#include <array>
+
 #include <nlohmann/json.hpp>
 
 #include "calib/selection.h"
 #include "core/event.h"
 #include "io/atomic_file.h"
+#include "io/energies_csv.h"
 
 namespace sdhcal::report {
 namespace {
@@ -122,19 +125,11 @@ void WriteSummaryJson(const std::string& path, const EnergyReport& report,
 }
 
 void WriteEnergiesCsv(const std::string& path, const EnergyReport& report) {
-  AtomicFile file(path);
-  std::string buf = "run,event,energy_gev,e_std,e_ht\n";
+  EnergiesCsvWriter csv(path, {"e_std", "e_ht"});  // the writer of `sdhcal energy` too
   for (const EventEnergy& e : report.energies) {
-    buf += std::to_string(e.run) + "," + std::to_string(e.event) + "," +
-           FormatDouble(e.energy_gev) + "," + FormatDouble(e.e_std) + "," +
-           FormatDouble(e.e_ht) + "\n";
-    if (buf.size() > (1 << 16)) {
-      file.Write(buf);
-      buf.clear();
-    }
+    csv.Add(e.run, e.event, e.energy_gev, std::array{e.e_std, e.e_ht});
   }
-  file.Write(buf);
-  file.Commit();
+  csv.Commit();
 }
 
 }  // namespace sdhcal::report
