@@ -55,4 +55,14 @@ AppliedEnergies ApplyConstants(const calib::FeatureTable& table,
   return out;
 }
 
+EnergySamples GroupByBeamEnergy(const AppliedEnergies& applied) {
+  EnergySamples samples;
+  for (size_t i = 0; i < applied.rows.size(); ++i) {
+    auto& s = samples[applied.rows[i].energy_gev];
+    s.resize(applied.energies.size());
+    for (size_t m = 0; m < applied.energies.size(); ++m) s[m].push_back(applied.energies[m][i]);
+  }
+  return samples;
+}
+
 }  // namespace sdhcal::report

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <span>
 #include <string>
 #include <vector>
@@ -47,5 +48,10 @@ AppliedEnergies ApplyConstants(const calib::FeatureTable& table,
                                std::span<const calib::CalibrationConstants* const> constants,
                                const calib::EventSelection& selection,
                                EvaluationEvents which = EvaluationEvents::kComplement);
+
+/// The evaluated energies grouped by beam energy: samples[E][m] lists constants file m's
+/// energies of the events at beam energy E (GeV), in input order.
+using EnergySamples = std::map<double, std::vector<std::vector<double>>>;
+EnergySamples GroupByBeamEnergy(const AppliedEnergies& applied);
 
 }  // namespace sdhcal::report

@@ -4,12 +4,16 @@
 // report/energy_report.h writes it as tables, SVG figures and index.html.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <limits>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "analysis/apply_constants.h"
+#include "analysis/systematics_config.h"
 #include "calib/constants.h"
 #include "calib/feature_table.h"
 #include "fit/resolution_curve.h"
@@ -35,7 +39,16 @@ struct ReportConfig {
   /// Which selected events are evaluated: the half not trained on (SPEC §5), or all of them
   /// (runs that were not in the training set, e.g. other beam energies; `--evaluate=all`).
   EvaluationEvents evaluate = EvaluationEvents::kComplement;
+  SystematicsConfig systematics;  ///< variations of the recipe and of the selection
 };
+
+/// The quantities of a point that the systematics follow, in this order (also the column
+/// names of summary.csv and systematics.csv).
+inline constexpr int kPointQuantities = 11;
+inline constexpr std::array<const char*, kPointQuantities> kPointQuantityNames = {
+    "e_std", "sigma_std", "rres_std", "linearity_std", "e_ht", "sigma_ht",
+    "rres_ht", "linearity_ht", "delta_e", "delta_r", "delta_rres"};
+using PointQuantityArray = std::array<double, kPointQuantities>;
 
 /// One beam energy. "rres" is the relative resolution R/E_reco.
 struct EnergyPoint {
@@ -48,6 +61,34 @@ struct EnergyPoint {
   double delta_r = 0, delta_r_err = 0;  ///< (R_HT − R_std)/R_std, R = σ (paper fig. 9b)
   double delta_rres = 0, delta_rres_err = 0;  ///< the same for R/E
   int bootstrap_used = 0;  ///< replicas whose four fits all converged
+  /// Systematic uncertainty of each quantity (kPointQuantityNames order): the quadratic sum
+  /// over sources of each source's largest |shift|. NaN when not computed.
+  PointQuantityArray syst;
+
+  EnergyPoint() { syst.fill(std::numeric_limits<double>::quiet_NaN()); }
+  /// The quantities and their statistical errors, in kPointQuantityNames order.
+  PointQuantityArray Values() const;
+  PointQuantityArray StatErrors() const;
+  /// √(stat² + syst²) (stat alone when syst is NaN).
+  PointQuantityArray TotalErrors() const;
+};
+
+/// One variation of the systematics at one energy (a row of systematics.csv).
+struct VariationRow {
+  std::string source, variation;
+  double energy_gev = 0;
+  int64_t events = 0;
+  bool ok = false;  ///< both methods' recipes converged (otherwise not used)
+  PointQuantityArray value{}, shift{};  ///< varied value and varied − nominal
+};
+
+/// Whether the HT-weighted resolution gain ΔR/R is significant with stat ⊕ syst errors.
+struct HtGainSignificance {
+  std::vector<double> energy_gev, delta_r, total_error, significance;  ///< per energy
+  /// Weighted mean of ΔR/R over the energies (weights 1/total²), its error and mean/error.
+  /// Treats energies as independent; the systematics are partly correlated between them.
+  double mean = 0, mean_error = 0, mean_significance = 0;
+  int energies_beyond_2sigma = 0;  ///< energies with |ΔR/R| > 2 total errors
 };
 
 /// One evaluated event: a selected event of the evaluation half with both energies.
@@ -61,13 +102,22 @@ struct EventEnergy {
 
 struct EnergyReport {
   std::vector<EnergyPoint> points;  ///< ascending beam energy
-  fit::ResolutionCurveFit curve_std, curve_ht;  ///< R/E = a/√E ⊕ b ⊕ c/E
+  /// R/E = a/√E ⊕ b ⊕ c/E fitted with stat ⊕ syst errors (stat alone without systematics),
+  /// and with the statistical errors alone.
+  fit::ResolutionCurveFit curve_std, curve_ht, curve_std_stat, curve_ht_stat;
+  std::vector<VariationRow> systematics;  ///< every variation at every energy
+  std::vector<std::string> systematic_sources;  ///< in the order they were run
+  HtGainSignificance ht_gain;
   int64_t events_read = 0, events_selected = 0, events_evaluated = 0;
   std::string evaluation_half;  ///< "odd", "even" or "all"
   bool fiducial_applied = false;
   /// Every evaluated event in input order (the events behind `points`, energies.csv).
   std::vector<EventEnergy> energies;
 };
+
+/// Fits both methods' samples at one beam energy with the two-step recipe (no bootstrap).
+EnergyPoint FitEnergyPoint(double energy_gev, std::span<const double> e_std,
+                           std::span<const double> e_ht, const fit::TwoStepConfig& two_step);
 
 /// Computes the report. Throws std::invalid_argument if `standard` is not a standard-model
 /// file, `ht` not an HT one, or their training halves or selections differ.

@@ -72,9 +72,11 @@ Histogram HistogramFromSample(std::span<const double> values, const BinningConfi
   double lo = std::max(s.front(), median - config.range_sigmas * robust_sigma);
   double hi = std::min(s.back(), median + config.range_sigmas * robust_sigma);
   const double n = static_cast<double>(s.size());
-  const double h = 2.0 * iqr / std::cbrt(n);
-  int bins = static_cast<int>(std::ceil((hi - lo) / h));
-  bins = std::clamp(bins, config.min_bins, config.max_bins);
+  const double h = config.width_factor * 2.0 * iqr / std::cbrt(n);
+  int bins = config.fixed_bins > 0
+                 ? config.fixed_bins
+                 : std::clamp(static_cast<int>(std::ceil((hi - lo) / h)), config.min_bins,
+                              config.max_bins);
   // Nudge hi so that the largest kept value falls inside the last bin.
   hi += (hi - lo) * 1e-9 + 1e-12;
   Histogram hist = MakeHistogram(lo, hi, bins);

@@ -38,6 +38,11 @@ struct BinningConfig {
   double range_sigmas = 10.0;  ///< half-range limit in robust σ around the median
   int min_bins = 10;
   int max_bins = 200;
+  /// Multiplies the Freedman–Diaconis width (the report's systematics vary it: × 0.5, × 2).
+  double width_factor = 1.0;
+  /// > 0: this many equal bins over the same range instead of the Freedman–Diaconis rule (a
+  /// fixed binning, as a user binning by hand would choose); 0 = the rule.
+  int fixed_bins = 0;
 };
 
 /// Histogram of `values`, binned with the rule above and filled (clipped outliers go to

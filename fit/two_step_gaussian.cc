@@ -21,12 +21,30 @@ void SetSummary(const GaussianFit& g, TwoStepResult& r) {
   }
 }
 
+// Quantile q of a histogram's in-range entries, linear within the bin that holds it.
+double HistogramQuantile(const Histogram& h, double q) {
+  const double target = q * h.Integral();
+  double cumulative = 0;
+  for (int b = 0; b < h.bins(); ++b) {
+    const double next = cumulative + h.counts[b];
+    if (next >= target && h.counts[b] > 0) {
+      return h.lo + h.width() * (b + (target - cumulative) / h.counts[b]);
+    }
+    cumulative = next;
+  }
+  return h.hi;
+}
+
 }  // namespace
 
 TwoStepResult FitTwoStepGaussian(const Histogram& histogram, const TwoStepConfig& config) {
   TwoStepResult r;
   r.histogram = histogram;
-  r.first = FitGaussian(r.histogram, config.gaussian);
+  r.first = config.first_fit_tail > 0
+                ? FitGaussian(r.histogram, HistogramQuantile(r.histogram, config.first_fit_tail),
+                              HistogramQuantile(r.histogram, 1 - config.first_fit_tail),
+                              config.gaussian)
+                : FitGaussian(r.histogram, config.gaussian);
   if (!r.first.ok) {
     SetSummary(r.first, r);
     return r;

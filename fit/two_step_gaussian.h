@@ -11,6 +11,10 @@ namespace sdhcal::fit {
 
 struct TwoStepConfig {
   double window_sigmas = 1.5;  ///< second-fit half-window in first-fit σ (paper §3.2)
+  /// First fit's range: 0 = the whole histogram (the paper's "whole distribution"); q > 0
+  /// drops the tails beyond the histogram's q and 1 − q quantiles (the report's systematics
+  /// use 0.01 and 0.05). In [0, 0.25).
+  double first_fit_tail = 0.0;
   BinningConfig binning;       ///< histogram rule (fit/histogram.h)
   GaussianFitConfig gaussian;
 };

@@ -46,9 +46,10 @@ struct Axis {
 
 enum class Marker { kNone, kCircle, kSquare, kTriangle, kDiamond };
 
-/// Points with optional error bars (y_err, x_err empty or one per point).
+/// Points with optional error bars (y_err, x_err empty or one per point). y_err_outer, if
+/// given, is drawn as a second, wider-capped bar behind y_err (e.g. stat ⊕ syst around stat).
 struct Graph {
-  std::vector<double> x, y, y_err, x_err;
+  std::vector<double> x, y, y_err, x_err, y_err_outer;
   std::string label;  ///< legend entry ("" = none)
   std::string color = kBlack;
   Marker marker = Marker::kCircle;

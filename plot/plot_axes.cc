@@ -43,7 +43,8 @@ void AddY(const Panel& p, Range& r, bool log) {
   }
   for (const auto& g : p.graphs) {
     for (size_t i = 0; i < g.y.size(); ++i) {
-      const double e = i < g.y_err.size() ? g.y_err[i] : 0.0;
+      const double e = std::max(i < g.y_err.size() ? g.y_err[i] : 0.0,
+                                i < g.y_err_outer.size() ? g.y_err_outer[i] : 0.0);
       add(g.y[i] - e);
       add(g.y[i] + e);
     }

@@ -166,6 +166,13 @@ void AppendGraphLine(std::string& s, const Graph& g, const PanelBox& box) {
 
 void AppendGraphPoint(std::string& s, const Graph& g, size_t i, const PanelBox& box) {
   const double px = box.tx(g.x[i]), py = box.ty(g.y[i]);
+  if (i < g.y_err_outer.size() && g.y_err_outer[i] > 0 && std::isfinite(g.y_err_outer[i])) {
+    const double a = box.ty(g.y[i] - g.y_err_outer[i]), b = box.ty(g.y[i] + g.y_err_outer[i]);
+    s += "<path d=\"M" + Num(px) + "," + Num(a) + " L" + Num(px) + "," + Num(b) + " M" +
+         Num(px - 6) + "," + Num(a) + " L" + Num(px + 6) + "," + Num(a) + " M" + Num(px - 6) +
+         "," + Num(b) + " L" + Num(px + 6) + "," + Num(b) + "\" stroke=\"" + g.color +
+         "\" stroke-width=\"0.8\" opacity=\"0.7\"/>\n";
+  }
   if (i < g.y_err.size() && g.y_err[i] > 0) {
     const double a = box.ty(g.y[i] - g.y_err[i]), b = box.ty(g.y[i] + g.y_err[i]);
     s += "<path d=\"M" + Num(px) + "," + Num(a) + " L" + Num(px) + "," + Num(b) + " M" +

@@ -7,8 +7,45 @@
 #include "report/report_figures.h"
 #include "report/report_html.h"
 #include "report/report_tables.h"
+#include "report/systematics_table.h"
 
 namespace sdhcal::report {
+
+namespace {
+
+// Systematic errors beside the statistical ones, and the significance of the HT gain in R.
+std::string FormatSystematicsTable(const EnergyReport& report) {
+  std::string out = "systematics (" + std::to_string(report.systematic_sources.size()) +
+                    " sources, quadratic sum of the largest shift per source), in %:\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "%8s | %19s %19s | %19s %19s | %19s %6s\n", "E_beam",
+                "R_std/E stat syst", "lin_std stat syst", "R_ht/E stat syst", "lin_ht stat syst",
+                "dR/R stat syst", "signif");
+  out += line;
+  for (const auto& p : report.points) {
+    const PointQuantityArray v = p.Values(), st = p.StatErrors(), sy = p.syst,
+                             tot = p.TotalErrors();
+    const auto cell = [&](int q) {
+      char c[48];
+      std::snprintf(c, sizeof c, "%6.2f %5.2f %5.2f", 100 * v[q], 100 * st[q], 100 * sy[q]);
+      return std::string(c);
+    };
+    std::snprintf(line, sizeof line, "%8.4g | %19s %19s | %19s %19s | %19s %6.1f\n",
+                  p.energy_gev, cell(2).c_str(), cell(3).c_str(), cell(6).c_str(),
+                  cell(7).c_str(), cell(9).c_str(), v[9] / tot[9]);
+    out += line;
+  }
+  const HtGainSignificance& g = report.ht_gain;
+  std::snprintf(line, sizeof line,
+                "HT gain in R (stat+syst): weighted mean dR/R = %.2f +- %.2f %% (%.1f sigma); "
+                "%d of %zu energies beyond 2 sigma\n",
+                100 * g.mean, 100 * g.mean_error, g.mean_significance, g.energies_beyond_2sigma,
+                g.energy_gev.size());
+  out += line;
+  return out;
+}
+
+}  // namespace
 
 std::string FormatSummaryTable(const EnergyReport& report) {
   std::string out;
@@ -44,8 +81,10 @@ std::string FormatSummaryTable(const EnergyReport& report) {
                   c.ok ? "" : "  [fit failed]");
     out += line;
   };
-  curve("standard", report.curve_std);
-  curve("HT      ", report.curve_ht);
+  const bool syst = !report.systematics.empty();
+  curve(syst ? "standard (stat+syst)" : "standard", report.curve_std);
+  curve(syst ? "HT       (stat+syst)" : "HT      ", report.curve_ht);
+  if (syst) out += FormatSystematicsTable(report);
   return out;
 }
 
@@ -58,6 +97,7 @@ void WriteReportFiles(const EnergyReport& report, const calib::FeatureTable& tab
   WriteSummaryCsv((dir / "summary.csv").string(), report);
   WriteSummaryJson((dir / "summary.json").string(), report, standard, ht);
   WriteEnergiesCsv((dir / "energies.csv").string(), report);
+  WriteSystematicsCsv((dir / "systematics.csv").string(), report);
   ReportFigures figures = MakeReportFigures(table, report, standard, ht, config);
   for (const auto& [name, figure] : figures.files) SaveFigure(figure, (dir / name).string());
   WriteIndexHtml((dir / "index.html").string(), report, standard, ht, config, figures);

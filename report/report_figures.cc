@@ -14,6 +14,8 @@ namespace {
 
 constexpr const char* kStdColor = plot::kBlue;
 constexpr const char* kHtColor = plot::kVermillion;
+// Appended to a title when the figure carries stat ⊕ syst bars.
+constexpr const char* kBarsNote = "; bars: stat, stat ⊕ syst (wide caps)";
 
 plot::Graph MakeGraph(const std::string& label, const char* color, plot::Marker marker) {
   plot::Graph g;
@@ -57,7 +59,9 @@ std::string EnergyTag(double energy_gev) {
 }
 
 plot::Figure LinearityFigure(const EnergyReport& report) {
-  plot::Figure fig("Reconstructed energy and linearity (paper fig. 8)", 640, 640);
+  plot::Figure fig(std::string("Reconstructed energy and linearity (paper fig. 8)") +
+                       (report.systematics.empty() ? "" : kBarsNote),
+                   640, 640);
   plot::Panel& top = fig.AddPanel(2.0);
   top.x.label = "E_beam [GeV]";
   top.x.include_zero = true;
@@ -80,6 +84,12 @@ plot::Figure LinearityFigure(const EnergyReport& report) {
     gs.x.push_back(p.energy_gev);
     gs.y.push_back(p.standard.ok ? p.standard.mean : nan);
     gs.y_err.push_back(p.standard.mean_error);
+    const PointQuantityArray total = p.TotalErrors();
+    gs.y_err_outer.push_back(total[0]);
+    gh.y_err_outer.push_back(total[4]);
+    ls.y_err_outer.push_back(total[3]);
+    lh.y_err_outer.push_back(total[7]);
+    dg.y_err_outer.push_back(total[8]);
     gh.x.push_back(p.energy_gev);
     gh.y.push_back(p.ht.ok ? p.ht.mean : nan);
     gh.y_err.push_back(p.ht.mean_error);
@@ -111,7 +121,9 @@ plot::Figure LinearityFigure(const EnergyReport& report) {
 }
 
 plot::Figure ResolutionFigure(const EnergyReport& report, const ReportConfig& config) {
-  plot::Figure fig("Energy resolution (paper fig. 9)", 640, 560);
+  plot::Figure fig(std::string("Energy resolution (paper fig. 9)") +
+                       (report.systematics.empty() ? "" : kBarsNote),
+                   640, 560);
   plot::Panel& top = fig.AddPanel(2.0);
   top.x.label = "E_beam [GeV]";
   top.x.include_zero = true;
@@ -127,6 +139,10 @@ plot::Figure ResolutionFigure(const EnergyReport& report, const ReportConfig& co
     gs.x.push_back(p.energy_gev);
     gs.y.push_back(p.standard.ok ? p.standard.relative : std::numeric_limits<double>::quiet_NaN());
     gs.y_err.push_back(p.standard.relative_error);
+    const PointQuantityArray total = p.TotalErrors();
+    gs.y_err_outer.push_back(total[2]);
+    gh.y_err_outer.push_back(total[6]);
+    dg.y_err_outer.push_back(total[9]);
     gh.x.push_back(p.energy_gev);
     gh.y.push_back(p.ht.ok ? p.ht.relative : std::numeric_limits<double>::quiet_NaN());
     gh.y_err.push_back(p.ht.relative_error);
@@ -160,6 +176,10 @@ plot::Figure ResolutionFigure(const EnergyReport& report, const ReportConfig& co
       ref.y.push_back(r);
     }
     top.graphs.push_back(ref);
+  }
+  if (!report.systematics.empty()) {
+    dg.label = Fmt("mean %.1f ± %.1f %% (stat ⊕ syst): %.1f σ", 100 * report.ht_gain.mean,
+                   100 * report.ht_gain.mean_error, report.ht_gain.mean_significance);
   }
   diff.graphs = {dg};
   diff.hlines = {{0.0, plot::kGray, true}};

@@ -21,7 +21,48 @@ std::string PlusMinus(double v, double e, const char* format) {
   return F(format, v) + " ± " + F(format, e);
 }
 
+// "v ± stat ± syst" (the last term only when the systematics were computed).
+std::string PlusMinusSyst(double v, double stat, double syst, const char* format) {
+  std::string s = PlusMinus(v, stat, format);
+  if (std::isfinite(v) && std::isfinite(syst)) s += " ± " + F(format, syst);
+  return s;
+}
+
 std::string Td(const std::string& s) { return "<td>" + s + "</td>"; }
+
+// Which variations make the systematics and whether the HT gain in R survives them.
+std::string SystematicsSection(const EnergyReport& report) {
+  if (report.systematics.empty()) {
+    return "<p class=\"small\">Systematics not computed (--systematics=false): errors are "
+           "statistical only.</p>\n";
+  }
+  std::string sources;
+  for (const std::string& src : report.systematic_sources) {
+    std::string names;
+    for (const VariationRow& r : report.systematics) {
+      if (r.source != src || r.energy_gev != report.points.front().energy_gev) continue;
+      names += (names.empty() ? "" : ", ") + plot::EscapeXml(r.variation);
+    }
+    sources += "<li>" + plot::EscapeXml(src) + ": " + names + "</li>\n";
+  }
+  const HtGainSignificance& g = report.ht_gain;
+  std::string per_energy;
+  for (size_t i = 0; i < g.energy_gev.size(); ++i) {
+    per_energy += (i ? ", " : "") + F("%g GeV: ", g.energy_gev[i]) + F("%.1f σ", g.significance[i]);
+  }
+  const bool significant = std::abs(g.mean_significance) >= 2 && g.energies_beyond_2sigma > 0;
+  return "<h2>Systematic uncertainties</h2>\n<p>Each quantity's systematic error is the quadratic "
+         "sum over the sources below of each source's largest |shift| from the nominal result "
+         "(every variation at every energy is in systematics.csv). Selection variations keep the "
+         "constants and change only the evaluated events; shifts include the statistical "
+         "fluctuation of the changed sample or binning, so the estimate is conservative.</p>\n<ul>\n" +
+         sources + "</ul>\n<p><b>HT gain in R (stat ⊕ syst):</b> weighted mean ΔR/R = " +
+         F("%.2f", 100 * g.mean) + " ± " + F("%.2f", 100 * g.mean_error) + " % (" +
+         F("%.1f", g.mean_significance) + " σ, energies treated as independent); " +
+         std::to_string(g.energies_beyond_2sigma) + " of " + std::to_string(g.energy_gev.size()) +
+         " energies beyond 2 σ (" + per_energy + "). " +
+         (significant ? "The gain is significant." : "The gain is not significant.") + "</p>\n";
+}
 
 std::string ConstantsTable(const calib::CalibrationConstants& c) {
   std::string s = "<table><tr><th>parameter</th><th>value [GeV/hit]</th><th>error</th></tr>\n";
@@ -82,21 +123,23 @@ std::string IndexHtml(const EnergyReport& report, const calib::CalibrationConsta
        "<th>E_HT [GeV]</th><th>R_HT/E [%]</th><th>linearity HT [%]</th>"
        "<th>ΔE/E [%]</th><th>ΔR/R [%]</th><th>Δ(R/E)/(R/E) [%]</th></tr>\n";
   for (const auto& p : report.points) {
+    const PointQuantityArray v = p.Values(), st = p.StatErrors(), sy = p.syst;
+    const auto cell = [&](int q, double scale, const char* format) {
+      return Td(PlusMinusSyst(scale * v[q], scale * st[q], scale * sy[q], format));
+    };
     s += "<tr>" + Td(F("%g", p.energy_gev)) + Td(std::to_string(p.events)) +
-         Td(PlusMinus(p.standard.mean, p.standard.mean_error, "%.3f")) +
-         Td(PlusMinus(100 * p.standard.relative, 100 * p.standard.relative_error, "%.2f")) +
-         Td(PlusMinus(100 * p.linearity_std, 100 * p.linearity_std_err, "%.2f")) +
-         Td(PlusMinus(p.ht.mean, p.ht.mean_error, "%.3f")) +
-         Td(PlusMinus(100 * p.ht.relative, 100 * p.ht.relative_error, "%.2f")) +
-         Td(PlusMinus(100 * p.linearity_ht, 100 * p.linearity_ht_err, "%.2f")) +
-         Td(PlusMinus(100 * p.delta_e, 100 * p.delta_e_err, "%.2f")) +
-         Td(PlusMinus(100 * p.delta_r, 100 * p.delta_r_err, "%.2f")) +
-         Td(PlusMinus(100 * p.delta_rres, 100 * p.delta_rres_err, "%.2f")) + "</tr>\n";
+         cell(0, 1, "%.3f") + cell(2, 100, "%.2f") + cell(3, 100, "%.2f") + cell(4, 1, "%.3f") +
+         cell(6, 100, "%.2f") + cell(7, 100, "%.2f") + cell(8, 100, "%.2f") +
+         cell(9, 100, "%.2f") + cell(10, 100, "%.2f") + "</tr>\n";
   }
-  s += "</table>\n<p class=\"small\">Also in summary.csv, summary.json; per-event energies in "
-       "energies.csv.</p>\n";
+  s += "</table>\n<p class=\"small\">Values ± stat" +
+       std::string(report.systematics.empty() ? "" : " ± syst") +
+       ". Also in summary.csv, summary.json; per-event energies in energies.csv.</p>\n" +
+       SystematicsSection(report);
 
-  s += "<h2>Resolution curves R/E = a/√E ⊕ b ⊕ c/E</h2>\n<table><tr><th>method</th>"
+  s += "<h2>Resolution curves R/E = a/√E ⊕ b ⊕ c/E</h2>\n<p class=\"small\">Fitted with " +
+       std::string(report.systematics.empty() ? "statistical" : "stat ⊕ syst") +
+       " errors.</p>\n<table><tr><th>method</th>"
        "<th>a [√GeV]</th><th>b</th><th>c [GeV]</th><th>χ²/ndf</th></tr>\n";
   auto curve_row = [&](const char* name, const fit::ResolutionCurveFit& c) {
     s += "<tr>" + Td(name) + Td(PlusMinus(c.a, c.a_error, "%.3f")) +

@@ -20,6 +20,32 @@ const char* kSummaryColumns =
     "linearity_ht,linearity_ht_err,delta_e,delta_e_err,delta_r,delta_r_err,delta_rres,"
     "delta_rres_err,fit_ok_std,fit_ok_ht,bootstrap_used";
 
+// Appended after kSummaryColumns: "<quantity>_syst" for each of kPointQuantityNames.
+std::string SystColumns() {
+  std::string s;
+  for (const char* q : kPointQuantityNames) s += std::string(",") + q + "_syst";
+  return s;
+}
+
+Json QuantityJson(const PointQuantityArray& v) {
+  Json j = Json::object();
+  for (int q = 0; q < kPointQuantities; ++q) j[kPointQuantityNames[q]] = v[q];
+  return j;
+}
+
+Json GainJson(const HtGainSignificance& g) {
+  return Json{{"definition", "delta_r / sqrt(stat^2 + syst^2) per energy; weighted mean over "
+                             "energies (treated as independent)"},
+              {"energy_gev", g.energy_gev},
+              {"delta_r", g.delta_r},
+              {"total_error", g.total_error},
+              {"significance", g.significance},
+              {"mean", g.mean},
+              {"mean_error", g.mean_error},
+              {"mean_significance", g.mean_significance},
+              {"energies_beyond_2sigma", g.energies_beyond_2sigma}};
+}
+
 Json CurveJson(const fit::ResolutionCurveFit& c) {
   return Json{{"ok", c.ok},       {"a", c.a},           {"a_error", c.a_error},
               {"b", c.b},         {"b_error", c.b_error}, {"c", c.c},
@@ -47,7 +73,7 @@ Json FitJson(const fit::TwoStepResult& r) {
 }  // namespace
 
 std::string SummaryCsv(const EnergyReport& report) {
-  std::string s = std::string(kSummaryColumns) + "\n";
+  std::string s = std::string(kSummaryColumns) + SystColumns() + "\n";
   for (const auto& p : report.points) {
     const double v[] = {p.energy_gev, static_cast<double>(p.events), p.standard.mean,
                         p.standard.mean_error, p.standard.sigma, p.standard.sigma_error,
@@ -61,7 +87,12 @@ std::string SummaryCsv(const EnergyReport& report) {
       s += FormatDouble(v[k]);
     }
     s += std::string(",") + (p.standard.ok ? "1" : "0") + "," + (p.ht.ok ? "1" : "0") + "," +
-         std::to_string(p.bootstrap_used) + "\n";
+         std::to_string(p.bootstrap_used);
+    for (double v : p.syst) {
+      s += ',';
+      s += FormatDouble(v);
+    }
+    s += "\n";
   }
   return s;
 }
@@ -85,7 +116,11 @@ std::string SummaryJson(const EnergyReport& report, const calib::CalibrationCons
       {"delta_e", "(E_ht - E_std) / E_std"},
       {"delta_r", "(R_ht - R_std) / R_std, R = sigma of the second Gaussian fit"},
       {"delta_rres", "relative difference of R/E_reco"},
-      {"errors", "E, R, R/E: Gaussian-fit errors; delta_*: bootstrap over events"}};
+      {"errors", "E, R, R/E: Gaussian-fit errors; delta_*: bootstrap over events"},
+      {"syst", "per quantity: the quadratic sum over sources of each source's largest |shift| "
+               "(systematics.csv); total_error = sqrt(stat^2 + syst^2)"}};
+  j["systematic_sources"] = report.systematic_sources;
+  j["ht_gain"] = GainJson(report.ht_gain);
   Json rows = Json::array();
   for (const auto& p : report.points) {
     rows.push_back({{"energy_gev", p.energy_gev},
@@ -102,11 +137,16 @@ std::string SummaryJson(const EnergyReport& report, const calib::CalibrationCons
                     {"delta_r_err", p.delta_r_err},
                     {"delta_rres", p.delta_rres},
                     {"delta_rres_err", p.delta_rres_err},
-                    {"bootstrap_used", p.bootstrap_used}});
+                    {"bootstrap_used", p.bootstrap_used},
+                    {"syst", QuantityJson(p.syst)},
+                    {"total_error", QuantityJson(p.TotalErrors())}});
   }
   j["energies"] = rows;
-  j["resolution_fit"] = {{"standard", CurveJson(report.curve_std)},
-                         {"ht", CurveJson(report.curve_ht)}};
+  j["resolution_fit"] = {{"errors", "stat (+) syst"},
+                         {"standard", CurveJson(report.curve_std)},
+                         {"ht", CurveJson(report.curve_ht)},
+                         {"standard_stat_only", CurveJson(report.curve_std_stat)},
+                         {"ht_stat_only", CurveJson(report.curve_ht_stat)}};
   auto params = [](const calib::CalibrationConstants& c) {
     Json p = Json::object();
     for (size_t k = 0; k < c.names.size(); ++k) {

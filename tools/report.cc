@@ -28,6 +28,10 @@ DEFINE_string(evaluate, sdhcal::report::EvaluationEventsName(kReport.evaluate).c
               "Events evaluated: complement (the half the constants were not trained on) or all "
               "(runs outside the training set, e.g. other beam energies)");
 
+DEFINE_bool(systematics, kReport.systematics.enabled,
+            "Re-run the recipe under the documented variations (binning, fit window, first-fit "
+            "range, selection cuts) and quote stat (+) syst (docs/CALIBRATION.md)");
+
 DEFINE_bool(linearity_correction, sdhcal::tools::ReportOptions{}.linearity_correction,
             "Apply the linearity correction the constants carry (calibrate --linearity_degree); "
             "false reports the models as they stand");
@@ -51,6 +55,7 @@ ReportOptions ReportOptionsFromFlags() {
   o.config.threads = FLAGS_threads;
   o.config.two_step.window_sigmas = FLAGS_fit_window_sigmas;
   o.config.evaluate = report::ParseEvaluationEvents(FLAGS_evaluate);
+  o.config.systematics.enabled = FLAGS_systematics;
   return o;
 }
 
@@ -79,7 +84,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .summary = "linearity and resolution of the standard and HT-weighted energies (HTML, SVG, CSV)",
     .usage = "sdhcal report --features=F[,F...] --standard=C.json --ht=C.json --output_dir=DIR",
     .flags = {"features", "standard", "ht", "output_dir", "bootstrap", "bootstrap_seed",
-              "fit_window_sigmas", "evaluate", "linearity_correction", "threads"},
+              "fit_window_sigmas", "evaluate", "systematics", "linearity_correction", "threads"},
     .run = [] { Report(ReportOptionsFromFlags()); return 0; },
     .order = 60,
 });
