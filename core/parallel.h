@@ -7,13 +7,24 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
 namespace sdhcal {
 
-/// Number of worker threads to use for a --threads value (<= 0 means all cores).
+/// The largest --threads value accepted (more workers than this is a typo, not a machine).
+inline constexpr int kMaxThreads = 1024;
+
+/// Number of worker threads to use for a --threads value: 0 means all cores, 1 … kMaxThreads
+/// that many. Throws std::invalid_argument naming --threads for anything else.
 inline int ResolveThreads(int requested) {
+  if (requested < 0 || requested > kMaxThreads) {
+    throw std::invalid_argument("threads (--threads) must be in 0 … " +
+                                std::to_string(kMaxThreads) + " (0 = all cores), got " +
+                                std::to_string(requested));
+  }
   if (requested > 0) return requested;
   unsigned hc = std::thread::hardware_concurrency();
   return hc == 0 ? 1 : static_cast<int>(hc);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/config_check.h"
 #include "reco/track_fit.h"
 
 namespace sdhcal {
@@ -14,13 +15,14 @@ void EfficiencyConfig::Validate(const Geometry& geometry) const {
   const auto require = [](bool ok, const std::string& what) {
     if (!ok) throw std::invalid_argument("efficiency settings: " + what);
   };
-  require(search_radius_cm > 0 && std::isfinite(search_radius_cm),
-          "search_radius_cm (--eff_radius_cm) must be > 0");
-  require(edge_margin_cm >= 0, "edge_margin_cm (--eff_edge_margin_cm) must be >= 0");
-  require(busy_radius_cm >= 0, "busy_radius_cm (--eff_busy_radius_cm) must be >= 0");
-  require(min_layers_each_side >= 1,
-          "min_layers_each_side (--eff_min_layers_each_side) must be >= 1");
-  require(asic_margin_cm >= 0, "asic_margin_cm (--eff_asic_margin_cm) must be >= 0");
+  const RangeCheck r("efficiency settings");
+  r.AboveUpTo(search_radius_cm, 0, 1000, "search_radius_cm (--eff_radius_cm)");
+  r.Closed(edge_margin_cm, 0, 1000, "edge_margin_cm (--eff_edge_margin_cm)");
+  r.Closed(busy_radius_cm, 0, 1000, "busy_radius_cm (--eff_busy_radius_cm)");
+  r.Int(busy_max_hits, 0, 100000, "busy_max_hits (--eff_busy_max_hits)");
+  r.Int(min_layers_each_side, 1, geometry.n_layers,
+        "min_layers_each_side (--eff_min_layers_each_side)");
+  r.Closed(asic_margin_cm, 0, 1000, "asic_margin_cm (--eff_asic_margin_cm)");
   for (const int k : dead_layers) {
     require(k >= 0 && k < geometry.n_layers,
             "dead_layers (--dead_layers): bad layer '" + std::to_string(k) + "' (layers 0 … " +

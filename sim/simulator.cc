@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/config_check.h"
 #include "sim/cascade.h"
 #include "sim/config_text.h"
 #include "sim/digitizer.h"
@@ -48,32 +49,40 @@ void Require(bool ok, const std::string& what) {
 SimScratch::SimScratch() : digitizer(std::make_unique<sim::DigitizerScratch>()) {}
 SimScratch::~SimScratch() = default;
 
+// Every numeric setting has a finite range: NaN or ±inf would reach the digitiser's pad
+// indices, and huge values would overflow them or run for ever.
 void SimConfig::Validate(const Geometry& geometry) const {
+  const RangeCheck r("simulation settings");
   const double mass = sim::Mass(ParseParticle(beam.particle));
-  Require(beam.energy_gev > mass && std::isfinite(beam.energy_gev),
-          "beam.energy_gev (--energy) must exceed the particle mass (" + FormatDouble(mass) +
-              " GeV), got " + FormatDouble(beam.energy_gev));
-  Require(beam.sigma_cm >= 0 && std::isfinite(beam.sigma_cm),
-          "beam.sigma_cm (--beam_sigma) must be >= 0");
+  r.AboveUpTo(beam.energy_gev, mass, 10000,
+              "beam.energy_gev (--energy, above the particle mass " + FormatDouble(mass) + " GeV)");
+  // The spot may miss the detector (an empty run), but stays within 10 m of it.
+  const double reach = 1000;
+  if (beam.x_cm) r.Closed(*beam.x_cm, -reach, geometry.WidthX() + reach, "beam.x_cm (--beam_x)");
+  if (beam.y_cm) r.Closed(*beam.y_cm, -reach, geometry.WidthY() + reach, "beam.y_cm (--beam_y)");
+  r.Closed(beam.sigma_cm, 0, 100, "beam.sigma_cm (--beam_sigma)");
   Require(std::isfinite(beam.theta_deg) && std::fabs(beam.theta_deg) < 90.0,
-          "beam.theta_deg (--beam_theta_deg) must be in (-90, 90) degrees");
-  Require(std::isfinite(beam.phi_deg), "beam.phi_deg (--beam_phi_deg) must be finite");
-  Require(beam.front_absorber_layers >= 0 && beam.front_absorber_layers <= 10,
-          "beam.front_absorber_layers (--front_absorber_layers) must be in 0 … 10");
+          "beam.theta_deg (--beam_theta_deg) must be in (-90, 90) degrees, got " +
+              FormatDouble(beam.theta_deg));
+  r.Closed(beam.phi_deg, -360, 360, "beam.phi_deg (--beam_phi_deg)");
+  r.Int(beam.front_absorber_layers, 0, 10, "beam.front_absorber_layers (--front_absorber_layers)");
   sim::ModelByName(cascade.model);  // throws for an unknown model, listing the known ones
-  Require(cascade.multiplicity_scale > 0,
-          "cascade.multiplicity_scale (--multiplicity_scale) must be > 0");
-  Require(cascade.pt_scale > 0, "cascade.pt_scale (--pt_scale) must be > 0");
-  Require(cascade.em_track_length_scale > 0,
-          "cascade.em_track_length_scale (--em_scale) must be > 0");
+  r.AboveUpTo(cascade.multiplicity_scale, 0, 10,
+              "cascade.multiplicity_scale (--multiplicity_scale)");
+  r.AboveUpTo(cascade.pt_scale, 0, 10, "cascade.pt_scale (--pt_scale)");
+  r.AboveUpTo(cascade.em_track_length_scale, 0, 10,
+              "cascade.em_track_length_scale (--em_scale)");
   const sim::DigitizerConfig& d = digitizer;
-  Require(d.efficiency >= 0 && d.efficiency <= 1,
-          "digitizer.efficiency (--efficiency) must be in [0, 1]");
-  Require(d.charge_mean_pc > 0, "digitizer.charge_mean_pc (--charge_mean_pc) must be > 0");
-  Require(d.polya_shape > 0, "digitizer.polya_shape (--polya_shape) must be > 0");
-  Require(d.noise_hits_per_event >= 0,
-          "digitizer.noise_hits_per_event (--noise_hits) must be >= 0");
-  Require(d.mip_multiplicity > 0, "digitizer.mip_multiplicity (--mip_multiplicity) must be > 0");
+  r.Closed(d.efficiency, 0, 1, "digitizer.efficiency (--efficiency)");
+  r.AboveUpTo(d.charge_mean_pc, 0, 1000, "digitizer.charge_mean_pc (--charge_mean_pc)");
+  r.AboveUpTo(d.polya_shape, 0, 100, "digitizer.polya_shape (--polya_shape)");
+  r.Closed(d.noise_hits_per_event, 0, 10000, "digitizer.noise_hits_per_event (--noise_hits)");
+  r.Closed(d.mip_multiplicity, 1, 10, "digitizer.mip_multiplicity (--mip_multiplicity)");
+  r.Closed(d.ionisation_exponent, 0, 5, "digitizer.ionisation_exponent");
+  r.Closed(d.max_charge_factor, 1, 1000, "digitizer.max_charge_factor");
+  r.Closed(d.pad_gap_cm, 0, 0.5 * geometry.pad_pitch_cm, "digitizer.pad_gap_cm");
+  r.AboveUpTo(d.min_fraction, 0, 0.5, "digitizer.min_fraction");
+  r.Int(d.table_cells, 1, 1024, "digitizer.table_cells");
   for (const auto& [k, e] : d.layer_efficiency) {
     Require(k >= 0 && k < geometry.n_layers && e >= 0 && e <= 1,
             "digitizer.layer_efficiency (--layer_efficiency): " + std::to_string(k) + ":" +

@@ -125,6 +125,10 @@ void Display(const DisplayOptions& o) {
   if (format != "svg" && format != "png") {
     throw std::invalid_argument("--format must be svg or png, got '" + format + "'");
   }
+  if (o.event < -1) {
+    throw std::invalid_argument("--event must be an event number >= 0, or -1 for the first "
+                                "event, got " + std::to_string(o.event));
+  }
   const Geometry& geometry = o.geometry;
   const RecoConfig& reco_config = o.reco;
   geometry.Validate();
