@@ -11,18 +11,14 @@
 #include "core/event.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
+#include "tools/selection_flags.h"
 #include "tools/steps.h"
 
 namespace {
 const sdhcal::calib::CalibConfig kCalib;  // the defaults of every flag below
-const sdhcal::calib::EventSelection& kSelection = kCalib.selection;
 const std::string kMethod = sdhcal::calib::ModelName(kCalib.model);
 const std::string kTrain = sdhcal::calib::SplitName(kCalib.train);
 const std::string kLoss = sdhcal::calib::LossName(kCalib.loss);
-const std::string kFiducial = sdhcal::calib::FiducialModeName(kSelection.fiducial);
-const std::string kCentreColumns = kSelection.centre_x_column + "," + kSelection.centre_y_column;
-const std::string kFiducialCm = sdhcal::FormatDouble(kSelection.fiducial_min_cm) + "," +
-                                sdhcal::FormatDouble(kSelection.fiducial_max_cm);
 }  // namespace
 
 DEFINE_string(method, kMethod.c_str(),
@@ -42,39 +38,9 @@ DEFINE_int32(linearity_degree, kCalib.linearity_degree,
              "Degree of the linearity correction fitted to the training peaks after the model "
              "(docs/CALIBRATION.md); 0 = none, the paper's calibration as it stands");
 DEFINE_bool(full_report, false, "Print Ceres' FullReport instead of the BriefReport");
-DEFINE_string(select_particle, kSelection.particle.c_str(),
-              "Keep only this particle column value (empty: any)");
-DEFINE_int32(select_min_tracks, kSelection.min_tracks,
-             "Minimum number of HT tracks (>= 1 rejects 99% of EM showers, paper §3.3)");
-DEFINE_bool(select_shower_start, kSelection.require_shower_start,
-            "Require a shower start (events without one are muon-like)");
-DEFINE_int32(select_max_shower_start, kSelection.max_shower_start,
-             "Reject showers starting after this layer (0-based; -1 = off): containment");
-DEFINE_double(select_max_track_fraction, kSelection.max_track_hit_fraction,
-              "Reject muon-like events with N_HT/Nhit above this (1 = off)");
-DEFINE_string(select_fiducial, kFiducial.c_str(),
-              "Fiducial cut on the shower centre: off, auto (if the centre columns exist) or on");
-DEFINE_string(select_centre_columns, kCentreColumns.c_str(),
-              "Extra feature columns holding the shower centre x,y in cm");
-DEFINE_string(select_fiducial_cm, kFiducialCm.c_str(),
-              "Fiducial square: min,max in cm for x and y");
 
 namespace sdhcal::tools {
 namespace {
-
-double ParseNumber(const std::string& text, const std::string& what) {
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty()) {
-    throw std::invalid_argument(what + ": '" + text + "' is not a number");
-  }
-  return v;
-}
 
 std::vector<double> StartValues(calib::EnergyModel model) {
   if (FLAGS_start.empty()) return {};
@@ -101,25 +67,6 @@ std::vector<double> StartValues(calib::EnergyModel model) {
     values[k] = ParseNumber(item.substr(eq + 1), "--start " + name);
   }
   return values;
-}
-
-calib::EventSelection SelectionFromFlags() {
-  calib::EventSelection s;
-  s.particle = FLAGS_select_particle;
-  s.min_tracks = FLAGS_select_min_tracks;
-  s.require_shower_start = FLAGS_select_shower_start;
-  s.max_track_hit_fraction = FLAGS_select_max_track_fraction;
-  s.max_shower_start = FLAGS_select_max_shower_start;
-  s.fiducial = calib::ParseFiducialMode(FLAGS_select_fiducial);
-  const auto cols = SplitList(FLAGS_select_centre_columns);
-  if (cols.size() != 2) throw std::invalid_argument("--select_centre_columns needs two names");
-  s.centre_x_column = cols[0];
-  s.centre_y_column = cols[1];
-  const auto box = SplitList(FLAGS_select_fiducial_cm);
-  if (box.size() != 2) throw std::invalid_argument("--select_fiducial_cm needs min,max");
-  s.fiducial_min_cm = ParseNumber(box[0], "--select_fiducial_cm");
-  s.fiducial_max_cm = ParseNumber(box[1], "--select_fiducial_cm");
-  return s;
 }
 
 CalibrateOptions CalibrateOptionsFromFlags() {
@@ -183,10 +130,9 @@ SDHCAL_REGISTER_COMMAND(Command{
     .usage = "sdhcal calibrate --features=F[,F...] --method=standard|ht --output=CONSTANTS.json\n"
              "         [--train=even|odd|all] [--loss=none|huber|cauchy] [--start=...] "
              "[--linearity_degree=N] [--select_*=...]",
-    .flags = {"features", "output", "method", "train", "loss", "loss_scale", "start", "n_scale",
-              "chunk_events", "linearity_degree", "full_report", "select_particle", "select_min_tracks",
-              "select_shower_start", "select_max_shower_start", "select_max_track_fraction", "select_fiducial",
-              "select_centre_columns", "select_fiducial_cm"},
+    .flags = Flags({{"features", "output", "method", "train", "loss", "loss_scale", "start",
+                     "n_scale", "chunk_events", "linearity_degree", "full_report"},
+                    kSelectionFlags}),
     .run = [] { Calibrate(CalibrateOptionsFromFlags()); return 0; },
     .order = 50,
 });

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sdhcal::tools {
@@ -13,6 +14,11 @@ struct Command {
   std::string summary;             ///< one line for `sdhcal help`
   std::string usage;               ///< usage line(s) shown by `sdhcal help NAME`
   std::vector<std::string> flags;  ///< gflags this command reads (others are rejected)
+  /// (flag, value): defaults this command gives shared flags, e.g. `energy` evaluates all
+  /// events where `report` evaluates the half not trained on. Set before help and parsing,
+  /// so the help shows them and gflags' is_default still means "not given". "= {}": the
+  /// commands that leave it out do not trip -Wmissing-field-initializers.
+  std::vector<std::pair<std::string, std::string>> defaults = {};
   std::function<int()> run;        ///< runs after flags are parsed; returns the exit code
   int order = 100;                 ///< position in `sdhcal help` (SPEC §8 order)
 };

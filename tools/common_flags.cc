@@ -36,12 +36,12 @@ DEFINE_string(input, "",
               "Input hit file(s), comma-separated (.csv, .h5 or .slcio)");
 DEFINE_string(output, "",
               "Output file, written atomically: hits (.csv, .h5 or .slcio) for convert and simulate, "
-              "JSON for calibrate and evaluate, SVG for display");
+              "JSON for calibrate and evaluate, CSV for energy, SVG for display");
 DEFINE_string(output_dir, "",
               "Output folder (created if needed)");
 DEFINE_string(features, "",
-              "Features CSV (one row per event, SPEC §7): written by reco; read by calibrate, report "
-              "and separation (comma-separated list)");
+              "Features CSV (one row per event, SPEC §7): written by reco; read by calibrate, "
+              "energy, report and separation (comma-separated list)");
 DEFINE_string(truth, "",
               "Truth-segment CSV (SPEC §7): optional output of simulate, input of evaluate");
 DEFINE_int32(batch_events, kReco.batch_events,
@@ -88,6 +88,20 @@ void ReportOutOfGeometry(const char* command, const HitReader& reader) {
 
 void RequireFlag(const char* name, const std::string& value) {
   if (value.empty()) throw std::invalid_argument(std::string("--") + name + " is required");
+}
+
+double ParseNumber(const std::string& text, const std::string& what) {
+  size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty()) {
+    throw std::invalid_argument(what + ": '" + text + "' is not a number");
+  }
+  return v;
 }
 
 Geometry GeometryFromFlags() {

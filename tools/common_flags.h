@@ -56,4 +56,7 @@ std::vector<std::string> SplitList(const std::string& text, char sep = ',');
 /// Throws std::invalid_argument("--name is required") when `value` is empty.
 void RequireFlag(const char* name, const std::string& value);
 
+/// The number `text` (all of it); throws std::invalid_argument("WHAT: 'text' is not a number").
+double ParseNumber(const std::string& text, const std::string& what);
+
 }  // namespace sdhcal::tools

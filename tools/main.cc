@@ -50,6 +50,16 @@ void PrintCommandHelp(const Command& c) {
   std::printf("  --flagfile=FILE\n      read flags from FILE (configs/*.flags)\n");
 }
 
+// Command::defaults. A value gflags refuses is a bug in the registration, not a user error.
+void ApplyCommandDefaults(const Command& c) {
+  for (const auto& [flag, value] : c.defaults) {
+    CHECK(!gflags::SetCommandLineOptionWithMode(flag.c_str(), value.c_str(),
+                                                gflags::SET_FLAGS_DEFAULT)
+               .empty())
+        << "sdhcal " << c.name << ": bad default '" << value << "' for --" << flag;
+  }
+}
+
 // Returns the flag name of a "--name=value" / "-name" argument, or "" for a positional one.
 std::string FlagName(const std::string& arg) {
   if (arg.size() < 2 || arg[0] != '-') return "";
@@ -155,6 +165,7 @@ int Main(int argc, char** argv) {
       std::fprintf(stderr, "sdhcal: unknown command '%s' (run 'sdhcal help')\n", argv[2]);
       return 2;
     }
+    ApplyCommandDefaults(*c);
     PrintCommandHelp(*c);
     return 0;
   }
@@ -163,6 +174,7 @@ int Main(int argc, char** argv) {
     std::fprintf(stderr, "sdhcal: unknown command '%s' (run 'sdhcal help')\n", name.c_str());
     return 2;
   }
+  ApplyCommandDefaults(*command);
   for (int a = 2; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "--help" || arg == "-h" || arg == "-help") {
