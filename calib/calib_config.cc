@@ -17,6 +17,15 @@ void CalibConfig::Validate() const {
   require(max_iterations >= 1, "max_iterations must be >= 1");
   require(linearity_degree >= 0 && linearity_degree <= 6,
           "linearity_degree (--linearity_degree) must be in 0 … 6");
+  require(objective == FitObjective::kRegression || objective == FitObjective::kInverseResponse,
+          "objective (--objective) must be regression or inverse_response");
+  const InverseResponseConfig& ir = inverse_response;
+  require(ir.regulariser_weight > 0 && std::isfinite(ir.regulariser_weight),
+          "inverse_response.regulariser_weight must be > 0");
+  require(ir.tolerance > 0 && std::isfinite(ir.tolerance),
+          "inverse_response.tolerance must be > 0");
+  require(ir.max_iterations >= 1, "inverse_response.max_iterations must be >= 1");
+  require(ir.min_events >= 2, "inverse_response.min_events must be >= 2");
   require(selection.fiducial_max_cm > selection.fiducial_min_cm,
           "selection.fiducial_max_cm must exceed selection.fiducial_min_cm "
           "(--select_fiducial_cm=min,max)");

@@ -46,7 +46,7 @@ class EventChunkResidual : public ceres::CostFunction {
         const double s = r * r;
         loss_->Evaluate(s, rho);
         const double rt = std::copysign(std::sqrt(std::max(rho[0], 0.0)), r);
-        dscale = s > 1e-300 ? rho[1] * r / rt : std::sqrt(rho[1]);
+        dscale = rt != 0 ? rho[1] * r / rt : std::sqrt(rho[1]);  // ρ(s) may round to 0
         r = rt;
       }
       residuals[i] = r;
@@ -158,7 +158,211 @@ std::unique_ptr<ceres::LossFunction> MakeLoss(LossKind loss, double scale) {
   return nullptr;
 }
 
+// The distinct beam energies of the training rows (when few) into c->energies_gev; returns
+// the starting parameters: config.start, or alpha0 = beta0 = gamma0 (= c) = Σ E / Σ N.
+std::vector<double> StartingValues(const CalibConfig& config,
+                                   const std::vector<const EventFeatures*>& rows,
+                                   CalibrationConstants* out) {
+  const EnergyModel model = config.model;
+  const int np = NumParameters(model);
+  std::vector<double> energies;  // distinct values, tracked while there are few
+  bool few_energies = true;
+  double sum_e = 0, sum_n = 0;
+  for (const EventFeatures* f : rows) {
+    if (few_energies && (energies.empty() || energies.back() != f->energy_gev) &&
+        std::find(energies.begin(), energies.end(), f->energy_gev) == energies.end()) {
+      energies.push_back(f->energy_gev);
+      few_energies = energies.size() <= kMaxListedEnergies;
+    }
+    sum_e += f->energy_gev;
+    sum_n += ModelN(model, *f);
+  }
+  if (few_energies) {
+    std::sort(energies.begin(), energies.end());
+    out->energies_gev = std::move(energies);
+  }
+
+  std::vector<double> p(np, 0.0);
+  if (!config.start.empty()) {
+    if (config.start.size() != static_cast<size_t>(np)) {
+      throw std::invalid_argument("start has " + std::to_string(config.start.size()) +
+                                  " values; the " + ModelName(model) + " model has " +
+                                  std::to_string(np));
+    }
+    p = config.start;
+  } else {
+    const double w0 = sum_n > 0 ? sum_e / sum_n : 0.0;
+    p[0] = p[3] = p[6] = w0;
+    if (model == EnergyModel::kHtWeighted) p[9] = w0;
+  }
+  return p;
+}
+
+// One residual block per chunk of events (QR-compressed with loss none). `block_loss` scales
+// a whole block (the inverse response's ε weight; nullptr for the regression).
+void AddResidualBlocks(const CalibConfig& config, const std::vector<const EventFeatures*>& rows,
+                       ceres::LossFunction* loss, bool compress, ceres::LossFunction* block_loss,
+                       std::vector<double>* params, ceres::Problem* problem) {
+  const EnergyModel model = config.model;
+  for (size_t begin = 0; begin < rows.size(); begin += config.chunk_events) {
+    const int count =
+        static_cast<int>(std::min<size_t>(config.chunk_events, rows.size() - begin));
+    ceres::CostFunction* cost =
+        compress ? static_cast<ceres::CostFunction*>(
+                       new CompressedChunkResidual(model, config.n_scale, &rows[begin], count))
+                 : new EventChunkResidual(model, config.n_scale, &rows[begin], count, loss);
+    problem->AddResidualBlock(cost, block_loss, params->data());
+  }
+}
+
+// Solves the problem (DENSE_QR, near-undamped LM) and records the solver in *c; throws
+// std::runtime_error when Ceres fails.
+ceres::Solver::Summary Solve(const CalibConfig& config, bool compress, ceres::Problem* problem,
+                             CalibrationResult* result) {
+  CalibrationConstants& c = result->constants;
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = config.max_iterations;
+  // The problem is linear (with loss none): a near-undamped first step is the exact solution.
+  // LM damps by diag/radius; the scaled JᵀJ has eigenvalues down to ~1e-7, so the radius must
+  // be far above 1e7 for the first step to be exact to 1e-9.
+  options.initial_trust_region_radius = 1e16;
+  options.max_trust_region_radius = 1e20;
+  options.function_tolerance = 1e-15;
+  options.parameter_tolerance = 1e-14;
+  options.gradient_tolerance = 1e-20;
+  // Ill-conditioned optima: "invalid" steps shrink the radius to its minimum = convergence.
+  options.max_num_consecutive_invalid_steps = 1000;
+  options.num_threads = 1;  // deterministic sums whatever --threads
+  options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, problem, &summary);
+  result->brief_report = summary.BriefReport();
+  result->full_report = summary.FullReport();
+  c.termination = summary.message;
+  c.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  c.solver = std::string("ceres ") + ceres::LinearSolverTypeToString(options.linear_solver_type) +
+             ", " + std::to_string(config.chunk_events) + "-event blocks" +
+             (compress ? " (QR-compressed)" : " (one residual per event)");
+  if (!summary.IsSolutionUsable() || summary.termination_type == ceres::FAILURE) {
+    throw std::runtime_error("Ceres failed: " + summary.message);
+  }
+  return summary;
+}
+
+// The covariance (JᵀJ)⁻¹ at the solution `p` of every block of `problem`, times `scale` (the
+// fit's χ²/ndf), and the errors.
+void ComputeCovariance(bool compress, double scale, ceres::Problem* problem,
+                       std::vector<double>& p, CalibrationConstants* out) {
+  CalibrationConstants& c = *out;
+  const int np = static_cast<int>(p.size());
+  // ceres::Covariance, DENSE_SVD. With one residual per event, each block's Jacobian at the
+  // solution is first reduced to its R factor (same JᵀJ; the block's loss, a constant weight
+  // if any, is kept), so that the SVD works on blocks × np rows instead of events × np.
+  std::vector<double> p_cov = p;
+  ceres::Problem::Options reduced_options;
+  reduced_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem reduced(reduced_options);
+  ceres::Problem* cov_problem = problem;
+  double* cov_block = p.data();
+  if (!compress) {
+    std::vector<double> res, jac;
+    const double* params[1] = {p.data()};
+    std::vector<ceres::ResidualBlockId> ids;
+    problem->GetResidualBlocks(&ids);
+    for (const ceres::ResidualBlockId id : ids) {
+      const ceres::CostFunction* cost = problem->GetCostFunctionForResidualBlock(id);
+      auto* block_loss =  // not owned by `reduced`; Ceres only takes it non-const
+          const_cast<ceres::LossFunction*>(problem->GetLossFunctionForResidualBlock(id));
+      const int m = cost->num_residuals();
+      res.resize(m);
+      jac.resize(static_cast<size_t>(m) * np);
+      double* jacs[1] = {jac.data()};
+      if (!cost->Evaluate(params, res.data(), jacs)) {
+        throw std::runtime_error("residual evaluation failed at the solution");
+      }
+      reduced.AddResidualBlock(new FixedJacobianBlock(jac.data(), m, np), block_loss,
+                               p_cov.data());
+    }
+    cov_problem = &reduced;
+    cov_block = p_cov.data();
+  }
+  ceres::Covariance::Options cov_options;
+  cov_options.algorithm_type = ceres::DENSE_SVD;
+  cov_options.num_threads = 1;
+  ceres::Covariance covariance(cov_options);
+  std::vector<std::pair<const double*, const double*>> blocks = {{cov_block, cov_block}};
+  c.covariance.assign(static_cast<size_t>(np) * np, 0.0);
+  if (!covariance.Compute(blocks, cov_problem) ||
+      !covariance.GetCovarianceBlock(cov_block, cov_block, c.covariance.data())) {
+    throw std::runtime_error(
+        "the parameter covariance is not computable (rank-deficient problem: are all "
+        "thresholds populated and several beam energies present?)");
+  }
+  for (double& v : c.covariance) v *= scale;
+  c.errors.resize(np);
+  for (int k = 0; k < np; ++k) c.errors[k] = std::sqrt(std::max(c.covariance[k * np + k], 0.0));
+}
+
 }  // namespace
+
+CalibrationResult Calibrate(const FeatureTable& table, const CalibConfig& config) {
+  const EnergyModel model = config.model;
+  const int np = NumParameters(model);
+  if (!(config.n_scale > 0)) throw std::invalid_argument("n_scale must be > 0");
+  if (config.chunk_events < 1) throw std::invalid_argument("chunk_events must be >= 1");
+  CalibrationResult result;
+  CalibrationConstants& c = result.constants;
+  c.model = model;
+  c.n_scale = config.n_scale;
+  c.names = ParameterNames(model);
+  c.train = config.train;
+  c.selection = config.selection;
+  c.loss = config.loss;
+  c.loss_scale = config.loss_scale;
+  c.objective = config.objective;
+  c.events_read = static_cast<int64_t>(table.rows.size());
+  const std::vector<const EventFeatures*> rows =
+      SelectTraining(table, config, &c.events_selected, &c.fiducial_applied);
+  c.events_training = static_cast<int64_t>(rows.size());
+  if (rows.size() <= static_cast<size_t>(np)) {
+    throw std::invalid_argument(
+        "only " + std::to_string(rows.size()) + " training events pass the selection (read " +
+        std::to_string(c.events_read) + ", selected " + std::to_string(c.events_selected) +
+        "); need more than " + std::to_string(np));
+  }
+  std::vector<double> p = StartingValues(config, rows, &c);
+  const std::unique_ptr<ceres::LossFunction> loss = MakeLoss(config.loss, config.loss_scale);
+  const bool compress = config.compress_blocks && !loss;
+  // The inverse response starts from the regression (ε-weighted: the same solution).
+  const std::unique_ptr<InverseResponseFit> ir = MakeInverseResponseFit(config, rows);
+  ceres::Problem::Options problem_options;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  AddResidualBlocks(config, rows, loss.get(), compress, ir ? ir->event_loss() : nullptr, &p,
+                    &problem);
+  const auto solve = [&] { return Solve(config, compress, &problem, &result); };
+  ceres::Solver::Summary summary = solve();
+  if (ir) c.inverse_response = ir->Run(&problem, &p, [&] { summary = solve(); });
+  c.values = p;
+  double chi2 = 0;
+  for (const EventFeatures* f : rows) {
+    const double d = f->energy_gev - EvaluateEnergy(model, p, config.n_scale, *f);
+    chi2 += d * d / f->energy_gev;
+  }
+  c.chi2 = chi2;
+  c.ndf = static_cast<int64_t>(rows.size()) - np;
+  const double chi2_ndf = c.ndf > 0 ? 2.0 * summary.final_cost / c.ndf : 1.0;  // the fit's scatter
+  ComputeCovariance(compress, ir ? 1.0 : chi2_ndf, &problem, p, &c);
+  if (ir) ir->PropagateCovariance(&problem, c.ndf, &c);
+
+  if (config.linearity_degree > 0) {
+    c.linearity = FitLinearityCorrection(
+        rows, [&](const EventFeatures& f) { return c.EvaluateModel(f); }, config.linearity_degree,
+        config.linearity_peak_fit);
+  }
+  return result;
+}
 
 std::vector<const EventFeatures*> SelectTraining(const FeatureTable& table,
                                                  const CalibConfig& config, int64_t* n_selected,
@@ -191,208 +395,6 @@ std::vector<double> SolveClosedForm(const std::vector<const EventFeatures*>& row
   }
   const Eigen::VectorXd p = ata.selfadjointView<Eigen::Lower>().ldlt().solve(aty);
   return std::vector<double>(p.data(), p.data() + np);
-}
-
-namespace {
-
-// The distinct beam energies of the training rows (when few) into c->energies_gev; returns
-// the starting parameters: config.start, or alpha0 = beta0 = gamma0 (= c) = Σ E / Σ N.
-std::vector<double> StartingValues(const CalibConfig& config,
-                                   const std::vector<const EventFeatures*>& rows,
-                                   CalibrationConstants* out) {
-  CalibrationConstants& c = *out;
-  const EnergyModel model = config.model;
-  const int np = NumParameters(model);
-  std::vector<double> energies;  // distinct values, tracked while there are few
-  bool few_energies = true;
-  double sum_e = 0, sum_n = 0;
-  for (const EventFeatures* f : rows) {
-    if (few_energies && (energies.empty() || energies.back() != f->energy_gev) &&
-        std::find(energies.begin(), energies.end(), f->energy_gev) == energies.end()) {
-      energies.push_back(f->energy_gev);
-      few_energies = energies.size() <= kMaxListedEnergies;
-    }
-    sum_e += f->energy_gev;
-    sum_n += ModelN(model, *f);
-  }
-  if (few_energies) {
-    std::sort(energies.begin(), energies.end());
-    c.energies_gev = std::move(energies);
-  }
-
-  std::vector<double> p(np, 0.0);
-  if (!config.start.empty()) {
-    if (config.start.size() != static_cast<size_t>(np)) {
-      throw std::invalid_argument("start has " + std::to_string(config.start.size()) +
-                                  " values; the " + ModelName(model) + " model has " +
-                                  std::to_string(np));
-    }
-    p = config.start;
-  } else {
-    const double w0 = sum_n > 0 ? sum_e / sum_n : 0.0;
-    p[0] = p[3] = p[6] = w0;
-    if (model == EnergyModel::kHtWeighted) p[9] = w0;
-  }
-
-  return p;
-}
-
-// One residual block per chunk of events (QR-compressed with loss none); returns them.
-std::vector<const ceres::CostFunction*> AddResidualBlocks(
-    const CalibConfig& config, const std::vector<const EventFeatures*>& rows,
-    ceres::LossFunction* loss, bool compress, std::vector<double>* params,
-    ceres::Problem* problem) {
-  const EnergyModel model = config.model;
-  std::vector<const ceres::CostFunction*> costs;  // owned by `problem`
-  for (size_t begin = 0; begin < rows.size(); begin += config.chunk_events) {
-    const int count =
-        static_cast<int>(std::min<size_t>(config.chunk_events, rows.size() - begin));
-    ceres::CostFunction* cost =
-        compress ? static_cast<ceres::CostFunction*>(
-                       new CompressedChunkResidual(model, config.n_scale, &rows[begin], count))
-                 : new EventChunkResidual(model, config.n_scale, &rows[begin], count, loss);
-    problem->AddResidualBlock(cost, nullptr, params->data());
-    costs.push_back(cost);
-  }
-
-  return costs;
-}
-
-// Solves the problem (DENSE_QR, near-undamped LM) and records the solver in *c; throws
-// std::runtime_error when Ceres fails.
-ceres::Solver::Summary Solve(const CalibConfig& config, bool compress, ceres::Problem* problem,
-                             CalibrationResult* result) {
-  CalibrationConstants& c = result->constants;
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_QR;
-  options.max_num_iterations = config.max_iterations;
-  // The problem is linear (with loss none): a near-undamped first step is the exact solution.
-  // LM damps by diag/radius; the scaled JᵀJ has eigenvalues down to ~1e-7, so the radius must
-  // be far above 1e7 for the first step to be exact to 1e-9.
-  options.initial_trust_region_radius = 1e16;
-  options.max_trust_region_radius = 1e20;
-  options.function_tolerance = 1e-15;
-  options.parameter_tolerance = 1e-14;
-  options.gradient_tolerance = 1e-20;
-  options.num_threads = 1;  // deterministic sums whatever --threads
-  options.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(options, problem, &summary);
-  result->brief_report = summary.BriefReport();
-  result->full_report = summary.FullReport();
-  c.termination = summary.message;
-  c.iterations = static_cast<int>(summary.iterations.size()) - 1;
-  c.solver = std::string("ceres ") + ceres::LinearSolverTypeToString(options.linear_solver_type) +
-             ", " + std::to_string(config.chunk_events) + "-event blocks" +
-             (compress ? " (QR-compressed)" : " (one residual per event)");
-  if (!summary.IsSolutionUsable() || summary.termination_type == ceres::FAILURE) {
-    throw std::runtime_error("Ceres failed: " + summary.message);
-  }
-  return summary;
-}
-
-// The covariance (JᵀJ)⁻¹ at the solution `p`, scaled by the fit's χ²/ndf, and the errors.
-void ComputeCovariance(const std::vector<const ceres::CostFunction*>& costs, bool compress,
-                       double final_cost, ceres::Problem* problem, std::vector<double>& p,
-                       CalibrationConstants* out) {
-  CalibrationConstants& c = *out;
-  const int np = static_cast<int>(p.size());
-  // Covariance (JᵀJ)⁻¹ at the solution by ceres::Covariance, DENSE_SVD. With one residual per
-  // event, each block's Jacobian at the solution is first reduced to its R factor (same JᵀJ),
-  // so that the SVD works on blocks × np rows instead of events × np.
-  std::vector<double> p_cov = p;
-  ceres::Problem reduced;
-  ceres::Problem* cov_problem = problem;
-  double* cov_block = p.data();
-  if (!compress) {
-    std::vector<double> res, jac;
-    const double* params[1] = {p.data()};
-    for (const ceres::CostFunction* cost : costs) {
-      const int m = cost->num_residuals();
-      res.resize(m);
-      jac.resize(static_cast<size_t>(m) * np);
-      double* jacs[1] = {jac.data()};
-      if (!cost->Evaluate(params, res.data(), jacs)) {
-        throw std::runtime_error("residual evaluation failed at the solution");
-      }
-      reduced.AddResidualBlock(new FixedJacobianBlock(jac.data(), m, np), nullptr, p_cov.data());
-    }
-    cov_problem = &reduced;
-    cov_block = p_cov.data();
-  }
-  ceres::Covariance::Options cov_options;
-  cov_options.algorithm_type = ceres::DENSE_SVD;
-  cov_options.num_threads = 1;
-  ceres::Covariance covariance(cov_options);
-  std::vector<std::pair<const double*, const double*>> blocks = {{cov_block, cov_block}};
-  c.covariance.assign(static_cast<size_t>(np) * np, 0.0);
-  if (!covariance.Compute(blocks, cov_problem) ||
-      !covariance.GetCovarianceBlock(cov_block, cov_block, c.covariance.data())) {
-    throw std::runtime_error(
-        "the parameter covariance is not computable (rank-deficient problem: are all "
-        "thresholds populated and several beam energies present?)");
-  }
-  // Scale by the fit's own scatter: 2·cost/ndf = χ²/ndf for loss none.
-  const double scale = c.ndf > 0 ? 2.0 * final_cost / c.ndf : 1.0;
-  c.covariance_scaled = true;
-  for (double& v : c.covariance) v *= scale;
-  c.errors.resize(np);
-  for (int k = 0; k < np; ++k) c.errors[k] = std::sqrt(std::max(c.covariance[k * np + k], 0.0));
-}
-
-}  // namespace
-
-CalibrationResult Calibrate(const FeatureTable& table, const CalibConfig& config) {
-  const EnergyModel model = config.model;
-  const int np = NumParameters(model);
-  if (!(config.n_scale > 0)) throw std::invalid_argument("n_scale must be > 0");
-  if (config.chunk_events < 1) throw std::invalid_argument("chunk_events must be >= 1");
-  CalibrationResult result;
-  CalibrationConstants& c = result.constants;
-  c.model = model;
-  c.n_scale = config.n_scale;
-  c.names = ParameterNames(model);
-  c.train = config.train;
-  c.selection = config.selection;
-  c.loss = config.loss;
-  c.loss_scale = config.loss_scale;
-  c.events_read = static_cast<int64_t>(table.rows.size());
-  const std::vector<const EventFeatures*> rows =
-      SelectTraining(table, config, &c.events_selected, &c.fiducial_applied);
-  c.events_training = static_cast<int64_t>(rows.size());
-  if (rows.size() <= static_cast<size_t>(np)) {
-    throw std::invalid_argument(
-        "only " + std::to_string(rows.size()) + " training events pass the selection (read " +
-        std::to_string(c.events_read) + ", selected " + std::to_string(c.events_selected) +
-        "); need more than " + std::to_string(np));
-  }
-  std::vector<double> p = StartingValues(config, rows, &c);
-
-  const std::unique_ptr<ceres::LossFunction> loss = MakeLoss(config.loss, config.loss_scale);
-  const bool compress = config.compress_blocks && !loss;
-  ceres::Problem::Options problem_options;
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  ceres::Problem problem(problem_options);
-  const std::vector<const ceres::CostFunction*> costs =
-      AddResidualBlocks(config, rows, loss.get(), compress, &p, &problem);
-  const ceres::Solver::Summary summary = Solve(config, compress, &problem, &result);
-  c.values = p;
-
-  double chi2 = 0;
-  for (const EventFeatures* f : rows) {
-    const double d = f->energy_gev - EvaluateEnergy(model, p, config.n_scale, *f);
-    chi2 += d * d / f->energy_gev;
-  }
-  c.chi2 = chi2;
-  c.ndf = static_cast<int64_t>(rows.size()) - np;
-  ComputeCovariance(costs, compress, summary.final_cost, &problem, p, &c);
-
-  if (config.linearity_degree > 0) {
-    c.linearity = FitLinearityCorrection(
-        rows, [&](const EventFeatures& f) { return c.EvaluateModel(f); }, config.linearity_degree,
-        config.linearity_peak_fit);
-  }
-  return result;
 }
 
 }  // namespace sdhcal::calib

@@ -10,6 +10,7 @@
 #include "calib/constants.h"
 #include "calib/energy_model.h"
 #include "calib/feature_table.h"
+#include "calib/inverse_response.h"
 #include "calib/selection.h"
 #include "fit/two_step_gaussian.h"
 
@@ -36,11 +37,16 @@ struct CalibConfig {
   /// Degree of the optional linearity correction fitted to the training peaks after the
   /// model (calib/linearity_correction.h); 0 = none, the paper's calibration as it stands.
   int linearity_degree = 0;
-  fit::TwoStepConfig linearity_peak_fit;  ///< how those peaks are fitted
+  fit::TwoStepConfig linearity_peak_fit;  ///< how those peaks are fitted (also the objective's)
+  /// kRegression: least χ² as above. kInverseResponse: each training energy's two-step peak
+  /// on E_beam, the χ² (with `loss`) as the regulariser (calib/inverse_response.h).
+  FitObjective objective = FitObjective::kRegression;
+  InverseResponseConfig inverse_response;  ///< settings of kInverseResponse
 
   /// Throws std::invalid_argument naming the field (and its `sdhcal calibrate` flag) and the
   /// valid range: n_scale, loss_scale > 0; chunk_events, max_iterations >= 1;
-  /// linearity_degree in 0 … 6; a fiducial square with max > min.
+  /// linearity_degree in 0 … 6; a known objective; the inverse response's weight and
+  /// tolerance > 0, its iterations >= 1, min_events >= 2; a fiducial square with max > min.
   void Validate() const;
 };
 

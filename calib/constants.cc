@@ -31,6 +31,17 @@ LossKind ParseLoss(const std::string& name) {
   throw std::invalid_argument("unknown loss '" + name + "' (expected none, huber or cauchy)");
 }
 
+std::string ObjectiveName(FitObjective objective) {
+  return objective == FitObjective::kInverseResponse ? "inverse_response" : "regression";
+}
+
+FitObjective ParseObjective(const std::string& name) {
+  if (name == "regression") return FitObjective::kRegression;
+  if (name == "inverse_response") return FitObjective::kInverseResponse;
+  throw std::invalid_argument("unknown objective '" + name +
+                              "' (--objective: expected regression or inverse_response)");
+}
+
 double CalibrationConstants::Value(const std::string& name) const {
   for (size_t k = 0; k < names.size(); ++k) {
     if (names[k] == name) return values[k];
@@ -114,11 +125,19 @@ std::string ConstantsToJsonText(const CalibrationConstants& c) {
   j["training"] = SplitName(c.train);
   j["selection"] = SelectionToJson(c.selection, c.fiducial_applied);
   j["energies_gev"] = c.energies_gev;
-  j["fit"] = {{"loss", LossName(c.loss)},
+  j["fit"] = {{"objective", ObjectiveName(c.objective)},
+              {"loss", LossName(c.loss)},
               {"loss_scale", c.loss_scale},
               {"solver", c.solver},
               {"termination", c.termination},
               {"iterations", c.iterations}};
+  if (c.objective == FitObjective::kInverseResponse) {
+    const InverseResponseRecord& r = c.inverse_response;
+    j["fit"]["inverse_response"] = {{"regulariser_weight", r.regulariser_weight},
+                                    {"iterations", r.iterations},
+                                    {"converged", r.converged},
+                                    {"max_peak_deviation", r.max_peak_deviation}};
+  }
   if (c.linearity.enabled()) {
     const LinearityCorrection& l = c.linearity;
     Json points = Json::array();
@@ -278,10 +297,27 @@ void ReadFitRecord(const Json& j, const std::string& path, CalibrationConstants*
   } catch (const std::invalid_argument& e) {
     Fail(path, "/fit/loss", e.what());
   }
+  try {  // files written before the objective existed were all regressions
+    if (fit.contains("objective")) {
+      c.objective = ParseObjective(Text(fit, "/fit", "objective", path));
+    }
+  } catch (const std::invalid_argument& e) {
+    Fail(path, "/fit/objective", e.what());
+  }
   c.loss_scale = Number(fit, "/fit", "loss_scale", path);
   c.solver = Text(fit, "/fit", "solver", path);
   c.termination = Text(fit, "/fit", "termination", path);
   c.iterations = static_cast<int>(Integer(fit, "/fit", "iterations", path));
+  if (c.objective != FitObjective::kInverseResponse) return;
+  const std::string ptr = "/fit/inverse_response";
+  const Json& ir = Field(fit, "/fit", "inverse_response", path);
+  InverseResponseRecord& r = c.inverse_response;
+  r.regulariser_weight = Number(ir, ptr, "regulariser_weight", path);
+  r.iterations = static_cast<int>(Integer(ir, ptr, "iterations", path));
+  const Json& converged = Field(ir, ptr, "converged", path);
+  if (!converged.is_boolean()) Fail(path, ptr + "/converged", "expected true/false");
+  r.converged = converged.get<bool>();
+  r.max_peak_deviation = Number(ir, ptr, "max_peak_deviation", path);
 }
 
 // The optional linearity correction.

@@ -19,6 +19,21 @@ std::string LossName(LossKind loss);
 /// Parses "none" / "huber" / "cauchy"; throws std::invalid_argument otherwise.
 LossKind ParseLoss(const std::string& name);
 
+/// What the calibration fit makes right (docs/CALIBRATION.md §2): the regression minimises the
+/// per-event χ²; the inverse response puts each training energy's two-step peak on E_beam.
+enum class FitObjective { kRegression, kInverseResponse };
+std::string ObjectiveName(FitObjective objective);
+/// Parses "regression" / "inverse_response"; throws std::invalid_argument naming --objective.
+FitObjective ParseObjective(const std::string& name);
+
+/// How the inverse-response iteration ended (recorded in the constants JSON).
+struct InverseResponseRecord {
+  double regulariser_weight = 0;  ///< ε: weight of the per-event χ² against the peak terms
+  int iterations = 0;             ///< peak refits / solves after the starting regression
+  bool converged = false;         ///< max |μ_k/E_beam − 1| fell below the tolerance
+  double max_peak_deviation = 0;  ///< that maximum at the kept step, training half
+};
+
 struct CalibrationConstants {
   EnergyModel model = EnergyModel::kStandard;
   double n_scale = kDefaultNScale;  ///< the quadratics' argument is x = N · n_scale
@@ -39,6 +54,8 @@ struct CalibrationConstants {
   bool fiducial_applied = false;
   LossKind loss = LossKind::kNone;
   double loss_scale = 1.0;            ///< √GeV, see CalibConfig
+  FitObjective objective = FitObjective::kRegression;
+  InverseResponseRecord inverse_response;  ///< meaningful for kInverseResponse only
   /// Distinct beam energies of the training set, ascending (left empty when there are more
   /// than 256, i.e. not beam runs).
   std::vector<double> energies_gev;

@@ -37,6 +37,9 @@ DEFINE_int32(chunk_events, kCalib.chunk_events, "Events per Ceres residual block
 DEFINE_int32(linearity_degree, kCalib.linearity_degree,
              "Degree of the linearity correction fitted to the training peaks after the model "
              "(docs/CALIBRATION.md); 0 = none, the paper's calibration as it stands");
+DEFINE_string(objective, sdhcal::calib::ObjectiveName(kCalib.objective).c_str(),
+              "What the fit makes right: regression (least chi2 per event) or inverse_response "
+              "(each training energy's two-step peak on E_beam; docs/CALIBRATION.md)");
 DEFINE_bool(full_report, false, "Print Ceres' FullReport instead of the BriefReport");
 
 namespace sdhcal::tools {
@@ -84,6 +87,7 @@ CalibrateOptions CalibrateOptionsFromFlags() {
   config.chunk_events = FLAGS_chunk_events;
   config.selection = SelectionFromFlags();
   config.linearity_degree = FLAGS_linearity_degree;
+  config.objective = calib::ParseObjective(FLAGS_objective);
   config.start = StartValues(config.model);
   o.full_report = FLAGS_full_report;
   return o;
@@ -131,7 +135,7 @@ SDHCAL_REGISTER_COMMAND(Command{
              "         [--train=even|odd|all] [--loss=none|huber|cauchy] [--start=...] "
              "[--linearity_degree=N] [--select_*=...]",
     .flags = Flags({{"features", "output", "method", "train", "loss", "loss_scale", "start",
-                     "n_scale", "chunk_events", "linearity_degree", "full_report"},
+                     "n_scale", "chunk_events", "linearity_degree", "objective", "full_report"},
                     kSelectionFlags}),
     .run = [] { Calibrate(CalibrateOptionsFromFlags()); return 0; },
     .order = 50,
