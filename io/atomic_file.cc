@@ -11,42 +11,65 @@
 #include <mutex>
 
 #include "io/input_error.h"
+#include "io/output_transaction.h"
 
 namespace sdhcal {
 namespace {
 
-// Temporary paths live in a fixed table so the signal handler can unlink them without
-// allocating. Slots are claimed and released under a mutex; the handler only reads.
-constexpr int kMaxTemp = 64;
+// Paths the signal handler removes live in fixed tables so that it can unlink them without
+// allocating: the temporary files, and the files an uncommitted transaction already renamed.
+// Slots are claimed and released under a mutex; the handler only reads. A transaction stages
+// every output of a command (the demo's report alone has ~20), hence the size; the table is
+// zero-initialised BSS, so untouched slots cost no memory.
+constexpr int kMaxTemp = 1024;
 constexpr int kMaxPath = 4096;
-char g_temp_paths[kMaxTemp][kMaxPath];
-std::atomic<bool> g_temp_used[kMaxTemp];
+
+struct PathTable {
+  char paths[kMaxTemp][kMaxPath];
+  std::atomic<bool> used[kMaxTemp];
+
+  void Add(const std::string& path) {
+    if (path.size() >= kMaxPath) {
+      throw OutputError(path.substr(0, 200) + "...: output path longer than 4095 bytes");
+    }
+    for (int s = 0; s < kMaxTemp; ++s) {
+      if (!used[s].load()) {
+        std::memcpy(paths[s], path.c_str(), path.size() + 1);
+        used[s].store(true);
+        return;
+      }
+    }
+    throw OutputError(path + ": more than 1024 outputs open at once");
+  }
+  void Remove(const std::string& path) {
+    for (int s = 0; s < kMaxTemp; ++s) {
+      if (used[s].load() && path == paths[s]) used[s].store(false);
+    }
+  }
+  void UnlinkAll() {
+    for (int s = 0; s < kMaxTemp; ++s) {
+      if (used[s].load()) unlink(paths[s]);
+    }
+  }
+};
+
+PathTable g_temp, g_renamed;
 std::mutex g_temp_mutex;
 std::atomic<unsigned> g_counter{0};
 
 void Register(const std::string& path) {
   std::lock_guard<std::mutex> lock(g_temp_mutex);
-  if (path.size() >= kMaxPath) return;
-  for (int s = 0; s < kMaxTemp; ++s) {
-    if (!g_temp_used[s].load()) {
-      std::memcpy(g_temp_paths[s], path.c_str(), path.size() + 1);
-      g_temp_used[s].store(true);
-      return;
-    }
-  }
+  g_temp.Add(path);
 }
 
 void Unregister(const std::string& path) {
   std::lock_guard<std::mutex> lock(g_temp_mutex);
-  for (int s = 0; s < kMaxTemp; ++s) {
-    if (g_temp_used[s].load() && path == g_temp_paths[s]) g_temp_used[s].store(false);
-  }
+  g_temp.Remove(path);
 }
 
 void CleanupOnSignal(int sig) {
-  for (int s = 0; s < kMaxTemp; ++s) {
-    if (g_temp_used[s].load()) unlink(g_temp_paths[s]);
-  }
+  g_temp.UnlinkAll();
+  g_renamed.UnlinkAll();
   const char msg[] = "sdhcal: interrupted; partial outputs removed\n";
   ssize_t ignored = write(STDERR_FILENO, msg, sizeof msg - 1);
   (void)ignored;
@@ -54,6 +77,26 @@ void CleanupOnSignal(int sig) {
 }
 
 std::string Reason() { return std::strerror(errno); }
+
+}  // namespace
+
+namespace internal {
+
+void RegisterRenamed(const std::string& final_path) {
+  std::lock_guard<std::mutex> lock(g_temp_mutex);
+  g_renamed.Add(final_path);
+}
+
+void ClearRenamed() {
+  std::lock_guard<std::mutex> lock(g_temp_mutex);
+  for (int s = 0; s < kMaxTemp; ++s) g_renamed.used[s].store(false);
+}
+
+void ForgetTemp(const std::string& temp_path) { Unregister(temp_path); }
+
+}  // namespace internal
+
+namespace {
 
 // True when `path` exists and is not a regular file (a device such as /dev/full or
 // /dev/stdout, a FIFO): renaming a temporary file onto it would replace the device node.
@@ -69,6 +112,7 @@ std::string MakeTempPath(const std::string& final_path) {
     throw OutputError(final_path + ": not a regular file (this output cannot be streamed to a "
                       "device or pipe)");
   }
+  RegisterOutput(final_path);
   std::string path = final_path + ".tmp." + std::to_string(getpid()) + "." +
                      std::to_string(g_counter.fetch_add(1));
   Register(path);
@@ -76,6 +120,10 @@ std::string MakeTempPath(const std::string& final_path) {
 }
 
 void CommitTempPath(const std::string& temp_path, const std::string& final_path) {
+  if (internal::TransactionOpen()) {  // renamed with the command's other outputs
+    internal::StageCommit(temp_path, final_path);
+    return;
+  }
   if (std::rename(temp_path.c_str(), final_path.c_str()) != 0) {
     const std::string reason = Reason();
     DiscardTempPath(temp_path);
@@ -91,6 +139,7 @@ void DiscardTempPath(const std::string& temp_path) {
 
 AtomicFile::AtomicFile(std::string final_path) : final_path_(std::move(final_path)) {
   if (IsSpecialFile(final_path_)) {  // a device or pipe: written directly
+    RegisterOutput(final_path_);
     file_ = std::fopen(final_path_.c_str(), "wb");
     if (!file_) throw OutputError(final_path_ + ": cannot open output: " + Reason());
     std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
@@ -147,9 +196,15 @@ void InstallCleanupSignalHandlers() {
     struct sigaction sa {};
     sa.sa_handler = CleanupOnSignal;
     sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
-    sigaction(SIGHUP, &sa, nullptr);
+    // Every signal whose default action ends the process without a core dump of interest.
+    // A signal the parent set to be ignored stays ignored (nohup, and SIGXFSZ under a file
+    // size limit, where the write then fails with EFBIG and is reported as an error).
+    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGPIPE, SIGALRM,
+                    SIGVTALRM, SIGPROF, SIGXCPU, SIGXFSZ}) {
+      struct sigaction old {};
+      if (sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+      sigaction(sig, &sa, nullptr);
+    }
   });
 }
 

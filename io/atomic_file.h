@@ -9,8 +9,11 @@
 namespace sdhcal {
 
 /// A temporary file "<final>.tmp.<pid>.<n>" in the final file's folder. Commit() flushes,
-/// fsyncs and renames it onto the final path; the destructor deletes it if not committed.
-/// Temporary paths are also registered so that a SIGINT/SIGTERM handler
+/// fsyncs and renames it onto the final path (inside an OutputTransaction it is staged and
+/// renamed with the command's other outputs); the destructor deletes it if not committed.
+/// The final path is registered as an output (io/output_transaction.h: refused if it is the
+/// same file as an input or another output). Temporary paths are also registered so that
+/// the signal handler
 /// (InstallCleanupSignalHandlers) can remove them. A final path that already exists and is
 /// not a regular file (/dev/stdout, /dev/full, a FIFO) is written directly instead: there
 /// is nothing to rename, and renaming would replace the device node.
@@ -52,8 +55,10 @@ void DiscardTempPath(const std::string& temp_path);
 /// Writes `content` to `path` atomically.
 void WriteFileAtomically(const std::string& path, std::string_view content);
 
-/// Installs SIGINT/SIGTERM handlers that delete every registered temporary file, print
-/// "interrupted" to stderr and exit with 128+signal. Idempotent.
+/// Installs handlers for SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1/2, SIGPIPE, SIGALRM,
+/// SIGVTALRM, SIGPROF, SIGXCPU and SIGXFSZ that delete every registered temporary file and
+/// every file an uncommitted OutputTransaction already renamed (io/output_transaction.h),
+/// print "interrupted" to stderr and exit with 128+signal. Idempotent.
 void InstallCleanupSignalHandlers();
 
 }  // namespace sdhcal

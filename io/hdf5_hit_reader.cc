@@ -7,6 +7,7 @@
 #include "io/atomic_file.h"
 #include "io/hdf5_common.h"
 #include "io/input_error.h"
+#include "io/output_transaction.h"
 #include "io/pad_set.h"
 
 namespace sdhcal {
@@ -39,6 +40,7 @@ class Hdf5HitReader final : public HitReader {
     }
     file_ = Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     if (!file_.ok()) throw InputError(path + ": cannot open as HDF5");
+    RegisterInput(path);
     ReadAttributes();
     for (int c = 0; c < 4; ++c) hits_[c] = OpenColumn(kHitColumns[c], 1, false);
     if (H5Lexists(file_.get(), "/hits", H5P_DEFAULT) > 0 &&

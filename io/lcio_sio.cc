@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "io/input_error.h"
+#include "io/output_transaction.h"
 
 namespace sdhcal::lcio {
 namespace {
@@ -100,6 +101,7 @@ std::vector<SioBlock> SplitBlocks(const std::vector<uint8_t>& body) {
 SioReader::SioReader(std::string path) : path_(std::move(path)) {
   file_ = std::fopen(path_.c_str(), "rb");
   if (!file_) throw InputError(path_ + ": cannot open: " + std::strerror(errno));
+  RegisterInput(path_);
   if (std::fseek(file_, 0, SEEK_END) == 0) {
     const long size = std::ftell(file_);
     if (size >= 0) file_size_ = static_cast<uint64_t>(size);

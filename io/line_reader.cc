@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "io/input_error.h"
+#include "io/output_transaction.h"
 
 namespace sdhcal {
 
@@ -14,6 +15,7 @@ LineReader::LineReader(const std::string& path, const char* what, size_t max_lin
   if (!file_) {
     throw InputError(path + ": cannot open " + what + ": " + std::strerror(errno));
   }
+  RegisterInput(path);
   buffer_.reset(new char[capacity_]);
 }
 

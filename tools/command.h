@@ -20,6 +20,10 @@ struct Command {
   /// commands that leave it out do not trip -Wmissing-field-initializers.
   std::vector<std::pair<std::string, std::string>> defaults = {};
   std::function<int()> run;        ///< runs after flags are parsed; returns the exit code
+  /// The command's outputs are one OutputTransaction: renamed into place together when run
+  /// returns 0, removed otherwise. false for chains that read their own outputs (the demo
+  /// commits each step with AllOrNothing, tools/steps.h).
+  bool all_or_nothing = true;
   int order = 100;                 ///< position in `sdhcal help` (SPEC §8 order)
 };
 

@@ -120,7 +120,7 @@ std::string Demo::SimulateAndReconstruct(const std::string& particle, int energy
   }
   ++run_number_;
   Announce("simulate", flags);
-  Simulate(sim);
+  AllOrNothing([&] { Simulate(sim); });
 
   RecoOptions reco;
   reco.inputs = {sim.output};
@@ -131,7 +131,7 @@ std::string Demo::SimulateAndReconstruct(const std::string& particle, int energy
                     {"features", reco.features},
                     {"tracks", reco.tracks},
                     {"threads", std::to_string(threads_)}});
-  Reco(reco);
+  AllOrNothing([&] { Reco(reco); });
   return name;
 }
 
@@ -164,7 +164,7 @@ void Demo::EfficiencyMaps() {
                         {"output_dir", eff.output_dir},
                         {"dead_asics", kFaultyAsics},
                         {"threads", std::to_string(threads_)}});
-    Effmap(eff);
+    AllOrNothing([&] { Effmap(eff); });
   }
 }
 
@@ -187,7 +187,7 @@ report::EnergyReport Demo::CalibrateAndReport() {
                            {"loss", "cauchy"},
                            {"linearity_degree", "3"},
                            {"output", cal.output}});
-    Calibrate(cal);
+    AllOrNothing([&] { Calibrate(cal); });
   }
   report::EnergyReport corrected_report;
   for (const bool corrected : {false, true}) {
@@ -204,7 +204,8 @@ report::EnergyReport Demo::CalibrateAndReport() {
                         {"linearity_correction", corrected ? "true" : "false"},
                         {"output_dir", rep.output_dir},
                         {"threads", std::to_string(threads_)}});
-    report::EnergyReport r = Report(rep);
+    report::EnergyReport r;
+    AllOrNothing([&] { r = Report(rep); });
     if (corrected) corrected_report = std::move(r);
   }
   return corrected_report;
@@ -215,7 +216,7 @@ void Demo::SeparationAndComparison() {
   sep.features = separation_features_;
   sep.output_dir = At("separation");
   Announce("separation", {{"features", Join(sep.features)}, {"output_dir", sep.output_dir}});
-  Separation(sep);
+  AllOrNothing([&] { Separation(sep); });
 
   // One LABEL=FEATURES:TRACKS item per model and energy.
   std::vector<std::string> samples;
@@ -230,13 +231,13 @@ void Demo::SeparationAndComparison() {
   cmp.samples = Join(samples);
   cmp.output_dir = At("compare");
   Announce("compare", {{"samples", cmp.samples}, {"output_dir", cmp.output_dir}});
-  Compare(cmp);
+  AllOrNothing([&] { Compare(cmp); });
 
   DisplayOptions display;
   display.input = At("runs/pi-_30gev.h5");
   display.output = At("event_display.svg");
   Announce("display", {{"input", display.input}, {"output", display.output}});
-  Display(display);
+  AllOrNothing([&] { Display(display); });
 }
 
 // The front page.
@@ -304,6 +305,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .usage = "sdhcal demo [--output_dir=DIR] [--events=N] [--seed=S] [--threads=N]",
     .flags = {"output_dir", "events", "seed", "threads"},
     .run = RunDemo,
+    .all_or_nothing = false,  // each step is committed on its own: later steps read them
     .order = 5,
 });
 

@@ -14,6 +14,7 @@
 
 #include "core/event.h"
 #include "io/atomic_file.h"
+#include "io/output_transaction.h"
 #include "tools/command.h"
 
 namespace sdhcal::tools {
@@ -223,7 +224,11 @@ int Main(int argc, char** argv) {
   google::InitGoogleLogging(program.c_str());
   InstallCleanupSignalHandlers();
   try {
-    return command->run();
+    if (!command->all_or_nothing) return command->run();
+    OutputTransaction outputs;
+    const int status = command->run();
+    if (status == 0) outputs.Commit();
+    return status;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sdhcal %s: error: %s\n", name.c_str(), e.what());
     return 1;

@@ -15,11 +15,22 @@
 #include "calib/calibrator.h"
 #include "core/geometry.h"
 #include "io/hit_io.h"
+#include "io/output_transaction.h"
 #include "reco/layer_efficiency.h"
 #include "reco/reco_config.h"
 #include "sim/simulator.h"
 
 namespace sdhcal::tools {
+
+/// Runs one step of a chain (the demo) with its outputs committed together: all of them, or
+/// none if the step throws (io/output_transaction.h). A command run from the command line is
+/// already one transaction (tools/main.cc).
+template <class Fn>
+void AllOrNothing(Fn&& fn) {
+  OutputTransaction outputs;
+  fn();
+  outputs.Commit();
+}
 
 /// `sdhcal simulate`.
 struct SimulateOptions {

@@ -1,0 +1,186 @@
+#include "io/output_transaction.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <mutex>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "io/atomic_file.h"
+#include "io/input_error.h"
+
+namespace sdhcal {
+namespace {
+
+// A file's identity: device and inode when it exists, and its canonical path either way (a
+// file that does not exist yet has only the path).
+struct FileId {
+  bool exists = false;
+  dev_t dev = 0;
+  ino_t ino = 0;
+  std::string canonical;
+  std::string given;  // as named on the command line, for messages
+
+  bool Same(const FileId& o) const {
+    if (exists && o.exists) return dev == o.dev && ino == o.ino;
+    return canonical == o.canonical;
+  }
+};
+
+FileId Identify(const std::string& path) {
+  FileId id;
+  id.given = path;
+  struct stat st {};
+  if (stat(path.c_str(), &st) == 0) {
+    id.exists = true;
+    id.dev = st.st_dev;
+    id.ino = st.st_ino;
+  }
+  // Follow symlinks by hand first: weakly_canonical leaves a dangling one (a link to an
+  // output that does not exist yet) unresolved.
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path p = path;
+  for (int hops = 0; hops < 40 && fs::is_symlink(p, ec); ++hops) {
+    const fs::path target = fs::read_symlink(p, ec);
+    if (ec) break;
+    p = target.is_absolute() ? target : p.parent_path() / target;
+  }
+  const fs::path c = fs::weakly_canonical(p, ec);
+  id.canonical = ec ? p.string() : c.string();
+  return id;
+}
+
+// Device nodes and pipes (/dev/stdout, /dev/null) may be named more than once.
+bool Special(const FileId& id, const std::string& path) {
+  struct stat st {};
+  return id.exists && stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
+}
+
+struct State {
+  std::mutex mutex;
+  bool open = false;
+  std::vector<std::pair<std::string, std::string>> staged;  // (temp, final)
+  std::vector<FileId> inputs, pending_outputs;
+};
+
+void (*g_after_rename)(size_t) = nullptr;
+
+State& S() {
+  static State* s = new State;  // never destroyed: used from destructors at exit
+  return *s;
+}
+
+}  // namespace
+
+void RegisterInput(const std::string& path) {
+  State& s = S();
+  const FileId id = Identify(path);
+  if (Special(id, path)) return;
+  std::lock_guard<std::mutex> lock(s.mutex);
+  if (!s.open) return;  // identities are compared within one command's transaction
+  for (const FileId& o : s.pending_outputs) {
+    if (o.Same(id)) {
+      throw InputError(path + ": is the same file as the output " + o.given +
+                       "; an output must not overwrite an input");
+    }
+  }
+  s.inputs.push_back(id);
+}
+
+void RegisterOutput(const std::string& final_path) {
+  State& s = S();
+  const FileId id = Identify(final_path);
+  if (Special(id, final_path)) return;
+  std::lock_guard<std::mutex> lock(s.mutex);
+  if (!s.open) return;
+  for (const FileId& i : s.inputs) {
+    if (i.Same(id)) {
+      throw OutputError(final_path + ": is the same file as the input " + i.given +
+                        "; an output must not overwrite an input");
+    }
+  }
+  for (const FileId& o : s.pending_outputs) {
+    if (o.Same(id)) {
+      throw OutputError(final_path + ": is the same file as the output " + o.given +
+                        "; each output needs its own file");
+    }
+  }
+  s.pending_outputs.push_back(id);
+}
+
+OutputTransaction::OutputTransaction() {
+  State& s = S();
+  std::lock_guard<std::mutex> lock(s.mutex);
+  if (s.open) throw std::logic_error("an OutputTransaction is already open");
+  s.open = true;
+  s.staged.clear();
+  s.pending_outputs.clear();
+  s.inputs.clear();
+}
+
+OutputTransaction::~OutputTransaction() {
+  State& s = S();
+  std::lock_guard<std::mutex> lock(s.mutex);
+  if (!s.open) return;
+  for (const auto& [temp, final_path] : s.staged) DiscardTempPath(temp);
+  s.staged.clear();
+  s.pending_outputs.clear();
+  s.inputs.clear();
+  s.open = false;
+}
+
+void OutputTransaction::Commit() {
+  State& s = S();
+  std::lock_guard<std::mutex> lock(s.mutex);
+  std::vector<std::string> renamed;
+  for (size_t k = 0; k < s.staged.size(); ++k) {
+    const auto& [temp, final_path] = s.staged[k];
+    // Registered before the rename: a signal between two renames removes this one too.
+    internal::RegisterRenamed(final_path);
+    if (std::rename(temp.c_str(), final_path.c_str()) != 0) {
+      const std::string reason = std::strerror(errno);
+      for (const std::string& r : renamed) std::remove(r.c_str());
+      for (size_t j = k; j < s.staged.size(); ++j) DiscardTempPath(s.staged[j].first);
+      internal::ClearRenamed();
+      s.staged.clear();
+      s.pending_outputs.clear();
+      s.inputs.clear();
+      s.open = false;
+      throw OutputError(final_path + ": cannot rename into place: " + reason +
+                        " (every output of this run was removed)");
+    }
+    internal::ForgetTemp(temp);
+    renamed.push_back(final_path);
+    if (g_after_rename) g_after_rename(renamed.size());
+  }
+  internal::ClearRenamed();
+  s.staged.clear();
+  s.pending_outputs.clear();
+  s.inputs.clear();
+  s.open = false;
+}
+
+namespace internal {
+
+bool TransactionOpen() {
+  State& s = S();
+  std::lock_guard<std::mutex> lock(s.mutex);
+  return s.open;
+}
+
+void SetAfterRenameHook(void (*hook)(size_t renamed)) { g_after_rename = hook; }
+
+void StageCommit(const std::string& temp_path, const std::string& final_path) {
+  State& s = S();
+  std::lock_guard<std::mutex> lock(s.mutex);
+  s.staged.emplace_back(temp_path, final_path);
+}
+
+}  // namespace internal
+}  // namespace sdhcal
