@@ -22,7 +22,7 @@ const FeatureTable& Table() {
 }
 
 void Run(benchmark::State& state, bool compress) {
-  CalibConfig config;
+  CalibConfig config = CalibConfig::Paper();
   config.train = TrainingSplit::kAll;
   config.compress_blocks = compress;
   Table();  // built once, outside the timed loop
@@ -37,7 +37,7 @@ void BM_CeresCalibrationCompressedBlocks(benchmark::State& state) { Run(state, t
 void BM_CeresCalibrationPerEventResiduals(benchmark::State& state) { Run(state, false); }
 
 void BM_ClosedFormWeightedLeastSquares(benchmark::State& state) {
-  CalibConfig config;
+  CalibConfig config = CalibConfig::Paper();
   config.train = TrainingSplit::kAll;
   Table();
   for (auto _ : state) {

@@ -22,7 +22,9 @@ struct CalibConfig {
   TrainingSplit train = TrainingSplit::kEven;  ///< SPEC §5: even event numbers by default
   EventSelection selection;
   /// Robust loss ρ(s) applied to each event's s = r², r = (E_beam − E_reco)/√E_beam in √GeV.
-  LossKind loss = LossKind::kNone;
+  /// Default Huber: with the cubic linearity correction it calibrated best on the simulated
+  /// beam runs (docs/CALIBRATION.md, "Choosing the defaults"); Paper() has none.
+  LossKind loss = LossKind::kHuber;
   double loss_scale = 1.0;  ///< √GeV: r beyond which Huber/Cauchy down-weight (≈ 2–3 σ at 10–80 GeV)
   /// Starting values, NumParameters(model) of them; empty = alpha0 = beta0 = gamma0 (= c) =
   /// Σ E_beam / Σ N over the training events, the rest 0.
@@ -34,14 +36,25 @@ struct CalibConfig {
   /// residual per event (always the case with a robust loss).
   bool compress_blocks = true;
   int max_iterations = 100;
-  /// Degree of the optional linearity correction fitted to the training peaks after the
-  /// model (calib/linearity_correction.h); 0 = none, the paper's calibration as it stands.
-  int linearity_degree = 0;
+  /// Degree of the linearity correction fitted to the training peaks after the model
+  /// (calib/linearity_correction.h); 0 = none, the paper's calibration as it stands (Paper()).
+  int linearity_degree = 3;
   fit::TwoStepConfig linearity_peak_fit;  ///< how those peaks are fitted (also the objective's)
   /// kRegression: least χ² as above. kInverseResponse: each training energy's two-step peak
   /// on E_beam, the χ² (with `loss`) as the regulariser (calib/inverse_response.h).
   FitObjective objective = FitObjective::kRegression;
   InverseResponseConfig inverse_response;  ///< settings of kInverseResponse
+
+  /// The paper's recipe (§3.2, after the SDHCAL technological paper): the plain least χ² of
+  /// E_beam against E_reco, no robust loss, no linearity correction; everything else as the
+  /// defaults. configs/calib_paper.flags holds the same settings as flags.
+  static CalibConfig Paper() {
+    CalibConfig c;
+    c.objective = FitObjective::kRegression;
+    c.loss = LossKind::kNone;
+    c.linearity_degree = 0;
+    return c;
+  }
 
   /// Throws std::invalid_argument naming the field (and its `sdhcal calibrate` flag) and the
   /// valid range: n_scale, loss_scale > 0; chunk_events, max_iterations >= 1;

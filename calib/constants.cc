@@ -10,6 +10,7 @@
 
 #include "io/atomic_file.h"
 #include "io/input_error.h"
+#include "io/output_transaction.h"
 
 namespace sdhcal::calib {
 
@@ -379,6 +380,7 @@ CalibrationConstants ConstantsFromJsonText(const std::string& text, const std::s
 CalibrationConstants ReadConstantsJson(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open constants file");
+  RegisterInput(path);
   // The whole file is parsed in memory: refuse anything far larger than a constants file.
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();

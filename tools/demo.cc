@@ -168,24 +168,18 @@ void Demo::EfficiencyMaps() {
   }
 }
 
-// 5. Calibration of both energy models on the even events, report on the odd ones. The
-//    Cauchy loss fits the core of the E_reco distributions, which is what the two-step
-//    Gaussian reads; the plain χ² of SPEC §5 (--loss=none) centres their means instead.
-//    Either way the fit is a regression of E_beam on the hit counts and bends the ends of
-//    the energy range by ±3 %; the cubic linearity correction fitted to the training peaks
-//    undoes that. report_uncorrected/ shows the models without it (docs/CALIBRATION.md).
+// 5. Calibration of both energy models on the even events, report on the odd ones, with the
+//    calibrator's defaults: the least χ² with a Huber loss and the cubic linearity correction
+//    fitted to the training peaks, which calibrated best on these runs (docs/CALIBRATION.md,
+//    "Choosing the defaults"). report_uncorrected/ shows the models without the correction.
 report::EnergyReport Demo::CalibrateAndReport() {
   for (const char* method : {"standard", "ht"}) {
     CalibrateOptions cal;
     cal.features = pion_features_;
     cal.config.model = calib::ParseModelName(method);
-    cal.config.loss = calib::LossKind::kCauchy;
-    cal.config.linearity_degree = 3;
     cal.output = At(std::string("constants/") + method + ".json");
     Announce("calibrate", {{"features", Join(pion_features_)},
                            {"method", method},
-                           {"loss", "cauchy"},
-                           {"linearity_degree", "3"},
                            {"output", cal.output}});
     AllOrNothing([&] { Calibrate(cal); });
   }

@@ -31,7 +31,7 @@ TEST_P(CalibratorModelTest, RecoversKnownCoefficientsAndMatchesClosedForm) {
   // correlates with it (a bias ∝ σ²/E that real, fixed beam energies do not have).
   sc.stochastic = 0.15;
   const FeatureTable table = MakeSyntheticTable(sc);
-  CalibConfig config;
+  CalibConfig config = CalibConfig::Paper();
   config.model = sc.model;
   std::vector<double> errors_compressed;
   for (bool compress : {true, false}) {
@@ -79,7 +79,7 @@ TEST(CalibratorTest, ParameterPullsHaveUnitWidth) {
     sc.events = 8000;
     sc.stochastic = 0.15;
     sc.seed = 100 + seed;
-    const CalibrationConstants c = Calibrate(MakeSyntheticTable(sc), CalibConfig{}).constants;
+    const CalibrationConstants c = Calibrate(MakeSyntheticTable(sc), CalibConfig::Paper()).constants;
     for (size_t k = 0; k < truth.size(); ++k) {
       const double pull = (c.values[k] - truth[k]) / c.errors[k];
       sum2[k] += pull * pull;
@@ -101,10 +101,10 @@ TEST(CalibratorTest, RobustLossResistsOutliers) {
   for (auto& f : table.rows) {
     if (rng.Uniform() < 0.03) f.energy_gev *= 2.0;
   }
-  CalibConfig plain;
-  CalibConfig huber;
+  CalibConfig plain = CalibConfig::Paper();
+  CalibConfig huber = CalibConfig::Paper();
   huber.loss = LossKind::kHuber;
-  CalibConfig cauchy;
+  CalibConfig cauchy = CalibConfig::Paper();
   cauchy.loss = LossKind::kCauchy;
   const auto truth = testing::TrueStandard();
   // Compare the predicted energy of a typical 40 GeV event.
@@ -136,7 +136,7 @@ TEST(CalibratorTest, SelectionAndSplitAreAppliedAndRecorded) {
     expected += pass;
     expected_train += pass && f.event % 2 == 1;
   }
-  CalibConfig config;
+  CalibConfig config = CalibConfig::Paper();
   config.train = TrainingSplit::kOdd;
   const CalibrationConstants c = Calibrate(table, config).constants;
   EXPECT_EQ(c.events_read, 4000);
@@ -161,7 +161,7 @@ TEST(CalibratorTest, FiducialCutUsesCentreColumns) {
   FeatureTable table = MakeSyntheticTable(sc);
   table.extra_columns = {"cog_x_cm", "cog_y_cm"};
   for (auto& f : table.rows) f.extra = {f.event % 4 == 0 ? 95.0 : 50.0, 50.0};
-  CalibConfig config;
+  CalibConfig config = CalibConfig::Paper();
   config.train = TrainingSplit::kAll;
   const CalibrationConstants c = Calibrate(table, config).constants;
   EXPECT_TRUE(c.fiducial_applied);
@@ -172,10 +172,10 @@ TEST(CalibratorTest, BadInputsAreErrors) {
   SyntheticConfig sc;
   sc.events = 16;
   FeatureTable table = MakeSyntheticTable(sc);
-  EXPECT_THROW(Calibrate(table, CalibConfig{}), std::invalid_argument);  // 8 ≤ 9 parameters
+  EXPECT_THROW(Calibrate(table, CalibConfig::Paper()), std::invalid_argument);  // 8 ≤ 9 parameters
   sc.events = 1000;
   table = MakeSyntheticTable(sc);
-  CalibConfig config;
+  CalibConfig config = CalibConfig::Paper();
   config.start = {1, 2, 3};
   EXPECT_THROW(Calibrate(table, config), std::invalid_argument);
 }
@@ -184,7 +184,7 @@ TEST(CalibratorTest, StartingValuesDoNotChangeTheLinearSolution) {
   SyntheticConfig sc;
   sc.events = 6000;
   const FeatureTable table = MakeSyntheticTable(sc);
-  CalibConfig a, b;
+  CalibConfig a = CalibConfig::Paper(), b = CalibConfig::Paper();
   b.start = {1, -1, 1, -1, 1, -1, 1, -1, 1};
   EXPECT_LT(MaxRelativeDifference(Calibrate(table, a).constants.values,
                                   Calibrate(table, b).constants.values),

@@ -24,7 +24,7 @@ CalibrationConstants Fitted(EnergyModel model) {
   sc.model = model;
   sc.params = model == EnergyModel::kStandard ? testing::TrueStandard() : testing::TrueHt();
   sc.events = 4000;
-  CalibConfig config;
+  CalibConfig config = CalibConfig::Paper();
   config.model = model;
   config.selection.particle = "pi-";
   config.loss = LossKind::kHuber;

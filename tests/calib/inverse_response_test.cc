@@ -97,7 +97,7 @@ double MaxDeviation(const std::map<double, fit::TwoStepResult>& peaks) {
 }
 
 CalibConfig Inverse(EnergyModel model) {
-  CalibConfig config;
+  CalibConfig config = CalibConfig::Paper();
   config.model = model;
   config.objective = FitObjective::kInverseResponse;
   return config;
@@ -109,7 +109,7 @@ TEST(InverseResponseTest, PutsEveryTrainingPeakOnTheBeamEnergy) {
     BeamConfig bc;
     bc.model = model;
     const FeatureTable table = MakeBeamRuns(bc);
-    CalibConfig regression;
+    CalibConfig regression = CalibConfig::Paper();
     regression.model = model;
     const CalibrationConstants reg = Calibrate(table, regression).constants;
     const CalibrationConstants inv = Calibrate(table, Inverse(model)).constants;
@@ -188,7 +188,7 @@ TEST(InverseResponseTest, JsonRoundTripKeepsTheObjective) {
   EXPECT_EQ(ConstantsToJsonText(r), text);  // byte-identical
 
   // A file written before the objective existed reads as a regression.
-  const CalibrationConstants reg = Calibrate(table, CalibConfig{}).constants;
+  const CalibrationConstants reg = Calibrate(table, CalibConfig::Paper()).constants;
   std::string old = ConstantsToJsonText(reg);
   const std::string key = "\"objective\": \"regression\",";
   const size_t at = old.find(key);
@@ -226,7 +226,7 @@ TEST(InverseResponseTest, BadNamesAreRejectedWithTheFlagAndTheValidValues) {
     expect_names(e.what());
     EXPECT_NE(std::string(e.what()).find("'inverse'"), std::string::npos) << e.what();
   }
-  CalibConfig config;
+  CalibConfig config = CalibConfig::Paper();
   config.objective = static_cast<FitObjective>(7);
   try {
     config.Validate();
@@ -234,10 +234,10 @@ TEST(InverseResponseTest, BadNamesAreRejectedWithTheFlagAndTheValidValues) {
   } catch (const std::invalid_argument& e) {
     expect_names(e.what());
   }
-  config = CalibConfig{};
+  config = CalibConfig::Paper();
   config.inverse_response.regulariser_weight = 0;
   EXPECT_THROW(config.Validate(), std::invalid_argument);
-  config = CalibConfig{};
+  config = CalibConfig::Paper();
   config.inverse_response.max_iterations = 0;
   EXPECT_THROW(config.Validate(), std::invalid_argument);
 

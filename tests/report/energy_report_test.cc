@@ -178,7 +178,7 @@ TEST(EnergyReportTest, ChainCalibratesBothModelsAndWritesEverything) {
                               .string();
   ReportConfig config;
   config.bootstrap = 5;
-  const EnergyChainResult r = RunEnergyChain(table, calib::CalibConfig{}, config, dir);
+  const EnergyChainResult r = RunEnergyChain(table, calib::CalibConfig::Paper(), config, dir);
   EXPECT_EQ(r.standard.constants.model, EnergyModel::kStandard);
   EXPECT_EQ(r.ht.constants.model, EnergyModel::kHtWeighted);
   EXPECT_EQ(r.report.points.size(), 4u);  // odd events of the 8-energy cycle: 20, 40, 60, 80

@@ -50,9 +50,9 @@ TEST_P(OutputSetTest, NothingIsLeftWhenOneOutputFails) {
   if (c.name.rfind("Report", 0) == 0) {
     ASSERT_EQ(0, (RunIn("simulate --events=300 --energy=20 --output={d}/s.h5", dir, &status), status));
     ASSERT_EQ(0, (RunIn("reco --input={d}/s.h5 --features={d}/f.csv", dir, &status), status));
-    ASSERT_EQ(0, (RunIn("calibrate --features={d}/f.csv --method=standard --output={d}/std.json",
+    ASSERT_EQ(0, (RunIn("calibrate --features={d}/f.csv --method=standard --linearity_degree=0 --output={d}/std.json",
                       dir, &status), status));
-    ASSERT_EQ(0, (RunIn("calibrate --features={d}/f.csv --method=ht --output={d}/ht.json", dir,
+    ASSERT_EQ(0, (RunIn("calibrate --features={d}/f.csv --method=ht --linearity_degree=0 --output={d}/ht.json", dir,
                       &status), status));
   }
   const std::vector<std::string> before = ListDir(dir), rep_before = ListDir(dir / "rep");

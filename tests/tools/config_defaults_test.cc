@@ -15,6 +15,7 @@
 #include "reco/layer_efficiency.h"
 #include "reco/reco_config.h"
 #include "analysis/energy_report.h"
+#include "calib/calibrator.h"
 
 namespace sdhcal {
 namespace {
@@ -112,6 +113,8 @@ TEST(ConfigDefaults, FlagfilesMatchTheStructs) {
   int files = 0, settings = 0;
   for (const auto& entry : std::filesystem::directory_iterator(Source("configs"))) {
     if (entry.path().extension() != ".flags") continue;
+    // A recipe that deviates from the defaults on purpose; tested against CalibConfig::Paper().
+    if (entry.path().filename() == "calib_paper.flags") continue;
     ++files;
     std::ifstream in(entry.path());
     std::string line;
@@ -128,6 +131,29 @@ TEST(ConfigDefaults, FlagfilesMatchTheStructs) {
   }
   EXPECT_GE(files, 2);
   EXPECT_GE(settings, 30);
+}
+
+// configs/calib_paper.flags and CalibConfig::Paper() are the same recipe, and it is not the
+// defaults (which calibrate better: docs/CALIBRATION.md, "Choosing the defaults").
+TEST(ConfigDefaults, CalibPaperFlagfileIsThePaperConfig) {
+  std::ifstream in(Source("configs/calib_paper.flags"));
+  ASSERT_TRUE(in);
+  std::map<std::string, std::string> got;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    ASSERT_EQ(line.rfind("--", 0), 0u) << line;
+    const size_t eq = line.find('=');
+    ASSERT_NE(eq, std::string::npos) << line;
+    got[line.substr(2, eq - 2)] = line.substr(eq + 1);
+  }
+  const calib::CalibConfig paper = calib::CalibConfig::Paper(), defaults;
+  EXPECT_EQ(got, (std::map<std::string, std::string>{
+                     {"objective", calib::ObjectiveName(paper.objective)},
+                     {"loss", calib::LossName(paper.loss)},
+                     {"linearity_degree", std::to_string(paper.linearity_degree)}}));
+  EXPECT_NE(calib::LossName(defaults.loss), got["loss"]);
+  EXPECT_NE(std::to_string(defaults.linearity_degree), got["linearity_degree"]);
 }
 
 TEST(ConfigDefaults, ReadmeTableMatchesTheStructs) {

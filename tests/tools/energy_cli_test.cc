@@ -16,6 +16,7 @@
 #include "io/features_csv.h"
 #include "tests/sample_rng.h"
 #include "tests/test_files.h"
+#include "tests/tools/cli_helpers.h"
 
 namespace sdhcal {
 namespace {
@@ -25,44 +26,13 @@ using sdhcal::testing::ListDir;
 using sdhcal::testing::ReadText;
 using sdhcal::testing::RunCommand;
 using sdhcal::testing::ScratchDir;
-
-struct CliRun {
-  int code;
-  std::string output;  // stdout + stderr
-};
-
-CliRun Sdhcal(const std::string& args) {
-  CliRun r;
-  r.code = RunCommand(std::string(SDHCAL_BINARY) + " " + args, &r.output);
-  return r;
-}
-
-std::vector<std::string> Lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
-
-// The cells of a CSV line.
-std::vector<std::string> Cells(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
-  return out;
-}
-
-// The value of column `name` in each data row of a CSV with a header.
-std::vector<std::string> Column(const std::string& csv, const std::string& name) {
-  const std::vector<std::string> lines = Lines(csv);
-  std::vector<std::string> out;
-  if (lines.empty()) return out;
-  const std::vector<std::string> header = Cells(lines[0]);
-  const size_t k = std::find(header.begin(), header.end(), name) - header.begin();
-  EXPECT_LT(k, header.size()) << "no column " << name;
-  for (size_t i = 1; i < lines.size() && k < header.size(); ++i) out.push_back(Cells(lines[i])[k]);
-  return out;
-}
+using testing::Cells;
+using testing::CliRun;
+using testing::Column;
+using testing::Join;
+using testing::Lines;
+using testing::PionRun;
+using testing::Sdhcal;
 
 // The counts `sdhcal energy` prints: "N events read, M failing the selection, K evaluated".
 struct Counts {
@@ -85,27 +55,6 @@ Counts PrintedCounts(const std::string& output) {
 bool PassesDefaultSelection(const EventFeatures& f, int min_tracks) {
   return f.energy_gev > 0 && f.ntracks >= min_tracks && f.shower_start >= 0 && f.nhit > 0 &&
          static_cast<double>(f.nht) / f.nhit <= 0.6;
-}
-
-// Simulates one pion run and reconstructs it; returns its features CSV.
-std::string PionRun(const fs::path& dir, int energy, int events, int run, uint64_t seed) {
-  const std::string name = "pi" + std::to_string(energy) + "gev";
-  const std::string hits = (dir / (name + ".h5")).string();
-  const std::string features = (dir / (name + ".csv")).string();
-  CliRun r = Sdhcal("simulate --particle=pi- --energy=" + std::to_string(energy) + " --events=" +
-                 std::to_string(events) + " --run=" + std::to_string(run) + " --seed=" +
-                 std::to_string(seed) + " --threads=2 --output=" + hits);
-  EXPECT_EQ(r.code, 0) << r.output;
-  r = Sdhcal("reco --threads=2 --input=" + hits + " --features=" + features);
-  EXPECT_EQ(r.code, 0) << r.output;
-  fs::remove(hits);  // 3 MB a run; the features are what the test reads
-  return features;
-}
-
-std::string Join(const std::vector<std::string>& items) {
-  std::string out;
-  for (const std::string& s : items) out += (out.empty() ? "" : ",") + s;
-  return out;
 }
 
 // (1) and (2) on simulated runs. Calibration: π− at 10, 20, …, 80 GeV, 400 events each, both
