@@ -8,21 +8,14 @@
 #include <cmath>
 #include <set>
 
+#include "tests/report/toy_constants.h"
 #include "tests/sample_rng.h"
 
 namespace sdhcal::report {
 namespace {
 
 calib::CalibrationConstants Constants(calib::EnergyModel model, double c_weight) {
-  calib::CalibrationConstants c;
-  c.model = model;
-  c.names = calib::ParameterNames(model);
-  c.values.assign(c.names.size(), 0.0);
-  c.errors.assign(c.names.size(), 0.0);
-  c.covariance.assign(c.names.size() * c.names.size(), 0.0);
-  c.values[0] = 0.1;
-  if (model == calib::EnergyModel::kHtWeighted) c.values[9] = c_weight;
-  return c;
+  return testing::ToyConstants(model, c_weight);
 }
 
 // E_std = 0.1 · N1 with R/E = 0.6/√E; N_HT = 10 % of the hits; 10 % of the events have no

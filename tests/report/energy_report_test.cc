@@ -13,6 +13,7 @@
 #include "report/energy_chain.h"
 #include "report/report_tables.h"
 #include "tests/calib/synthetic_features.h"
+#include "tests/report/toy_constants.h"
 
 namespace sdhcal::report {
 namespace {
@@ -22,18 +23,7 @@ using calib::EnergyModel;
 
 // E_std = 0.1 · N1 and E_ht = 0.1 · N′1 + 0.11 · N_HT with N_HT = 10 % of the hits, so
 // E_ht = 1.01 · E_std (up to rounding) and R/E = 0.6/√E by construction.
-CalibrationConstants Constants(EnergyModel model) {
-  CalibrationConstants c;
-  c.model = model;
-  c.names = calib::ParameterNames(model);
-  const size_t n = c.names.size();
-  c.values.assign(n, 0.0);
-  c.errors.assign(n, 0.0);
-  c.covariance.assign(n * n, 0.0);
-  c.values[0] = 0.1;
-  if (model == EnergyModel::kHtWeighted) c.values[9] = 0.11;
-  return c;
-}
+CalibrationConstants Constants(EnergyModel model) { return testing::ToyConstants(model); }
 
 calib::FeatureTable Table(uint64_t seed) {
   sdhcal::testing::SampleRng rng(seed);
