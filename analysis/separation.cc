@@ -73,9 +73,11 @@ SeparationResult ComputeSeparation(const std::vector<EventFeatures>& features,
   }
   std::map<std::pair<std::string, double>, TrackCountSample> by_key;
   for (const EventFeatures& f : features) {
-    if (f.ntracks < 0) {
-      throw std::invalid_argument("separation: event " + std::to_string(f.event) + " of run " +
-                                  std::to_string(f.run) + " has a negative track count");
+    if (f.ntracks < 0 || f.ntracks > kMaxSeparationTracks) {
+      throw std::invalid_argument(
+          "separation: event " + std::to_string(f.event) + " of run " + std::to_string(f.run) +
+          " has " + std::to_string(f.ntracks) + " HT tracks, outside 0 … " +
+          std::to_string(kMaxSeparationTracks) + " (a corrupt features row?)");
     }
     TrackCountSample& s = by_key[{f.particle, f.energy_gev}];
     s.particle = f.particle;

@@ -77,9 +77,16 @@ const SeparationReference* PaperReference(const SeparationConfig& config, int mi
 /// Fraction of the sample's events with at least n tracks (binomial error, Wilson interval).
 Fraction FractionWithTracks(const TrackCountSample& sample, int n);
 
+/// Most HT tracks an event may have here. The track-count distribution has one bin per
+/// count, in memory, in track_counts.csv, the JSON and the figure; a real shower has fewer
+/// than 50 tracks, so a larger count is a corrupt row (before this bound, one row with
+/// ntracks=1e8 ran for minutes at 5 GB and wrote 3 GB).
+inline constexpr int kMaxSeparationTracks = 1000;
+
 /// Counts tracks per (particle, beam energy) and evaluates the selection. Beam energies are
 /// matched exactly (they are copied from the run metadata). Throws std::invalid_argument if
-/// config.min_tracks < 1 or an event has a negative track count.
+/// config.min_tracks < 1 or an event has a negative track count or more than
+/// kMaxSeparationTracks (naming the run and event).
 SeparationResult ComputeSeparation(const std::vector<EventFeatures>& features,
                                    const SeparationConfig& config = {});
 

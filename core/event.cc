@@ -15,6 +15,69 @@ void RunMetadata::Set(std::string_view key, std::string_view value) {
   entries_.emplace_back(std::string(key), std::string(value));
 }
 
+std::string RunMetadata::AddFromFile(std::string_view key, std::string_view value) {
+  std::string problem = MetadataEntryProblem(key, value);
+  if (!problem.empty()) return problem;
+  if (Find(key)) return "key '" + Printable(key) + "' appears twice";
+  if (entries_.size() >= kMaxMetadataEntries) {
+    return "more than " + std::to_string(kMaxMetadataEntries) + " metadata entries";
+  }
+  entries_.emplace_back(std::string(key), std::string(value));
+  return "";
+}
+
+std::string MetadataEntryProblem(std::string_view key, std::string_view value) {
+  const std::string shown = "key '" + Printable(key) + "'";
+  if (key.empty()) return "empty metadata key";
+  if (key.size() > kMaxMetadataKeyBytes) {
+    return shown + " is " + std::to_string(key.size()) + " bytes long, more than " +
+           std::to_string(kMaxMetadataKeyBytes);
+  }
+  if (value.size() > kMaxMetadataValueBytes) {
+    return shown + ": value of " + std::to_string(value.size()) + " bytes, more than " +
+           std::to_string(kMaxMetadataValueBytes);
+  }
+  if (key.find('\0') != std::string_view::npos) return "a metadata key contains a NUL byte";
+  if (value.find('\0') != std::string_view::npos) return shown + ": value contains a NUL byte";
+  return "";
+}
+
+std::string Printable(std::string_view text, size_t max) {
+  std::string out;
+  for (size_t n = 0; n < text.size() && n < max; ++n) {
+    const unsigned char c = static_cast<unsigned char>(text[n]);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c < 0x20 || c == 0x7f) {
+      static const char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  if (text.size() > max) out += "…";
+  return out;
+}
+
+std::string EventOutOfRange(uint64_t event) {
+  return "event " + std::to_string(event) + " is outside 0 … " + std::to_string(kMaxEventNumber);
+}
+
+void RequireEventRange(uint64_t first, uint64_t count, const std::string& flags) {
+  if (first > kMaxEventNumber || (count > 0 && count - 1 > kMaxEventNumber - first)) {
+    throw std::invalid_argument(flags + ": first event " + std::to_string(first) + " and " +
+                                std::to_string(count) +
+                                " events go beyond the largest event number " +
+                                std::to_string(kMaxEventNumber) + " (2^63 - 1)");
+  }
+}
+
 const std::string* RunMetadata::Find(std::string_view key) const {
   for (const auto& [k, v] : entries_) {
     if (k == key) return &v;
@@ -32,8 +95,13 @@ int64_t RunMetadata::GetInt(std::string_view key, int64_t fallback) const {
   if (!v) return fallback;
   int64_t out = 0;
   auto [p, ec] = std::from_chars(v->data(), v->data() + v->size(), out);
+  if (ec == std::errc::result_out_of_range && p == v->data() + v->size()) {
+    throw std::runtime_error("metadata key '" + Printable(key) + "': '" + Printable(*v) +
+                             "' is outside the 64-bit range -9223372036854775808 … "
+                             "9223372036854775807");
+  }
   if (ec != std::errc() || p != v->data() + v->size()) {
-    throw std::runtime_error("metadata key '" + std::string(key) + "': '" + *v +
+    throw std::runtime_error("metadata key '" + Printable(key) + "': '" + Printable(*v) +
                              "' is not an integer");
   }
   return out;
@@ -45,7 +113,7 @@ double RunMetadata::GetDouble(std::string_view key, double fallback) const {
   double out = 0;
   auto [p, ec] = std::from_chars(v->data(), v->data() + v->size(), out);
   if (ec != std::errc() || p != v->data() + v->size()) {
-    throw std::runtime_error("metadata key '" + std::string(key) + "': '" + *v +
+    throw std::runtime_error("metadata key '" + Printable(key) + "': '" + Printable(*v) +
                              "' is not a number");
   }
   return out;

@@ -1,6 +1,7 @@
 // Event model: hits, events and run metadata (SPEC §2, §7).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -21,11 +22,33 @@ struct Hit {
 };
 
 /// One triggered event. `run` is copied from the file's run metadata.
+/// Ranges (docs/FORMAT.md, "Run and event numbers"): a run number is any int64_t; an event
+/// number is 0 … kMaxEventNumber, so that it is also a valid int64 (pandas, ROOT, --event).
+/// Every reader refuses what does not fit instead of clamping or wrapping it.
 struct Event {
   int64_t run = 0;
   uint64_t event = 0;  ///< event number, strictly increasing within a file
   std::vector<Hit> hits;
 };
+
+/// Largest event number: 2^63 − 1.
+inline constexpr uint64_t kMaxEventNumber = 9223372036854775807ull;
+/// "event 18446744073709551615 is outside 0 … 9223372036854775807".
+std::string EventOutOfRange(uint64_t event);
+/// Throws std::invalid_argument naming `flags` unless first, first + 1, …, first + count − 1
+/// are all event numbers (≤ kMaxEventNumber): a range that would wrap or leave it.
+void RequireEventRange(uint64_t first, uint64_t count, const std::string& flags);
+
+/// Limits of run metadata, the same in every format (docs/FORMAT.md, "Run metadata"): every
+/// writer refuses more, every reader too, so what one writes the other reads back.
+inline constexpr size_t kMaxMetadataEntries = 1024;
+inline constexpr size_t kMaxMetadataKeyBytes = 256;
+inline constexpr size_t kMaxMetadataValueBytes = 16384;
+/// Why (key, value) cannot be an entry (an empty or over-long key, an over-long value, a NUL
+/// byte: an HDF5 name or fixed string cannot hold one), or "" when it can.
+std::string MetadataEntryProblem(std::string_view key, std::string_view value);
+/// `text` for a one-line message: control bytes as \n, \r, \t or \xNN, cut after `max` bytes.
+std::string Printable(std::string_view text, size_t max = 64);
 
 /// Run metadata as ordered key=value pairs. Order is kept so that files round-trip byte for byte.
 /// Well-known keys: run, particle, energy_gev, seed; the simulation adds its settings.
@@ -33,6 +56,9 @@ class RunMetadata {
  public:
   /// Sets `key` to `value`, replacing an existing value in place or appending a new key.
   void Set(std::string_view key, std::string_view value);
+  /// Appends an entry read from a file. Returns why it cannot be (MetadataEntryProblem, a
+  /// repeated key, more than kMaxMetadataEntries), or "" once appended.
+  std::string AddFromFile(std::string_view key, std::string_view value);
   /// Returns the value of `key`, or nullptr when absent.
   const std::string* Find(std::string_view key) const;
   /// Returns the value of `key`, or `fallback` when absent.

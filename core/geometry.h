@@ -54,6 +54,12 @@ struct Geometry {
   void Validate() const;
 };
 
+/// The largest geometry Validate accepts: 255 pads along x and y, 255 layers. No event of
+/// any geometry has more hits than kMaxGeometryPads (no reader accepts a pad twice), which
+/// bounds the counts of files that do not say which geometry made them (features, tracks).
+inline constexpr int kMaxGeometryLayers = 255;
+inline constexpr int kMaxGeometryPads = 255 * 255 * 255;
+
 /// "0.114,5,15": the thresholds as the --thresholds_pc flag and the run metadata write them.
 std::string FormatThresholds(const Geometry& geometry);
 

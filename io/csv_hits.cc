@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "io/atomic_file.h"
+#include "io/hit_checks.h"
 #include "io/input_error.h"
 #include "io/line_reader.h"
 #include "io/pad_set.h"
@@ -15,6 +16,50 @@ namespace {
 enum Column { kEvent, kI, kJ, kK, kThreshold, kSegment, kNumColumns };
 constexpr const char* kColumnNames[kNumColumns] = {"event", "i",         "j",
                                                    "k",     "threshold", "segment"};
+
+// Metadata lines are "# key=value" (docs/FORMAT.md): the bytes such a line cannot carry are
+// written as %XX (two hex digits): control bytes (newline, CR, tab, NUL, …), DEL and '%'
+// itself; in a key also '=' and a leading space (the reader splits at the first '=' and skips
+// the spaces after '#'). Bytes 0x80 and above (UTF-8 or not) are written as they are.
+std::string EscapeMetadata(std::string_view s, bool key) {
+  static const char kHex[] = "0123456789ABCDEF";
+  std::string out;
+  out.reserve(s.size());
+  for (size_t n = 0; n < s.size(); ++n) {
+    const unsigned char c = static_cast<unsigned char>(s[n]);
+    if (c < 0x20 || c == 0x7f || c == '%' || (key && (c == '=' || (n == 0 && c == ' ')))) {
+      out += '%';
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
+int HexDigit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  return -1;
+}
+
+// The inverse of EscapeMetadata. A '%' without two hex digits after it is kept as it is, so
+// that files written before escaping ("efficiency=96%") read as before.
+std::string UnescapeMetadata(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (size_t n = 0; n < s.size(); ++n) {
+    if (s[n] == '%' && n + 2 < s.size() && HexDigit(s[n + 1]) >= 0 && HexDigit(s[n + 2]) >= 0) {
+      out += static_cast<char>(HexDigit(s[n + 1]) * 16 + HexDigit(s[n + 2]));
+      n += 2;
+    } else {
+      out += s[n];
+    }
+  }
+  return out;
+}
 
 // One parsed CSV row, before it is turned into a Hit.
 struct Row {
@@ -45,6 +90,10 @@ class CsvHitReader final : public HitReader {
     if (!has_pending_ && !ReadRow(&pending_)) return false;
     has_pending_ = false;
     event->event = pending_.event;
+    if (pending_.event > kMaxEventNumber) {
+      throw InputError::AtLine(path_, pending_.line,
+                               "column 'event': " + EventOutOfRange(pending_.event));
+    }
     if (have_previous_ && pending_.event <= previous_event_) {
       throw InputError::AtLine(path_, pending_.line,
                                "event " + std::to_string(pending_.event) + " after event " +
@@ -80,7 +129,9 @@ class CsvHitReader final : public HitReader {
       if (eq == 0 || eq == std::string_view::npos) {
         throw InputError::AtLine(path_, lines_.line(), "metadata line must be '# key=value'");
       }
-      metadata_.Set(body.substr(0, eq), body.substr(eq + 1));
+      const std::string problem = metadata_.AddFromFile(UnescapeMetadata(body.substr(0, eq)),
+                                                        UnescapeMetadata(body.substr(eq + 1)));
+      if (!problem.empty()) throw InputError::AtLine(path_, lines_.line(), problem);
     }
     try {
       run_ = metadata_.run();
@@ -207,13 +258,8 @@ class CsvHitReader final : public HitReader {
   bool have_previous_ = false;
 };
 
-// Writes the decimal digits of v at p (at most 20 characters); returns the end.
-char* WriteInt(char* p, int64_t v) {
-  uint64_t u = static_cast<uint64_t>(v);
-  if (v < 0) {
-    *p++ = '-';
-    u = ~u + 1;
-  }
+// Writes the decimal digits of u at p (at most 20 characters); returns the end.
+char* WriteUint(char* p, uint64_t u) {
   char digits[20];
   int n = 0;
   do {
@@ -224,20 +270,31 @@ char* WriteInt(char* p, int64_t v) {
   return p;
 }
 
+char* WriteInt(char* p, int64_t v) {
+  if (v >= 0) return WriteUint(p, static_cast<uint64_t>(v));
+  *p++ = '-';
+  return WriteUint(p, ~static_cast<uint64_t>(v) + 1);
+}
+
 class CsvHitWriter final : public HitWriter {
  public:
   CsvHitWriter(const std::string& path, const RunMetadata& metadata, bool with_segment)
-      : out_(path), with_segment_(with_segment) {
+      : out_(path),
+        with_segment_(with_segment),
+        checks_(path, with_segment, CheckMetadataForWriting(path, metadata, {})) {
     std::string head;
-    for (const auto& [k, v] : metadata.entries()) head += "# " + k + "=" + v + "\n";
+    for (const auto& [k, v] : metadata.entries()) {
+      head += "# " + EscapeMetadata(k, true) + "=" + EscapeMetadata(v, false) + "\n";
+    }
     head += with_segment ? "event,i,j,k,threshold,segment\n" : "event,i,j,k,threshold\n";
     out_.Write(head);
     buffer_.reserve(kFlushBytes + 256);
   }
 
   void Write(const Event& event) override {
+    checks_.Check(event);
     char ev[24];
-    const size_t ev_len = WriteInt(ev, static_cast<int64_t>(event.event)) - ev;
+    const size_t ev_len = WriteUint(ev, event.event) - ev;
     for (const Hit& h : event.hits) {
       char line[96];
       char* p = line;
@@ -274,6 +331,7 @@ class CsvHitWriter final : public HitWriter {
   }
   AtomicFile out_;
   bool with_segment_;
+  WrittenEventChecks checks_;
   std::string buffer_;
 };
 

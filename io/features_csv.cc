@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "core/event.h"
+#include "core/geometry.h"
 #include "io/atomic_file.h"
 #include "io/csv_fields.h"
 #include "io/input_error.h"
@@ -49,6 +50,9 @@ class RowParser {
     const std::string_view f = fields_[col];
     Int v{};
     auto [p, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
+    if (!f.empty() && ec == std::errc::result_out_of_range && p == f.data() + f.size()) {
+      Fail(col, "out of the 64-bit range");
+    }
     if (f.empty() || ec != std::errc() || p != f.data() + f.size()) {
       Fail(col, "expected an integer");
     }
@@ -56,9 +60,14 @@ class RowParser {
     return v;
   }
 
+  // A per-event count: at most the pads of the largest geometry (no event has more hits).
+  // The bound keeps an absurd count (ntracks=1e8) from sizing a consumer's histograms.
   int Count(size_t col) const {
     const int64_t v = Integer<int64_t>(col, 0);
-    if (v > 2000000000) Fail(col, "count out of range");
+    if (v > kMaxGeometryPads) {
+      Fail(col, "more than " + std::to_string(kMaxGeometryPads) +
+                    ", the pads of the largest geometry (255 x 255 x 255)");
+    }
     return static_cast<int>(v);
   }
 
@@ -90,6 +99,7 @@ EventFeatures ParseRow(const RowParser& p, size_t n_extra) {
   EventFeatures f;
   f.run = p.Integer<int64_t>(0, INT64_MIN);
   f.event = p.Integer<uint64_t>(1, 0);
+  if (f.event > kMaxEventNumber) p.Fail(1, EventOutOfRange(f.event));
   f.particle = std::string(p.Text(2));
   f.energy_gev = p.Real(3, true);
   if (f.energy_gev < 0) p.Fail(3, "must be >= 0");
@@ -102,7 +112,11 @@ EventFeatures ParseRow(const RowParser& p, size_t n_extra) {
   f.nht2 = p.Count(10);
   f.nht3 = p.Count(11);
   f.ntracks = p.Count(12);
-  f.shower_start = static_cast<int>(p.Integer<int64_t>(13, -1));
+  const int64_t start = p.Integer<int64_t>(13, -1);
+  if (start >= kMaxGeometryLayers) {
+    p.Fail(13, "must be -1 or a layer below " + std::to_string(kMaxGeometryLayers));
+  }
+  f.shower_start = static_cast<int>(start);
   if (static_cast<int64_t>(f.n1) + f.n2 + f.n3 != f.nhit) {
     p.FailRow("inconsistent counts: n1+n2+n3 = " +
               std::to_string(static_cast<int64_t>(f.n1) + f.n2 + f.n3) + " but nhit = " +
@@ -115,6 +129,10 @@ EventFeatures ParseRow(const RowParser& p, size_t n_extra) {
   }
   if (f.nht1 > f.n1 || f.nht2 > f.n2 || f.nht3 > f.n3) {
     p.FailRow("inconsistent counts: a track-hit count nht_t exceeds n_t");
+  }
+  if (f.ntracks > f.nhit) {  // every track holds hits of its own
+    p.FailRow("inconsistent counts: ntracks = " + std::to_string(f.ntracks) +
+              " exceeds nhit = " + std::to_string(f.nhit));
   }
   f.extra.resize(n_extra);
   for (size_t e = 0; e < n_extra; ++e) f.extra[e] = p.Real(14 + e, false);
@@ -195,6 +213,9 @@ void FeaturesWriter::Write(const EventFeatures& row) {
     throw std::invalid_argument("FeaturesWriter: row has " + std::to_string(row.extra.size()) +
                                 " extra values, header has " +
                                 std::to_string(impl_->extra_columns.size()));
+  }
+  if (row.event > kMaxEventNumber) {  // its reader would refuse it
+    throw std::invalid_argument("FeaturesWriter: " + EventOutOfRange(row.event));
   }
   if (row.particle.find_first_of(",\n\r") != std::string::npos) {
     throw std::invalid_argument("FeaturesWriter: particle name contains a separator");

@@ -1,14 +1,24 @@
 // Pieces shared by the HDF5 hit reader and writer (io/hdf5_hit_reader.cc,
-// hdf5_hit_writer.cc): dataset names, chunk sizes and an owning handle for HDF5 ids.
+// hdf5_hit_writer.cc, hdf5_attributes.cc): dataset names, chunk sizes, an owning handle for
+// HDF5 ids and the root attributes.
 #pragma once
 
 #include <hdf5.h>
+
+#include <string>
+
+#include "core/event.h"
 
 namespace sdhcal::hdf5 {
 
 inline constexpr const char* kHitColumns[4] = {"/hits/i", "/hits/j", "/hits/k", "/hits/threshold"};
 inline constexpr hsize_t kHitChunk = 1 << 18;   // elements per chunk of the hit columns
 inline constexpr hsize_t kEventChunk = 1 << 14; // elements per chunk of the event columns
+/// Largest chunk the reader accepts, in bytes (docs/ROBUSTNESS.md). HDF5 inflates a whole
+/// chunk to read any part of it, so the chunk size, not the file size, sets the memory: a
+/// 2.2 MB file with 2^29-entry gzip chunks cost 543 MB. Ours are at most 1 MiB (2^18 int32
+/// segments), as are h5py's automatic chunks.
+inline constexpr size_t kMaxChunkBytes = 4 << 20;
 
 // HDF5 prints its error stack by default; we report errors ourselves.
 inline void SilenceHdf5() {
@@ -50,5 +60,17 @@ class Handle {
   hid_t id_ = -1;
   herr_t (*close_)(hid_t) = nullptr;
 };
+
+/// The root attributes: `format`, `version` (as text) and the rest as run metadata in
+/// creation order (name order when the file does not track it).
+struct RootAttributes {
+  std::string format, version;
+  RunMetadata metadata;
+};
+/// Reads every root attribute exactly: strings (cut at their padding), integers of up to 64
+/// bits (signed or not) and floats of up to 64 bits as decimal text. Other types are skipped.
+/// Throws InputError "PATH: attribute /NAME: reason" for an array, a wider number, a NUL
+/// byte or a metadata rule (RunMetadata::AddFromFile).
+RootAttributes ReadRootAttributes(hid_t file, const std::string& path);
 
 }  // namespace sdhcal::hdf5

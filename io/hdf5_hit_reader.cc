@@ -7,6 +7,7 @@
 #include "io/atomic_file.h"
 #include "io/hdf5_common.h"
 #include "io/input_error.h"
+#include "io/input_trace.h"
 #include "io/output_transaction.h"
 #include "io/pad_set.h"
 
@@ -30,7 +31,7 @@ struct Column1D {
 class Hdf5HitReader final : public HitReader {
  public:
   Hdf5HitReader(const std::string& path, const Geometry& geometry, OutOfGeometry policy)
-      : HitReader(path, policy), geometry_(geometry), pads_(geometry) {
+      : HitReader(path, policy), trace_(path), geometry_(geometry), pads_(geometry) {
     SilenceHdf5();
     if (H5Fis_hdf5(path.c_str()) <= 0) {
       std::FILE* f = std::fopen(path.c_str(), "rb");
@@ -162,7 +163,38 @@ class Hdf5HitReader final : public HitReader {
       throw InputError::At(path_, std::string("dataset ") + name, "must be one-dimensional");
     }
     H5Sget_simple_extent_dims(space.get(), &col.size, nullptr);
+    const size_t chunk_bytes = CheckChunk(col, name, bytes);
+    if (chunk_bytes > kDefaultChunkCacheBytes) {
+      // Reopened with a cache that holds one chunk, so that each chunk is inflated once.
+      Handle dapl(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose);
+      H5Pset_chunk_cache(dapl.get(), H5D_CHUNK_CACHE_NSLOTS_DEFAULT, chunk_bytes, 1.0);
+      col.dataset = Handle(H5Dopen2(file_.get(), name, dapl.get()), H5Dclose);
+      if (!col.dataset.ok()) {
+        throw InputError::At(path_, std::string("dataset ") + name, "cannot open");
+      }
+    }
     return col;
+  }
+
+  static constexpr size_t kDefaultChunkCacheBytes = 1 << 20;  // HDF5's default
+
+  // Refuses chunks above kMaxChunkBytes before anything is read (bounded memory); returns
+  // the chunk size in bytes (0 when not chunked).
+  size_t CheckChunk(const Column1D& col, const char* name, size_t bytes) const {
+    Handle dcpl(H5Dget_create_plist(col.dataset.get()), H5Pclose);
+    hsize_t chunk = 0;
+    if (H5Pget_layout(dcpl.get()) != H5D_CHUNKED || H5Pget_chunk(dcpl.get(), 1, &chunk) != 1) {
+      return 0;
+    }
+    if (chunk > hdf5::kMaxChunkBytes / bytes) {
+      throw InputError::At(path_, std::string("dataset ") + name,
+                           "chunks of " + std::to_string(chunk) + " entries (" +
+                               std::to_string(chunk * bytes) + " bytes) exceed the " +
+                               std::to_string(hdf5::kMaxChunkBytes >> 20) +
+                               " MiB the reader accepts (HDF5 inflates whole chunks); "
+                               "rewrite the file with smaller chunks");
+    }
+    return chunk * bytes;
   }
 
   void ReadRange(const Column1D& col, const char* name, hid_t mem_type, hsize_t start,
@@ -222,6 +254,11 @@ class Hdf5HitReader final : public HitReader {
               batch_events_.data());
     for (size_t e = 0; e < take; ++e) {
       const uint64_t ev = batch_events_[e];
+      if (ev > kMaxEventNumber) {
+        throw InputError::At(path_,
+                             "dataset /events/event entry " + std::to_string(next_event_ + e),
+                             EventOutOfRange(ev));
+      }
       if ((next_event_ + e > 0) && ev <= previous_event_) {
         throw InputError::At(path_, "dataset /events/event entry " + std::to_string(next_event_ + e),
                              "event " + std::to_string(ev) + " after event " +
@@ -257,76 +294,20 @@ class Hdf5HitReader final : public HitReader {
     }
   }
 
-  static herr_t CollectAttribute(hid_t loc, const char* name, const H5A_info_t*, void* data) {
-    auto* self = static_cast<Hdf5HitReader*>(data);
-    Handle attr(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose);
-    Handle type(H5Aget_type(attr.get()), H5Tclose);
-    // Every value below is read into room for one element: an array attribute would
-    // overflow it. Stop the iteration and report it (no exception through HDF5's C frames).
-    Handle attr_space(H5Aget_space(attr.get()), H5Sclose);
-    const hssize_t points = H5Sget_simple_extent_npoints(attr_space.get());
-    if (points != 1) {
-      self->bad_attribute_ = name;
-      self->bad_attribute_reason_ = "has " + std::to_string(points) + " values, expected one";
-      return 1;
-    }
-    std::string value;
-    if (H5Tget_class(type.get()) == H5T_STRING) {
-      if (H5Tis_variable_str(type.get()) > 0) {
-        char* s = nullptr;
-        Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
-        H5Tset_size(mem.get(), H5T_VARIABLE);
-        if (H5Aread(attr.get(), mem.get(), &s) >= 0 && s) {
-          value = s;
-          H5free_memory(s);
-        }
-      } else {
-        const size_t size = H5Tget_size(type.get());
-        std::vector<char> buf(size + 1, '\0');
-        H5Aread(attr.get(), type.get(), buf.data());
-        value = std::string(buf.data());
-      }
-    } else if (H5Tget_class(type.get()) == H5T_INTEGER) {
-      long long v = 0;
-      H5Aread(attr.get(), H5T_NATIVE_LLONG, &v);
-      value = std::to_string(v);
-    } else if (H5Tget_class(type.get()) == H5T_FLOAT) {
-      double v = 0;
-      H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v);
-      value = FormatDouble(v);
-    } else {
-      return 0;  // other attribute types carry no run metadata
-    }
-    const std::string key = name;
-    if (key == "format") {
-      self->format_ = value;
-    } else if (key == "version") {
-      self->version_ = value;
-    } else {
-      self->metadata_.Set(key, value);
-    }
-    return 0;
-  }
-
   void ReadAttributes() {
-    hsize_t idx = 0;
-    if (H5Aiterate2(file_.get(), H5_INDEX_CRT_ORDER, H5_ITER_INC, &idx, CollectAttribute,
-                    this) < 0) {
-      idx = 0;
-      metadata_ = RunMetadata();
-      H5Aiterate2(file_.get(), H5_INDEX_NAME, H5_ITER_INC, &idx, CollectAttribute, this);
-    }
-    if (!bad_attribute_.empty()) {
-      throw InputError::At(path_, "attribute /" + bad_attribute_, bad_attribute_reason_);
-    }
-    if (format_ != "sdhcal-hits") {
+    hdf5::RootAttributes attributes = hdf5::ReadRootAttributes(file_.get(), path_);
+    metadata_ = std::move(attributes.metadata);
+    const std::string& format = attributes.format;
+    const std::string& version = attributes.version;
+    if (format != "sdhcal-hits") {
       throw InputError::At(path_, "attribute /format",
-                           format_.empty() ? "missing (not an sdhcal-hits file)"
-                                           : "is '" + format_ + "', expected 'sdhcal-hits'");
+                           format.empty() ? "missing (not an sdhcal-hits file)"
+                                          : "is '" + Printable(format) +
+                                                "', expected 'sdhcal-hits'");
     }
-    if (version_ != std::to_string(kHdf5FormatVersion)) {
+    if (version != std::to_string(kHdf5FormatVersion)) {
       throw InputError::At(path_, "attribute /version",
-                           "unsupported version '" + version_ + "'");
+                           "unsupported version '" + Printable(version) + "'");
     }
     try {
       run_ = metadata_.run();
@@ -335,12 +316,11 @@ class Hdf5HitReader final : public HitReader {
     }
   }
 
+  InputTrace trace_;
   Geometry geometry_;
   PadSet pads_;
   Handle file_;
   RunMetadata metadata_;
-  std::string format_, version_;
-  std::string bad_attribute_, bad_attribute_reason_;  // an attribute we cannot read
   int64_t run_ = 0;
   std::array<Column1D, 4> hits_;
   Column1D segment_, events_, first_hit_;

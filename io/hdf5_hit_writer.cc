@@ -6,8 +6,8 @@
 
 #include "io/atomic_file.h"
 #include "io/hdf5_common.h"
+#include "io/hit_checks.h"
 #include "io/input_error.h"
-#include "io/pad_set.h"
 
 namespace sdhcal {
 namespace {
@@ -73,7 +73,10 @@ class AppendColumn {
 class Hdf5HitWriter final : public HitWriter {
  public:
   Hdf5HitWriter(const std::string& path, const RunMetadata& metadata, bool with_segment)
-      : final_path_(path), temp_path_(MakeTempPath(path)), with_segment_(with_segment) {
+      : final_path_(path),
+        temp_path_(MakeTempPath(path)),
+        with_segment_(with_segment),
+        checks_(path, with_segment, Checked(path, metadata)) {
     SilenceHdf5();
     try {
       Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
@@ -92,12 +95,7 @@ class Hdf5HitWriter final : public HitWriter {
                              H5P_DEFAULT),
                   H5Aclose);
       H5Awrite(attr.get(), H5T_NATIVE_INT, &version);
-      for (const auto& [k, v] : metadata.entries()) {
-        if (k == "format" || k == "version") {
-          throw OutputError(path + ": metadata key '" + k + "' is reserved");
-        }
-        WriteStringAttribute(k, v);
-      }
+      for (const auto& [k, v] : metadata.entries()) WriteStringAttribute(k, v);
       Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
       H5Pset_obj_track_times(gcpl.get(), false);
       Handle hits(H5Gcreate2(file_.get(), "/hits", H5P_DEFAULT, gcpl.get(), H5P_DEFAULT),
@@ -128,6 +126,7 @@ class Hdf5HitWriter final : public HitWriter {
   }
 
   void Write(const Event& event) override {
+    checks_.Check(event);
     for (const Hit& h : event.hits) {
       cols_[0].Push(h.i);
       cols_[1].Push(h.j);
@@ -157,6 +156,17 @@ class Hdf5HitWriter final : public HitWriter {
   }
 
  private:
+  // The run of the metadata, after the checks every writer makes (the temporary path is
+  // dropped when they throw, before the file exists).
+  int64_t Checked(const std::string& path, const RunMetadata& metadata) {
+    try {
+      return CheckMetadataForWriting(path, metadata, {"format", "version"});
+    } catch (...) {
+      DiscardTempPath(temp_path_);
+      throw;
+    }
+  }
+
   void WriteStringAttribute(const std::string& key, const std::string& value) {
     Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(type.get(), std::max<size_t>(1, value.size()));
@@ -165,10 +175,14 @@ class Hdf5HitWriter final : public HitWriter {
     Handle attr(
         H5Acreate2(file_.get(), key.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
         H5Aclose);
-    if (!attr.ok()) throw OutputError(final_path_ + ": cannot write attribute " + key);
+    if (!attr.ok()) {
+      throw OutputError(final_path_ + ": cannot write attribute '" + Printable(key) + "'");
+    }
     std::vector<char> buf(std::max<size_t>(1, value.size()), '\0');
     std::memcpy(buf.data(), value.data(), value.size());
-    H5Awrite(attr.get(), type.get(), buf.data());
+    if (H5Awrite(attr.get(), type.get(), buf.data()) < 0) {
+      throw OutputError(final_path_ + ": cannot write attribute '" + Printable(key) + "'");
+    }
   }
 
   void Abandon() {
@@ -182,6 +196,7 @@ class Hdf5HitWriter final : public HitWriter {
 
   std::string final_path_, temp_path_;
   bool with_segment_;
+  WrittenEventChecks checks_;
   Handle file_;
   std::array<AppendColumn<uint8_t>, 4> cols_;
   AppendColumn<int32_t> segment_;

@@ -144,23 +144,41 @@ class LcioHitReader final : public HitReader {
     } catch (const lcio::SioError& e) {
       sio_.Fail(record, std::string("run header: ") + e.what(), static_cast<long long>(e.offset()));
     }
-    // Files we wrote carry kLcioSegmentParameter and exactly our metadata as string
-    // parameters. Other files: run number first, then every parameter as text.
+    ParseRunParameters(record, h);
+  }
+
+  // Files we wrote carry kLcioSegmentParameter and exactly our metadata as string
+  // parameters. Other files: run number first, then every parameter as text (vectors joined
+  // by ','). Every entry follows the metadata rules (RunMetadata::AddFromFile), so that
+  // whatever is read can be written again and reads back the same.
+  void ParseRunParameters(const SioRecord& record, const lcio::RunHeader& h) {
     RunMetadata from_file;
     bool ours = false;
+    const auto add = [&](const std::string& k, const std::string& v) {
+      const std::string problem = from_file.AddFromFile(k, v);
+      if (!problem.empty()) sio_.Fail(record, "run header parameter: " + problem);
+    };
     for (const auto& [k, v] : h.parameters.strings) {
       if (k == kLcioSegmentParameter) {
         ours = true;
         has_segment_ = !v.empty() && v.front() == "1";
         continue;
       }
-      from_file.Set(k, Join(v));
+      add(k, Join(v));
     }
-    for (const auto& [k, v] : h.parameters.ints) from_file.Set(k, JoinNumbers(v));
-    for (const auto& [k, v] : h.parameters.floats) from_file.Set(k, JoinNumbers(v));
-    for (const auto& [k, v] : h.parameters.doubles) from_file.Set(k, JoinNumbers(v));
+    for (const auto& [k, v] : h.parameters.ints) add(k, JoinNumbers(v));
+    for (const auto& [k, v] : h.parameters.floats) add(k, JoinNumbers(v));
+    for (const auto& [k, v] : h.parameters.doubles) add(k, JoinNumbers(v));
     if (!ours && !from_file.Find("run")) metadata_.Set("run", std::to_string(h.run));
-    for (const auto& [k, v] : from_file.entries()) metadata_.Set(k, v);
+    for (const auto& [k, v] : from_file.entries()) {
+      const std::string problem = metadata_.AddFromFile(k, v);
+      if (!problem.empty()) sio_.Fail(record, "run header parameter: " + problem);
+    }
+    try {
+      metadata_.run();
+    } catch (const std::exception& e) {
+      sio_.Fail(record, std::string("run header: ") + e.what());
+    }
   }
 
   void ParseEventHeader(SioRecord& record) {
@@ -197,7 +215,7 @@ class LcioHitReader final : public HitReader {
       if (seen_collection_) return;  // an event without hits
       std::string names;
       for (const auto& [n, t] : header_.collections) {
-        names += (names.empty() ? "" : ", ") + n + " (" + t + ")";
+        names += (names.empty() ? "" : ", ") + Printable(n) + " (" + Printable(t) + ")";
       }
       sio_.Fail(record, "event " + std::to_string(header_.event) + " has no collection '" +
                             collection_ + "' (its collections: " +
@@ -208,7 +226,7 @@ class LcioHitReader final : public HitReader {
     const std::string* type = header_.TypeOf(collection_);
     if (!type || *type != lcio::kCalorimeterHitType) {
       sio_.Fail(record, "collection '" + collection_ + "' is of type " +
-                            (type ? *type : std::string("(not in the event header)")) +
+                            (type ? Printable(*type) : std::string("(not in the event header)")) +
                             ", not CalorimeterHit");
     }
     try {
@@ -279,7 +297,13 @@ class LcioHitReader final : public HitReader {
       hit.j = static_cast<uint8_t>(j);
       hit.k = static_cast<uint8_t>(k);
       hit.threshold = static_cast<uint8_t>(energy);
-      if (has_segment_ && layout.type >= 0) hit.segment = static_cast<int32_t>(word(layout.type));
+      if (has_segment_ && layout.type >= 0) {
+        hit.segment = static_cast<int32_t>(word(layout.type));
+        if (hit.segment < -1) {
+          fail("type " + std::to_string(hit.segment) + " is not a truth segment (-1 or an id >= " +
+               "0, as " + kLcioSegmentParameter + "=1 says)");
+        }
+      }
       if (!pads_.Insert(hit)) {
         event->hits.push_back(hit);  // so that Clear() removes its bit too
         pads_.Clear(event->hits);

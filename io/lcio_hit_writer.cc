@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "io/atomic_file.h"
+#include "io/hit_checks.h"
 #include "io/input_error.h"
 #include "io/lcio_cellid.h"
 #include "io/lcio_format.h"
@@ -21,13 +22,11 @@ class LcioHitWriter final : public HitWriter {
   LcioHitWriter(const std::string& path, const RunMetadata& metadata, bool with_segment,
                 std::string collection)
       : out_(path), with_segment_(with_segment), collection_(std::move(collection)),
-        decoder_(lcio::CellIdEncoding::Parse(lcio::kSdhcalCellIdEncoding)) {
-    int64_t run = 0;
-    try {
-      run = metadata.run();
-    } catch (const std::exception& e) {
-      throw OutputError(path + ": " + e.what());
-    }
+        decoder_(lcio::CellIdEncoding::Parse(lcio::kSdhcalCellIdEncoding)),
+        checks_(path, with_segment, std::nullopt) {
+    // Our reader takes the segment parameter as the format's own: a key of that name would
+    // not come back as metadata.
+    const int64_t run = CheckMetadataForWriting(path, metadata, {kLcioSegmentParameter});
     lcio::RunHeader h;
     h.run = CheckInt32(run, "run number");
     h.detector = kDetectorName;
@@ -43,17 +42,13 @@ class LcioHitWriter final : public HitWriter {
   }
 
   void Write(const Event& event) override {
-    if (have_previous_ && event.event <= previous_event_) {
-      throw OutputError(out_.final_path() + ": event " + std::to_string(event.event) +
-                        " after event " + std::to_string(previous_event_) +
-                        ": event numbers must increase");
-    }
+    checks_.Check(event);  // number in range and increasing, thresholds, segments, pads
     const int32_t run = CheckInt32(event.run, "run number");
-    const int32_t number = CheckInt32(static_cast<int64_t>(std::min<uint64_t>(
-                                          event.event, uint64_t{INT64_MAX})),
-                                      "event number");
-    previous_event_ = event.event;
-    have_previous_ = true;
+    if (event.event > INT32_MAX) {
+      throw OutputError(out_.final_path() + ": event number " + std::to_string(event.event) +
+                        " does not fit LCIO's 32-bit field");
+    }
+    const int32_t number = static_cast<int32_t>(event.event);
 
     lcio::EventHeader h;
     h.run = run;
@@ -189,8 +184,7 @@ class LcioHitWriter final : public HitWriter {
   std::vector<uint8_t> buffer_;
   uint64_t flushed_ = 0;
   std::vector<IndexEntry> index_;
-  bool have_previous_ = false;
-  uint64_t previous_event_ = 0;
+  WrittenEventChecks checks_;
 };
 
 

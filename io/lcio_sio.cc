@@ -196,6 +196,11 @@ bool SioReader::ReadHeader(SioRecord* record) {
 }
 
 void SioReader::ReadBody(SioRecord* record) {
+  if (uncompressed_length_ > kMaxRecordBodyBytes) {
+    Fail(*record, "record body of " + std::to_string(uncompressed_length_) +
+                      " bytes (uncompressed) exceeds the " +
+                      std::to_string(kMaxRecordBodyBytes >> 20) + " MiB the reader accepts");
+  }
   file_pos_ += data_length_;
   if (!record->compressed()) {
     record->body.resize(data_length_);

@@ -14,6 +14,8 @@
 #include <string_view>
 #include <vector>
 
+#include "io/input_trace.h"
+
 namespace sdhcal::lcio {
 
 inline constexpr uint32_t kRecordMarker = 0xabadcafe;
@@ -21,6 +23,10 @@ inline constexpr uint32_t kBlockMarker = 0xdeadbeef;
 inline constexpr uint32_t kCompressedOption = 1;  ///< record option bit 0
 inline constexpr uint32_t kMaxRecordNameBytes = 64;         ///< as SIO
 inline constexpr uint32_t kMaxRecordBytes = 1u << 30;       ///< refuse larger records (1 GiB)
+/// Largest record body read into memory, uncompressed (docs/ROBUSTNESS.md): a full detector
+/// (442368 CalorimeterHits of at most 11 words) is 19.5 MB. Without it a 1 MB file of
+/// compressed zeros inflated to 1 GiB (deflate reaches ~1032:1).
+inline constexpr uint32_t kMaxRecordBodyBytes = 64u << 20;
 
 /// SIO block version: major << 16 | minor.
 constexpr uint32_t Version(uint32_t major, uint32_t minor) { return major << 16 | minor; }
@@ -160,6 +166,7 @@ class SioReader {
   void SkipPadding();  // reads the 0-3 padding bytes so that no seek is needed
 
   std::string path_;
+  InputTrace trace_{path_};
   std::FILE* file_ = nullptr;
   uint64_t file_size_ = 0;
   uint64_t offset_ = 0;     // file offset of the next record

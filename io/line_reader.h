@@ -10,6 +10,8 @@
 #include <string>
 #include <string_view>
 
+#include "io/input_trace.h"
+
 namespace sdhcal {
 
 /// Longest accepted line of the features, tracks and truth CSVs, in bytes.
@@ -49,6 +51,7 @@ class LineReader {
   bool Refill(std::string_view* line);
 
   std::string path_;
+  InputTrace trace_{path_};
   std::FILE* file_ = nullptr;
   size_t max_;
   std::unique_ptr<char[]> buffer_;

@@ -3,10 +3,12 @@
 #include <charconv>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <string_view>
 #include <system_error>
 
 #include "core/event.h"
+#include "core/geometry.h"
 #include "io/atomic_file.h"
 #include "io/csv_fields.h"
 #include "io/input_error.h"
@@ -36,6 +38,11 @@ template <typename T>
 T Parse(const std::string& path, long line, std::string_view field, const std::string& column) {
   T v{};
   auto [p, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
+  if (!field.empty() && ec == std::errc::result_out_of_range &&
+      p == field.data() + field.size()) {
+    throw InputError::AtLine(path, line, "column '" + column + "': '" + std::string(field) +
+                                             "' is out of range");
+  }
   if (field.empty() || ec != std::errc() || p != field.data() + field.size()) {
     throw InputError::AtLine(path, line, "column '" + column + "': bad value '" +
                                              std::string(field) + "'");
@@ -71,6 +78,9 @@ TracksWriter::TracksWriter(const std::string& path) : impl_(std::make_unique<Imp
 TracksWriter::~TracksWriter() = default;
 
 void TracksWriter::Write(const TrackRecord& r) {
+  if (r.event > kMaxEventNumber) {  // its reader would refuse it
+    throw std::invalid_argument("TracksWriter: " + EventOutOfRange(r.event));
+  }
   std::string& b = impl_->buffer;
   AppendNumber(b, r.run);
   b += ',';
@@ -124,13 +134,24 @@ void ReadTracks(const std::string& path, const std::function<void(const TrackRec
     TrackRecord r;
     r.run = Parse<int64_t>(path, line_no, f[0], cols[0]);
     r.event = Parse<uint64_t>(path, line_no, f[1], cols[1]);
+    if (r.event > kMaxEventNumber) {
+      throw InputError::AtLine(path, line_no, "column 'event': " + EventOutOfRange(r.event));
+    }
+    // Counts bounded by the largest geometry (255 pads x 255 pads x 255 layers).
     int* ints[] = {&r.track, &r.nclusters, &r.nhits, &r.first_layer, &r.last_layer};
+    const int limits[] = {kMaxGeometryPads, kMaxGeometryPads, kMaxGeometryPads,
+                          kMaxGeometryLayers - 1, kMaxGeometryLayers - 1};
     for (int c = 0; c < 5; ++c) {
       *ints[c] = Parse<int>(path, line_no, f[2 + c], cols[2 + c]);
-      if (*ints[c] < 0) {
+      if (*ints[c] < 0 || *ints[c] > limits[c]) {
         throw InputError::AtLine(path, line_no, "column '" + cols[2 + c] + "': " +
-                                                    std::to_string(*ints[c]) + " is negative");
+                                                    std::to_string(*ints[c]) + " is outside 0 … " +
+                                                    std::to_string(limits[c]));
       }
+    }
+    if (r.nclusters > r.nhits) {
+      throw InputError::AtLine(path, line_no, "nclusters " + std::to_string(r.nclusters) +
+                                                  " exceeds nhits " + std::to_string(r.nhits));
     }
     if (r.first_layer > r.last_layer) {
       throw InputError::AtLine(path, line_no, "first_layer " + std::to_string(r.first_layer) +

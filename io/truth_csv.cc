@@ -3,10 +3,12 @@
 #include <charconv>
 #include <cmath>
 #include <string>
+#include <stdexcept>
 #include <string_view>
 #include <vector>
 
 #include "core/event.h"
+#include "core/geometry.h"
 #include "io/atomic_file.h"
 #include "io/csv_fields.h"
 #include "io/input_error.h"
@@ -33,6 +35,44 @@ bool ParseNumber(std::string_view s, T* out) {
   return ec == std::errc() && p == s.data() + s.size();
 }
 
+// One row's fields, each checked on its own (the order of rows is checked by the caller).
+TruthSegment ParseSegment(const std::string& path, long line_no,
+                          const std::vector<std::string_view>& fields) {
+  static const char* const kNames[13] = {"run",   "event", "segment", "pdg",
+                                         "energy_gev", "x0_cm", "y0_cm", "z0_cm",
+                                         "x1_cm", "y1_cm", "z1_cm", "first_layer",
+                                         "last_layer"};
+  auto bad = [&](int f) {
+    return InputError::AtLine(path, line_no,
+                              std::string(kNames[f]) + ": bad value '" +
+                                  std::string(fields[f]) + "'");
+  };
+  TruthSegment s;
+  if (!ParseNumber(fields[0], &s.run)) throw bad(0);
+  if (!ParseNumber(fields[1], &s.event)) throw bad(1);
+  if (s.event > kMaxEventNumber) {
+    throw InputError::AtLine(path, line_no, "event: " + EventOutOfRange(s.event));
+  }
+  if (!ParseNumber(fields[2], &s.segment) || s.segment < 0) throw bad(2);
+  if (!ParseNumber(fields[3], &s.pdg)) throw bad(3);
+  double* doubles[7] = {&s.energy_gev, &s.x0_cm, &s.y0_cm, &s.z0_cm,
+                        &s.x1_cm,      &s.y1_cm, &s.z1_cm};
+  for (int f = 0; f < 7; ++f) {
+    if (!ParseNumber(fields[4 + f], doubles[f]) || !std::isfinite(*doubles[f])) throw bad(4 + f);
+  }
+  // Layers: -1 (none) or a layer of the largest geometry.
+  if (!ParseNumber(fields[11], &s.first_layer) || s.first_layer < -1 ||
+      s.first_layer >= kMaxGeometryLayers) {
+    throw bad(11);
+  }
+  if (!ParseNumber(fields[12], &s.last_layer) || s.last_layer < s.first_layer ||
+      s.last_layer >= kMaxGeometryLayers) {
+    throw bad(12);
+  }
+  if (s.energy_gev < 0) throw bad(4);
+  return s;
+}
+
 }  // namespace
 
 struct TruthWriter::Impl {
@@ -49,6 +89,9 @@ TruthWriter::TruthWriter(const std::string& path) : impl_(std::make_unique<Impl>
 TruthWriter::~TruthWriter() = default;
 
 void TruthWriter::Write(const TruthSegment& s) {
+  if (s.event > kMaxEventNumber) {  // its reader would refuse it
+    throw std::invalid_argument("TruthWriter: " + EventOutOfRange(s.event));
+  }
   std::string& b = impl_->buffer;
   b += std::to_string(s.run);
   b += ',';
@@ -107,28 +150,7 @@ void ReadTruth(const std::string& path, const std::function<void(const TruthSegm
       throw InputError::AtLine(path, line_no,
                                "expected 13 fields, found " + std::to_string(fields.size()));
     }
-    static const char* const kNames[13] = {"run",   "event", "segment", "pdg",
-                                           "energy_gev", "x0_cm", "y0_cm", "z0_cm",
-                                           "x1_cm", "y1_cm", "z1_cm", "first_layer",
-                                           "last_layer"};
-    auto bad = [&](int f) {
-      return InputError::AtLine(path, line_no,
-                                std::string(kNames[f]) + ": bad value '" +
-                                    std::string(fields[f]) + "'");
-    };
-    TruthSegment s;
-    if (!ParseNumber(fields[0], &s.run)) throw bad(0);
-    if (!ParseNumber(fields[1], &s.event)) throw bad(1);
-    if (!ParseNumber(fields[2], &s.segment) || s.segment < 0) throw bad(2);
-    if (!ParseNumber(fields[3], &s.pdg)) throw bad(3);
-    double* doubles[7] = {&s.energy_gev, &s.x0_cm, &s.y0_cm, &s.z0_cm,
-                          &s.x1_cm,      &s.y1_cm, &s.z1_cm};
-    for (int f = 0; f < 7; ++f) {
-      if (!ParseNumber(fields[4 + f], doubles[f]) || !std::isfinite(*doubles[f])) throw bad(4 + f);
-    }
-    if (!ParseNumber(fields[11], &s.first_layer) || s.first_layer < -1) throw bad(11);
-    if (!ParseNumber(fields[12], &s.last_layer) || s.last_layer < s.first_layer) throw bad(12);
-    if (s.energy_gev < 0) throw bad(4);
+    const TruthSegment s = ParseSegment(path, line_no, fields);
     // Rows come as the simulation writes them: events in increasing order, the segments of
     // one event contiguous and numbered 0, 1, 2, ... (a repeated row is a duplicate).
     if (have_previous && s.run == previous_run && s.event == previous_event) {

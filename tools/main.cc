@@ -8,12 +8,14 @@
 #include <exception>
 #include <fstream>
 #include <iostream>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/event.h"
 #include "io/atomic_file.h"
+#include "io/input_trace.h"
 #include "io/output_transaction.h"
 #include "tools/command.h"
 
@@ -229,6 +231,10 @@ int Main(int argc, char** argv) {
     const int status = command->run();
     if (status == 0) outputs.Commit();
     return status;
+  } catch (const std::bad_alloc&) {  // names the file being read (io/input_trace.h)
+    std::fprintf(stderr, "sdhcal %s: error: out of memory%s\n", name.c_str(),
+                 OutOfMemoryContext());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sdhcal %s: error: %s\n", name.c_str(), e.what());
     return 1;

@@ -109,6 +109,7 @@ SimulateOptions SimulateOptionsFromFlags() {
 
 void Simulate(const SimulateOptions& options) {
   if (options.events < 0) throw std::invalid_argument("--events must be >= 0");
+  RequireEventRange(options.first_event, options.events, "--first_event, --events");
   if (!IsHitFile(options.output)) {
     throw std::invalid_argument("--output must end in .csv or .h5: " + options.output);
   }

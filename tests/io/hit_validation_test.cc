@@ -102,6 +102,7 @@ void WriteValidH5(const std::string& path) {
   m.Set("run", "5");
   auto w = CreateHitWriter(path, m, false);
   Event e;
+  e.run = 5;  // the writer refuses an event of another run than its metadata's
   e.event = 1;
   e.hits = {Hit{1, 2, 3, 1, -1}, Hit{4, 5, 6, 2, -1}};
   w->Write(e);

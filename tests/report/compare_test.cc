@@ -161,6 +161,7 @@ void WriteSample(const std::string& features, const std::string& tracks, double 
     f.particle = "pi-";
     f.energy_gev = energy;
     f.ntracks = ntracks[e];
+    f.nhit = f.n1 = 100;  // the features reader refuses more tracks than hits
     fw.Write(f);
     for (int t = 0; t < ntracks[e]; ++t) {
       if (drop_last_track && ++written == total) continue;

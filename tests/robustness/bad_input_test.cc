@@ -269,7 +269,7 @@ std::vector<BadCase> Cases() {
   c.push_back({"FeaturesOverflow",
                Text("in.csv", kFeaturesHeader +
                                   "7,0,pi-,10,99999999999999999999,60,30,10,0,0,0,0,1,5\n"),
-               kCalibrate, "in.csv:2", "column 'nhit': expected an integer"});
+               kCalibrate, "in.csv:2", "column 'nhit': out of the 64-bit range"});
   c.push_back({"FeaturesInconsistentCounts",
                Text("in.csv", kFeaturesHeader + "7,0,pi-,10,100,60,30,11,0,0,0,0,1,5\n"),
                kCalibrate, "in.csv:2", "n1+n2+n3 = 101 but nhit = 100"});
