@@ -90,6 +90,13 @@ void RegisterInput(const std::string& path) {
                        "; an output must not overwrite an input");
     }
   }
+  // The same file listed twice (or under two names) would be counted twice: refuse it.
+  for (const FileId& i : s.inputs) {
+    if (i.Same(id)) {
+      throw InputError(path + ": is given twice as an input" +
+                       (i.given == path ? std::string() : " (also as " + i.given + ")"));
+    }
+  }
   s.inputs.push_back(id);
 }
 

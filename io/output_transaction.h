@@ -29,7 +29,8 @@ class OutputTransaction {
 
 /// Records `path` as an input of the open transaction (readers call it when they open a
 /// file; without a transaction, e.g. in library use, nothing is recorded). Throws InputError
-/// if it is the same file as an output of the transaction.
+/// if it is the same file as an output of the transaction, or as an input already recorded
+/// (a file listed twice would count its events twice).
 void RegisterInput(const std::string& path);
 
 /// Records `final_path` as an output of the open transaction (AtomicFile and MakeTempPath

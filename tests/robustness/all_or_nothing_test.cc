@@ -1,6 +1,7 @@
-// Issue 16, classes 3 and 4: a command's outputs appear all together or not at all (a failed
-// output, a signal before or between the renames), and two outputs, or an output and an
-// input, that are the same file are refused however they are named.
+// Issue 16, classes 3 and 4 (and the "same input listed twice" of class 9): a command's
+// outputs appear all together or not at all (a failed output, a signal before or between the
+// renames), and two outputs, an output and an input, or two inputs that are the same file are
+// refused however they are named.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -128,6 +129,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "is the same file as the output"},
         SetCase{"SimulateHitsAndTruthSame",
                 "simulate --events=3 --output={d}/x.csv --truth={d}/x.csv", "the same file"},
+        SetCase{"SameInputTwice", "reco --input={d}/in.h5,{d}/in.h5 --features={d}/f.csv",
+                "is given twice as an input"},
+        SetCase{"SameInputSpelledDifferently",
+                "reco --input={d}/in.csv,{d}/./in.csv --features={d}/f.csv",
+                "is given twice as an input"},
+        SetCase{"SameInputThroughAHardLink",
+                "reco --input={d}/in.h5,{d}/hard.csv --features={d}/f.csv",
+                "is given twice as an input"},
         SetCase{"SimulateTruthThroughASymlink",
                 "simulate --events=3 --output={d}/x.csv --truth={d}/link.csv",
                 "each output needs its own file"}),
