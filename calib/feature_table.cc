@@ -1,14 +1,44 @@
 #include "calib/feature_table.h"
 
+#include <unordered_map>
+
 #include "io/features_csv.h"
 #include "io/input_error.h"
 
 namespace sdhcal::calib {
+namespace {
 
+struct EventKey {
+  int64_t run;
+  uint64_t event;
+  bool operator==(const EventKey& o) const { return run == o.run && event == o.event; }
+};
+struct EventKeyHash {
+  size_t operator()(const EventKey& k) const {
+    return std::hash<uint64_t>()(k.event * 0x9E3779B97F4A7C15ull ^ static_cast<uint64_t>(k.run));
+  }
+};
+
+}  // namespace
+
+// An event that appears twice (a file listed under two names is refused earlier, by
+// RegisterInput; this catches copies and concatenated files) would be trained on, or
+// evaluated, twice: refused, naming both places.
 FeatureTable ReadFeatureTable(const std::vector<std::string>& paths) {
   FeatureTable table;
+  std::unordered_map<EventKey, size_t, EventKeyHash> seen;  // → index of the file
   for (size_t f = 0; f < paths.size(); ++f) {
-    auto extra = ReadFeatures(paths[f], [&](const EventFeatures& row) { table.rows.push_back(row); });
+    int64_t row_number = 0;
+    auto extra = ReadFeatures(paths[f], [&](const EventFeatures& row) {
+      ++row_number;
+      const auto [it, fresh] = seen.try_emplace(EventKey{row.run, row.event}, f);
+      if (!fresh) {
+        throw InputError(paths[f] + ": data row " + std::to_string(row_number) +
+                         ": duplicate event (run " + std::to_string(row.run) + ", event " +
+                         std::to_string(row.event) + "), already in " + paths[it->second]);
+      }
+      table.rows.push_back(row);
+    });
     if (f == 0) {
       table.extra_columns = std::move(extra);
     } else if (extra != table.extra_columns) {

@@ -1,6 +1,7 @@
 // `sdhcal calibrate`: fits the standard or HT-weighted energy model to features files with
 // Ceres and writes the constants JSON (SPEC §5, §7).
 #include <gflags/gflags.h>
+#include <glog/logging.h>
 
 #include <cstdio>
 #include <stdexcept>
@@ -124,6 +125,15 @@ void Calibrate(const CalibrateOptions& options) {
   std::printf("%s\n", options.full_report ? result.full_report.c_str()
                                           : result.brief_report.c_str());
   PrintConstants(result.constants);
+  // One beam energy fixes only one point of the response: the N dependence of the weights is
+  // then an extrapolation. Allowed (a cross-check run), but said.
+  const size_t energies = result.constants.energies_gev.size();
+  if (energies == 1) {
+    LOG(WARNING) << "sdhcal calibrate: warning: the " << result.constants.events_training
+                 << " training events hold a single beam energy ("
+                 << result.constants.energies_gev[0]
+                 << " GeV); the weights' dependence on N is not constrained";
+  }
   std::printf("wrote %s\n", options.output.c_str());
 }
 
