@@ -19,8 +19,8 @@ namespace {
 // Paths the signal handler removes live in fixed tables so that it can unlink them without
 // allocating: the temporary files, and the files an uncommitted transaction already renamed.
 // Slots are claimed and released under a mutex; the handler only reads. A transaction stages
-// every output of a command (the demo's report alone has ~20), hence the size; the table is
-// zero-initialised BSS, so untouched slots cost no memory.
+// every output of a command (the demo's report alone writes 16 files), hence the size; the
+// table is zero-initialised BSS, so untouched slots cost no memory.
 constexpr int kMaxTemp = 1024;
 constexpr int kMaxPath = 4096;
 
