@@ -41,6 +41,12 @@ SampleEvaluation EvaluateSample(const std::string& hits_path, const std::string&
                                 const RecoPipelineOptions& options, const EvaluationConfig& config,
                                 const std::function<void(const HitReader&)>& on_file_done) {
   const auto truth = ReadSegments(truth_path);
+  // Every event of a simulated run has at least its primary: a truth file without segments
+  // would give an efficiency of nothing against nothing.
+  if (truth.empty()) {
+    throw std::runtime_error(truth_path + ": holds no truth segment (header only): nothing to "
+                             "evaluate " + hits_path + " against");
+  }
   SampleEvaluation out;
   out.input = hits_path;
   out.truth = truth_path;

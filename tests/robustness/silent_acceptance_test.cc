@@ -73,5 +73,23 @@ TEST(SilentAcceptanceTest, OneEnergyCalibrationIsWarnedAbout) {
   if (!HasFailure()) fs::remove_all(dir);
 }
 
+TEST(SilentAcceptanceTest, HeaderOnlyTruthIsRefused) {
+  const fs::path dir = testing::ScratchDir();
+  const fs::path hits = dir / "hits.h5", truth = dir / "truth.csv";
+  RunResult r = RunSdhcal("simulate --events=20 --output=" + hits.string() +
+                          " --truth=" + truth.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string text = ReadText(truth);
+  WriteText(dir / "header_only.csv", text.substr(0, text.find('\n') + 1));
+  const auto before = ListDir(dir);
+  r = RunSdhcal("evaluate --input=" + hits.string() + " --truth=" +
+                (dir / "header_only.csv").string() + " --output=" + (dir / "e.json").string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("header_only.csv: holds no truth segment"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(ListDir(dir), before);
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace sdhcal::robust
