@@ -55,7 +55,7 @@ void Bootstrap(std::span<const double> e_std, std::span<const double> e_ht,
 
 std::vector<fit::ResolutionPoint> CurvePoints(const std::vector<EnergyPoint>& points, bool ht,
                                               bool with_syst) {
-  const int q = ht ? 6 : 2;  // rres_ht, rres_std in kPointQuantityNames
+  const int q = ht ? quantity::kRresHt : quantity::kRresStd;
   std::vector<fit::ResolutionPoint> out;
   for (const auto& p : points) {
     const fit::TwoStepResult& r = ht ? p.ht : p.standard;
@@ -69,7 +69,7 @@ HtGainSignificance HtGain(const std::vector<EnergyPoint>& points) {
   HtGainSignificance g;
   double sw = 0, swx = 0;
   for (const auto& p : points) {
-    const double err = p.TotalErrors()[9];  // delta_r
+    const double err = p.TotalErrors()[quantity::kDeltaR];
     if (!std::isfinite(p.delta_r) || !(err > 0)) continue;
     g.energy_gev.push_back(p.energy_gev);
     g.delta_r.push_back(p.delta_r);

@@ -49,6 +49,13 @@ inline constexpr std::array<const char*, kPointQuantities> kPointQuantityNames =
     "e_std", "sigma_std", "rres_std", "linearity_std", "e_ht", "sigma_ht",
     "rres_ht", "linearity_ht", "delta_e", "delta_r", "delta_rres"};
 using PointQuantityArray = std::array<double, kPointQuantities>;
+/// Indices into a PointQuantityArray, in kPointQuantityNames order.
+namespace quantity {
+enum : int {
+  kEStd, kSigmaStd, kRresStd, kLinearityStd, kEHt, kSigmaHt, kRresHt, kLinearityHt,
+  kDeltaE, kDeltaR, kDeltaRres
+};
+}  // namespace quantity
 
 /// One beam energy. "rres" is the relative resolution R/E_reco.
 struct EnergyPoint {

@@ -31,8 +31,10 @@ std::string FormatSystematicsTable(const EnergyReport& report) {
       return std::string(c);
     };
     std::snprintf(line, sizeof line, "%8.4g | %19s %19s | %19s %19s | %19s %6.1f\n",
-                  p.energy_gev, cell(2).c_str(), cell(3).c_str(), cell(6).c_str(),
-                  cell(7).c_str(), cell(9).c_str(), v[9] / tot[9]);
+                  p.energy_gev, cell(quantity::kRresStd).c_str(),
+                  cell(quantity::kLinearityStd).c_str(), cell(quantity::kRresHt).c_str(),
+                  cell(quantity::kLinearityHt).c_str(), cell(quantity::kDeltaR).c_str(),
+                  v[quantity::kDeltaR] / tot[quantity::kDeltaR]);
     out += line;
   }
   const HtGainSignificance& g = report.ht_gain;

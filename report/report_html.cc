@@ -128,9 +128,11 @@ std::string IndexHtml(const EnergyReport& report, const calib::CalibrationConsta
       return Td(PlusMinusSyst(scale * v[q], scale * st[q], scale * sy[q], format));
     };
     s += "<tr>" + Td(F("%g", p.energy_gev)) + Td(std::to_string(p.events)) +
-         cell(0, 1, "%.3f") + cell(2, 100, "%.2f") + cell(3, 100, "%.2f") + cell(4, 1, "%.3f") +
-         cell(6, 100, "%.2f") + cell(7, 100, "%.2f") + cell(8, 100, "%.2f") +
-         cell(9, 100, "%.2f") + cell(10, 100, "%.2f") + "</tr>\n";
+         cell(quantity::kEStd, 1, "%.3f") + cell(quantity::kRresStd, 100, "%.2f") +
+         cell(quantity::kLinearityStd, 100, "%.2f") + cell(quantity::kEHt, 1, "%.3f") +
+         cell(quantity::kRresHt, 100, "%.2f") + cell(quantity::kLinearityHt, 100, "%.2f") +
+         cell(quantity::kDeltaE, 100, "%.2f") + cell(quantity::kDeltaR, 100, "%.2f") +
+         cell(quantity::kDeltaRres, 100, "%.2f") + "</tr>\n";
   }
   s += "</table>\n<p class=\"small\">Values ± stat" +
        std::string(report.systematics.empty() ? "" : " ± syst") +

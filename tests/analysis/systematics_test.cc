@@ -19,7 +19,7 @@ calib::CalibrationConstants Constants(calib::EnergyModel model, double c_weight)
 }
 
 // E_std = 0.1 · N1 with R/E = 0.6/√E; N_HT = 10 % of the hits; 10 % of the events have no
-// track and a track fraction of 0.65, so that the selection variations change the sample.
+// track and a track fraction of 0.55, so that the selection variations change the sample.
 calib::FeatureTable Table(uint64_t seed) {
   sdhcal::testing::SampleRng rng(seed);
   calib::FeatureTable t;
