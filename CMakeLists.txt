@@ -24,7 +24,9 @@ endif()
 if(SDHCAL_SANITIZE)
   # The instrumentation makes GCC 12 report false maybe-uninitialized warnings inside
   # libstdc++ (std::regex, std::function); they are not ours and would break -Werror.
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+  # -O1 (after the build type's -O3, so it wins) halves the instrumented compile time, which
+  # is most of CI's; the sanitizers find the same bugs at -O1.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer
                       -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -57,4 +59,7 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
-add_subdirectory(bench)
+# Benchmarks time the Release build; instrumented, they would only cost compile time.
+if(NOT SDHCAL_SANITIZE)
+  add_subdirectory(bench)
+endif()

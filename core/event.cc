@@ -42,29 +42,6 @@ std::string MetadataEntryProblem(std::string_view key, std::string_view value) {
   return "";
 }
 
-std::string Printable(std::string_view text, size_t max) {
-  std::string out;
-  for (size_t n = 0; n < text.size() && n < max; ++n) {
-    const unsigned char c = static_cast<unsigned char>(text[n]);
-    if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\r') {
-      out += "\\r";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (c < 0x20 || c == 0x7f) {
-      static const char kHex[] = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[c >> 4];
-      out += kHex[c & 15];
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  if (text.size() > max) out += "…";
-  return out;
-}
-
 std::string EventOutOfRange(uint64_t event) {
   return "event " + std::to_string(event) + " is outside 0 … " + std::to_string(kMaxEventNumber);
 }

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/printable.h"
+
 namespace sdhcal {
 
 /// One fired pad. Indices are 0-based: i (x) and j (y) in 0 … 95, layer k in 0 … 47.
@@ -47,8 +49,6 @@ inline constexpr size_t kMaxMetadataValueBytes = 16384;
 /// Why (key, value) cannot be an entry (an empty or over-long key, an over-long value, a NUL
 /// byte: an HDF5 name or fixed string cannot hold one), or "" when it can.
 std::string MetadataEntryProblem(std::string_view key, std::string_view value);
-/// `text` for a one-line message: control bytes as \n, \r, \t or \xNN, cut after `max` bytes.
-std::string Printable(std::string_view text, size_t max = 64);
 
 /// Run metadata as ordered key=value pairs. Order is kept so that files round-trip byte for byte.
 /// Well-known keys: run, particle, energy_gev, seed; the simulation adds its settings.

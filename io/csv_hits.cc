@@ -4,6 +4,7 @@
 #include <cstring>
 #include <vector>
 
+#include "core/printable.h"
 #include "io/atomic_file.h"
 #include "io/hit_checks.h"
 #include "io/input_error.h"
@@ -121,7 +122,7 @@ class CsvHitReader final : public HitReader {
   void ReadHeader() {
     std::string_view line;
     for (;;) {
-      if (!lines_.Next(&line)) throw InputError(path_ + ": empty file: no header line");
+      if (!lines_.Next(&line)) throw lines_.NoHeader("header line");
       if (line.empty() || line[0] != '#') break;
       std::string_view body = line.substr(1);
       while (!body.empty() && body.front() == ' ') body.remove_prefix(1);
@@ -148,12 +149,12 @@ class CsvHitReader final : public HitReader {
       while (c < kNumColumns && name != kColumnNames[c]) ++c;
       if (c == kNumColumns) {
         throw InputError::AtLine(path_, lines_.line(),
-                                 "unknown column '" + std::string(name) +
+                                 "unknown column '" + Printable(name) +
                                      "' (expected event,i,j,k,threshold[,segment])");
       }
       if (seen[c]) {
         throw InputError::AtLine(path_, lines_.line(),
-                                 "duplicate column '" + std::string(name) + "'");
+                                 "duplicate column '" + Printable(name) + "'");
       }
       seen[c] = true;
       order_.push_back(static_cast<Column>(c));
@@ -196,7 +197,7 @@ class CsvHitReader final : public HitReader {
                                                                 : "' is not an integer";
       throw InputError::AtLine(path_, lines_.line(),
                                std::string("column '") + kColumnNames[c] + "': '" +
-                                   std::string(p, field_end) + what);
+                                   Printable(std::string_view(p, field_end - p)) + what);
     }
     return true;
   }

@@ -10,6 +10,7 @@
 
 #include "core/event.h"
 #include "core/geometry.h"
+#include "core/printable.h"
 #include "io/atomic_file.h"
 #include "io/csv_fields.h"
 #include "io/input_error.h"
@@ -42,7 +43,7 @@ class RowParser {
   [[noreturn]] void Fail(size_t col, const std::string& reason) const {
     throw InputError::AtLine(path_, line_,
                              "column '" + header_[col] + "': " + reason + " (got '" +
-                                 std::string(fields_[col]) + "')");
+                                 Printable(fields_[col]) + "')");
   }
 
   template <typename Int>
@@ -278,7 +279,7 @@ std::vector<std::string> ReadFeatures(const std::string& path,
     RowParser parser(path, line_no, header, fields);
     fn(ParseRow(parser, header.size() - FeatureColumns().size()));
   }
-  if (header.empty()) throw InputError(path + ": no header line (empty features file)");
+  if (header.empty()) throw in.NoHeader("header line");
   return std::vector<std::string>(header.begin() + FeatureColumns().size(), header.end());
 }
 

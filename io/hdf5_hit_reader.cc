@@ -7,6 +7,7 @@
 #include "io/atomic_file.h"
 #include "io/hdf5_common.h"
 #include "io/input_error.h"
+#include "io/seekable_input.h"
 #include "io/input_trace.h"
 #include "io/output_transaction.h"
 #include "io/pad_set.h"
@@ -33,6 +34,7 @@ class Hdf5HitReader final : public HitReader {
   Hdf5HitReader(const std::string& path, const Geometry& geometry, OutOfGeometry policy)
       : HitReader(path, policy), trace_(path), geometry_(geometry), pads_(geometry) {
     SilenceHdf5();
+    RequireSeekableInput(path, "an HDF5 file");
     if (H5Fis_hdf5(path.c_str()) <= 0) {
       std::FILE* f = std::fopen(path.c_str(), "rb");
       if (!f) throw InputError(path + ": cannot open: " + std::strerror(errno));

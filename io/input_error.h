@@ -3,13 +3,18 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
+
+#include "core/printable.h"
 
 namespace sdhcal {
 
 /// Bad input data. what() is "FILE:LINE: reason", "FILE: dataset D: reason", etc.
 class InputError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  /// The message becomes one printable line (core/printable.h): a NUL, a CR or a 60 KB field
+  /// quoted from the input can neither cut nor split it.
+  explicit InputError(std::string_view message) : std::runtime_error(MessageLine(message)) {}
 
   /// "file:line: reason" (line is 1-based).
   static InputError AtLine(const std::string& file, long line, const std::string& reason) {
@@ -25,7 +30,7 @@ class InputError : public std::runtime_error {
 /// Failure to write an output (disk full, permissions). The final file is never left behind.
 class OutputError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit OutputError(std::string_view message) : std::runtime_error(MessageLine(message)) {}
 };
 
 }  // namespace sdhcal

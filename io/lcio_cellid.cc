@@ -3,6 +3,8 @@
 #include <charconv>
 #include <stdexcept>
 
+#include "core/printable.h"
+
 namespace sdhcal::lcio {
 namespace {
 
@@ -20,8 +22,8 @@ int ParseInt(std::string_view s, std::string_view field) {
   if (!s.empty() && *b == '+') ++b;
   const auto [p, ec] = std::from_chars(b, e, v);
   if (s.empty() || ec != std::errc() || p != e) {
-    throw std::invalid_argument("CellIDEncoding field '" + std::string(field) + "': '" +
-                                std::string(s) + "' is not an integer");
+    throw std::invalid_argument("CellIDEncoding field '" + Printable(field) + "': '" +
+                                Printable(s) + "' is not an integer");
   }
   return v;
 }
@@ -51,13 +53,13 @@ CellIdEncoding CellIdEncoding::Parse(std::string_view text) {
       s = c + 1;
     }
     if (parts.size() != 2 && parts.size() != 3) {
-      throw std::invalid_argument("CellIDEncoding field '" + std::string(item) +
+      throw std::invalid_argument("CellIDEncoding field '" + Printable(item) +
                                   "' is not name:width or name:offset:width");
     }
     CellIdField f;
     f.name = std::string(Trim(parts[0]));
     if (f.name.empty()) {
-      throw std::invalid_argument("CellIDEncoding field '" + std::string(item) + "' has no name");
+      throw std::invalid_argument("CellIDEncoding field '" + Printable(item) + "' has no name");
     }
     f.offset = parts.size() == 3 ? ParseInt(parts[1], item) : next_offset;
     const int signed_width = ParseInt(parts.back(), item);
@@ -66,18 +68,18 @@ CellIdEncoding CellIdEncoding::Parse(std::string_view text) {
     const bool sane = f.offset >= 0 && f.offset <= 64 && signed_width >= -64 && signed_width <= 64;
     f.width = !sane ? 0 : signed_width < 0 ? -signed_width : signed_width;
     if (!sane || f.width == 0 || f.offset + f.width > 64) {
-      throw std::invalid_argument("CellIDEncoding field '" + std::string(item) +
+      throw std::invalid_argument("CellIDEncoding field '" + Printable(item) +
                                   "': bits " + std::to_string(f.offset) + " … " +
                                   std::to_string(int64_t{f.offset} + f.width - 1) +
                                   " are not within 0 … 63 (or the width is 0)");
     }
     const uint64_t bits = Mask(f.width) << f.offset;
     if (used & bits) {
-      throw std::invalid_argument("CellIDEncoding field '" + std::string(item) +
+      throw std::invalid_argument("CellIDEncoding field '" + Printable(item) +
                                   "' overlaps an earlier field");
     }
     if (enc.Find(f.name) >= 0) {
-      throw std::invalid_argument("CellIDEncoding field name '" + f.name + "' appears twice");
+      throw std::invalid_argument("CellIDEncoding field name '" + Printable(f.name) + "' appears twice");
     }
     used |= bits;
     next_offset = f.offset + f.width;

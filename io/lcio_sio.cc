@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "io/input_error.h"
+#include "io/seekable_input.h"
 #include "io/output_transaction.h"
 
 namespace sdhcal::lcio {
@@ -99,6 +100,7 @@ std::vector<SioBlock> SplitBlocks(const std::vector<uint8_t>& body) {
 // ---------------------------------------------------------------- reader
 
 SioReader::SioReader(std::string path) : path_(std::move(path)) {
+  RequireSeekableInput(path_, "an LCIO file");
   file_ = std::fopen(path_.c_str(), "rb");
   if (!file_) throw InputError(path_ + ": cannot open: " + std::strerror(errno));
   RegisterInput(path_);

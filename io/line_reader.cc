@@ -63,4 +63,11 @@ bool LineReader::Refill(std::string_view* line) {
   }
 }
 
+InputError LineReader::NoHeader(const std::string& header) const {
+  if (line_ == 0) return InputError(path_ + ": empty file: no " + header);
+  return InputError(path_ + ": no " + header + ": its " + std::to_string(line_) +
+                    (line_ == 1 ? " line is a comment or blank"
+                                : " lines are all comments or blank"));
+}
+
 }  // namespace sdhcal

@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "io/input_error.h"
 #include "io/input_trace.h"
 
 namespace sdhcal {
@@ -44,6 +45,9 @@ class LineReader {
   }
   /// 1-based number of the line returned last (0 before the first).
   long line() const { return line_; }
+  /// The error for a file that ended before its `header` line: "FILE: empty file: no HEADER"
+  /// or "FILE: no HEADER: its N lines are all comments or blank".
+  InputError NoHeader(const std::string& header) const;
 
  private:
   // Reads more of the file (or reports the end, an over-long or a truncated line) and

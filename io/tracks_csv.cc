@@ -9,6 +9,7 @@
 
 #include "core/event.h"
 #include "core/geometry.h"
+#include "core/printable.h"
 #include "io/atomic_file.h"
 #include "io/csv_fields.h"
 #include "io/input_error.h"
@@ -40,12 +41,12 @@ T Parse(const std::string& path, long line, std::string_view field, const std::s
   auto [p, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
   if (!field.empty() && ec == std::errc::result_out_of_range &&
       p == field.data() + field.size()) {
-    throw InputError::AtLine(path, line, "column '" + column + "': '" + std::string(field) +
+    throw InputError::AtLine(path, line, "column '" + column + "': '" + Printable(field) +
                                              "' is out of range");
   }
   if (field.empty() || ec != std::errc() || p != field.data() + field.size()) {
     throw InputError::AtLine(path, line, "column '" + column + "': bad value '" +
-                                             std::string(field) + "'");
+                                             Printable(field) + "'");
   }
   return v;
 }
@@ -165,7 +166,7 @@ void ReadTracks(const std::string& path, const std::function<void(const TrackRec
       // NaN is never written; infinity only as chi2/ndf with ndf <= 0.
       if (std::isnan(*reals[c]) || (std::isinf(*reals[c]) && c < 7)) {
         throw InputError::AtLine(path, line_no, "column '" + cols[7 + c] + "': '" +
-                                                    std::string(f[7 + c]) + "' is not finite");
+                                                    Printable(f[7 + c]) + "' is not finite");
       }
     }
     const int q = Parse<int>(path, line_no, f[16], cols[16]);
@@ -173,7 +174,7 @@ void ReadTracks(const std::string& path, const std::function<void(const TrackRec
     r.quality = q == 1;
     fn(r);
   }
-  if (!header_seen) throw InputError::AtLine(path, line_no, "empty file: no tracks CSV header");
+  if (!header_seen) throw in.NoHeader("tracks CSV header");
 }
 
 }  // namespace sdhcal

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/printable.h"
 #include "tools/command.h"
 #include "tools/steps.h"
 
@@ -99,7 +100,7 @@ double ParseNumber(const std::string& text, const std::string& what) {
     used = 0;
   }
   if (used != text.size() || text.empty()) {
-    throw std::invalid_argument(what + ": '" + text + "' is not a number");
+    throw std::invalid_argument(what + ": '" + Printable(text) + "' is not a number");
   }
   return v;
 }

@@ -18,6 +18,7 @@
 #include "io/input_trace.h"
 #include "io/output_transaction.h"
 #include "tools/command.h"
+#include "tools/log_lines.h"
 
 namespace sdhcal::tools {
 namespace {
@@ -84,6 +85,29 @@ bool IsKnownFlag(const Command& command, const std::string& flag) {
              kUniversalFlags.end();
 }
 
+// Checks the value of `arg` ("--name=value", "--name" or "--noname" for a boolean) for
+// `flag`, so that gflags, which prints its own message and exits, never sees a bad one.
+// `where` prefixes the message ("FILE:LINE: " in a flagfile, "" on the command line).
+void CheckFlagValue(const std::string& arg, const std::string& flag, const std::string& where) {
+  gflags::CommandLineFlagInfo info;
+  gflags::GetCommandLineFlagInfo(flag.c_str(), &info);
+  const size_t eq = arg.find('=');
+  std::string value;
+  if (eq != std::string::npos) {
+    value = arg.substr(eq + 1);
+  } else if (info.type == "bool") {
+    const size_t start = arg.size() > 1 && arg[1] == '-' ? 2 : 1;
+    value = arg.substr(start) == flag ? "true" : "false";  // --name or --noname
+  } else {
+    throw std::invalid_argument(where + "--" + flag + " needs a value (--" + flag + "=...)");
+  }
+  // Sets the value now only to validate it; gflags sets it again, in order, below.
+  if (gflags::SetCommandLineOption(flag.c_str(), value.c_str()).empty()) {
+    throw std::invalid_argument(where + "bad value '" + Printable(value) + "' for --" + flag +
+                                " (" + info.type + ")");
+  }
+}
+
 constexpr int kMaxFlagfileDepth = 8;
 constexpr std::streamoff kMaxFlagfileBytes = 1 << 20;
 
@@ -119,7 +143,8 @@ void CheckFlagfile(const Command& command, const std::string& path,
     line = line.substr(b, line.find_last_not_of(" \t\r") + 1 - b);
     const std::string flag = FlagName(line);
     if (flag.empty() || flag.find_first_of(" \t") != std::string::npos) {
-      throw std::invalid_argument(where() + "expected --name=value, got '" + line + "'");
+      throw std::invalid_argument(where() + "expected --name=value, got '" + Printable(line) +
+                                  "'");
     }
     if (!IsKnownFlag(command, flag)) {
       throw std::invalid_argument(where() + "unknown flag --" + flag + " for 'sdhcal " +
@@ -131,23 +156,7 @@ void CheckFlagfile(const Command& command, const std::string& path,
       CheckFlagfile(command, line.substr(eq + 1), open_files);
       continue;
     }
-    gflags::CommandLineFlagInfo info;
-    gflags::GetCommandLineFlagInfo(flag.c_str(), &info);
-    std::string value;
-    if (eq != std::string::npos) {
-      value = line.substr(eq + 1);
-    } else if (info.type == "bool") {
-      const size_t start = line.size() > 1 && line[1] == '-' ? 2 : 1;
-      value = line.substr(start) == flag ? "true" : "false";  // --name or --noname
-    } else {
-      throw std::invalid_argument(where() + "--" + flag + " needs a value (--" + flag +
-                                  "=...)");
-    }
-    // Sets the value now only to validate it; gflags sets it again, in order, below.
-    if (gflags::SetCommandLineOption(flag.c_str(), value.c_str()).empty()) {
-      throw std::invalid_argument(where() + "bad value '" + value + "' for --" + flag + " (" +
-                                  info.type + ")");
-    }
+    CheckFlagValue(line, flag, where());
   }
   open_files->pop_back();
 }
@@ -165,7 +174,8 @@ int Main(int argc, char** argv) {
     }
     const Command* c = FindCommand(argv[2]);
     if (!c) {
-      std::fprintf(stderr, "sdhcal: unknown command '%s' (run 'sdhcal help')\n", argv[2]);
+      std::fprintf(stderr, "sdhcal: unknown command '%s' (run 'sdhcal help')\n",
+                   Printable(argv[2]).c_str());
       return 2;
     }
     ApplyCommandDefaults(*c);
@@ -174,7 +184,8 @@ int Main(int argc, char** argv) {
   }
   const Command* command = FindCommand(name);
   if (!command) {
-    std::fprintf(stderr, "sdhcal: unknown command '%s' (run 'sdhcal help')\n", name.c_str());
+    std::fprintf(stderr, "sdhcal: unknown command '%s' (run 'sdhcal help')\n",
+                 Printable(name).c_str());
     return 2;
   }
   ApplyCommandDefaults(*command);
@@ -187,12 +198,19 @@ int Main(int argc, char** argv) {
     const std::string flag = FlagName(arg);
     if (flag.empty()) {
       std::fprintf(stderr, "sdhcal %s: unexpected argument '%s' (flags are --name=value)\n",
-                   name.c_str(), arg.c_str());
+                   name.c_str(), Printable(arg).c_str());
       return 2;
     }
     if (!IsKnownFlag(*command, flag)) {
       std::fprintf(stderr, "sdhcal %s: unknown flag --%s (run 'sdhcal help %s')\n",
-                   name.c_str(), flag.c_str(), name.c_str());
+                   name.c_str(), Printable(flag).c_str(), name.c_str());
+      return 2;
+    }
+    if (flag == "flagfile") continue;  // checked below, line by line
+    try {
+      CheckFlagValue(arg, flag, "");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sdhcal %s: error: %s\n", name.c_str(), MessageLine(e.what()).c_str());
       return 2;
     }
   }
@@ -205,7 +223,7 @@ int Main(int argc, char** argv) {
       std::vector<std::string> open_files;
       CheckFlagfile(*command, arg.substr(eq + 1), &open_files);
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "sdhcal %s: error: %s\n", name.c_str(), e.what());
+      std::fprintf(stderr, "sdhcal %s: error: %s\n", name.c_str(), MessageLine(e.what()).c_str());
       return 2;
     }
   }
@@ -221,9 +239,8 @@ int Main(int argc, char** argv) {
   // Messages for the user (notes, warnings, skipped events, dropped hits) go through glog to
   // stderr as plain lines: --minloglevel=1 hides the notes, =2 the warnings too, and
   // --v=1 adds the detail of VLOG(1). Results go to files and stdout.
-  FLAGS_logtostderr = true;
-  FLAGS_log_prefix = false;
   google::InitGoogleLogging(program.c_str());
+  RouteLogLines();
   InstallCleanupSignalHandlers();
   try {
     if (!command->all_or_nothing) return command->run();
@@ -236,7 +253,7 @@ int Main(int argc, char** argv) {
                  OutOfMemoryContext());
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "sdhcal %s: error: %s\n", name.c_str(), e.what());
+    std::fprintf(stderr, "sdhcal %s: error: %s\n", name.c_str(), MessageLine(e.what()).c_str());
     return 1;
   }
 }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/printable.h"
 #include "tests/robustness/robust_files.h"
 
 namespace sdhcal::robust {
@@ -60,6 +61,16 @@ inline void ExpectFailsCleanly(const BadCase& c) {
   const size_t first = r.output.find('\n');
   EXPECT_TRUE(first == std::string::npos || first + 1 == r.output.size())
       << "more than one line: " << r.output.substr(0, 2000);
+  // Printable and bounded (class 8): no control byte but that newline, and at most the
+  // message limit (core/printable.h) plus the "sdhcal COMMAND: error: " prefix.
+  EXPECT_LE(r.output.size(), kMaxMessageBytes + 80) << r.output.substr(0, 2000);
+  for (size_t n = 0; n + 1 < r.output.size(); ++n) {
+    const unsigned char c = static_cast<unsigned char>(r.output[n]);
+    if (c < 0x20 || c == 0x7f) {
+      ADD_FAILURE() << "control byte " << int{c} << " at " << n << ": " << r.output.substr(0, 2000);
+      break;
+    }
+  }
   EXPECT_EQ(testing::ListDir(dir), inputs) << "an output (or a temporary file) was left behind";
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }

@@ -44,6 +44,15 @@ Cost Measure(const fs::path& dir, const std::string& args) {
   return c;
 }
 
+// The bound is checked where it means something (see kMemoryIsTheTools); the figure is
+// printed either way.
+#define ExpectRssBelow(rss, mib) \
+  do {                           \
+    if (kMemoryIsTheTools) {     \
+      EXPECT_LT(rss, mib);       \
+    }                            \
+  } while (0)
+
 void Print(const char* what, const Cost& c) {
   std::printf("%-62s exit %d, %6.1f MiB, %5.2f s\n", what, c.status, c.rss_mib, c.seconds);
 }
@@ -71,15 +80,15 @@ TEST(InputLimitsCostTest, Hdf5ChunksAtTheLimit) {
   Print("reco, the same with 4 MiB gzip chunks on every column", worst);
   EXPECT_EQ(ours.status, 0) << ours.output;
   EXPECT_EQ(worst.status, 0) << worst.output;
-  EXPECT_LT(worst.rss_mib, 200);
-  EXPECT_LT(worst.rss_mib, ours.rss_mib + 64);  // 7 columns x one 4 MiB chunk, plus inflation
+  ExpectRssBelow(worst.rss_mib, 200);
+  ExpectRssBelow(worst.rss_mib, ours.rss_mib + 64);  // 7 columns x one 4 MiB chunk, plus inflation
   // The example of the issue: 2^29-entry gzip chunks (512 MiB each), refused before reading.
   WriteHits(d / "bomb.h5", SmallEvents(20, 10), true);
   H5Edit(d / "bomb.h5", [](hid_t f) { hostile::Rechunk(f, "/hits/i", 1u << 29, 1); });
   const Cost bomb = Measure(d, Reco(d, "bomb.h5"));
   Print("reco, 20 events with 2^29-entry gzip chunks (refused)", bomb);
   EXPECT_EQ(bomb.status, 1);
-  EXPECT_LT(bomb.rss_mib, 64);
+  ExpectRssBelow(bomb.rss_mib, 64);
   EXPECT_LT(bomb.seconds, 2.0);
 }
 
@@ -96,13 +105,13 @@ TEST(InputLimitsCostTest, SlcioRecordsAtTheLimit) {
   const Cost worst = Measure(d, Reco(d, "worst.slcio"));
   Print("reco, a 64 MiB run-header record, then 100 events", worst);
   EXPECT_EQ(worst.status, 0) << worst.output;
-  EXPECT_LT(worst.rss_mib, 200);
+  ExpectRssBelow(worst.rss_mib, 200);
   // The example of the issue: 1 MB of compressed zeros claiming 1 GiB (cost 1.06 GB).
   hostile::WriteZeroRecord(d / "bomb.slcio", "LCRunHeader", (1u << 30) - 1024);
   const Cost bomb = Measure(d, Reco(d, "bomb.slcio"));
   Print("reco, 1 MB record inflating to 1 GiB (refused)", bomb);
   EXPECT_EQ(bomb.status, 1);
-  EXPECT_LT(bomb.rss_mib, 64);
+  ExpectRssBelow(bomb.rss_mib, 64);
   EXPECT_LT(bomb.seconds, 2.0);
 }
 
@@ -124,7 +133,7 @@ TEST(InputLimitsCostTest, SeparationAtTheHistogramLimit) {
   Print("separation, one event with 1000 tracks", worst);
   std::printf("  outputs: %.0f KiB\n", bytes / 1024.0);
   EXPECT_EQ(worst.status, 0) << worst.output;
-  EXPECT_LT(worst.rss_mib, 100);
+  ExpectRssBelow(worst.rss_mib, 100);
   EXPECT_LT(worst.seconds, 10);
   EXPECT_LT(bytes, 4u << 20);
   // The example of the issue: ntracks = 1e8 (ran for minutes at 5 GB, wrote 3 GB).
@@ -134,7 +143,7 @@ TEST(InputLimitsCostTest, SeparationAtTheHistogramLimit) {
                                    " --output_dir=" + (d / "sep2").string());
   Print("separation, one row with ntracks = 1e8 (refused)", bomb);
   EXPECT_EQ(bomb.status, 1);
-  EXPECT_LT(bomb.rss_mib, 64);
+  ExpectRssBelow(bomb.rss_mib, 64);
   EXPECT_FALSE(fs::exists(d / "sep2"));
 }
 

@@ -162,6 +162,21 @@ inline RunResult RunSdhcal(const std::string& args, int limit_s = 60) {
   return r;
 }
 
+/// False in an AddressSanitizer build: its shadow memory and its quarantine of freed blocks
+/// (up to 256 MiB) count in every process's peak RSS, and it reserves terabytes of address
+/// space, so memory bounds and `ulimit -v` measure the sanitizer, not the tool.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kMemoryIsTheTools = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool kMemoryIsTheTools = false;
+#else
+inline constexpr bool kMemoryIsTheTools = true;
+#endif
+#else
+inline constexpr bool kMemoryIsTheTools = true;
+#endif
+
 /// Largest resident set (MiB) of any child process waited for so far.
 inline double MaxChildRssMiB() {
   rusage u{};

@@ -4,12 +4,16 @@
 //     writing, and a hit no reader accepts (segment -5) is refused where it comes in;
 //  6. integers that would silently change: run and event numbers out of their ranges
 //     (core/event.h), in every reader and for --first_event;
-//  7. memory set by the input: chunk, record and count limits (docs/ROBUSTNESS.md).
+//  7. memory set by the input: chunk, record and count limits (docs/ROBUSTNESS.md);
+//  8. messages: NUL, CR, escape sequences, invalid UTF-8 and 60 KB fields in what an error
+//     quotes, comments-only files, named pipes, and a library's log line before the error.
 // Each case is checked against the promise of tests/robustness/bad_case.h. The first cases of
 // each class are the examples of the issue.
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <sys/stat.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -193,11 +197,62 @@ void AddClass7(std::vector<BadCase>& c) {
                "event 1 of run 7", "has 2000 HT tracks, outside 0 … 1000"});
 }
 
+// Class 8: every message is one printable line of bounded length that names the file and the
+// place (checked for every case by ExpectFailsCleanly), whatever bytes the input quotes.
+void AddClass8(std::vector<BadCase>& c) {
+  const std::string nul("thres\0hold", 10);
+  c.push_back({"HitsHeaderNul", Text("in.csv", "# run=1\nevent,i,j,k," + nul + "\n0,1,2,3,1\n"),
+               kReco, "in.csv:2", "unknown column 'thres\\x00hold'"});
+  c.push_back({"HitsHeaderCr", Text("in.csv", "# run=1\nevent,i,j,k,threshold,x\ry\n"), kReco,
+               "in.csv:2", "unknown column 'x\\ry'"});
+  c.push_back({"HitsHeader60KB",
+               Text("in.csv", "# run=1\nevent,i,j,k,threshold," + std::string(60000, 'x') + "\n"),
+               kReco, "in.csv:2", "unknown column 'xxxxxxxx"});
+  c.push_back({"HitsFieldEscapeSequence", Text("in.csv", Hits("0,1,2,\x1b[2J,1\n")), kReco,
+               "in.csv:3", "column 'k': '\\x1b[2J' is not an integer"});
+  c.push_back({"FeaturesFieldInvalidUtf8",
+               Features("7,1,pi-,10,1\xff" "0,60,30,10,0,0,0,0,1,5"), kCalibrate, "in.csv:3",
+               "(got '1\\xff0')"});
+  c.push_back({"HitsCommentsOnly", Text("in.csv", "# run=1\n# note=x\n"), kReco, "in.csv",
+               "no header line: its 2 lines are all comments or blank"});
+  c.push_back({"FeaturesCommentsOnly", Text("in.csv", "# a\n# b\n# c\n"), kCalibrate, "in.csv",
+               "no header line: its 3 lines are all comments or blank"});
+  c.push_back({"SlcioNamedPipe",
+               [](const fs::path& d) { ASSERT_EQ(mkfifo((d / "in.slcio").c_str(), 0600), 0); },
+               kRecoSlcio, "in.slcio", "is a named pipe, not a regular file"});
+  c.push_back({"H5NamedPipe",
+               [](const fs::path& d) { ASSERT_EQ(mkfifo((d / "in.h5").c_str(), 0600), 0); },
+               kRecoH5, "in.h5", "is a named pipe, not a regular file"});
+  c.push_back({"InputNameWithNewline", [](const fs::path&) {},
+               "reco '--input={d}/no\nsuch.csv' --features={d}/f.csv", "no\\nsuch.csv",
+               "cannot open"});
+  c.push_back({"FlagValueWithNewline", [](const fs::path&) {},
+               "reco --input={d}/in.csv --features={d}/f.csv '--threads=1\n2'", "--threads",
+               "bad value '1\\n2' for --threads (int32)"});
+  c.push_back({"FlagfileLine60KB", Text("f.flags", std::string(60000, 'x') + "\n"),
+               "reco --flagfile={d}/f.flags", "f.flags:1", "expected --name=value, got 'xxx"});
+  // Ceres logs "Covariance matrix is near rank deficient ..." through glog before the toolkit
+  // reports the failure: only the toolkit's line is printed (Ceres's with --v=1).
+  c.push_back({"CeresRankDeficientCovariance",
+               [](const fs::path& d) {
+                 std::string rows = kFeaturesHeader;
+                 for (int e = 10; e <= 50; e += 10) {
+                   for (int n = 0; n < 80; ++n) {
+                     rows += std::to_string(e) + "," + std::to_string(n) + ",pi-," +
+                             std::to_string(e) + ",218,171,38,9,99,82,15,2,3,14\n";
+                   }
+                 }
+                 testing::WriteText(d / "in.csv", rows);
+               },
+               kCalibrate, "sdhcal calibrate: error:", "the parameter covariance is not computable"});
+}
+
 std::vector<BadCase> Cases() {
   std::vector<BadCase> c;
   AddClass5(c);
   AddClass6(c);
   AddClass7(c);
+  AddClass8(c);
   return c;
 }
 
@@ -207,6 +262,23 @@ TEST_P(RoundTwoBadInputTest, FailsCleanlyWithALocatedMessage) { ExpectFailsClean
 
 INSTANTIATE_TEST_SUITE_P(Matrix, RoundTwoBadInputTest, ::testing::ValuesIn(Cases()),
                          [](const auto& info) { return info.param.name; });
+
+// A library's log lines are hidden, not lost: --v=1 shows Ceres's reason before the error.
+TEST(RoundTwoTest, LibraryLogLinesShowWithVerbose) {
+  const fs::path d = testing::ScratchDir();
+  std::vector<BadCase> all = Cases();
+  const auto ceres = std::find_if(all.begin(), all.end(), [](const BadCase& c) {
+    return c.name == "CeresRankDeficientCovariance";
+  });
+  ASSERT_NE(ceres, all.end());
+  ceres->setup(d);
+  const RunResult quiet = RunSdhcal(Expand(kCalibrate, d));
+  const RunResult verbose = RunSdhcal(Expand(kCalibrate, d) + " --v=1");
+  EXPECT_EQ(quiet.output.find("rank deficient"), std::string::npos) << quiet.output;
+  EXPECT_NE(verbose.output.find("Covariance matrix is near rank deficient"), std::string::npos)
+      << verbose.output;
+  EXPECT_EQ(verbose.status, 1);
+}
 
 // The examples that were silently wrong now round-trip: a newline and a key with '=' from an
 // HDF5 file survive CSV (escaped) and come back to HDF5 identically.
@@ -234,6 +306,7 @@ TEST(RoundTwoTest, ConvertKeepsNewlinesAndEqualsThroughCsv) {
 // std::bad_alloc under a memory limit: the message names the file being read. The limit is
 // stepped up from where the program can start to where the features fit.
 TEST(RoundTwoTest, OutOfMemoryNamesTheFile) {
+  if (!kMemoryIsTheTools) GTEST_SKIP() << "ulimit -v cannot be combined with AddressSanitizer";
   const fs::path d = testing::ScratchDir();
   {
     std::string rows = kFeaturesHeader;
