@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "core/event.h"
+#include "io/input_error.h"
 #include "io/truth_csv.h"
 
 namespace sdhcal::analysis {
@@ -34,6 +35,25 @@ std::unordered_map<uint64_t, std::vector<TruthSegment>> ReadSegments(const std::
     v.push_back(s);
   });
   return truth;
+}
+
+// Why `segments` (the truth file's segments of the event, null if it has none) cannot be the
+// truth of `event`, or "": a run the truth does not hold, or a hit of a segment beyond the
+// event's segments. Either happens only when the truth file is of another sample (another
+// seed, energy or run): matching against it would give a wrong efficiency, not an error.
+std::string TruthMismatch(const Event& event, const std::vector<TruthSegment>* segments) {
+  const int32_t n = segments ? static_cast<int32_t>(segments->size()) : 0;
+  if (segments && segments->front().run != event.run) {
+    return "run " + std::to_string(event.run) + ", but the truth of this event number is of run " +
+           std::to_string(segments->front().run);
+  }
+  int32_t highest = -1;
+  for (const Hit& h : event.hits) highest = std::max(highest, h.segment);
+  if (highest >= n) {
+    return "a hit of truth segment " + std::to_string(highest) + ", but the truth holds " +
+           std::to_string(n) + " segment" + (n == 1 ? "" : "s") + " for this event";
+  }
+  return "";
 }
 
 SampleEvaluation EvaluateSample(const std::string& hits_path, const std::string& truth_path,
@@ -71,7 +91,15 @@ SampleEvaluation EvaluateSample(const std::string& hits_path, const std::string&
     MatchEventTruth(event, event_reco, it == truth.end() ? nullptr : &it->second, config,
                     &slots[slot]);
   };
-  cb.commit = [&](size_t slot, const Event&) { out.Add(slots[slot]); };
+  cb.commit = [&](size_t slot, const Event& event) {
+    const auto it = truth.find(event.event);
+    const std::string mismatch = TruthMismatch(event, it == truth.end() ? nullptr : &it->second);
+    if (!mismatch.empty()) {
+      throw InputError(hits_path + ": event " + std::to_string(event.event) + ": " + mismatch +
+                       ": " + truth_path + " is not the truth of this sample");
+    }
+    out.Add(slots[slot]);
+  };
   RunRecoPipeline({hits_path}, geometry, reco, options, cb);
   return out;
 }

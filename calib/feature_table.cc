@@ -39,6 +39,8 @@ FeatureTable ReadFeatureTable(const std::vector<std::string>& paths) {
       }
       table.rows.push_back(row);
     });
+    table.files.push_back(paths[f]);
+    table.file_rows.push_back(static_cast<size_t>(row_number));
     if (f == 0) {
       table.extra_columns = std::move(extra);
     } else if (extra != table.extra_columns) {
@@ -46,6 +48,21 @@ FeatureTable ReadFeatureTable(const std::vector<std::string>& paths) {
     }
   }
   return table;
+}
+
+std::vector<RowsWithoutBeamEnergy> FindRowsWithoutBeamEnergy(const FeatureTable& table,
+                                                             double min_energy_gev) {
+  std::vector<RowsWithoutBeamEnergy> out;
+  size_t begin = 0;
+  for (size_t f = 0; f < table.files.size(); ++f) {
+    RowsWithoutBeamEnergy c{table.files[f], table.file_rows[f], 0};
+    for (size_t r = begin; r < begin + c.rows; ++r) {
+      if (!(table.rows[r].energy_gev > min_energy_gev)) ++c.without_energy;
+    }
+    begin += c.rows;
+    if (c.without_energy > 0) out.push_back(c);
+  }
+  return out;
 }
 
 }  // namespace sdhcal::calib

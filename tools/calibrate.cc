@@ -120,6 +120,7 @@ void PrintConstants(const calib::CalibrationConstants& c) {
 void Calibrate(const CalibrateOptions& options) {
   options.config.Validate();
   const calib::FeatureTable table = calib::ReadFeatureTable(options.features);
+  WarnAboutRowsWithoutBeamEnergy("calibrate", table, options.config.selection);
   const calib::CalibrationResult result = calib::Calibrate(table, options.config);
   calib::WriteConstantsJson(options.output, result.constants);
   std::printf("%s\n", options.full_report ? result.full_report.c_str()

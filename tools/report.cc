@@ -10,6 +10,7 @@
 #include "report/energy_report.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
+#include "tools/selection_flags.h"
 #include "tools/steps.h"
 
 DEFINE_string(standard, "", "Constants JSON of the standard model (sdhcal calibrate --method=standard)");
@@ -70,6 +71,7 @@ report::EnergyReport Report(const ReportOptions& o) {
   calib::CalibrationConstants ht = calib::ReadConstantsJson(o.ht);
   if (!o.linearity_correction) standard.linearity = ht.linearity = {};
   const calib::FeatureTable table = calib::ReadFeatureTable(o.features);
+  WarnAboutRowsWithoutBeamEnergy("report", table, standard.selection);
   report::EnergyReport r = report::WriteReport(table, standard, ht, o.config, o.output_dir);
   std::printf("%s", report::FormatSummaryTable(r).c_str());
   std::printf("report: %s/index.html (%lld events evaluated, %s event numbers)\n",

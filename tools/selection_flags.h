@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "calib/feature_table.h"
 #include "calib/selection.h"
 
 namespace sdhcal::tools {
@@ -26,5 +27,10 @@ calib::EventSelection SelectionFromFlags();
 /// flagfile) applied on top; their names are appended to `*given` when it is not null.
 calib::EventSelection OverrideSelectionFromFlags(calib::EventSelection recorded,
                                                  std::vector<std::string>* given = nullptr);
+
+/// Warns, per file, about the rows the selection drops for holding no beam energy
+/// ("sdhcal COMMAND: warning: f.csv: 500 of 500 events have energy_gev <= 0 ...").
+void WarnAboutRowsWithoutBeamEnergy(const std::string& command, const calib::FeatureTable& table,
+                                    const calib::EventSelection& selection);
 
 }  // namespace sdhcal::tools
