@@ -65,6 +65,13 @@ std::vector<SeparationPoint> Evaluate(const SeparationResult& r, const Separatio
 
 }  // namespace
 
+std::string SeparationRowProblem(const EventFeatures& f) {
+  if (f.ntracks >= 0 && f.ntracks <= kMaxSeparationTracks) return "";
+  return "event " + std::to_string(f.event) + " of run " + std::to_string(f.run) + " has " +
+         std::to_string(f.ntracks) + " HT tracks, outside 0 … " +
+         std::to_string(kMaxSeparationTracks) + " (a corrupt features row?)";
+}
+
 SeparationResult ComputeSeparation(const std::vector<EventFeatures>& features,
                                    const SeparationConfig& config) {
   if (config.min_tracks < 1) {
@@ -73,12 +80,8 @@ SeparationResult ComputeSeparation(const std::vector<EventFeatures>& features,
   }
   std::map<std::pair<std::string, double>, TrackCountSample> by_key;
   for (const EventFeatures& f : features) {
-    if (f.ntracks < 0 || f.ntracks > kMaxSeparationTracks) {
-      throw std::invalid_argument(
-          "separation: event " + std::to_string(f.event) + " of run " + std::to_string(f.run) +
-          " has " + std::to_string(f.ntracks) + " HT tracks, outside 0 … " +
-          std::to_string(kMaxSeparationTracks) + " (a corrupt features row?)");
-    }
+    const std::string problem = SeparationRowProblem(f);
+    if (!problem.empty()) throw std::invalid_argument("separation: " + problem);
     TrackCountSample& s = by_key[{f.particle, f.energy_gev}];
     s.particle = f.particle;
     s.energy_gev = f.energy_gev;

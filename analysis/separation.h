@@ -83,6 +83,11 @@ Fraction FractionWithTracks(const TrackCountSample& sample, int n);
 /// ntracks=1e8 ran for minutes at 5 GB and wrote 3 GB).
 inline constexpr int kMaxSeparationTracks = 1000;
 
+/// Why `f` cannot enter the track-count distribution ("event 1 of run 7 has 2000 HT tracks,
+/// outside 0 … 1000 (a corrupt features row?)"), or "". `sdhcal separation` checks every row
+/// with it while it still knows the file and the row.
+std::string SeparationRowProblem(const EventFeatures& f);
+
 /// Counts tracks per (particle, beam energy) and evaluates the selection. Beam energies are
 /// matched exactly (they are copied from the run metadata). Throws std::invalid_argument if
 /// config.min_tracks < 1 or an event has a negative track count or more than

@@ -9,7 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "io/features_csv.h"
+#include "calib/feature_table.h"
+#include "io/input_error.h"
 #include "report/separation_report.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
@@ -61,7 +62,17 @@ SeparationOptions SeparationOptionsFromFlags() {
 void Separation(const SeparationOptions& o) {
   if (o.config.min_tracks < 1) throw std::invalid_argument("--min_tracks must be >= 1");
   if (o.features.empty()) throw std::invalid_argument("--features lists no file");
-  const std::vector<EventFeatures> features = ReadAllFeatures(o.features);
+  const calib::FeatureTable table = calib::ReadFeatureTable(o.features);
+  size_t row = 0;
+  for (size_t f = 0; f < table.files.size(); ++f) {
+    for (size_t n = 1; n <= table.file_rows[f]; ++n, ++row) {
+      const std::string problem = report::SeparationRowProblem(table.rows[row]);
+      if (!problem.empty()) {
+        throw InputError(table.files[f] + ": data row " + std::to_string(n) + ": " + problem);
+      }
+    }
+  }
+  const std::vector<EventFeatures>& features = table.rows;
   const report::SeparationResult r =
       report::WriteSeparationReport(features, o.config, o.output_dir);
   if (r.points.empty()) {

@@ -190,11 +190,11 @@ void AddClass7(std::vector<BadCase>& c) {
   c.push_back({"FeaturesShowerStartBeyondLayers",
                Features("7,1,pi-,10,100,60,30,10,0,0,0,0,1,255"), kCalibrate, "in.csv:3",
                "column 'shower_start': must be -1 or a layer below 255"});
-  // Plausible for the reader (tracks <= hits), too many for the histogram: the run and event
-  // are named (the features of several files are pooled before the histogram is made).
+  // Plausible for the reader (tracks <= hits), too many for the histogram: the file, the
+  // data row, the run and the event are named.
   c.push_back({"SeparationTracksOverHistogram",
                Features("7,1,pi-,10,5000,5000,0,0,0,0,0,0,2000,5"), kSeparation,
-               "event 1 of run 7", "has 2000 HT tracks, outside 0 … 1000"});
+               "in.csv: data row 2: event 1 of run 7", "has 2000 HT tracks, outside 0 … 1000"});
 }
 
 // Class 8: every message is one printable line of bounded length that names the file and the
