@@ -7,6 +7,8 @@
 
 #include "analysis/systematics.h"
 #include "calib/selection.h"
+#include "core/config_check.h"
+#include "core/event.h"
 #include "core/random.h"
 #include "core/parallel.h"
 
@@ -134,10 +136,23 @@ PointQuantityArray EnergyPoint::TotalErrors() const {
   return t;
 }
 
+void ReportConfig::Validate() const {
+  const RangeCheck r("report settings");
+  r.AboveUpTo(two_step.window_sigmas, 0, 10, "two_step.window_sigmas (--fit_window_sigmas)");
+  if (!(two_step.first_fit_tail >= 0 && two_step.first_fit_tail < 0.25)) {
+    r.Fail("two_step.first_fit_tail must be in [0, 0.25), got " +
+           FormatDouble(two_step.first_fit_tail));
+  }
+  r.Int(bootstrap, 0, 100000, "bootstrap (--bootstrap)");
+  r.Closed(evolution_nhit_max, 0, 1e9, "evolution_nhit_max");
+  systematics.Validate();
+}
+
 EnergyReport ComputeEnergyReport(const calib::FeatureTable& table,
                                  const calib::CalibrationConstants& standard,
                                  const calib::CalibrationConstants& ht,
                                  const ReportConfig& config) {
+  config.Validate();
   if (standard.model != calib::EnergyModel::kStandard) {
     throw std::invalid_argument("the --standard constants are for the '" +
                                 calib::ModelName(standard.model) + "' model");

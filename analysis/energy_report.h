@@ -40,6 +40,11 @@ struct ReportConfig {
   /// (runs that were not in the training set, e.g. other beam energies; `--evaluate=all`).
   EvaluationEvents evaluate = EvaluationEvents::kComplement;
   SystematicsConfig systematics;  ///< variations of the recipe and of the selection
+
+  /// Throws std::invalid_argument naming the field, its flag and the valid range:
+  /// window_sigmas (--fit_window_sigmas) in (0, 10], first_fit_tail in [0, 0.25), bootstrap
+  /// (--bootstrap) 0 … 100000, evolution_nhit_max >= 0, and the systematics' own ranges.
+  void Validate() const;
 };
 
 /// The quantities of a point that the systematics follow, in this order (also the column

@@ -63,10 +63,7 @@ ReportOptions ReportOptionsFromFlags() {
 }  // namespace
 
 report::EnergyReport Report(const ReportOptions& o) {
-  if (o.config.bootstrap < 0) throw std::invalid_argument("--bootstrap must be >= 0");
-  if (!(o.config.two_step.window_sigmas > 0)) {
-    throw std::invalid_argument("--fit_window_sigmas must be > 0");
-  }
+  o.config.Validate();  // before reading anything
   calib::CalibrationConstants standard = calib::ReadConstantsJson(o.standard);
   calib::CalibrationConstants ht = calib::ReadConstantsJson(o.ht);
   if (!o.linearity_correction) standard.linearity = ht.linearity = {};

@@ -1,13 +1,15 @@
 // Helpers of the fuzz harnesses: a per-process scratch file for parsers that read from a
-// path, and the read loop every hit-file harness runs.
+// path, the read loop every hit-file harness runs, and the check of every error message.
 #pragma once
 
 #include <unistd.h>
 
 #include <cstdint>
 #include <cstdio>
+#include <exception>
 #include <string>
 
+#include "core/printable.h"
 #include "io/hit_io.h"
 #include "io/input_error.h"
 
@@ -24,6 +26,17 @@ inline std::string WriteScratch(const uint8_t* data, size_t size, const char* ex
   return path;
 }
 
+/// Traps unless `e`'s message is one printable line of bounded length (issue 16, class 8):
+/// whatever bytes the input held, what the user reads is safe to print.
+inline void RequirePrintableMessage(const std::exception& e) {
+  const std::string m = e.what();
+  if (m.empty() || m.size() > kMaxMessageBytes + 32) __builtin_trap();
+  for (const char c : m) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) __builtin_trap();
+  }
+}
+
 /// Reads every event of the hit file at `path`. The only accepted failure is InputError; any
 /// other exception escapes and fails the harness.
 inline void ReadAllEvents(const std::string& path) {
@@ -33,7 +46,8 @@ inline void ReadAllEvents(const std::string& path) {
     Event event;
     while (reader->Next(&event)) {
     }
-  } catch (const InputError&) {
+  } catch (const InputError& e) {
+    RequirePrintableMessage(e);
   }
 }
 

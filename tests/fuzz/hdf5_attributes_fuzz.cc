@@ -151,7 +151,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     while (reader->Next(&e)) {
     }
     metadata = reader->metadata();
-  } catch (const sdhcal::InputError&) {
+  } catch (const sdhcal::InputError& e) {
+    sdhcal::fuzz::RequirePrintableMessage(e);
     return 0;
   }
   RoundTrip(metadata, ".csv", geometry);

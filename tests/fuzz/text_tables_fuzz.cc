@@ -21,7 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         __builtin_trap();
       }
     });
-  } catch (const InputError&) {
+  } catch (const InputError& e) {
+    fuzz::RequirePrintableMessage(e);
   }
   try {
     ReadTracks(path, [](const TrackRecord& t) {
@@ -30,13 +31,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         __builtin_trap();
       }
     });
-  } catch (const InputError&) {
+  } catch (const InputError& e) {
+    fuzz::RequirePrintableMessage(e);
   }
   try {
     ReadTruth(path, [](const TruthSegment& s) {
       if (s.event > kMaxEventNumber || s.last_layer >= kMaxGeometryLayers) __builtin_trap();
     });
-  } catch (const InputError&) {
+  } catch (const InputError& e) {
+    fuzz::RequirePrintableMessage(e);
   }
   return 0;
 }

@@ -24,6 +24,8 @@ void PrintTo(const FlagCase& c, std::ostream* os) { *os << c.name; }
 const std::string kSim = "simulate --events=2 --output={d}/s.csv ";
 const std::string kReco = "reco --input={d}/in.h5 --features={d}/f.csv --tracks={d}/t.csv ";
 const std::string kEff = "effmap --input={d}/in.h5 --output_dir={d}/eff ";
+const std::string kReport =
+    "report --features={d}/f.csv --standard={d}/s.json --ht={d}/h.json --output_dir={d}/r ";
 
 std::vector<FlagCase> Cases() {
   return {
@@ -61,6 +63,11 @@ std::vector<FlagCase> Cases() {
       // display: only -1 means "the first event"
       {"DisplayEventNegative", "display --input={d}/in.h5 --output={d}/d.svg --event=-7",
        "--event"},
+      // report: checked by ReportConfig::Validate before any file is read
+      {"ReportWindowZero", kReport + "--fit_window_sigmas=0", "--fit_window_sigmas"},
+      {"ReportWindowNan", kReport + "--fit_window_sigmas=nan", "--fit_window_sigmas"},
+      {"ReportBootstrapNegative", kReport + "--bootstrap=-1", "--bootstrap"},
+      {"ReportBootstrapHuge", kReport + "--bootstrap=100000000", "--bootstrap"},
   };
 }
 
