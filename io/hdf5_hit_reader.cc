@@ -71,6 +71,7 @@ class Hdf5HitReader final : public HitReader {
 
   const RunMetadata& metadata() const override { return metadata_; }
   bool has_segment() const override { return has_segment_; }
+  std::optional<uint64_t> KnownEventCount() const override { return n_events_; }
 
   bool Next(Event* event) override {
     if (batch_pos_ == batch_events_.size() && !ReadBatch()) return false;

@@ -6,6 +6,7 @@
 #include "io/hdf5_hits.h"
 #include "io/input_error.h"
 #include "io/lcio_hits.h"
+#include "io/output_transaction.h"
 
 namespace sdhcal {
 namespace {
@@ -75,6 +76,26 @@ std::unique_ptr<HitWriter> CreateHitWriter(const std::string& path, const RunMet
       break;
   }
   throw OutputError(path + ": unknown hit file extension (expected .csv, .h5 or .slcio)");
+}
+
+std::vector<uint64_t> CountEvents(const std::vector<std::string>& paths, const Geometry& geometry,
+                                  const HitReaderOptions& options) {
+  std::vector<uint64_t> counts;
+  Event event;
+  for (const std::string& path : paths) {
+    {
+      std::unique_ptr<HitReader> reader = OpenHitReader(path, geometry, options);
+      uint64_t n = 0;
+      if (const auto known = reader->KnownEventCount()) {
+        n = *known;
+      } else {
+        while (reader->Next(&event)) ++n;
+      }
+      counts.push_back(n);
+    }
+    ForgetInput(path);
+  }
+  return counts;
 }
 
 }  // namespace sdhcal

@@ -3,7 +3,9 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "core/event.h"
 #include "core/geometry.h"
@@ -33,6 +35,9 @@ class HitReader {
   /// Reads the next event into *event (reusing its storage). Returns false at the end.
   /// Throws InputError naming the file and location on malformed input.
   virtual bool Next(Event* event) = 0;
+  /// The number of events in the file when the format records it (HDF5's event index), so
+  /// that counting needs no reading; otherwise nullopt.
+  virtual std::optional<uint64_t> KnownEventCount() const { return std::nullopt; }
   const std::string& path() const { return path_; }
   /// Hits skipped so far because their pad lies outside the geometry (OutOfGeometry::kDrop).
   uint64_t dropped_out_of_geometry() const { return dropped_; }
@@ -82,6 +87,12 @@ uint64_t CountOutOfGeometry(const std::string& path, const Geometry& geometry,
 /// Throws InputError for a missing file, unknown extension or bad header.
 std::unique_ptr<HitReader> OpenHitReader(const std::string& path, const Geometry& geometry,
                                          const HitReaderOptions& options = {});
+
+/// The number of events of each file (HDF5 from its index, the other formats by reading
+/// them, which also checks them). Each file is closed again and forgotten as an input of the
+/// command's transaction (ForgetInput), so the pass that then reads it registers it as usual.
+std::vector<uint64_t> CountEvents(const std::vector<std::string>& paths, const Geometry& geometry,
+                                  const HitReaderOptions& options = {});
 
 /// Creates a writer for `path` by extension (.csv, .h5). `with_segment` adds the truth column.
 std::unique_ptr<HitWriter> CreateHitWriter(const std::string& path, const RunMetadata& metadata,

@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <iterator>
 #include <mutex>
 #include <stdexcept>
 #include <utility>
@@ -98,6 +99,18 @@ void RegisterInput(const std::string& path) {
     }
   }
   s.inputs.push_back(id);
+}
+
+void ForgetInput(const std::string& path) {
+  State& s = S();
+  const FileId id = Identify(path);
+  std::lock_guard<std::mutex> lock(s.mutex);
+  for (auto it = s.inputs.rbegin(); it != s.inputs.rend(); ++it) {
+    if (it->Same(id)) {
+      s.inputs.erase(std::next(it).base());
+      return;
+    }
+  }
 }
 
 void RegisterOutput(const std::string& final_path) {

@@ -32,6 +32,9 @@ class OutputTransaction {
 /// if it is the same file as an output of the transaction, or as an input already recorded
 /// (a file listed twice would count its events twice).
 void RegisterInput(const std::string& path);
+/// Removes the latest record of `path` as an input (a file opened once to count its events
+/// and then again to read them is one input, not two).
+void ForgetInput(const std::string& path);
 
 /// Records `final_path` as an output of the open transaction (AtomicFile and MakeTempPath
 /// call it). Throws OutputError if it is the same file as an input or another output of the

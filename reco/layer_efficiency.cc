@@ -215,6 +215,18 @@ void EfficiencyMap::Merge(const EfficiencyMap& other) {
   vetoed_dead_ += other.vetoed_dead_;
 }
 
+void EfficiencyMap::SetCell(int k, int asic, const EfficiencyCell& cell) {
+  (asic < 0 ? layers_[k] : asics_[k * asics_per_layer_ + asic]) = cell;
+}
+
+void EfficiencyMap::SetTotals(int64_t tracks_used, int64_t vetoed_busy, int64_t vetoed_edge,
+                              int64_t vetoed_dead) {
+  tracks_used_ = tracks_used;
+  vetoed_busy_ = vetoed_busy;
+  vetoed_edge_ = vetoed_edge;
+  vetoed_dead_ = vetoed_dead;
+}
+
 EfficiencySummary Summarize(const EfficiencyMap& map) {
   EfficiencySummary s;
   std::vector<double> eff, mult;

@@ -87,6 +87,11 @@ class EfficiencyMap {
   /// Measure + Add.
   void AddEvent(const EventReco& reco, std::vector<int>* scratch_ids);
   void Merge(const EfficiencyMap& other);
+  /// Restores saved counts (report/efficiency_counts.h): the cell of layer k, or of its ASIC
+  /// a (asic = -1: the layer's own cell), and the totals.
+  void SetCell(int k, int asic, const EfficiencyCell& cell);
+  void SetTotals(int64_t tracks_used, int64_t vetoed_busy, int64_t vetoed_edge,
+                 int64_t vetoed_dead);
 
   const EfficiencyCell& layer(int k) const { return layers_[k]; }
   const EfficiencyCell& asic(int k, int a) const { return asics_[k * asics_per_layer_ + a]; }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/shard.h"
 #include "io/hit_io.h"
 #include "reco/reco_config.h"
 #include "reco/reconstruct_event.h"
@@ -24,6 +25,10 @@ struct RecoPipelineOptions {
   /// (0 = no cap).
   size_t max_event_hits = 0;
   HitReaderOptions reader;
+  /// Only this shard's events (core/shard.h): the inputs are counted first (CountEvents),
+  /// files outside the shard's range are not opened, and the events before it are read and
+  /// passed over.
+  Shard shard;
 };
 
 /// Why an event was not reconstructed.
@@ -42,9 +47,9 @@ struct RecoPipelineCallbacks {
   std::function<void(const Event& event, SkipReason reason)> skip;
 };
 
-/// Reads each file of `inputs` in turn (by extension) and reconstructs every event.
-/// Memory holds one batch of events. Returns the number of events read (committed plus
-/// skipped). Exceptions from the readers (InputError) or callbacks propagate.
+/// Reads each file of `inputs` in turn (by extension) and reconstructs every event (of the
+/// shard). Memory holds one batch of events. Returns the number of events handed to the
+/// callbacks (committed plus skipped). Exceptions from the readers (InputError) or callbacks propagate.
 size_t RunRecoPipeline(const std::vector<std::string>& inputs, const Geometry& geometry,
                        const RecoConfig& config, const RecoPipelineOptions& options,
                        const RecoPipelineCallbacks& callbacks);

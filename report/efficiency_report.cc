@@ -10,6 +10,7 @@
 #include "io/atomic_file.h"
 #include "plot/html_page.h"
 #include "plot/plot.h"
+#include "report/efficiency_counts.h"
 #include "report/figure_file.h"
 
 namespace sdhcal {
@@ -165,6 +166,7 @@ void WriteEfficiencyReport(const EfficiencyMap& map, const EfficiencyRunInfo& in
   fs::create_directories(fs::path(output_dir) / "asics");
   const auto at = [&](const std::string& name) { return (fs::path(output_dir) / name).string(); };
   const EfficiencySummary s = Summarize(map);
+  WriteEfficiencyCounts(map, info, at("counts.csv"));
   WriteLayersCsv(map, at("layers.csv"));
   WriteAsicsCsv(map, at("asics.csv"));
   WriteSummaryJson(map, s, info, at("summary.json"));
@@ -190,7 +192,8 @@ void WriteEfficiencyReport(const EfficiencyMap& map, const EfficiencyRunInfo& in
       Fixed(s.mean_multiplicity, 3) + " (RMS " + Fixed(s.rms_multiplicity, 3) + ") over " +
       std::to_string(s.layers) +
       " layers. Tables: <a href=\"layers.csv\">layers.csv</a>, <a href=\"asics.csv\">"
-      "asics.csv</a>, <a href=\"summary.json\">summary.json</a>.</p>\n" +
+      "asics.csv</a>, <a href=\"summary.json\">summary.json</a>, <a href=\"counts.csv\">"
+      "counts.csv</a> (the counts behind the ratios, for sdhcal merge).</p>\n" +
       eff.ToSvg() + "\n" + mult.ToSvg() +
       "\n<h2>ASIC efficiency maps (grey: dead or no tracks)</h2>\n<div class=\"maps\">\n" +
       overview + "</div>\n<h2>Per layer</h2>\n<table><tr><th>layer</th><th>tracks</th>"

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core/shard.h"
 #include "reco/layer_efficiency.h"
 
 namespace sdhcal {
@@ -14,9 +15,10 @@ struct EfficiencyRunInfo {
   uint64_t events = 0;
   bool out_of_geometry_drop = false;   ///< read with --out_of_geometry=drop
   uint64_t out_of_geometry_dropped = 0;  ///< hits dropped then (recorded in summary.json)
+  Shard shard;  ///< the share of the inputs measured (recorded in counts.csv only)
 };
 
-/// Writes layers.csv, asics.csv, summary.json, efficiency_layers.svg,
+/// Writes counts.csv (report/efficiency_counts.h), layers.csv, asics.csv, summary.json, efficiency_layers.svg,
 /// multiplicity_layers.svg, asic_maps.svg (all layers, small) and asics/layer_KK.svg, and
 /// index.html into `output_dir` (created if missing). Each file is written atomically.
 void WriteEfficiencyReport(const EfficiencyMap& map, const EfficiencyRunInfo& info,

@@ -45,6 +45,9 @@ DEFINE_string(features, "",
               "energy, report and separation (comma-separated list)");
 DEFINE_string(truth, "",
               "Truth-segment CSV (SPEC §7): optional output of simulate, input of evaluate");
+DEFINE_string(shard, sdhcal::Shard{}.ToString().c_str(),
+              "Only shard I of N of the input, I/N (0-based): a contiguous range of the events "
+              "of all inputs in order (sdhcal merge joins the N outputs; 0/1 = all)");
 DEFINE_int32(batch_events, kReco.batch_events,
               "Events held in memory and reconstructed per batch");
 DEFINE_int64(events, kSimulate.events,
@@ -72,6 +75,8 @@ std::vector<std::string> SplitList(const std::string& text, char sep) {
   }
   return out;
 }
+
+Shard ShardFromFlags() { return ParseShard(FLAGS_shard); }
 
 HitReaderOptions HitReaderOptionsFromFlags() {
   HitReaderOptions options;

@@ -7,6 +7,7 @@
 #include <gflags/gflags.h>
 
 #include "core/geometry.h"
+#include "core/shard.h"
 #include "io/hit_io.h"
 
 DECLARE_int32(layers);
@@ -44,6 +45,8 @@ inline const std::vector<std::string> kHitReaderFlags = {"lcio_collection", "out
 /// Reader options from --lcio_collection and --out_of_geometry (std::invalid_argument naming
 /// the flag for a bad value).
 HitReaderOptions HitReaderOptionsFromFlags();
+/// --shard (core/shard.h). Throws std::invalid_argument naming the flag and its range.
+Shard ShardFromFlags();
 
 /// Under --out_of_geometry=drop: the count of dropped hits of `path`, printed as
 /// "sdhcal COMMAND: PATH: N hits outside the geometry dropped (--out_of_geometry=drop)".

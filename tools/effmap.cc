@@ -69,6 +69,7 @@ EffmapOptions EffmapOptionsFromFlags() {
   o.reader = HitReaderOptionsFromFlags();
   o.threads = FLAGS_threads;
   o.batch_events = FLAGS_batch_events;
+  o.shard = ShardFromFlags();
   return o;
 }
 
@@ -97,6 +98,7 @@ void Effmap(const EffmapOptions& o) {
   options.threads = ResolveThreads(o.threads);
   options.batch_events = static_cast<size_t>(std::max(1, o.batch_events));
   options.reader = o.reader;
+  options.shard = o.shard;
   // Crossings are measured on the workers, per slot, and added in file order.
   std::vector<std::vector<LayerCrossing>> slots(options.batch_events);
   std::vector<std::vector<int>> ids(options.batch_events);
@@ -112,6 +114,7 @@ void Effmap(const EffmapOptions& o) {
   };
   EfficiencyRunInfo info;
   info.inputs = o.inputs;
+  info.shard = o.shard;
   info.out_of_geometry_drop = options.reader.out_of_geometry == OutOfGeometry::kDrop;
   callbacks.on_file_done = [&](const HitReader& reader) {
     info.out_of_geometry_dropped += reader.dropped_out_of_geometry();
@@ -133,7 +136,7 @@ SDHCAL_REGISTER_COMMAND(Command{
              "[--dead_layers=K,...]",
     .flags = Flags({{"input", "output_dir", "dead_asics", "dead_layers", "eff_radius_cm",
                      "eff_edge_margin_cm", "eff_busy_radius_cm", "eff_busy_max_hits", "eff_min_layers_each_side", "eff_asic_margin_cm", "threads",
-                     "batch_events"},
+                     "batch_events", "shard"},
                     kHitReaderFlags, kGeometryFlags, kRecoFlags}),
     .run = [] { Effmap(EffmapOptionsFromFlags()); return 0; },
     .order = 60,

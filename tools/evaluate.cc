@@ -48,6 +48,7 @@ int RunEvaluate() {
   options.threads = ResolveThreads(FLAGS_threads);
   options.batch_events = static_cast<size_t>(std::max(1, FLAGS_batch_events));
   options.reader = HitReaderOptionsFromFlags();
+  options.shard = ShardFromFlags();  // of each hit file: each is evaluated against its truth
   const analysis::EvaluationResult result = analysis::EvaluateTruth(
       SplitList(FLAGS_input), SplitList(FLAGS_truth), geometry, config, options, eval,
       [](const HitReader& r) { ReportOutOfGeometry("evaluate", r); });
@@ -63,7 +64,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .summary = "compare Hough-transform tracks with the simulation truth (JSON)",
     .usage = "sdhcal evaluate --input=HITS[,HITS...] --truth=SEGMENTS.csv[,...] --output=EVAL.json",
     .flags = Flags({{"input", "truth", "output", "eval_min_layers", "eval_match_fraction", "eval_kink_deg",
-                     "batch_events", "threads"},
+                     "batch_events", "threads", "shard"},
                     kHitReaderFlags, kGeometryFlags, RecoFlagNames()}),
     .run = RunEvaluate,
     .order = 35,

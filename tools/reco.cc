@@ -204,6 +204,7 @@ RecoOptions RecoOptionsFromFlags() {
   o.threads = FLAGS_threads;
   o.batch_events = FLAGS_batch_events;
   o.max_event_hits = FLAGS_max_event_hits;
+  o.shard = ShardFromFlags();
   return o;
 }
 
@@ -225,6 +226,7 @@ void Reco(const RecoOptions& options) {
   pipeline.batch_events = static_cast<size_t>(options.batch_events);
   pipeline.reader = options.reader;
   pipeline.max_event_hits = static_cast<size_t>(options.max_event_hits);
+  pipeline.shard = options.shard;
   RecoRun run(options);
   const size_t total = run.Run(pipeline);
   run.PrintSummary(total, pipeline.threads);
@@ -235,7 +237,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .summary = "Hough-transform track reconstruction: hits -> features (and tracks) CSV",
     .usage = "sdhcal reco --input=F[,F...] --features=OUT.csv [--tracks=OUT.csv] [--threads=N]\n"
              "  [--flagfile=configs/hough_paper.flags]",
-    .flags = Flags({{"input", "features", "tracks", "batch_events", "max_event_hits", "threads",
+    .flags = Flags({{"input", "features", "tracks", "batch_events", "max_event_hits", "threads", "shard",
 },
                     kHitReaderFlags, kGeometryFlags, RecoFlagNames()}),
     .run = [] { Reco(RecoOptionsFromFlags()); return 0; },

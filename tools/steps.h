@@ -14,6 +14,7 @@
 #include "analysis/separation.h"
 #include "calib/calibrator.h"
 #include "core/geometry.h"
+#include "core/shard.h"
 #include "io/hit_io.h"
 #include "io/output_transaction.h"
 #include "reco/layer_efficiency.h"
@@ -55,6 +56,7 @@ struct RecoOptions {
   int threads = 0;
   int batch_events = 2048;     ///< events held in memory and reconstructed per batch
   int64_t max_event_hits = 0;  ///< skip events with more hits (0 = no cap)
+  Shard shard;                 ///< only this shard of the inputs (core/shard.h)
 };
 void Reco(const RecoOptions& options);
 
@@ -68,6 +70,7 @@ struct EffmapOptions {
   HitReaderOptions reader;
   int threads = 0;
   int batch_events = 2048;
+  Shard shard;  ///< only this shard of the inputs; counts.csv records it
 };
 void Effmap(const EffmapOptions& options);
 

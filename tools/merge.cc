@@ -1,0 +1,78 @@
+// `sdhcal merge`: joins the outputs of N jobs (shards of one input, `--shard=I/N`, or
+// separate runs) into exactly what one job over all of them writes (issue 17).
+#include <gflags/gflags.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "calib/feature_table.h"
+#include "io/output_transaction.h"
+#include "io/table_concat.h"
+#include "io/tracks_csv.h"
+#include "report/efficiency_counts.h"
+#include "tools/command.h"
+#include "tools/common_flags.h"
+
+DEFINE_string(effmap, "",
+              "merge: effmap output folders (each with its counts.csv), comma-separated, in order");
+DECLARE_string(tracks);
+
+namespace sdhcal::tools {
+namespace {
+
+int RunMerge() {
+  const int kinds = !FLAGS_features.empty() + !FLAGS_tracks.empty() + !FLAGS_effmap.empty();
+  if (kinds != 1) {
+    throw std::invalid_argument("give exactly one of --features, --tracks or --effmap");
+  }
+  if (!FLAGS_effmap.empty()) {
+    RequireFlag("output_dir", FLAGS_output_dir);
+    const std::vector<std::string> dirs = SplitList(FLAGS_effmap);
+    std::vector<EfficiencyCounts> parts;
+    std::vector<std::string> names;
+    for (const std::string& d : dirs) {
+      names.push_back((std::filesystem::path(d) / "counts.csv").string());
+      parts.push_back(ReadEfficiencyCounts(names.back()));
+    }
+    const EfficiencyCounts merged = MergeEfficiencyCounts(parts, names);
+    WriteEfficiencyReport(merged.map, merged.info, FLAGS_output_dir);
+    std::printf("sdhcal merge: %zu effmap outputs, %llu events, %lld high-quality tracks -> %s\n",
+                parts.size(), static_cast<unsigned long long>(merged.info.events),
+                static_cast<long long>(merged.map.tracks_used()), FLAGS_output_dir.c_str());
+    return 0;
+  }
+  RequireFlag("output", FLAGS_output);
+  const bool features = !FLAGS_features.empty();
+  const std::vector<std::string> parts = SplitList(features ? FLAGS_features : FLAGS_tracks);
+  // Each part is read in full first, so a malformed one is refused before anything is
+  // written; features are also checked for an event in two parts (calib::ReadFeatureTable).
+  size_t rows = 0;
+  if (features) {
+    rows = calib::ReadFeatureTable(parts).rows.size();
+  } else {
+    for (const std::string& p : parts) ReadTracks(p, [&](const TrackRecord&) { ++rows; });
+  }
+  for (const std::string& p : parts) ForgetInput(p);  // read again, once, to be joined
+  ConcatenateCsvTables(parts, FLAGS_output);
+  std::printf("sdhcal merge: %zu %s files, %zu rows -> %s\n", parts.size(),
+              features ? "features" : "tracks", rows, FLAGS_output.c_str());
+  return 0;
+}
+
+}  // namespace
+
+SDHCAL_REGISTER_COMMAND(Command{
+    .name = "merge",
+    .summary = "join the outputs of shards or runs: features, tracks or effmap (as one job)",
+    .usage = "sdhcal merge --features=F0.csv,F1.csv,... --output=F.csv\n"
+             "  sdhcal merge --tracks=T0.csv,T1.csv,... --output=T.csv\n"
+             "  sdhcal merge --effmap=DIR0,DIR1,... --output_dir=DIR   (shards 0 … N-1 in order)",
+    .flags = {"features", "tracks", "effmap", "output", "output_dir"},
+    .run = RunMerge,
+    .order = 65,
+});
+
+}  // namespace sdhcal::tools
