@@ -140,6 +140,37 @@ TEST_F(MergeTest, EffmapMergeRefusesWhatNoJobWrites) {
   }
 }
 
+// evaluate takes the shard of each hit file: the shards' event and segment counts add up to
+// the whole file's.
+TEST_F(MergeTest, EvaluateShardsAddUp) {
+  CliRun r =
+      Sdhcal("simulate --particle=pi- --energy=10 --events=40 --seed=2 --output=" + At("e.h5") +
+             " --truth=" + At("e_truth.csv"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto count = [&](const std::string& json, const std::string& key) {
+    const std::string text = ReadText(json);
+    const size_t at = text.find("\"" + key + "\": ");
+    EXPECT_NE(at, std::string::npos) << key << " in " << text;
+    return at == std::string::npos ? -1 : std::stol(text.substr(at + key.size() + 4));
+  };
+  const auto evaluate = [&](const std::string& shard, const std::string& out) {
+    const CliRun e = Sdhcal("evaluate --shard=" + shard + " --input=" + At("e.h5") +
+                            " --truth=" + At("e_truth.csv") + " --output=" + At(out));
+    EXPECT_EQ(e.code, 0) << e.output;
+  };
+  evaluate("0/1", "all.json");
+  long events = 0, findable = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::string out = "part" + std::to_string(i) + ".json";
+    evaluate(std::to_string(i) + "/3", out);
+    EXPECT_EQ(count(At(out), "events"), i == 0 ? 13 : i == 1 ? 13 : 14);
+    events += count(At(out), "events");
+    findable += count(At(out), "findable_segments");
+  }
+  EXPECT_EQ(events, 40);
+  EXPECT_EQ(findable, count(At("all.json"), "findable_segments"));
+}
+
 TEST_F(MergeTest, ShardFlagIsChecked) {
   for (const char* bad : {"2/2", "1/0", "a/3", "1", "-1/3", "0/100001"}) {
     const CliRun r = Sdhcal(std::string("reco --shard=") + bad + " --input=" + Inputs() +
