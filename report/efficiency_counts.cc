@@ -102,7 +102,8 @@ class CountsParser {
       Fail("not an effmap counts file (format is not " + std::string(kFormat) + ")");
     if (Get("version") != kVersion) Fail("unsupported version '" + Printable(Get("version")) + "'");
     if (line != kColumns) Fail("expected the header '" + std::string(kColumns) + "'");
-    EfficiencyCounts c{EfficiencyMap(ParseGeometry(), ParseConfig()), {}};
+    const Geometry geometry = ParseGeometry();
+    EfficiencyCounts c{EfficiencyMap(geometry, ParseConfig(geometry)), {}};
     c.info.shard = ParseShard(Get("shard"));
     c.info.events = Int<uint64_t>("events");
     c.info.out_of_geometry_drop = Int<int>("out_of_geometry_drop") != 0;
@@ -191,7 +192,7 @@ class CountsParser {
     }
     return g;
   }
-  EfficiencyConfig ParseConfig() const {
+  EfficiencyConfig ParseConfig(const Geometry& geometry) const {
     EfficiencyConfig c;
     c.search_radius_cm = Real("eff.search_radius_cm");
     c.edge_margin_cm = Real("eff.edge_margin_cm");
@@ -207,7 +208,7 @@ class CountsParser {
     }
     try {
       c.dead_asics = ParseDeadAsics(Get("eff.dead_asics"));
-      c.Validate(ParseGeometry());
+      c.Validate(geometry);
     } catch (const InputError&) {
       throw;
     } catch (const std::exception& e) {

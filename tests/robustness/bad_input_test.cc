@@ -14,39 +14,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/robustness/bad_case.h"
 #include "tests/robustness/robust_files.h"
 
 namespace sdhcal::robust {
 namespace {
 
-using testing::ListDir;
 using testing::WriteText;
-
-struct BadCase {
-  std::string name;
-  std::function<void(const fs::path& dir)> setup;  ///< writes the inputs into dir
-  std::string args;      ///< sdhcal arguments; "{d}" is replaced by the folder
-  std::string location;  ///< expected in the message, e.g. "in.csv:3"
-  std::string message;   ///< expected in the message
-};
-
-void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
-
-std::string Expand(std::string s, const fs::path& dir) {
-  for (size_t p; (p = s.find("{d}")) != std::string::npos;) s.replace(p, 3, dir.string());
-  return s;
-}
-
-std::function<void(const fs::path&)> Text(const std::string& name, const std::string& text) {
-  return [=](const fs::path& dir) { WriteText(dir / name, text); };
-}
-
-// Several writers in a row.
-std::function<void(const fs::path&)> All(std::vector<std::function<void(const fs::path&)>> fs) {
-  return [=](const fs::path& dir) {
-    for (const auto& f : fs) f(dir);
-  };
-}
 
 std::function<void(const fs::path&)> GoodH5(const std::string& name,
                                             std::function<void(hid_t)> edit = nullptr) {
@@ -346,23 +320,9 @@ std::vector<BadCase> Cases() {
 
 class BadInputTest : public ::testing::TestWithParam<BadCase> {};
 
-TEST_P(BadInputTest, FailsCleanlyWithALocatedMessage) {
-  const BadCase& c = GetParam();
-  const fs::path dir = testing::ScratchDir();
-  c.setup(dir);
-  const std::vector<std::string> inputs = ListDir(dir);
-  const RunResult r = RunSdhcal(Expand(c.args, dir), 30);
-  EXPECT_NE(r.status, 0) << r.output;
-  EXPECT_LT(r.status, 124) << "killed or crashed (status " << r.status << "): " << r.output;
-  EXPECT_FALSE(LooksLikeACrash(r.output)) << r.output;
-  EXPECT_LT(r.seconds, 10.0) << "took " << r.seconds << " s";
-  EXPECT_NE(r.output.find(c.location), std::string::npos)
-      << "location '" << c.location << "' not in: " << r.output.substr(0, 2000);
-  EXPECT_NE(r.output.find(c.message), std::string::npos)
-      << "message '" << c.message << "' not in: " << r.output.substr(0, 2000);
-  EXPECT_EQ(ListDir(dir), inputs) << "an output (or a temporary file) was left behind";
-  if (!HasFailure()) fs::remove_all(dir);
-}
+// The promise of tests/robustness/bad_case.h, as for the round-two matrix: also one printable
+// line of bounded length.
+TEST_P(BadInputTest, FailsCleanlyWithALocatedMessage) { ExpectFailsCleanly(GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(Matrix, BadInputTest, ::testing::ValuesIn(Cases()),
                          [](const auto& info) { return info.param.name; });
