@@ -7,6 +7,7 @@
 #include "io/input_error.h"
 #include "io/lcio_hits.h"
 #include "io/output_transaction.h"
+#include "io/raw_hits.h"
 
 namespace sdhcal {
 namespace {
@@ -55,6 +56,7 @@ std::unique_ptr<HitReader> OpenHitReader(const std::string& path, const Geometry
     case HitFormat::kHdf5:
       return OpenHdf5HitReader(path, geometry, options.out_of_geometry);
     case HitFormat::kLcio:
+      if (!options.raw.geometry.empty()) return OpenRawHitReader(path, geometry, options);
       return OpenLcioHitReader(path, geometry, options.lcio_collection,
                                options.out_of_geometry);
     case HitFormat::kUnknown:

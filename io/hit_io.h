@@ -9,6 +9,7 @@
 
 #include "core/event.h"
 #include "core/geometry.h"
+#include "io/raw_options.h"
 
 namespace sdhcal {
 
@@ -75,6 +76,7 @@ class HitWriter {
 struct HitReaderOptions {
   std::string lcio_collection = "SDHCAL_HIT";  ///< collection read from .slcio files
   OutOfGeometry out_of_geometry = OutOfGeometry::kError;  ///< hits on pads outside the geometry
+  RawOptions raw;  ///< raw DAQ readouts: .slcio inputs are read as such when raw.geometry is set
 };
 
 /// Reads every event of `path` once and returns the number of hits outside the geometry
@@ -83,7 +85,8 @@ struct HitReaderOptions {
 uint64_t CountOutOfGeometry(const std::string& path, const Geometry& geometry,
                             const HitReaderOptions& options);
 
-/// Opens `path` by extension (.csv, .h5). Validates indices against `geometry`.
+/// Opens `path` by extension (.csv, .h5, .slcio; an .slcio file is read as raw DAQ readouts
+/// when options.raw.geometry is set, io/raw_hits.h). Validates indices against `geometry`.
 /// Throws InputError for a missing file, unknown extension or bad header.
 std::unique_ptr<HitReader> OpenHitReader(const std::string& path, const Geometry& geometry,
                                          const HitReaderOptions& options = {});

@@ -217,10 +217,14 @@ class LcioHitReader final : public HitReader {
       for (const auto& [n, t] : header_.collections) {
         names += (names.empty() ? "" : ", ") + Printable(n) + " (" + Printable(t) + ")";
       }
+      // A DAQ file holds readouts, not hits: say how to read it.
+      const std::string* raw = header_.TypeOf("RU_XDAQ");
+      const char* hint = raw && *raw == "LCGenericObject"
+                             ? "; a raw DAQ file: read it with --raw_geometry=dif_geometry_X.csv"
+                             : "; choose one with --lcio_collection";
       sio_.Fail(record, "event " + std::to_string(header_.event) + " has no collection '" +
                             collection_ + "' (its collections: " +
-                            (names.empty() ? "none" : names) +
-                            "); choose one with --lcio_collection");
+                            (names.empty() ? "none" : names) + ")" + hint);
     }
     seen_collection_ = true;
     const std::string* type = header_.TypeOf(collection_);

@@ -32,6 +32,32 @@ DEFINE_string(lcio_collection, kReader.lcio_collection.c_str(), "CalorimeterHit 
 DEFINE_string(out_of_geometry, "error",
               "Hits on pads outside the geometry: error (refuse the file) or drop (skip them; "
               "the count is printed and recorded in the output's metadata)");
+// Raw DAQ readouts (io/raw_options.h): every command that reads hits reads raw files too.
+DEFINE_string(raw_geometry, kReader.raw.geometry.c_str(),
+              "DIF geometry CSV of the run period (e.g. dif_geometry_2015-06-period1.csv): "
+              "when set, .slcio inputs are read as raw DAQ readouts (RU_XDAQ) and built into "
+              "events");
+DEFINE_string(raw_pad_map, kReader.raw.pad_map.c_str(),
+              "HARDROC2 channel map CSV (default: hr2_pad_map.csv beside --raw_geometry)");
+DEFINE_string(raw_asic_shift, kReader.raw.asic_shift.c_str(),
+              "ASIC shift CSV (default: asic_shift.csv beside --raw_geometry)");
+DEFINE_string(raw_collection, kReader.raw.collection.c_str(),
+              "LCGenericObject collection holding the DIF buffers of raw files");
+DEFINE_string(raw_daq, sdhcal::RawLayoutChoiceName(kReader.raw.layout),
+              "Layout before the DIF data: xdaq (2012), dimdaq (2014-2015) or auto (from the "
+              "file's first object)");
+DEFINE_int32(raw_layer_offset, kReader.raw.layer_offset,
+             "Toolkit layer k (0-based) = plate (1-based, from --raw_geometry) - 1 + this");
+DEFINE_bool(skip_corrupt_dif, kReader.raw.skip_corrupt_dif,
+            "Skip and count corrupt DIF buffers of raw files instead of refusing the file");
+DEFINE_bool(raw_check_run, kReader.raw.check_run,
+            "Refuse a raw file whose run is outside the run range of --raw_geometry");
+DEFINE_int32(raw_time_window, kReader.raw.events.time_window,
+             "Event building: a peak takes the hits within +- this many clock ticks");
+DEFINE_int32(raw_noise_cut, kReader.raw.events.noise_cut,
+             "Event building: time bins with fewer hits are not peaks");
+DEFINE_int32(raw_layer_cut, kReader.raw.events.layer_cut,
+             "Event building: a peak is an event when its hits span at least this many plates");
 // Flags of several commands: one definition, so each has one meaning and one default.
 DEFINE_string(input, "",
               "Input hit file(s), comma-separated (.csv, .h5 or .slcio)");
@@ -82,6 +108,19 @@ HitReaderOptions HitReaderOptionsFromFlags() {
   HitReaderOptions options;
   options.lcio_collection = FLAGS_lcio_collection;
   options.out_of_geometry = ParseOutOfGeometry(FLAGS_out_of_geometry);
+  RawOptions& raw = options.raw;
+  raw.geometry = FLAGS_raw_geometry;
+  raw.pad_map = FLAGS_raw_pad_map;
+  raw.asic_shift = FLAGS_raw_asic_shift;
+  raw.collection = FLAGS_raw_collection;
+  raw.layout = ParseRawLayout(FLAGS_raw_daq);
+  raw.layer_offset = FLAGS_raw_layer_offset;
+  raw.skip_corrupt_dif = FLAGS_skip_corrupt_dif;
+  raw.check_run = FLAGS_raw_check_run;
+  raw.events.time_window = FLAGS_raw_time_window;
+  raw.events.noise_cut = FLAGS_raw_noise_cut;
+  raw.events.layer_cut = FLAGS_raw_layer_cut;
+  raw.Validate();
   return options;
 }
 

@@ -23,6 +23,7 @@ DECLARE_string(thresholds_pc);
 DECLARE_int32(threads);
 DECLARE_string(lcio_collection);
 DECLARE_string(out_of_geometry);
+DECLARE_string(raw_geometry);
 DECLARE_string(input);
 DECLARE_string(output);
 DECLARE_string(output_dir);
@@ -40,10 +41,14 @@ namespace sdhcal::tools {
 Geometry GeometryFromFlags();
 
 /// The flags of every command that reads hit files.
-inline const std::vector<std::string> kHitReaderFlags = {"lcio_collection", "out_of_geometry"};
+inline const std::vector<std::string> kHitReaderFlags = {
+    "lcio_collection",  "out_of_geometry", "raw_geometry",    "raw_pad_map",
+    "raw_asic_shift",   "raw_collection",  "raw_daq",         "raw_layer_offset",
+    "skip_corrupt_dif", "raw_check_run",   "raw_time_window", "raw_noise_cut",
+    "raw_layer_cut"};
 
-/// Reader options from --lcio_collection and --out_of_geometry (std::invalid_argument naming
-/// the flag for a bad value).
+/// Reader options from --lcio_collection, --out_of_geometry and the raw DAQ flags
+/// (std::invalid_argument naming the flag for a bad value).
 HitReaderOptions HitReaderOptionsFromFlags();
 /// --shard (core/shard.h). Throws std::invalid_argument naming the flag and its range.
 Shard ShardFromFlags();

@@ -1,0 +1,52 @@
+#include "io/raw_options.h"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "core/config_check.h"
+#include "core/printable.h"
+
+namespace sdhcal {
+namespace {
+
+std::string Beside(const std::string& geometry, const char* name) {
+  return (std::filesystem::path(geometry).parent_path() / name).string();
+}
+
+}  // namespace
+
+std::string RawOptions::PadMapPath() const {
+  return pad_map.empty() ? Beside(geometry, "hr2_pad_map.csv") : pad_map;
+}
+
+std::string RawOptions::AsicShiftPath() const {
+  return asic_shift.empty() ? Beside(geometry, "asic_shift.csv") : asic_shift;
+}
+
+void RawOptions::Validate() const {
+  const RangeCheck r("raw DAQ settings");
+  r.Int(layer_offset, -255, 255, "layer_offset (--raw_layer_offset)");
+  if (collection.empty()) r.Fail("collection (--raw_collection) is empty");
+  events.Validate();
+}
+
+RawLayoutChoice ParseRawLayout(const std::string& text) {
+  if (text == "auto") return RawLayoutChoice::kAuto;
+  if (text == "xdaq") return RawLayoutChoice::kXdaq;
+  if (text == "dimdaq") return RawLayoutChoice::kDimDaq;
+  throw std::invalid_argument("--raw_daq='" + Printable(text) + "': expected auto, xdaq or dimdaq");
+}
+
+const char* RawLayoutChoiceName(RawLayoutChoice choice) {
+  switch (choice) {
+    case RawLayoutChoice::kXdaq:
+      return "xdaq";
+    case RawLayoutChoice::kDimDaq:
+      return "dimdaq";
+    case RawLayoutChoice::kAuto:
+      break;
+  }
+  return "auto";
+}
+
+}  // namespace sdhcal
