@@ -50,6 +50,17 @@ HitReaderOptions RawOptionsFor(const std::string& geometry) {
   return o;
 }
 
+// The message of the InputError that reading all of `path` throws ("" and a failure if none).
+std::string ReadError(const std::string& path, const HitReaderOptions& options) {
+  try {
+    ReadAll(path, options);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << path << " read without error";
+  return "";
+}
+
 TEST(RawHitReader, Run728753HasTheIssuesCounts) {
   const FileCounts f = ReadAll(kRawDir + "SPS_2015_CMS_DHCAL_728753_I0_0_4readouts.slcio",
                                RawOptionsFor(kRawDir + "dif_geometry_2015-06-period1.csv"));
@@ -167,15 +178,9 @@ TEST(RawHitReader, RunOutsideTheTableIsRefusedUnlessAllowed) {
   const Synthetic s = WriteSynthetic(GoodObjects(), 99);
   HitReaderOptions o;
   o.raw.geometry = s.geometry;
-  try {
-    OpenRawHitReader(s.file, Geometry{}, o);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), s.file + ": run 99 is outside the runs 100-200 of " +
-                                         s.geometry +
-                                         " (--raw_check_run=false reads it with this table "
-                                         "anyway)");
-  }
+  EXPECT_EQ(ReadError(s.file, o), s.file + ": run 99 is outside the runs 100-200 of " + s.geometry +
+                                      " (--raw_check_run=false reads it with this table "
+                                      "anyway)");
   o.raw.check_run = false;
   EXPECT_EQ(ReadAll(s.file, o).events, 1u);
 }
@@ -187,16 +192,11 @@ TEST(RawHitReader, PadsOutsideTheGeometryFollowThePolicy) {
   const Synthetic s = WriteSynthetic(objects);
   HitReaderOptions o;
   o.raw.geometry = s.geometry;
-  try {
-    ReadAll(s.file, o);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              s.file +
-                  ": readout 0, DIF 13, byte 49: pad (i=179, j=30, k=3) is outside the "
-                  "geometry (0-based; I=180, J=31, plate 4 with --raw_layer_offset=0) "
-                  "(--out_of_geometry=drop skips and counts such hits)");
-  }
+  EXPECT_EQ(ReadError(s.file, o),
+            s.file +
+                ": readout 0, DIF 13, byte 49: pad (i=179, j=30, k=3) is outside the "
+                "geometry (0-based; I=180, J=31, plate 4 with --raw_layer_offset=0) "
+                "(--out_of_geometry=drop skips and counts such hits)");
   o.out_of_geometry = OutOfGeometry::kDrop;
   auto reader = OpenRawHitReader(s.file, Geometry{}, o);
   Event event;
@@ -212,12 +212,7 @@ void ExpectCorrupt(std::vector<uint8_t> bad, const std::string& where_and_why) {
   const Synthetic s = WriteSynthetic(objects);
   HitReaderOptions o;
   o.raw.geometry = s.geometry;
-  try {
-    ReadAll(s.file, o);
-    ADD_FAILURE() << "no error for " << where_and_why;
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), s.file + ": " + where_and_why);
-  }
+  EXPECT_EQ(ReadError(s.file, o), s.file + ": " + where_and_why);
   o.raw.skip_corrupt_dif = true;
   auto reader = OpenRawHitReader(s.file, Geometry{}, o);
   Event event;
@@ -273,16 +268,11 @@ TEST(RawHitReader, CorruptXdaqStartWithUnknownDif) {
   const Synthetic s = WriteSynthetic(objects);
   HitReaderOptions o;
   o.raw.geometry = s.geometry;
-  try {
-    ReadAll(s.file, o);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              s.file +
-                  ": readout 0, object 2 (DIF unknown), byte 92: 0x00 is not a DIF start "
-                  "byte (0xB0, or 0xBB with temperatures, expected at bytes 92-94 in the "
-                  "xdaq layout)");
-  }
+  EXPECT_EQ(ReadError(s.file, o),
+            s.file +
+                ": readout 0, object 2 (DIF unknown), byte 92: 0x00 is not a DIF start "
+                "byte (0xB0, or 0xBB with temperatures, expected at bytes 92-94 in the "
+                "xdaq layout)");
 }
 
 }  // namespace
