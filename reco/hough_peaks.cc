@@ -1,38 +1,115 @@
 #include "reco/hough_peaks.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstdlib>
+#include <cstring>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
+#include "core/simd_clones.h"
+
 namespace sdhcal {
+namespace {
+
+// A row of zeros standing for the rows beyond the θ axis.
+constexpr int kMaxRho = 16000;
+const uint16_t kZeroRow[kMaxRho + 16] = {};
+
+// Whether bin b of `row` (count c ≥ the threshold) is a peak: no neighbour has more entries,
+// and of equal ones only the lowest flat index (the row above, the bin to the left) wins.
+bool IsPeakAt(const uint16_t* up, const uint16_t* row, const uint16_t* down, int b, int nr) {
+  const int c = row[b];
+  const auto at = [nr](const uint16_t* r, int k) { return k < 0 || k >= nr ? 0 : r[k]; };
+  return c > at(up, b - 1) && c > at(up, b) && c > at(up, b + 1) && c > at(row, b - 1) &&
+         c >= at(row, b + 1) && c >= at(down, b - 1) && c >= at(down, b) && c >= at(down, b + 1);
+}
+
+// Appends the peaks of row i among bins [lo, hi] (which hold its candidates) to *peaks, in
+// increasing ρ bin.
+void RowPeaks(const HoughAccumulator& acc, int i, int lo, int hi, std::vector<HoughPeak>* peaks) {
+  const int nr = acc.n_rho;
+  const uint16_t* row = acc.counts.data() + static_cast<size_t>(i) * nr;
+  const uint16_t* up = i > 0 ? row - nr : kZeroRow;
+  const uint16_t* down = i + 1 < acc.n_theta ? row + nr : kZeroRow;
+  const int threshold = std::max(1, acc.min_votes);
+  int b = lo;
+  const auto scalar = [&](int k) {
+    if (row[k] >= threshold && IsPeakAt(up, row, down, k, nr)) peaks->push_back({i, k, row[k]});
+  };
+  if (b == 0 && b <= hi) scalar(b++);
+#if defined(__SSE2__)
+  // Eight bins at a time, away from the ends of the axis. Unsigned 16-bit compares by
+  // saturating subtraction: c > x ⇔ c ⊖ x ≠ 0, and c ≥ x ⇔ x ⊖ c = 0.
+  const __m128i zero = _mm_setzero_si128();
+  const __m128i below = _mm_set1_epi16(static_cast<int16_t>(threshold - 1));
+  const auto load = [](const uint16_t* r, int k) {
+    return _mm_loadu_si128(reinterpret_cast<const __m128i*>(r + k));
+  };
+  for (; b + 8 <= hi + 1 && b + 9 <= nr; b += 8) {
+    const __m128i c = load(row, b);
+    // Lanes that fail: below the threshold, or not above a lower-index neighbour ...
+    __m128i fail = _mm_subs_epu16(c, below);
+    fail = _mm_cmpeq_epi16(fail, zero);
+    fail = _mm_or_si128(fail, _mm_cmpeq_epi16(_mm_subs_epu16(c, load(up, b - 1)), zero));
+    fail = _mm_or_si128(fail, _mm_cmpeq_epi16(_mm_subs_epu16(c, load(up, b)), zero));
+    fail = _mm_or_si128(fail, _mm_cmpeq_epi16(_mm_subs_epu16(c, load(up, b + 1)), zero));
+    fail = _mm_or_si128(fail, _mm_cmpeq_epi16(_mm_subs_epu16(c, load(row, b - 1)), zero));
+    // ... or below a higher-index one.
+    __m128i above = _mm_subs_epu16(load(row, b + 1), c);
+    above = _mm_or_si128(above, _mm_subs_epu16(load(down, b - 1), c));
+    above = _mm_or_si128(above, _mm_subs_epu16(load(down, b), c));
+    above = _mm_or_si128(above, _mm_subs_epu16(load(down, b + 1), c));
+    fail = _mm_or_si128(fail, _mm_xor_si128(_mm_cmpeq_epi16(above, zero), _mm_set1_epi16(-1)));
+    for (unsigned mask = ~static_cast<unsigned>(_mm_movemask_epi8(fail)) & 0x5555u; mask;
+         mask &= mask - 1) {
+      const int k = b + std::countr_zero(mask) / 2;
+      peaks->push_back({i, k, row[k]});
+    }
+  }
+#endif
+  for (; b <= hi; ++b) scalar(b);
+}
+
+}  // namespace
 
 void FindPeaks(const HoughAccumulator& acc, std::vector<HoughPeak>* peaks) {
   peaks->clear();
   const int nr = acc.n_rho;
-  for (const int flat : acc.hot_bins) {
-    const int i = flat / nr, b = flat % nr;
-    const int count = acc.counts[flat];
-    bool is_max = true;
-    for (int di = -1; di <= 1 && is_max; ++di) {
-      for (int db = -1; db <= 1; ++db) {
-        if (di == 0 && db == 0) continue;
-        const int other = acc.Count(i + di, b + db);
-        const int other_flat = (i + di) * nr + (b + db);
-        if (other > count || (other == count && other_flat < flat)) {
-          is_max = false;
-          break;
-        }
-      }
+  // Row by row over the span of each row's candidates (hot_bins ascend): the peaks come out
+  // in increasing flat index.
+  const std::vector<int>& hot = acc.hot_bins;
+  int max_votes = 0, min_votes = 1 << 30;
+  for (size_t h = 0; h < hot.size();) {
+    const int i = hot[h] / nr;
+    const int row_end = (i + 1) * nr;  // no division per bin: there are thousands
+    size_t e = h + 1;
+    while (e < hot.size() && hot[e] < row_end) ++e;
+    const size_t before = peaks->size();
+    RowPeaks(acc, i, hot[h] - i * nr, hot[e - 1] - i * nr, peaks);
+    for (size_t k = before; k < peaks->size(); ++k) {
+      max_votes = std::max(max_votes, (*peaks)[k].votes);
+      min_votes = std::min(min_votes, (*peaks)[k].votes);
     }
-    if (is_max) peaks->push_back({i, b, count});
+    h = e;
   }
-  std::sort(peaks->begin(), peaks->end(), [nr](const HoughPeak& a, const HoughPeak& b) {
-    if (a.votes != b.votes) return a.votes > b.votes;
-    return a.theta_index * nr + a.rho_bin < b.theta_index * nr + b.rho_bin;
-  });
+  const size_t n = peaks->size();
+  if (n < 2) return;
+  // Decreasing votes, then increasing flat index: a stable counting sort of the flat-ordered
+  // peaks by votes (vote counts span a few dozen values), into the upper half and back.
+  std::vector<int>& start = acc.vote_counts;
+  start.assign(max_votes - min_votes + 2, 0);
+  for (size_t k = 0; k < n; ++k) ++start[max_votes - (*peaks)[k].votes + 1];
+  for (size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
+  peaks->resize(2 * n);
+  for (size_t k = 0; k < n; ++k) {
+    const HoughPeak p = (*peaks)[k];
+    (*peaks)[n + start[max_votes - p.votes]++] = p;
+  }
+  std::copy(peaks->begin() + n, peaks->end(), peaks->begin());
+  peaks->resize(n);
 }
 
 bool FindBestBin(const HoughAccumulator& acc, HoughPeak* best) {
@@ -49,44 +126,64 @@ bool FindBestBin(const HoughAccumulator& acc, HoughPeak* best) {
   return true;
 }
 
-void CollectPeakPoints(const HoughAccumulator& acc, const HoughPeak& peak, int collect_rho_bins,
-                       const uint8_t* skip, std::vector<int>* points) {
+namespace {
+
+// flag[p] = 1 when bins[p] ∈ [lo, hi] and point p is not skipped (one vectorised pass; a bin
+// off the axis, kRhoOutside, is below lo ≥ 0).
+SDHCAL_SIMD_CLONES
+void FlagInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t* skip, uint8_t* flag) {
+  const unsigned width = static_cast<unsigned>(hi - lo);
+  if (skip) {
+    for (int p = 0; p < n; ++p) {
+      flag[p] =
+          static_cast<uint8_t>((static_cast<unsigned>(bins[p] - lo) <= width) & (skip[p] == 0));
+    }
+  } else {
+    for (int p = 0; p < n; ++p) flag[p] = static_cast<unsigned>(bins[p] - lo) <= width;
+  }
+}
+
+}  // namespace
+
+void CollectPeakPoints(const HoughAccumulator& acc, const HoughBinning& binning,
+                       std::span<const double> z, std::span<const double> u, const HoughPeak& peak,
+                       int collect_rho_bins, const uint8_t* skip, std::vector<int>* points) {
   points->clear();
-  if (peak.theta_index < acc.first_theta || peak.theta_index >= acc.end_theta) return;
+  if (peak.theta_index < binning.first_theta() || peak.theta_index >= binning.end_theta()) return;
   // Bins on the axis within ±collect_rho_bins of the peak: [lo, hi] ⊂ [0, n_rho).
   const int lo = std::max(0, peak.rho_bin - collect_rho_bins);
-  const int hi = std::min(acc.n_rho - 1, peak.rho_bin + collect_rho_bins);
+  const int hi = std::min(binning.n_rho() - 1, peak.rho_bin + collect_rho_bins);
   if (lo > hi) return;
-  const int16_t* bins = acc.PointBinRow(peak.theta_index);
-  const int n = acc.n_points;
-  // Written branch-free: every point is stored at out[kept] and kept advances when it is
-  // taken (the data-dependent branches of a plain loop mispredict).
+  const int n = static_cast<int>(z.size());
+  const int16_t* bins;
+  if (acc.has_point_bins && acc.n_points == n && acc.first_theta == binning.first_theta()) {
+    bins = acc.point_bins.data() + static_cast<size_t>(peak.theta_index - acc.first_theta) * n;
+  } else {
+    if (acc.row_bins.size() < static_cast<size_t>(n)) acc.row_bins.resize(n);
+    RhoBinsAtTheta(binning, peak.theta_index, z, u, acc.row_bins.data());
+    bins = acc.row_bins.data();
+  }
+  if (acc.flags.size() < static_cast<size_t>(n) + 8) acc.flags.resize(n + 8, 0);
+  uint8_t* flag = acc.flags.data();
+  FlagInRange(bins, n, lo, hi, skip, flag);
+  // Eight flags at a time: most words are zero (a peak holds a few of the points); in the
+  // others every point is stored at out[kept] and kept advances when it is taken (branches on
+  // the flags would mispredict).
   points->resize(n + 8);
   int* out = points->data();
   int kept = 0, p = 0;
-#if defined(__SSE2__)
-  // Eight bins per compare.
-  const __m128i below = _mm_set1_epi16(static_cast<int16_t>(lo - 1));
-  const __m128i above = _mm_set1_epi16(static_cast<int16_t>(hi + 1));
-  const __m128i zero = _mm_setzero_si128();
   for (; p + 8 <= n; p += 8) {
-    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bins + p));
-    const __m128i in = _mm_and_si128(_mm_cmpgt_epi16(b, below), _mm_cmplt_epi16(b, above));
-    unsigned mask = static_cast<unsigned>(_mm_movemask_epi8(_mm_packs_epi16(in, zero)));
-    if (skip) {
-      const __m128i s = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(skip + p));
-      mask &= static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(s, zero)));
-    }
-    if (!mask) continue;
-    for (int lane = 0; lane < 8; ++lane) {
-      out[kept] = p + lane;
-      kept += (mask >> lane) & 1;
+    uint64_t word;
+    std::memcpy(&word, flag + p, 8);
+    if (!word) continue;
+    for (int k = 0; k < 8; ++k) {
+      out[kept] = p + k;
+      kept += flag[p + k];
     }
   }
-#endif
   for (; p < n; ++p) {
     out[kept] = p;
-    kept += bins[p] >= lo && bins[p] <= hi && !(skip && skip[p]);
+    kept += flag[p];
   }
   points->resize(kept);
 }

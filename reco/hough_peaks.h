@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "reco/hough_accumulator.h"
@@ -17,8 +18,8 @@ struct HoughPeak {
 };
 
 /// Fills *peaks (cleared first) with the candidate bins (count ≥ min_votes, i.e. the
-/// accumulator's hot_bins) that are local maxima: no candidate among the 8 adjacent bins
-/// has more entries, and of equal neighbours only the one with the lowest flat index
+/// accumulator's hot_bins, which must ascend) that are local maxima: no candidate among the 8
+/// adjacent bins has more entries, and of equal neighbours only the one with the lowest flat index
 /// (θ first, then ρ) is kept. Sorted by decreasing votes, then by increasing flat index.
 void FindPeaks(const HoughAccumulator& acc, std::vector<HoughPeak>* peaks);
 
@@ -26,10 +27,12 @@ void FindPeaks(const HoughAccumulator& acc, std::vector<HoughPeak>* peaks);
 /// when no bin reached min_votes.
 bool FindBestBin(const HoughAccumulator& acc, HoughPeak* best);
 
-/// Fills *points (cleared first) with the points whose ρ bin at the peak's θ lies within
-/// ±collect_rho_bins of the peak's bin, in increasing point order. Points with
-/// skip[p] != 0 are left out (skip may be null).
-void CollectPeakPoints(const HoughAccumulator& acc, const HoughPeak& peak, int collect_rho_bins,
-                       const uint8_t* skip, std::vector<int>* points);
+/// Fills *points (cleared first) with the points (z[p], u[p]) (cm, the ones `acc` was filled
+/// with) whose ρ bin at the peak's θ lies within ±collect_rho_bins of the peak's bin, in
+/// increasing point order. Points with skip[p] != 0 are left out (skip may be null). The
+/// bins are read from the accumulator when it kept them, else recomputed (RhoBinsAtTheta).
+void CollectPeakPoints(const HoughAccumulator& acc, const HoughBinning& binning,
+                       std::span<const double> z, std::span<const double> u, const HoughPeak& peak,
+                       int collect_rho_bins, const uint8_t* skip, std::vector<int>* points);
 
 }  // namespace sdhcal

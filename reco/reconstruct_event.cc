@@ -11,9 +11,9 @@ namespace sdhcal {
 namespace {
 
 bool SameBinning(const HoughConfig& a, const HoughConfig& b) {
-  return a.n_theta == b.n_theta && a.rho_bin_cm == b.rho_bin_cm &&
-         a.rho_min_cm == b.rho_min_cm && a.rho_max_cm == b.rho_max_cm &&
-         a.min_votes == b.min_votes && a.in_layer_veto == b.in_layer_veto;
+  return a.n_theta == b.n_theta && a.rho_bin_cm == b.rho_bin_cm && a.rho_min_cm == b.rho_min_cm &&
+         a.rho_max_cm == b.rho_max_cm && a.min_votes == b.min_votes &&
+         a.in_layer_veto == b.in_layer_veto;
 }
 
 void PrepareBinnings(const Geometry& g, const HoughConfig& h, RecoScratch* s) {
@@ -55,13 +55,12 @@ void AcceptTrack(const HoughPeak& peak, const HoughPeak& peak_zy, const TrackFit
   t.theta_p = s->zy_binning->Theta(peak_zy.theta_index);
   t.rho_p_cm = s->zy_binning->RhoCentre(peak_zy.rho_bin);
   t.fit = fit;
-  t.quality = fit.x.Chi2PerNdf() < config.fit.max_chi2ndf &&
-              fit.y.Chi2PerNdf() < config.fit.max_chi2ndf;
+  t.quality =
+      fit.x.Chi2PerNdf() < config.fit.max_chi2ndf && fit.y.Chi2PerNdf() < config.fit.max_chi2ndf;
   t.cluster_begin = static_cast<int>(out->track_clusters.size());
   out->track_clusters.insert(out->track_clusters.end(), s->track.begin(), s->track.end());
   t.cluster_end = static_cast<int>(out->track_clusters.size());
-  ComputeTrackObservables(out->clusters, s->track, out->incoming, geometry, config.observables,
-                          &t);
+  ComputeTrackObservables(out->clusters, s->track, out->incoming, geometry, config.observables, &t);
   const int index = static_cast<int>(out->tracks.size());
   for (const int c : s->track) out->owner[c] = index;
   out->tracks.push_back(t);
@@ -86,7 +85,8 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
 
   // Incoming direction and shower start (needed by the track observables).
   BuildLayerProfile(event, geometry, &s->profile);
-  out->incoming = FitIncomingDirection(s->profile, geometry, config.observables.incoming_fit_layers);
+  out->incoming =
+      FitIncomingDirection(s->profile, geometry, config.observables.incoming_fit_layers);
   out->shower_start = ShowerStart(s->profile, config.observables);
 
   // 3. (z, x) Hough transform of the candidates; 4. its peaks.
@@ -111,7 +111,8 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
 
   for (const HoughPeak& peak : s->peaks) {
     // Unused candidates within ±1 ρ bin of the peak.
-    CollectPeakPoints(s->first, peak, hough.collect_rho_bins, s->used.data(), &s->points);
+    CollectPeakPoints(s->first, *s->zx_binning, s->z, s->x, peak, hough.collect_rho_bins,
+                      s->used.data(), &s->points);
     if (static_cast<int>(s->points.size()) < hough.min_votes) continue;
     // 5. (z, y) transform of the peak's clusters (ConfirmInZY's result, via the index).
     HoughPeak peak_zy;

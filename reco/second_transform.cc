@@ -152,7 +152,7 @@ bool ConfirmInZYIndexed(const ZyIndex& x, const HoughConfig& config, std::vector
   int kept = 0;
   for (int q = 0; q < m; ++q) {
     const int b = bins[pts[q]];
-    if (b != HoughAccumulator::kOutside && std::abs(b - best_bin) <= config.collect_rho_bins) {
+    if (b != kRhoOutside && std::abs(b - best_bin) <= config.collect_rho_bins) {
       (*points)[kept++] = pts[q];
     }
   }

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "reco/hough_accumulator.h"
-
 namespace sdhcal {
 namespace {
 
@@ -27,39 +25,28 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
   const size_t cells = static_cast<size_t>(rows) * n;
   if (x.bins.size() < cells) x.bins.resize(cells);
   x.hot.assign(static_cast<size_t>(n) * ZyIndex::kClasses * x.words, 0);
-  if (x.row.size() != static_cast<size_t>(x.n_rho) + 1) {
-    x.row.assign(x.n_rho + 1, 0);
+  if (x.row.size() != static_cast<size_t>(x.n_rho)) {
+    x.row.assign(x.n_rho, 0);
     x.tag.assign(x.n_rho + 1, 0);
-    x.hot_list.resize(x.n_rho + 1);
   }
-  uint32_t* count = x.row.data();
+  uint16_t* count = x.row.data();
   // Row by row: a row's counts are final once its points have voted, so one zeroed row of
   // counts suffices (it stays in L1).
   const size_t point_stride = static_cast<size_t>(ZyIndex::kClasses) * x.words;
-  const uint32_t votes = static_cast<uint32_t>(std::max(1, min_votes));
-  const bool sparse_clear = n * 8 < x.n_rho;
+  const int votes = std::max(1, min_votes);
   for (int r = 0; r < rows; ++r) {
     int16_t* bins = x.bins.data() + static_cast<size_t>(r) * n;  // data(): n may be 0
-    const int outside = RhoBinsAtTheta(binning_zy, x.first_theta + r, z, y, bins);
-    // Off-axis points vote into the spare last count and are never hot.
-    auto bin = [&](int p) { return bins[p] == HoughAccumulator::kOutside ? x.n_rho : bins[p]; };
-    // Count, listing the bins in the order they become hot.
-    int n_hot = 0;
-    auto vote = [&](int b) {
-      if (++count[b] == votes) x.hot_list[n_hot++] = b;
-    };
-    if (outside == 0) {
-      for (int p = 0; p < n; ++p) vote(bins[p]);
-    } else {
-      for (int p = 0; p < n; ++p) vote(bin(p));
-      if (count[x.n_rho] >= votes) --n_hot;  // the spare bin is last to be listed, if at all
-    }
+    const RowBins range = RhoBinsAtTheta(binning_zy, x.first_theta + r, z, y, bins);
+    if (range.lo > range.hi) continue;
+    CountRow(bins, n, range.outside > 0, count);
+    x.hot_list.clear();
+    const int n_hot = AppendAtLeast(count, range.lo, range.hi, votes, 0, &x.hot_list);
     if (n_hot > 0) {
-      // Hot bin number h gets label h mod kClasses; tags hold kTagHot | label (0: not hot).
+      // Hot bin number h gets label h mod kClasses; tags hold kTagHot | label (0: not hot,
+      // and the spare last tag stands for the points off the axis).
       for (int h = 0; h < n_hot; ++h) {
         x.tag[x.hot_list[h]] = static_cast<uint8_t>(kTagHot | (h & (ZyIndex::kClasses - 1)));
       }
-      x.tag[x.n_rho] = 0;
       // Branch-free: whether a point is hot is data-dependent and would mispredict.
       const int w = r >> 6;
       const uint64_t bit = uint64_t{1} << (r & 63);
@@ -69,18 +56,14 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
         const uint64_t is_hot = uint64_t{0} - (t >> 7);
         hot[p * point_stride + (t & (ZyIndex::kClasses - 1)) * x.words] |= bit & is_hot;
       };
-      if (outside == 0) {
+      if (range.outside == 0) {
         for (int p = 0; p < n; ++p) mark(p, bins[p]);
       } else {
-        for (int p = 0; p < n; ++p) mark(p, bin(p));
+        for (int p = 0; p < n; ++p) mark(p, bins[p] == kRhoOutside ? x.n_rho : bins[p]);
       }
       for (int h = 0; h < n_hot; ++h) x.tag[x.hot_list[h]] = 0;
     }
-    if (sparse_clear) {
-      for (int p = 0; p < n; ++p) count[bin(p)] = 0;
-    } else {
-      std::fill_n(count, x.n_rho + 1, 0);
-    }
+    std::fill(count + range.lo, count + range.hi + 1, 0);
   }
 }
 

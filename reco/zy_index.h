@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "reco/hough_binning.h"
+#include "reco/hough_row.h"
 
 namespace sdhcal {
 
@@ -23,18 +24,18 @@ struct ZyIndex {
   int first_theta = 0;  ///< θ′ samples [first_theta, end_theta) survive the in-layer veto
   int end_theta = 0;
   int n_rho = 0;
-  int min_votes = 0;    ///< the "hot" threshold the index was built for
-  int words = 0;        ///< 64-bit words per θ′ mask (bit r ↔ θ′ sample first_theta + r)
+  int min_votes = 0;  ///< the "hot" threshold the index was built for
+  int words = 0;      ///< 64-bit words per θ′ mask (bit r ↔ θ′ sample first_theta + r)
   static constexpr int kClasses = 4;  ///< labels of the hot bins of a θ′ row
-  /// ρ′ bin of point p at θ′_i: bins[(i − first_theta) · n_points + p]; kOutside (see
-  /// HoughAccumulator) off the ρ′ axis.
+  /// ρ′ bin of point p at θ′_i: bins[(i − first_theta) · n_points + p]; kRhoOutside off the
+  /// ρ′ axis.
   std::vector<int16_t> bins;
   /// hot[(p · kClasses + k) · words + w], bit r: the bin of point p at θ′ sample
   /// first_theta + 64w + r holds ≥ min_votes candidates and has label k.
   std::vector<uint64_t> hot;
-  std::vector<uint32_t> row;  ///< scratch: one θ′ row of counts (+ 1 spare), kept zeroed
-  std::vector<uint8_t> tag;   ///< scratch: per bin of the row, hot flag and label (zeroed)
-  std::vector<int> hot_list;  ///< scratch: the row's hot bins in the order they became hot
+  std::vector<uint16_t> row;  ///< scratch: one θ′ row of counts, kept zeroed
+  std::vector<uint8_t> tag;   ///< scratch: per bin of the row (+ 1 spare), hot flag and label
+  std::vector<int> hot_list;  ///< scratch: the row's hot bins in increasing ρ′
 
   /// ρ′ bin of point p at the θ′ sample i (first_theta ≤ i < end_theta).
   int Bin(int p, int i) const { return bins[static_cast<size_t>(i - first_theta) * n_points + p]; }

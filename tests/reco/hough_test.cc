@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -75,7 +76,7 @@ TEST(HoughAccumulator, AlignedPointsMakeAPeakAtTheirLine) {
                  std::abs(peaks[p].rho_bin - rho_bin) <= 1);
   }
   std::vector<int> points;
-  CollectPeakPoints(acc, peaks[0], 1, nullptr, &points);
+  CollectPeakPoints(acc, b, z, u, peaks[0], 1, nullptr, &points);
   EXPECT_EQ(points.size(), 10u);
 }
 
@@ -102,8 +103,14 @@ TEST(HoughAccumulator, PointsOffTheAxisDoNotVote) {
   HoughAccumulator acc;
   std::vector<double> z = {50.0}, u = {50.0};  // ρ ≥ 50 for θ ≤ π/2: off the axis there
   FillAccumulator(b, z, u, 7, &acc);
-  EXPECT_EQ(acc.PointBin(0, 0), HoughAccumulator::kOutside);
-  EXPECT_EQ(acc.PointBin(0, 50), HoughAccumulator::kOutside);
+  int16_t bin = 0;
+  EXPECT_EQ(RhoBinsAtTheta(b, 0, z, u, &bin).outside, 1);
+  EXPECT_EQ(bin, kRhoOutside);
+  EXPECT_EQ(RhoBinsAtTheta(b, 50, z, u, &bin).outside, 1);
+  EXPECT_EQ(bin, kRhoOutside);
+  for (int r = 0; r < acc.n_rho; ++r) EXPECT_EQ(acc.Count(0, r), 0);
+  // θ_72 = 129.6°: ρ = 50 (cos θ + sin θ) = 6.7 cm is on the axis.
+  EXPECT_EQ(acc.Count(72, 6), 1);
 }
 
 // Builds an accumulator with hand-set counts (the fill is tested above).
@@ -113,11 +120,13 @@ HoughAccumulator HandMade(const std::vector<std::pair<int, int>>& bins_and_count
   acc.n_rho = 10;
   acc.first_theta = 0;
   acc.end_theta = 10;
+  acc.min_votes = 7;
   acc.counts.assign(100, 0);
   for (auto [flat, count] : bins_and_counts) {
     acc.counts[flat] = static_cast<uint16_t>(count);
     if (count >= 7) acc.hot_bins.push_back(flat);
   }
+  std::sort(acc.hot_bins.begin(), acc.hot_bins.end());  // as a fill lists them
   return acc;
 }
 
@@ -158,12 +167,12 @@ TEST(HoughPeaks, CollectionTakesPlusMinusOneBinAndSkipsUsedPoints) {
   FillAccumulator(b, z, u, 2, &acc);
   const HoughPeak peak{50, 160, 1};
   std::vector<int> points;
-  CollectPeakPoints(acc, peak, 1, nullptr, &points);
+  CollectPeakPoints(acc, b, z, u, peak, 1, nullptr, &points);
   EXPECT_EQ(points, std::vector<int>({0, 1, 2}));
   const std::vector<uint8_t> skip = {0, 1, 0, 0, 0};
-  CollectPeakPoints(acc, peak, 1, skip.data(), &points);
+  CollectPeakPoints(acc, b, z, u, peak, 1, skip.data(), &points);
   EXPECT_EQ(points, std::vector<int>({0, 2}));
-  CollectPeakPoints(acc, peak, 0, nullptr, &points);
+  CollectPeakPoints(acc, b, z, u, peak, 0, nullptr, &points);
   EXPECT_EQ(points, std::vector<int>({0}));
 }
 

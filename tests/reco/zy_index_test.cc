@@ -64,13 +64,13 @@ TEST(ZyIndex, BinsHotFlagsAndLabelsMatchBruteForce) {
         ASSERT_EQ(index.Bin(p, i), zy.RhoBin(i, s.z[p], s.y[p]));
         ++count[index.Bin(p, i)];
       }
-      // Label of each hot bin: its rank in the order the bins reached 7 entries, mod kClasses.
-      std::map<int, int> running, expected_label;
-      for (int p = 0; p < n; ++p) {
-        if (++running[index.Bin(p, i)] == 7) {
-          const int rank = static_cast<int>(expected_label.size());
-          expected_label[index.Bin(p, i)] = rank % ZyIndex::kClasses;
-        }
+      // Label of each hot bin: its rank among the row's hot bins in increasing ρ′, mod kClasses
+      // (std::map iterates in increasing bin).
+      std::map<int, int> expected_label;
+      for (const auto& [bin, entries] : count) {
+        if (entries < 7) continue;
+        const int rank = static_cast<int>(expected_label.size());
+        expected_label[bin] = rank % ZyIndex::kClasses;
       }
       for (int p = 0; p < n; ++p) {
         const bool hot = count[index.Bin(p, i)] >= 7;
@@ -102,7 +102,7 @@ TEST(ZyIndex, PointsOffTheAxisAreNeverHot) {
   std::vector<double> z(10, 50.0), y(10, 50.0);  // ρ ≥ 50 for θ ≤ π/2
   ZyIndex index;
   BuildZyIndex(b, z, y, 7, &index);
-  EXPECT_EQ(index.Bin(0, 0), HoughAccumulator::kOutside);
+  EXPECT_EQ(index.Bin(0, 0), kRhoOutside);
   EXPECT_FALSE(index.Hot(0, 0));
   // θ_72 = 129.6°: ρ = 50 (cos θ + sin θ) = 6.7 cm is on the axis, all 10 points together.
   EXPECT_EQ(index.Bin(0, 72), 6);
@@ -146,7 +146,7 @@ void CheckAgainstReference(const HoughConfig& config, int events, int min_confir
     FindPeaks(acc, &peaks);
     BuildZyIndex(zy, s.z, s.y, config.min_votes, &index);
     for (const HoughPeak& peak : peaks) {
-      CollectPeakPoints(acc, peak, config.collect_rho_bins, nullptr, &points);
+      CollectPeakPoints(acc, zx, s.z, s.x, peak, config.collect_rho_bins, nullptr, &points);
       ExpectSameAsReference(s, index, zy, config, points, &confirmed);
       ++sets;
     }

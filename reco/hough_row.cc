@@ -1,0 +1,78 @@
+#include "reco/hough_row.h"
+
+#include <algorithm>
+#include <bit>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include "core/simd_clones.h"
+
+namespace sdhcal {
+
+SDHCAL_SIMD_CLONES
+RowBins RhoBinsAtTheta(const HoughBinning& binning, int i, std::span<const double> z,
+                       std::span<const double> u, int16_t* out) {
+  const double c = binning.cos_theta()[i], s = binning.sin_theta()[i];
+  const double rho_min = binning.rho_min(), inv = binning.inv_rho_bin();
+  const int nr = binning.n_rho();
+  const int n = static_cast<int>(z.size());
+  const double* zp = z.data();
+  const double* up = u.data();
+  // The same expression as HoughBinning::RhoBin, so both give the same bin to the last bit.
+  // The range in the same pass, as plain min/max reductions so that it vectorises: as an
+  // unsigned 16-bit number kRhoOutside is above every bin, as a signed one below.
+  int outside = 0;
+  uint16_t lo = 0xFFFF;
+  int16_t hi = kRhoOutside;
+  for (int p = 0; p < n; ++p) {
+    const int b = HoughBinning::FloorToBin((zp[p] * c + up[p] * s - rho_min) * inv);
+    const bool in = b >= 0 && b < nr;
+    outside += !in;
+    const int16_t v = static_cast<int16_t>(in ? b : kRhoOutside);
+    out[p] = v;
+    lo = std::min(lo, static_cast<uint16_t>(v));
+    hi = std::max(hi, v);
+  }
+  if (outside == n) return {outside, 0, -1};
+  return {outside, lo, hi};
+}
+
+void CountRow(const int16_t* bins, int n, bool any_outside, uint16_t* row) {
+  if (!any_outside) {
+    for (int p = 0; p < n; ++p) ++row[bins[p]];
+    return;
+  }
+  for (int p = 0; p < n; ++p) {
+    if (bins[p] != kRhoOutside) ++row[bins[p]];
+  }
+}
+
+int AppendAtLeast(const uint16_t* row, int lo, int hi, int threshold, int base,
+                  std::vector<int>* out) {
+  if (lo > hi) return 0;
+  const size_t start = out->size();
+  int b = lo;
+#if defined(__SSE2__)
+  // Eight bins per compare: row[b] ≥ threshold ⇔ row[b] − (threshold − 1) saturates above 0.
+  // Few bins of a row pass, so each is appended on its own.
+  const __m128i below = _mm_set1_epi16(static_cast<int16_t>(threshold - 1));
+  const __m128i zero = _mm_setzero_si128();
+  for (; b + 8 <= hi + 1; b += 8) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + b));
+    const __m128i none = _mm_cmpeq_epi16(_mm_subs_epu16(v, below), zero);
+    // Two mask bits per 16-bit lane: keep the even ones.
+    for (unsigned mask = ~static_cast<unsigned>(_mm_movemask_epi8(none)) & 0x5555u; mask;
+         mask &= mask - 1) {
+      out->push_back(base + b + std::countr_zero(mask) / 2);
+    }
+  }
+#endif
+  for (; b <= hi; ++b) {
+    if (row[b] >= threshold) out->push_back(base + b);
+  }
+  return static_cast<int>(out->size() - start);
+}
+
+}  // namespace sdhcal

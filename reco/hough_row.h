@@ -1,0 +1,39 @@
+// One θ row of a Hough transform: the ρ bins of the points, their votes and the bins that
+// reach a threshold. Shared by the (z, x) accumulator (hough_accumulator.h) and the (z, y)
+// index (zy_index.h), so that both bin and count in the same way (paper §2.2, SPEC §3.3).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "reco/hough_binning.h"
+
+namespace sdhcal {
+
+/// ρ bin stored for a point that falls off the ρ axis (the axis has at most 16000 bins).
+inline constexpr int16_t kRhoOutside = -16000;
+
+/// What RhoBinsAtTheta found in one row.
+struct RowBins {
+  int outside = 0;  ///< points off the ρ axis
+  int lo = 0;       ///< lowest bin on the axis (lo > hi: none)
+  int hi = -1;      ///< highest bin on the axis
+};
+
+/// ρ bins of the points (z[p], u[p]) (cm) at θ_i: out[p] = binning.RhoBin(i, z[p], u[p]),
+/// or kRhoOutside when that is not in [0, n_rho). One vectorised loop, so that every user
+/// agrees with RhoBin to the last bit.
+RowBins RhoBinsAtTheta(const HoughBinning& binning, int i, std::span<const double> z,
+                       std::span<const double> u, int16_t* out);
+
+/// Adds one vote per bin of bins[0..n) to row, skipping kRhoOutside (`any_outside` says
+/// whether there is one).
+void CountRow(const int16_t* bins, int n, bool any_outside, uint16_t* row);
+
+/// Appends base + b to *out for every b in [lo, hi] with row[b] ≥ threshold (≥ 1), in
+/// increasing b. Returns how many were appended.
+int AppendAtLeast(const uint16_t* row, int lo, int hi, int threshold, int base,
+                  std::vector<int>* out);
+
+}  // namespace sdhcal
