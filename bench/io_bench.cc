@@ -1,12 +1,13 @@
 // Read throughput of the hit readers (hits/s, single thread) on a synthetic 10^7-hit file
-// (.csv, .h5, .slcio).
-// Run: build/bench/io_bench [--benchmark_repetitions=5]
+// (.csv, .h5, .slcio), and of the hits CSV reader on simulated 80 GeV pion showers.
+// Run: build/bench/io_bench [--benchmark_repetitions=5 --benchmark_report_aggregates_only=true]
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 #include <random>
 
 #include "io/hit_io.h"
+#include "sim/simulator.h"
 
 namespace sdhcal {
 namespace {
@@ -28,6 +29,7 @@ std::string SyntheticFile(const std::string& extension) {
   const Geometry g;
   for (size_t e = 0; e * kHitsPerEvent < kTotalHits; ++e) {
     event.event = e;
+    event.run = 1;  // the file's run (its metadata): the writers refuse another
     event.hits.clear();
     const int k0 = static_cast<int>(rng() % 40);
     for (int h = 0; h < kHitsPerEvent; ++h) {
@@ -53,8 +55,8 @@ std::string SyntheticFile(const std::string& extension) {
   return path;
 }
 
-void ReadFile(benchmark::State& state, const std::string& extension) {
-  const std::string path = SyntheticFile(extension);
+// Reads the whole file in each iteration; returns the hits read in all.
+size_t ReadEachIteration(benchmark::State& state, const std::string& path) {
   const Geometry g;
   size_t hits = 0;
   for (auto _ : state) {
@@ -63,7 +65,12 @@ void ReadFile(benchmark::State& state, const std::string& extension) {
     while (reader->Next(&event)) hits += event.hits.size();
     benchmark::DoNotOptimize(hits);
   }
-  state.SetItemsProcessed(static_cast<int64_t>(hits));
+  return hits;
+}
+
+void ReadFile(benchmark::State& state, const std::string& extension) {
+  const std::string path = SyntheticFile(extension);
+  state.SetItemsProcessed(static_cast<int64_t>(ReadEachIteration(state, path)));
   state.SetBytesProcessed(static_cast<int64_t>(std::filesystem::file_size(path)) *
                           state.iterations());
 }
@@ -72,7 +79,42 @@ void BM_ReadCsv(benchmark::State& state) { ReadFile(state, ".csv"); }
 void BM_ReadHdf5(benchmark::State& state) { ReadFile(state, ".h5"); }
 // LCIO: zlib-compressed CalorimeterHit collections in the SDHCAL convention.
 void BM_ReadSlcio(benchmark::State& state) { ReadFile(state, ".slcio"); }
+// Simulated π− 80 GeV showers (~1,200 hits each) with their truth segment, as `sdhcal
+// simulate` writes them; written once per process, so it is in the page cache when timed.
+std::string SimulatedCsv() {
+  static const std::string path = [] {
+    const std::string p =
+        (std::filesystem::temp_directory_path() / "sdhcal_io_bench_pi80.csv").string();
+    SimConfig config;
+    config.beam.energy_gev = 80;
+    config.seed = 20120101;
+    const Simulator sim(config, Geometry());
+    RunMetadata meta;
+    meta.Set("run", "1");
+    meta.Set("particle", "pi-");
+    auto writer = CreateHitWriter(p, meta, /*with_segment=*/true);
+    SimEvent ev;
+    for (int n = 0; n < 500; ++n) {
+      sim.Generate(n, &ev);
+      writer->Write(ev.event);
+    }
+    writer->Close();
+    return p;
+  }();
+  return path;
+}
+
+// Issue 18's bar: ≥ 60 M hits/s per core. Opening (header, metadata) is timed too, once per
+// ~530,000 hits. CPU time, not wall time: on a shared machine that is the rate per core.
+void BM_ReadCsvPion80(benchmark::State& state) {
+  const auto hits = static_cast<double>(ReadEachIteration(state, SimulatedCsv()));
+  state.counters["hits/s"] = benchmark::Counter(hits, benchmark::Counter::kIsRate);
+  state.counters["hits/file"] =
+      hits / static_cast<double>(std::max<int64_t>(1, state.iterations()));
+}
+
 BENCHMARK(BM_ReadCsv)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ReadCsvPion80)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReadHdf5)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ReadSlcio)->Unit(benchmark::kMillisecond)->UseRealTime();
 

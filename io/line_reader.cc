@@ -10,13 +10,15 @@
 namespace sdhcal {
 
 LineReader::LineReader(const std::string& path, const char* what, size_t max_line_bytes)
-    : path_(path), max_(max_line_bytes), capacity_(std::max<size_t>(max_line_bytes + (1 << 16), 4 * max_line_bytes)) {
+    : path_(path),
+      max_(max_line_bytes),
+      capacity_(std::max<size_t>(max_line_bytes + (1 << 16), 4 * max_line_bytes)) {
   file_ = std::fopen(path.c_str(), "rb");
   if (!file_) {
     throw InputError(path + ": cannot open " + what + ": " + std::strerror(errno));
   }
   RegisterInput(path);
-  buffer_.reset(new char[capacity_]);
+  buffer_.reset(new char[capacity_ + kSlackBytes]());  // zeroed: the slack is read, not used
 }
 
 LineReader::~LineReader() {
@@ -60,14 +62,15 @@ bool LineReader::Refill(std::string_view* line) {
       eof_ = true;
     }
     end_ += got;
+    buffer_[end_] = '\0';
   }
 }
 
 InputError LineReader::NoHeader(const std::string& header) const {
   if (line_ == 0) return InputError(path_ + ": empty file: no " + header);
-  return InputError(path_ + ": no " + header + ": its " + std::to_string(line_) +
-                    (line_ == 1 ? " line is a comment or blank"
-                                : " lines are all comments or blank"));
+  return InputError(
+      path_ + ": no " + header + ": its " + std::to_string(line_) +
+      (line_ == 1 ? " line is a comment or blank" : " lines are all comments or blank"));
 }
 
 }  // namespace sdhcal

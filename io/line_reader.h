@@ -43,6 +43,17 @@ class LineReader {
     }
     return Refill(line);
   }
+  /// The bytes buffered after the last line returned, up to buffered_end(), which holds a
+  /// '\0' and is followed by kSlackBytes readable bytes: a parser may look ahead without
+  /// bounds checks, and stops at the '\0' (no text line of these formats holds one).
+  const char* buffered() const { return buffer_.get() + pos_; }
+  const char* buffered_end() const { return buffer_.get() + end_; }
+  static constexpr size_t kSlackBytes = 64;
+  /// Consumes `lines` lines that a caller parsed from buffered(): `bytes` with the newlines.
+  void Skip(size_t bytes, long lines) {
+    pos_ += bytes;
+    line_ += lines;
+  }
   /// 1-based number of the line returned last (0 before the first).
   long line() const { return line_; }
   /// The error for a file that ended before its `header` line: "FILE: empty file: no HEADER"

@@ -1,0 +1,121 @@
+// The fast path of the hits CSV reader (issue 18): parses the rest of a row after its event
+// number as the writers produce it, "I,J,K,T[,S]\n" (or "\r\n"), at most 4 digits a field,
+// only S may be led by '-', the whole within 16 bytes, with SSE2 over the 16 bytes at once
+// instead of a loop per byte. Anything else gives 0, and the reader falls back to its plain
+// parser (ReadRowReference), which then accepts the line or gives its exact error: the fast
+// path only has to agree with it on the lines it accepts.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace sdhcal::csv_fast {
+
+/// Bytes ParseFields reads at its argument: the line and whatever the buffer holds next.
+inline constexpr size_t kWindow = 16;
+
+/// One bit per byte of the window (bit b: byte b), and at each digit the value of the run of
+/// up to 4 digits that ends there (unspecified at other bytes).
+struct Window {
+  uint32_t digit = 0, comma = 0, minus = 0, newline = 0, cr = 0;
+  alignas(16) uint16_t value[kWindow] = {};
+};
+
+/// Byte by byte: the portable version and the oracle of the SSE2 one.
+inline void ScanPlain(const char* q, Window* w) {
+  *w = Window();
+  for (size_t b = 0; b < kWindow; ++b) {
+    const char c = q[b];
+    const uint32_t bit = uint32_t{1} << b;
+    if (c >= '0' && c <= '9') w->digit |= bit;
+    if (c == ',') w->comma |= bit;
+    if (c == '-') w->minus |= bit;
+    if (c == '\n') w->newline |= bit;
+    if (c == '\r') w->cr |= bit;
+    if (!(w->digit & bit)) continue;
+    unsigned v = 0, scale = 1;
+    for (size_t n = 0; n < 4 && n <= b && q[b - n] >= '0' && q[b - n] <= '9'; ++n, scale *= 10) {
+      v += static_cast<unsigned>(q[b - n] - '0') * scale;
+    }
+    w->value[b] = static_cast<uint16_t>(v);
+  }
+}
+
+inline void Scan(const char* q, Window* w) {
+#if defined(__SSE2__)
+  const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(q));
+  const auto mask = [](__m128i m) { return static_cast<uint32_t>(_mm_movemask_epi8(m)); };
+  const auto eq = [&](char c) { return _mm_cmpeq_epi8(x, _mm_set1_epi8(c)); };
+  // Signed compares: bytes ≥ 0x80 are negative, so below '0'.
+  const __m128i is_digit = _mm_and_si128(_mm_cmpgt_epi8(x, _mm_set1_epi8('0' - 1)),
+                                         _mm_cmplt_epi8(x, _mm_set1_epi8('9' + 1)));
+  w->digit = mask(is_digit);
+  w->comma = mask(eq(','));
+  w->minus = mask(eq('-'));
+  w->newline = mask(eq('\n'));
+  w->cr = mask(eq('\r'));
+  // d[b] = digit value or 0; dn[b] = d[b − n] while bytes b − 1 … b − n + 1 are digits, so the
+  // run's value ending at b is d + 10·d1 + 100·d2 + 1000·d3. Bytes hold d + 10·d1 ≤ 99.
+  const __m128i d = _mm_and_si128(_mm_sub_epi8(x, _mm_set1_epi8('0')), is_digit);
+  const __m128i run1 = _mm_slli_si128(is_digit, 1);
+  const __m128i run2 = _mm_and_si128(run1, _mm_slli_si128(is_digit, 2));
+  const __m128i d1 = _mm_slli_si128(d, 1);
+  const __m128i d2 = _mm_and_si128(_mm_slli_si128(d, 2), run1);
+  const __m128i d3 = _mm_and_si128(_mm_slli_si128(d, 3), run2);
+  // ×10 as ×8 + ×2 in 16-bit lanes: no byte exceeds 90, so no bit crosses into the next.
+  const auto times10 = [](__m128i v) {
+    return _mm_add_epi8(_mm_slli_epi16(v, 3), _mm_slli_epi16(v, 1));
+  };
+  const __m128i low = _mm_add_epi8(d, times10(d1));
+  const __m128i high = _mm_add_epi8(d2, times10(d3));
+  const __m128i zero = _mm_setzero_si128();
+  const __m128i hundred = _mm_set1_epi16(100);
+  _mm_store_si128(reinterpret_cast<__m128i*>(w->value),
+                  _mm_add_epi16(_mm_unpacklo_epi8(low, zero),
+                                _mm_mullo_epi16(_mm_unpacklo_epi8(high, zero), hundred)));
+  _mm_store_si128(reinterpret_cast<__m128i*>(w->value + 8),
+                  _mm_add_epi16(_mm_unpackhi_epi8(low, zero),
+                                _mm_mullo_epi16(_mm_unpackhi_epi8(high, zero), hundred)));
+#else
+  ScanPlain(q, w);
+#endif
+}
+
+/// Parses the n fields of "F1,…,Fn\n" (or "\r\n") at q into v[0 … n) as std::from_chars
+/// reads int64s, when every field is 1 … 4 digits, the last (when `signed_last`) optionally
+/// led by '-', and the line is within the window. Returns the bytes up to and with the
+/// newline, or 0 for any other line.
+template <int n, bool signed_last>
+size_t ParseFields(const char* q, int64_t* v) {
+  Window w;
+  Scan(q, &w);
+  const uint32_t newline = w.newline & (0u - w.newline);  // the first one
+  if (newline == 0) return 0;
+  const int end = __builtin_ctz(newline) - ((w.cr << 1) & newline ? 1 : 0);
+  const uint32_t content = (uint32_t{1} << end) - 1;
+  const uint32_t comma = w.comma & content, minus = w.minus & content;
+  const uint32_t digit = w.digit & content;
+  // The field ends: the n − 1 lowest commas must be all of them, and then the line end.
+  uint32_t ends = comma | (uint32_t{1} << end);
+  int e[n];
+  for (int f = 0; f < n; ++f) {
+    e[f] = __builtin_ctz(ends | (uint32_t{1} << 31));  // 31 (no line ends there) when empty
+    ends &= ends - 1;
+  }
+  const uint32_t last_start = uint32_t{1} << (e[n - 2] + 1);
+  const uint32_t sign = signed_last ? minus & last_start : 0;
+  const uint32_t starts = ((comma << 1) | 1) & ~sign;
+  const uint32_t five_digits = digit & (digit >> 1) & (digit >> 2) & (digit >> 3) & (digit >> 4);
+  if (e[n - 1] != end || ends != 0 || (digit | comma | sign) != content || (starts & ~digit) != 0 ||
+      ((sign << 1) & ~digit) != 0 || five_digits != 0) {
+    return 0;
+  }
+  for (int f = 0; f < n; ++f) v[f] = w.value[e[f] - 1];
+  if (sign) v[n - 1] = -v[n - 1];
+  return static_cast<size_t>(__builtin_ctz(newline)) + 1;
+}
+
+}  // namespace sdhcal::csv_fast

@@ -1,0 +1,298 @@
+// The fast hits CSV reader against the plain one it replaced (issue 18): on simulated showers
+// and on randomly mutated lines, both must give the same events, hits, metadata and drop
+// count, or the same error message. Also the SSE2 scan of io/csv_fast_row.h against its
+// byte-by-byte version. Every seed is fixed.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+
+#include "io/csv_fast_row.h"
+#include "io/csv_hits.h"
+#include "io/csv_hits_reference.h"
+#include "io/input_error.h"
+#include "sim/simulator.h"
+#include "tests/test_files.h"
+
+namespace sdhcal {
+namespace {
+
+using testing::ScratchDir;
+using testing::WriteText;
+
+// Everything a reader gives for the file: header, events, hits, then the end or the error.
+std::string Outcome(HitReader* reader) {
+  std::string out = "segment=" + std::to_string(reader->has_segment()) + "\n";
+  for (const auto& [k, v] : reader->metadata().entries()) out += k + "=" + v + "\n";
+  Event event;
+  try {
+    while (reader->Next(&event)) {
+      out += "event " + std::to_string(event.run) + "/" + std::to_string(event.event) + ":";
+      for (const Hit& h : event.hits) {
+        for (const int v : {int{h.i}, int{h.j}, int{h.k}, int{h.threshold}, int{h.segment}}) {
+          out += ' ';  // appended piece by piece: GCC 12 warns (-Wrestrict) on "a" + string
+          out += std::to_string(v);
+        }
+      }
+      out += "\n";
+    }
+    out += "end";
+  } catch (const InputError& e) {
+    out += std::string("InputError: ") + e.what();
+  }
+  return out + ", dropped " + std::to_string(reader->dropped_out_of_geometry());
+}
+
+std::string OutcomeOf(const std::string& path, bool fast, OutOfGeometry policy) {
+  const Geometry geometry;
+  try {
+    auto reader = fast ? OpenCsvHitReader(path, geometry, policy)
+                       : OpenCsvHitReaderReference(path, geometry, policy);
+    return Outcome(reader.get());
+  } catch (const InputError& e) {
+    return std::string("InputError on opening: ") + e.what();
+  }
+}
+
+// Both readers, both policies; the text is named on failure.
+void ExpectSameOutcome(const std::string& path, const std::string& text) {
+  for (const OutOfGeometry policy : {OutOfGeometry::kError, OutOfGeometry::kDrop}) {
+    const std::string reference = OutcomeOf(path, false, policy);
+    const std::string fast = OutcomeOf(path, true, policy);
+    if (fast != reference) {
+      ADD_FAILURE() << "policy " << OutOfGeometryName(policy)
+                    << ", input (first 600 bytes): " << Printable(text.substr(0, 600))
+                    << "\nreference: "
+                    << reference.substr(reference.size() > 600 ? reference.size() - 600 : 0)
+                    << "\nfast: " << fast.substr(fast.size() > 600 ? fast.size() - 600 : 0);
+      return;
+    }
+  }
+}
+
+// `events` simulated showers as `sdhcal simulate` writes them.
+std::string SimulatedCsv(const std::string& path, const std::string& particle, double energy,
+                         int events, uint64_t first_event, bool with_segment) {
+  SimConfig config;
+  config.beam.particle = particle;
+  config.beam.energy_gev = energy;
+  config.seed = 7;
+  const Simulator sim(config, Geometry());
+  RunMetadata meta;
+  meta.Set("run", "1");
+  meta.Set("particle", particle);
+  auto writer = CreateCsvHitWriter(path, meta, with_segment);
+  SimEvent ev;
+  for (int n = 0; n < events; ++n) {
+    sim.Generate(first_event + n, &ev);
+    writer->Write(ev.event);
+  }
+  writer->Close();
+  return testing::ReadText(path);
+}
+
+std::string WithCrlf(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '\n') out += '\r';
+    out += c;
+  }
+  return out;
+}
+
+TEST(CsvFastOracle, ScanMatchesThePlainScan) {
+  std::mt19937_64 rng(18);
+  const std::string alphabet = "0123456789,,,,---\n\r \t+a#\x80\xff";
+  char window[csv_fast::kWindow];
+  for (int n = 0; n < 200000; ++n) {
+    const bool digits = n % 2 == 0;  // half mostly digits and commas, as in real rows
+    for (char& c : window) {
+      c = digits && rng() % 4 != 0 ? "0123456789,"[rng() % 11] : alphabet[rng() % alphabet.size()];
+    }
+    csv_fast::Window fast, plain;
+    csv_fast::Scan(window, &fast);
+    csv_fast::ScanPlain(window, &plain);
+    ASSERT_EQ(fast.digit, plain.digit);
+    ASSERT_EQ(fast.comma, plain.comma);
+    ASSERT_EQ(fast.minus, plain.minus);
+    ASSERT_EQ(fast.newline, plain.newline);
+    ASSERT_EQ(fast.cr, plain.cr);
+    for (size_t b = 0; b < csv_fast::kWindow; ++b) {
+      if (!(plain.digit >> b & 1)) continue;  // unspecified at other bytes
+      ASSERT_EQ(fast.value[b], plain.value[b])
+          << Printable(std::string_view(window, 16)) << " @" << b;
+    }
+  }
+}
+
+TEST(CsvFastOracle, SimulatedShowersReadTheSame) {
+  const auto dir = ScratchDir();
+  struct Sample {
+    const char* particle;
+    double energy;
+    int events;
+    uint64_t first;
+  };
+  // 80 GeV pions fill several buffers (so rows straddle refills); the large first event
+  // numbers make the event text longer than the fast path's 16 bytes.
+  for (const Sample s : {Sample{"pi-", 80, 300, 0}, Sample{"e-", 10, 200, 99990},
+                         Sample{"mu-", 40, 100, 123456789012345678}}) {
+    for (const bool segment : {true, false}) {
+      const std::string path = (dir / "sim.csv").string();
+      const std::string text = SimulatedCsv(path, s.particle, s.energy, s.events, s.first, segment);
+      ExpectSameOutcome(path, text);
+      WriteText(path, WithCrlf(text));
+      ExpectSameOutcome(path, text);
+    }
+  }
+}
+
+// One random change to one line: the kinds of damage the bad-input matrices check.
+std::string Mutate(std::string line, std::mt19937_64& rng) {
+  static const char* const kPieces[] = {"-",
+                                        "+",
+                                        " ",
+                                        "\t",
+                                        "\r",
+                                        ",",
+                                        ",,",
+                                        "0",
+                                        "00",
+                                        "-0",
+                                        "-1",
+                                        "9",
+                                        "95",
+                                        "96",
+                                        "255",
+                                        "256",
+                                        "1000",
+                                        "9999",
+                                        "10000",
+                                        "99999999",
+                                        "2147483647",
+                                        "2147483648",
+                                        "9223372036854775807",
+                                        "9223372036854775808",
+                                        "18446744073709551616",
+                                        "-9223372036854775809",
+                                        "x",
+                                        "#",
+                                        "\x80",
+                                        "1e3",
+                                        "0x1"};
+  const size_t pos = line.empty() ? 0 : rng() % (line.size() + 1);
+  switch (rng() % 7) {
+    case 0:  // replace a byte
+      if (!line.empty()) line[rng() % line.size()] = "0123456789,-+ \r\tx"[rng() % 17];
+      break;
+    case 1:  // insert a piece
+      line.insert(pos, kPieces[rng() % std::size(kPieces)]);
+      break;
+    case 2:  // delete a few bytes
+      line.erase(pos, 1 + rng() % 3);
+      break;
+    case 3: {  // replace a whole field with a piece
+      size_t start = 0;
+      for (size_t f = rng() % 6; f > 0 && start != std::string::npos; --f) {
+        start = line.find(',', start);
+        if (start != std::string::npos) ++start;
+      }
+      if (start == std::string::npos) start = line.size();
+      const size_t end = std::min(line.find(',', start), line.size());
+      line = line.substr(0, start) + kPieces[rng() % std::size(kPieces)] + line.substr(end);
+      break;
+    }
+    case 4:  // a field more or less
+      if (rng() % 2) {
+        line.push_back(',');
+        line += std::to_string(rng() % 100);
+      } else if (line.rfind(',') != std::string::npos) {
+        line.erase(line.rfind(','));
+      }
+      break;
+    case 5:  // a line of another kind
+      line = std::vector<std::string>{
+          "", "# key=value", "#", "\r", " ", "event,i,j,k,threshold"}[rng() % 6];
+      break;
+    default:  // another value in range or just out of it
+      line = std::to_string(rng() % 5) + line.substr(std::min(line.find(','), line.size()));
+      break;
+  }
+  return line;
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  size_t start = 0;
+  for (size_t nl; (nl = text.find('\n', start)) != std::string::npos; start = nl + 1) {
+    lines.push_back(text.substr(start, nl - start));
+  }
+  return lines;
+}
+
+std::string Joined(const std::vector<std::string>& lines, bool crlf) {
+  std::string out;
+  for (const std::string& l : lines) out += l + (crlf ? "\r\n" : "\n");
+  return out;
+}
+
+TEST(CsvFastOracle, MutatedLinesGiveTheSameResult) {
+  const auto dir = ScratchDir();
+  const std::string path = (dir / "bad.csv").string();
+  std::mt19937_64 rng(2018);
+  for (const bool segment : {true, false}) {
+    // A few small events, so that every mutation is near the rows that read it.
+    const std::vector<std::string> base = Lines(SimulatedCsv(path, "mu-", 40, 3, 5, segment));
+    for (int n = 0; n < 2500; ++n) {
+      std::vector<std::string> lines = base;
+      for (int m = 1 + rng() % 3; m > 0; --m) {
+        // The header and metadata lines too, now and then.
+        const size_t at = rng() % 8 == 0 ? rng() % 4 : 3 + rng() % (lines.size() - 3);
+        if (rng() % 6 == 0) {
+          lines.insert(lines.begin() + at, lines[at]);  // the same pad twice
+        } else if (rng() % 6 == 0 && at + 1 < lines.size()) {
+          std::swap(lines[at], lines[at + 1]);  // rows out of order
+        } else {
+          lines[at] = Mutate(lines[at], rng);
+        }
+      }
+      std::string text = Joined(lines, rng() % 4 == 0);
+      if (rng() % 8 == 0) text.pop_back();  // no newline at the end
+      WriteText(path, text);
+      ExpectSameOutcome(path, text);
+      if (HasFailure()) return;
+    }
+  }
+}
+
+// Damage deep inside a large file: the rows around it straddle the reader's buffer refills.
+TEST(CsvFastOracle, MutatedLinesInALargeFile) {
+  const auto dir = ScratchDir();
+  const std::string path = (dir / "large.csv").string();
+  const std::vector<std::string> base = Lines(SimulatedCsv(path, "pi-", 80, 120, 0, true));
+  std::mt19937_64 rng(1818);
+  for (int n = 0; n < 24; ++n) {
+    std::vector<std::string> lines = base;
+    const size_t at = 3 + rng() % (lines.size() - 3);
+    lines[at] = Mutate(lines[at], rng);
+    // A long line now and then, to move every later row against the buffer's edges.
+    if (n % 3 == 0) lines.insert(lines.begin() + 2, "# pad=" + std::string(rng() % 5000, 'x'));
+    const std::string text = Joined(lines, n % 5 == 0);
+    WriteText(path, text);
+    ExpectSameOutcome(path, text);
+    if (HasFailure()) return;
+  }
+}
+
+// Column orders other than the writers' take the plain path only, but must still agree.
+TEST(CsvFastOracle, OtherColumnOrdersReadTheSame) {
+  const auto dir = ScratchDir();
+  const std::string path = (dir / "order.csv").string();
+  const std::string text =
+      "# run=3\nk,j,i,event,threshold\n1,2,3,0,1\n1,2,4,0,2\n2,2,4,1,3\n2,2,4,1,3\n";
+  WriteText(path, text);
+  ExpectSameOutcome(path, text);
+}
+
+}  // namespace
+}  // namespace sdhcal
