@@ -1,7 +1,8 @@
 // The fast path of the hits CSV reader (issue 18): parses the rest of a row after its event
-// number as the writers produce it, "I,J,K,T[,S]\n" (or "\r\n"), at most 4 digits a field,
-// only S may be led by '-', the whole within 16 bytes, with SSE2 over the 16 bytes at once
-// instead of a loop per byte. Anything else gives 0, and the reader falls back to its plain
+// number as the writers produce it, "I,J,K,T[,S]\n" (or "\r\n"), with SSE2 over 16 bytes at
+// once instead of a loop per byte. It takes 1 or 2 digits for I, J, K, T (the geometries in
+// use have fewer than 100 pads a side and layers) and 1 … 4 for the last field, which only
+// as S may be led by '-'. Anything else gives 0, and the reader falls back to its plain
 // parser (ReadRowReference), which then accepts the line or gives its exact error: the fast
 // path only has to agree with it on the lines it accepts.
 #pragma once
@@ -18,10 +19,11 @@ namespace sdhcal::csv_fast {
 inline constexpr size_t kWindow = 16;
 
 /// One bit per byte of the window (bit b: byte b), and at each digit the value of the run of
-/// up to 4 digits that ends there (unspecified at other bytes).
+/// up to 4 digits that ends there as low + 100 · high (unspecified at other bytes).
 struct Window {
   uint32_t digit = 0, comma = 0, minus = 0, newline = 0, cr = 0;
-  alignas(16) uint16_t value[kWindow] = {};
+  alignas(16) uint8_t low[kWindow] = {};
+  alignas(16) uint8_t high[kWindow] = {};
 };
 
 /// Byte by byte: the portable version and the oracle of the SSE2 one.
@@ -40,7 +42,8 @@ inline void ScanPlain(const char* q, Window* w) {
     for (size_t n = 0; n < 4 && n <= b && q[b - n] >= '0' && q[b - n] <= '9'; ++n, scale *= 10) {
       v += static_cast<unsigned>(q[b - n] - '0') * scale;
     }
-    w->value[b] = static_cast<uint16_t>(v);
+    w->low[b] = static_cast<uint8_t>(v % 100);
+    w->high[b] = static_cast<uint8_t>(v / 100);
   }
 }
 
@@ -58,7 +61,7 @@ inline void Scan(const char* q, Window* w) {
   w->newline = mask(eq('\n'));
   w->cr = mask(eq('\r'));
   // d[b] = digit value or 0; dn[b] = d[b − n] while bytes b − 1 … b − n + 1 are digits, so the
-  // run's value ending at b is d + 10·d1 + 100·d2 + 1000·d3. Bytes hold d + 10·d1 ≤ 99.
+  // run's value ending at b is (d + 10·d1) + 100·(d2 + 10·d3), each bracket ≤ 99.
   const __m128i d = _mm_and_si128(_mm_sub_epi8(x, _mm_set1_epi8('0')), is_digit);
   const __m128i run1 = _mm_slli_si128(is_digit, 1);
   const __m128i run2 = _mm_and_si128(run1, _mm_slli_si128(is_digit, 2));
@@ -69,27 +72,19 @@ inline void Scan(const char* q, Window* w) {
   const auto times10 = [](__m128i v) {
     return _mm_add_epi8(_mm_slli_epi16(v, 3), _mm_slli_epi16(v, 1));
   };
-  const __m128i low = _mm_add_epi8(d, times10(d1));
-  const __m128i high = _mm_add_epi8(d2, times10(d3));
-  const __m128i zero = _mm_setzero_si128();
-  const __m128i hundred = _mm_set1_epi16(100);
-  _mm_store_si128(reinterpret_cast<__m128i*>(w->value),
-                  _mm_add_epi16(_mm_unpacklo_epi8(low, zero),
-                                _mm_mullo_epi16(_mm_unpacklo_epi8(high, zero), hundred)));
-  _mm_store_si128(reinterpret_cast<__m128i*>(w->value + 8),
-                  _mm_add_epi16(_mm_unpackhi_epi8(low, zero),
-                                _mm_mullo_epi16(_mm_unpackhi_epi8(high, zero), hundred)));
+  _mm_store_si128(reinterpret_cast<__m128i*>(w->low), _mm_add_epi8(d, times10(d1)));
+  _mm_store_si128(reinterpret_cast<__m128i*>(w->high), _mm_add_epi8(d2, times10(d3)));
 #else
   ScanPlain(q, w);
 #endif
 }
 
 /// Parses the n fields of "F1,…,Fn\n" (or "\r\n") at q into v[0 … n) as std::from_chars
-/// reads int64s, when every field is 1 … 4 digits, the last (when `signed_last`) optionally
-/// led by '-', and the line is within the window. Returns the bytes up to and with the
-/// newline, or 0 for any other line.
+/// reads int64s, when the first n − 1 fields are 1 or 2 digits and the last 1 … 4 (led by
+/// '-' when `signed_last`), and the line is within the window. Returns the bytes up to and
+/// with the newline, or 0 for any other line.
 template <int n, bool signed_last>
-size_t ParseFields(const char* q, int64_t* v) {
+__attribute__((always_inline)) inline size_t ParseFields(const char* q, int64_t* v) {
   Window w;
   Scan(q, &w);
   const uint32_t newline = w.newline & (0u - w.newline);  // the first one
@@ -105,16 +100,20 @@ size_t ParseFields(const char* q, int64_t* v) {
     e[f] = __builtin_ctz(ends | (uint32_t{1} << 31));  // 31 (no line ends there) when empty
     ends &= ends - 1;
   }
-  const uint32_t last_start = uint32_t{1} << (e[n - 2] + 1);
-  const uint32_t sign = signed_last ? minus & last_start : 0;
+  const int last_comma = e[n - 2] & 31;
+  const uint32_t sign = signed_last ? minus & (uint32_t{2} << last_comma) : 0;
   const uint32_t starts = ((comma << 1) | 1) & ~sign;
-  const uint32_t five_digits = digit & (digit >> 1) & (digit >> 2) & (digit >> 3) & (digit >> 4);
+  const uint32_t two_digits = digit & (digit >> 1);
+  const uint32_t three_digits = two_digits & (digit >> 2);
+  const uint32_t five_digits = two_digits & (two_digits >> 2) & (digit >> 4);
   if (e[n - 1] != end || ends != 0 || (digit | comma | sign) != content || (starts & ~digit) != 0 ||
-      ((sign << 1) & ~digit) != 0 || five_digits != 0) {
+      ((sign << 1) & ~digit) != 0 || (three_digits & ((uint32_t{1} << last_comma) - 1)) != 0 ||
+      five_digits != 0) {
     return 0;
   }
-  for (int f = 0; f < n; ++f) v[f] = w.value[e[f] - 1];
-  if (sign) v[n - 1] = -v[n - 1];
+  for (int f = 0; f < n - 1; ++f) v[f] = w.low[e[f] - 1];
+  const int64_t last = w.low[end - 1] + 100 * w.high[end - 1];
+  v[n - 1] = sign ? -last : last;
   return static_cast<size_t>(__builtin_ctz(newline)) + 1;
 }
 

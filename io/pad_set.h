@@ -1,7 +1,9 @@
 // A reusable set of pads for the "same pad twice in one event" check: one bit per pad,
-// cleared by walking the event's hits, so the cost is O(hits), not O(pads).
+// cleared by walking the event's hits, so the cost is O(hits), not O(pads), or for a large
+// event (a tenth of the words or more: a 1,000-hit shower) by one memset, which is cheaper.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -25,6 +27,10 @@ class PadSet {
   }
   /// Removes every pad of `hits` (which must be the pads inserted since the last Clear).
   void Clear(const std::vector<Hit>& hits) {
+    if (hits.size() * 8 >= bits_.size()) {
+      std::fill(bits_.begin(), bits_.end(), 0);
+      return;
+    }
     for (const Hit& h : hits) bits_[((uint32_t(h.k) * ny_ + h.j) * nx_ + h.i) >> 6] = 0;
   }
 

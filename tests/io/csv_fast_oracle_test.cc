@@ -119,7 +119,8 @@ TEST(CsvFastOracle, ScanMatchesThePlainScan) {
     ASSERT_EQ(fast.cr, plain.cr);
     for (size_t b = 0; b < csv_fast::kWindow; ++b) {
       if (!(plain.digit >> b & 1)) continue;  // unspecified at other bytes
-      ASSERT_EQ(fast.value[b], plain.value[b])
+      ASSERT_EQ(fast.low[b], plain.low[b]) << Printable(std::string_view(window, 16)) << " @" << b;
+      ASSERT_EQ(fast.high[b], plain.high[b])
           << Printable(std::string_view(window, 16)) << " @" << b;
     }
   }
