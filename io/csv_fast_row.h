@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -79,39 +80,83 @@ inline void Scan(const char* q, Window* w) {
 #endif
 }
 
+/// The line shapes ParseFields takes for n fields, by the bits of their commas and their end
+/// (`key`): fields 1 … n − 1 of 1 or 2 bytes, the last of 1 … 5 (5 only as '-' and 4 digits).
+/// A hash table, so that a line's field ends are one look-up instead of a search bit by bit.
+struct Shapes {
+  static constexpr int kBits = 10;
+  struct Entry {
+    uint32_t key = 0;      // 0: empty (a real key has the end bit)
+    uint8_t last[5] = {};  // the last byte of each field
+    bool sign = false;     // the last field must start with '-'
+  };
+  uint32_t multiplier = 0;
+  Entry entry[1 << kBits];
+
+  static uint32_t Slot(uint32_t key, uint32_t multiplier) {
+    return (key * multiplier) >> (32 - kBits);
+  }
+  const Entry& Find(uint32_t key) const { return entry[Slot(key, multiplier)]; }
+
+  explicit Shapes(int n) {
+    std::vector<Entry> all;
+    for (uint32_t lengths = 0; lengths < (1u << (n - 1)) * 5; ++lengths) {
+      Entry e;
+      int at = -1;  // the separator before the field
+      for (int f = 0; f < n; ++f) {
+        at += 1 + (f < n - 1 ? 1 + (lengths >> f & 1) : 1 + static_cast<int>(lengths >> (n - 1)));
+        e.last[f] = static_cast<uint8_t>(at - 1);
+        e.key |= uint32_t{1} << at;
+      }
+      e.sign = lengths >> (n - 1) == 4;
+      all.push_back(e);
+    }
+    // The first multiplier that puts every shape in a slot of its own (found in ~20 tries).
+    for (uint32_t m = 0x9E3779B1u;; m += 2) {
+      std::vector<bool> used(1 << kBits);
+      bool ok = true;
+      for (const Entry& e : all) {
+        ok = ok && !used[Slot(e.key, m)];
+        if (ok) used[Slot(e.key, m)] = true;
+      }
+      if (!ok) continue;
+      multiplier = m;
+      for (const Entry& e : all) entry[Slot(e.key, m)] = e;
+      return;
+    }
+  }
+};
+
+template <int n>
+const Shapes& ShapesOf() {
+  static const Shapes shapes(n);
+  return shapes;
+}
+
 /// Parses the n fields of "F1,…,Fn\n" (or "\r\n") at q into v[0 … n) as std::from_chars
 /// reads int64s, when the first n − 1 fields are 1 or 2 digits and the last 1 … 4 (led by
 /// '-' when `signed_last`), and the line is within the window. Returns the bytes up to and
-/// with the newline, or 0 for any other line.
+/// with the newline, or 0 for any other line. `shapes` is ShapesOf<n>().
 template <int n, bool signed_last>
-__attribute__((always_inline)) inline size_t ParseFields(const char* q, int64_t* v) {
+__attribute__((always_inline)) inline size_t ParseFields(const char* q, const Shapes& shapes,
+                                                         int64_t* v) {
   Window w;
   Scan(q, &w);
   const uint32_t newline = w.newline & (0u - w.newline);  // the first one
   if (newline == 0) return 0;
   const int end = __builtin_ctz(newline) - ((w.cr << 1) & newline ? 1 : 0);
   const uint32_t content = (uint32_t{1} << end) - 1;
-  const uint32_t comma = w.comma & content, minus = w.minus & content;
-  const uint32_t digit = w.digit & content;
-  // The field ends: the n − 1 lowest commas must be all of them, and then the line end.
-  uint32_t ends = comma | (uint32_t{1} << end);
-  int e[n];
-  for (int f = 0; f < n; ++f) {
-    e[f] = __builtin_ctz(ends | (uint32_t{1} << 31));  // 31 (no line ends there) when empty
-    ends &= ends - 1;
-  }
-  const int last_comma = e[n - 2] & 31;
-  const uint32_t sign = signed_last ? minus & (uint32_t{2} << last_comma) : 0;
-  const uint32_t starts = ((comma << 1) | 1) & ~sign;
-  const uint32_t two_digits = digit & (digit >> 1);
-  const uint32_t three_digits = two_digits & (digit >> 2);
-  const uint32_t five_digits = two_digits & (two_digits >> 2) & (digit >> 4);
-  if (e[n - 1] != end || ends != 0 || (digit | comma | sign) != content || (starts & ~digit) != 0 ||
-      ((sign << 1) & ~digit) != 0 || (three_digits & ((uint32_t{1} << last_comma) - 1)) != 0 ||
-      five_digits != 0) {
+  const uint32_t comma = w.comma & content;
+  const Shapes::Entry& shape = shapes.Find(comma | (uint32_t{1} << end));
+  const uint32_t sign = signed_last ? w.minus & (uint32_t{4} << shape.last[n - 2]) : 0;
+  // The commas are the shape's; every other byte is a digit but a sign that leads the last
+  // field and is followed by a digit.
+  if (shape.key != (comma | (uint32_t{1} << end)) ||
+      ((w.digit & content) | comma | sign) != content || ((sign << 1) & ~w.digit) != 0 ||
+      (shape.sign && sign == 0)) {
     return 0;
   }
-  for (int f = 0; f < n - 1; ++f) v[f] = w.low[e[f] - 1];
+  for (int f = 0; f < n - 1; ++f) v[f] = w.low[shape.last[f]];
   const int64_t last = w.low[end - 1] + 100 * w.high[end - 1];
   v[n - 1] = sign ? -last : last;
   return static_cast<size_t>(__builtin_ctz(newline)) + 1;

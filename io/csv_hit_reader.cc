@@ -171,6 +171,7 @@ class CsvHitReader final : public HitReader {
     const char* p = start;
     long rows = 0;
     if (prefix_event_ != event->event) prefix_len_ = 0;  // the text of an earlier event
+    const csv_fast::Shapes& shapes = csv_fast::ShapesOf<n_fields>();
     for (;; ++rows) {
       uint64_t w[2];
       std::memcpy(w, p, sizeof w);  // within the buffer's slack; '\0' ends the data
@@ -180,7 +181,7 @@ class CsvHitReader final : public HitReader {
         if (!NewPrefix(p, w, event->event)) break;
       }
       int64_t v[n_fields];
-      const size_t len = csv_fast::ParseFields<n_fields, n_fields == 5>(p + prefix_len_, v);
+      const size_t len = csv_fast::ParseFields<n_fields, n_fields == 5>(p + prefix_len_, shapes, v);
       if (len == 0) break;
       const uint64_t i = static_cast<uint64_t>(v[0]), j = static_cast<uint64_t>(v[1]),
                      k = static_cast<uint64_t>(v[2]), t = static_cast<uint64_t>(v[3]) - 1;

@@ -4,6 +4,7 @@
 // byte-by-byte version. Every seed is fixed.
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <random>
 #include <string>
 
@@ -148,6 +149,44 @@ TEST(CsvFastOracle, SimulatedShowersReadTheSame) {
   }
 }
 
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  size_t start = 0;
+  for (size_t nl; (nl = text.find('\n', start)) != std::string::npos; start = nl + 1) {
+    lines.push_back(text.substr(start, nl - start));
+  }
+  return lines;
+}
+
+// Every row the writer wrote takes the fast path, with the values std::from_chars reads: a
+// fast path that silently left them to the plain one would pass the tests above, only slower.
+TEST(CsvFastOracle, WrittenRowsTakeTheFastPath) {
+  const auto dir = ScratchDir();
+  const std::string path = (dir / "rows.csv").string();
+  for (const bool segment : {true, false}) {
+    std::vector<std::string> lines = Lines(SimulatedCsv(path, "pi-", 80, 20, 0, segment));
+    lines.push_back("9,95,95,47,3" + std::string(segment ? ",-1" : ""));
+    lines.push_back("9,0,0,0,1" + std::string(segment ? ",9999" : ""));
+    for (size_t n = 3; n < lines.size(); ++n) {
+      for (const char* newline : {"\n", "\r\n"}) {
+        std::string rest = lines[n].substr(lines[n].find(',') + 1) + newline;
+        const size_t length = rest.size();
+        rest.resize(csv_fast::kWindow, 'x');
+        int64_t v[5] = {}, expected[5] = {};
+        const size_t got =
+            segment ? csv_fast::ParseFields<5, true>(rest.data(), csv_fast::ShapesOf<5>(), v)
+                    : csv_fast::ParseFields<4, false>(rest.data(), csv_fast::ShapesOf<4>(), v);
+        ASSERT_EQ(got, length) << lines[n];
+        const char* p = rest.data();
+        for (int f = 0; f < (segment ? 5 : 4); ++f) {
+          p = std::from_chars(p, rest.data() + length, expected[f]).ptr + 1;
+          ASSERT_EQ(v[f], expected[f]) << lines[n] << " field " << f;
+        }
+      }
+    }
+  }
+}
+
 // One random change to one line: the kinds of damage the bad-input matrices check.
 std::string Mutate(std::string line, std::mt19937_64& rng) {
   static const char* const kPieces[] = {"-",
@@ -220,15 +259,6 @@ std::string Mutate(std::string line, std::mt19937_64& rng) {
       break;
   }
   return line;
-}
-
-std::vector<std::string> Lines(const std::string& text) {
-  std::vector<std::string> lines;
-  size_t start = 0;
-  for (size_t nl; (nl = text.find('\n', start)) != std::string::npos; start = nl + 1) {
-    lines.push_back(text.substr(start, nl - start));
-  }
-  return lines;
 }
 
 std::string Joined(const std::vector<std::string>& lines, bool crlf) {
