@@ -1,6 +1,6 @@
 // A reusable set of pads for the "same pad twice in one event" check: one bit per pad,
-// cleared by walking the event's hits, so the cost is O(hits), not O(pads), or for a large
-// event (a tenth of the words or more: a 1,000-hit shower) by one memset, which is cheaper.
+// cleared by walking the event's hits, so the cost is O(hits), not O(pads), or, when the
+// event has at least one hit per 8 words (an 80 GeV shower), by one fill, which is cheaper.
 #pragma once
 
 #include <algorithm>
