@@ -38,7 +38,6 @@ struct HoughAccumulator {
 
   // Scratch of the fill, FindPeaks and CollectPeakPoints, not part of the value.
   mutable std::vector<int16_t> row_bins;  ///< ρ bins of the points at one θ
-  mutable std::vector<uint8_t> flags;     ///< CollectPeakPoints: per point, taken or not
   mutable std::vector<int> vote_counts;   ///< FindPeaks: peaks per vote count
 
   /// Entries of bin (i, b); 0 outside the grid.

@@ -3,13 +3,10 @@
 #include <algorithm>
 #include <bit>
 #include <cstdlib>
-#include <cstring>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
-
-#include "core/simd_clones.h"
 
 namespace sdhcal {
 namespace {
@@ -126,25 +123,6 @@ bool FindBestBin(const HoughAccumulator& acc, HoughPeak* best) {
   return true;
 }
 
-namespace {
-
-// flag[p] = 1 when bins[p] ∈ [lo, hi] and point p is not skipped (one vectorised pass; a bin
-// off the axis, kRhoOutside, is below lo ≥ 0).
-SDHCAL_SIMD_CLONES
-void FlagInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t* skip, uint8_t* flag) {
-  const unsigned width = static_cast<unsigned>(hi - lo);
-  if (skip) {
-    for (int p = 0; p < n; ++p) {
-      flag[p] =
-          static_cast<uint8_t>((static_cast<unsigned>(bins[p] - lo) <= width) & (skip[p] == 0));
-    }
-  } else {
-    for (int p = 0; p < n; ++p) flag[p] = static_cast<unsigned>(bins[p] - lo) <= width;
-  }
-}
-
-}  // namespace
-
 void CollectPeakPoints(const HoughAccumulator& acc, const HoughBinning& binning,
                        std::span<const double> z, std::span<const double> u, const HoughPeak& peak,
                        int collect_rho_bins, const uint8_t* skip, std::vector<int>* points) {
@@ -163,27 +141,31 @@ void CollectPeakPoints(const HoughAccumulator& acc, const HoughBinning& binning,
     RhoBinsAtTheta(binning, peak.theta_index, z, u, acc.row_bins.data());
     bins = acc.row_bins.data();
   }
-  if (acc.flags.size() < static_cast<size_t>(n) + 8) acc.flags.resize(n + 8, 0);
-  uint8_t* flag = acc.flags.data();
-  FlagInRange(bins, n, lo, hi, skip, flag);
-  // Eight flags at a time: most words are zero (a peak holds a few of the points); in the
-  // others every point is stored at out[kept] and kept advances when it is taken (branches on
-  // the flags would mispredict).
-  points->resize(n + 8);
+  // At most n points are taken; `kept` advances over them in increasing order.
+  points->resize(n);
   int* out = points->data();
   int kept = 0, p = 0;
+  const auto taken = [&](int q) { return bins[q] >= lo && bins[q] <= hi && !(skip && skip[q]); };
+#if defined(__SSE2__)
+  // Eight bins per compare (kRhoOutside is below lo ≥ 0); a peak takes a few of the points,
+  // so most masks are empty and the others are walked bit by bit.
+  const __m128i below = _mm_set1_epi16(static_cast<int16_t>(lo - 1));
+  const __m128i above = _mm_set1_epi16(static_cast<int16_t>(hi + 1));
+  const __m128i zero = _mm_setzero_si128();
   for (; p + 8 <= n; p += 8) {
-    uint64_t word;
-    std::memcpy(&word, flag + p, 8);
-    if (!word) continue;
-    for (int k = 0; k < 8; ++k) {
-      out[kept] = p + k;
-      kept += flag[p + k];
+    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bins + p));
+    const __m128i in = _mm_and_si128(_mm_cmpgt_epi16(b, below), _mm_cmplt_epi16(b, above));
+    unsigned mask = static_cast<unsigned>(_mm_movemask_epi8(_mm_packs_epi16(in, zero)));
+    if (!mask) continue;
+    if (skip) {
+      const __m128i k = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(skip + p));
+      mask &= static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(k, zero)));
     }
+    for (; mask; mask &= mask - 1) out[kept++] = p + std::countr_zero(mask);
   }
+#endif
   for (; p < n; ++p) {
-    out[kept] = p;
-    kept += flag[p];
+    if (taken(p)) out[kept++] = p;
   }
   points->resize(kept);
 }
