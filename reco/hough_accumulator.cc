@@ -46,10 +46,14 @@ void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
     const RowBins r = RhoBinsAtTheta(binning, i, z, u, bins);
     if (r.lo > r.hi) continue;
     uint16_t* row = acc->counts.data() + static_cast<size_t>(i) * nr;
-    CountRow(bins, n, r.outside > 0, row);
     acc->row_lo[i] = static_cast<int16_t>(r.lo);
     acc->row_hi[i] = static_cast<int16_t>(r.hi);
-    AppendAtLeast(row, r.lo, r.hi, min_votes, i * nr, &acc->hot_bins);
+    if (n < r.hi - r.lo + 1) {
+      CountRowListing(bins, n, r.outside > 0, row, min_votes, i * nr, &acc->hot_bins);
+    } else {
+      CountRow(bins, n, r.outside > 0, row);
+      AppendAtLeast(row, r.lo, r.hi, min_votes, i * nr, &acc->hot_bins);
+    }
   }
 }
 

@@ -49,6 +49,20 @@ void CountRow(const int16_t* bins, int n, bool any_outside, uint16_t* row) {
   }
 }
 
+int CountRowListing(const int16_t* bins, int n, bool any_outside, uint16_t* row, int threshold,
+                    int base, std::vector<int>* out) {
+  const size_t start = out->size();
+  const uint16_t at = static_cast<uint16_t>(threshold);
+  for (int p = 0; p < n; ++p) {
+    const int b = bins[p];
+    if (any_outside && b == kRhoOutside) continue;
+    if (++row[b] == at) out->push_back(base + b);
+  }
+  // In the order the bins reached the threshold: sort them (a few).
+  std::sort(out->begin() + static_cast<std::ptrdiff_t>(start), out->end());
+  return static_cast<int>(out->size() - start);
+}
+
 int AppendAtLeast(const uint16_t* row, int lo, int hi, int threshold, int base,
                   std::vector<int>* out) {
   if (lo > hi) return 0;

@@ -31,6 +31,13 @@ RowBins RhoBinsAtTheta(const HoughBinning& binning, int i, std::span<const doubl
 /// whether there is one).
 void CountRow(const int16_t* bins, int n, bool any_outside, uint16_t* row);
 
+/// CountRow and AppendAtLeast in one pass, for rows with fewer votes than bins in their range
+/// (where candidates are rare and a scan of the whole range would cost more than a compare on
+/// every vote): appends base + b for every bin that reaches `threshold`, in increasing b.
+/// Returns how many were appended.
+int CountRowListing(const int16_t* bins, int n, bool any_outside, uint16_t* row, int threshold,
+                    int base, std::vector<int>* out);
+
 /// Appends base + b to *out for every b in [lo, hi] with row[b] ≥ threshold (≥ 1), in
 /// increasing b. Returns how many were appended.
 int AppendAtLeast(const uint16_t* row, int lo, int hi, int threshold, int base,

@@ -38,9 +38,14 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
     int16_t* bins = x.bins.data() + static_cast<size_t>(r) * n;  // data(): n may be 0
     const RowBins range = RhoBinsAtTheta(binning_zy, x.first_theta + r, z, y, bins);
     if (range.lo > range.hi) continue;
-    CountRow(bins, n, range.outside > 0, count);
     x.hot_list.clear();
-    const int n_hot = AppendAtLeast(count, range.lo, range.hi, votes, 0, &x.hot_list);
+    int n_hot;
+    if (n < range.hi - range.lo + 1) {
+      n_hot = CountRowListing(bins, n, range.outside > 0, count, votes, 0, &x.hot_list);
+    } else {
+      CountRow(bins, n, range.outside > 0, count);
+      n_hot = AppendAtLeast(count, range.lo, range.hi, votes, 0, &x.hot_list);
+    }
     if (n_hot > 0) {
       // Hot bin number h gets label h mod kClasses; tags hold kTagHot | label (0: not hot,
       // and the spare last tag stands for the points off the axis).
