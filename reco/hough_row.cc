@@ -53,13 +53,19 @@ int CountRowListing(const int16_t* bins, int n, bool any_outside, uint16_t* row,
                     int base, std::vector<int>* out) {
   const size_t start = out->size();
   const uint16_t at = static_cast<uint16_t>(threshold);
-  for (int p = 0; p < n; ++p) {
-    const int b = bins[p];
-    if (any_outside && b == kRhoOutside) continue;
-    if (++row[b] == at) out->push_back(base + b);
+  if (!any_outside) {
+    for (int p = 0; p < n; ++p) {
+      if (++row[bins[p]] == at) out->push_back(base + bins[p]);
+    }
+  } else {
+    for (int p = 0; p < n; ++p) {
+      if (bins[p] != kRhoOutside && ++row[bins[p]] == at) out->push_back(base + bins[p]);
+    }
   }
-  // In the order the bins reached the threshold: sort them (a few).
-  std::sort(out->begin() + static_cast<std::ptrdiff_t>(start), out->end());
+  // In the order the bins reached the threshold: sort them (rarely more than one).
+  if (out->size() - start > 1) {
+    std::sort(out->begin() + static_cast<std::ptrdiff_t>(start), out->end());
+  }
   return static_cast<int>(out->size() - start);
 }
 

@@ -1,6 +1,11 @@
 #include "reco/zy_index.h"
 
 #include <algorithm>
+#include <bit>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace sdhcal {
 namespace {
@@ -8,6 +13,27 @@ namespace {
 // Tag of a hot bin: kTagHot | label.
 constexpr uint8_t kTagHot = 0x80;
 static_assert((ZyIndex::kClasses & (ZyIndex::kClasses - 1)) == 0, "labels are taken mod 2^k");
+
+// Up to this many hot bins in a row, each one's points are found by comparing bins (one pass
+// per hot bin, 8 points a compare) rather than by a tag look-up per point.
+constexpr int kFewHot = 4;
+
+// Calls f(p) for every p < n with bins[p] == bin, in increasing p.
+template <typename F>
+void ForEachPointInBin(const int16_t* bins, int n, int bin, F f) {
+  int p = 0;
+#if defined(__SSE2__)
+  const __m128i want = _mm_set1_epi16(static_cast<int16_t>(bin));
+  for (; p + 8 <= n; p += 8) {
+    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bins + p));
+    unsigned mask = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi16(b, want))) & 0x5555u;
+    for (; mask; mask &= mask - 1) f(p + std::countr_zero(mask) / 2);
+  }
+#endif
+  for (; p < n; ++p) {
+    if (bins[p] == bin) f(p);
+  }
+}
 
 }  // namespace
 
@@ -46,16 +72,23 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
       CountRow(bins, n, range.outside > 0, count);
       n_hot = AppendAtLeast(count, range.lo, range.hi, votes, 0, &x.hot_list);
     }
-    if (n_hot > 0) {
+    const int w = r >> 6;
+    const uint64_t bit = uint64_t{1} << (r & 63);
+    uint64_t* hot = x.hot.data() + w;
+    if (n_hot > 0 && n_hot <= kFewHot) {
+      // Few hot bins: find each one's points by comparing 8 bins at a time (hot bin number h
+      // has label h mod kClasses).
+      for (int h = 0; h < n_hot; ++h) {
+        uint64_t* lane = hot + (h & (ZyIndex::kClasses - 1)) * x.words;
+        ForEachPointInBin(bins, n, x.hot_list[h], [&](int p) { lane[p * point_stride] |= bit; });
+      }
+    } else if (n_hot > 0) {
       // Hot bin number h gets label h mod kClasses; tags hold kTagHot | label (0: not hot,
       // and the spare last tag stands for the points off the axis).
       for (int h = 0; h < n_hot; ++h) {
         x.tag[x.hot_list[h]] = static_cast<uint8_t>(kTagHot | (h & (ZyIndex::kClasses - 1)));
       }
       // Branch-free: whether a point is hot is data-dependent and would mispredict.
-      const int w = r >> 6;
-      const uint64_t bit = uint64_t{1} << (r & 63);
-      uint64_t* hot = x.hot.data() + w;
       auto mark = [&](int p, int b) {
         const unsigned t = x.tag[b];
         const uint64_t is_hot = uint64_t{0} - (t >> 7);
