@@ -165,6 +165,8 @@ void OutputTransaction::Commit() {
     internal::RegisterRenamed(final_path);
     if (std::rename(temp.c_str(), final_path.c_str()) != 0) {
       const std::string reason = std::strerror(errno);
+      // A copy: final_path refers into s.staged, which is cleared below.
+      const std::string failed = final_path;
       for (const std::string& r : renamed) std::remove(r.c_str());
       for (size_t j = k; j < s.staged.size(); ++j) DiscardTempPath(s.staged[j].first);
       internal::ClearRenamed();
@@ -172,7 +174,7 @@ void OutputTransaction::Commit() {
       s.pending_outputs.clear();
       s.inputs.clear();
       s.open = false;
-      throw OutputError(final_path + ": cannot rename into place: " + reason +
+      throw OutputError(failed + ": cannot rename into place: " + reason +
                         " (every output of this run was removed)");
     }
     internal::ForgetTemp(temp);

@@ -6,22 +6,29 @@
 
 #include <algorithm>
 #include <cstdio>
-
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 namespace sdhcal::testing {
 
-/// A fresh, empty folder under the system temp dir, named after the running test.
+/// A fresh, empty folder under the system temp dir, named after the running test and the
+/// build tree (so that the tests of two checkouts, e.g. a Release and a sanitizer build, can
+/// run at the same time without sharing folders).
 inline std::filesystem::path ScratchDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   std::string name = std::string(info->test_suite_name()) + "_" + info->name();
   for (char& c : name) {
     if (c == '/') c = '_';
   }
+#ifdef SDHCAL_BINARY
+  char tree[17];
+  std::snprintf(tree, sizeof tree, "%016zx", std::hash<std::string>{}(SDHCAL_BINARY));
+  name = std::string(tree) + "_" + name;
+#endif
   auto dir = std::filesystem::temp_directory_path() / ("sdhcal_test_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);

@@ -1,40 +1,41 @@
 // Reads the example .slcio files that LCIO ships (written by LCIO itself at versions 0.9 to
 // 2.13) and checks every count against SUMMARY.txt and every SimCalorimeterHit of the first
 // three events of examples_python_test.slcio against LCIO's dumpevent print-out.
-#include <gtest/gtest.h>
+#include "io/lcio_walk.h"
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <iterator>
 #include <map>
 #include <regex>
 #include <sstream>
-#include <tuple>
 #include <string>
+#include <tuple>
 #include <vector>
-
-#include "io/lcio_walk.h"
 
 namespace sdhcal::lcio {
 namespace {
 
 const std::string kDataDir = std::string(SDHCAL_SHARED_DATA) + "/lcio";
 
-#define SKIP_WITHOUT_DATA(file)                                                             \
-  if (!std::filesystem::exists(kDataDir + "/" + (file))) {                                  \
-    GTEST_SKIP() << "LCIO example data absent: " << kDataDir << "/" << (file)               \
-                 << " (the shared data folder is not beside this checkout)";                \
+#define SKIP_WITHOUT_DATA(file)                                               \
+  if (!std::filesystem::exists(kDataDir + "/" + (file))) {                    \
+    GTEST_SKIP() << "LCIO example data absent: " << kDataDir << "/" << (file) \
+                 << " (the shared data folder is not beside this checkout)";  \
   }
 
 // ---------------------------------------------------------------- SUMMARY.txt
 
 struct ExpectedCollection {
   std::string name, type;
-  long count = 0;       // elements (per event) or total elements (totals)
-  int n_events = 0;     // totals only
+  long count = 0;    // elements (per event) or total elements (totals)
+  int n_events = 0;  // totals only
 };
 struct ExpectedEvent {
   int run = 0, event = 0, n_collections = 0;
@@ -65,7 +66,8 @@ std::map<std::string, ExpectedFile> ParseSummary(const std::string& path) {
   const std::regex version_re(R"re(^\s+LCIO version in block headers: (\S+))re");
   const std::regex runs_re(R"re(^\s+run headers: (\d+)\s+run (-?\d+) detector "(.*)")re");
   const std::regex events_re(R"re(^\s+events: (\d+))re");
-  const std::regex event_re(R"re(^\s+-- event (-?\d+) run (-?\d+) detector "(.*)": (\d+) collections)re");
+  const std::regex event_re(
+      R"re(^\s+-- event (-?\d+) run (-?\d+) detector "(.*)": (\d+) collections)re");
   const std::regex totals_re(R"re(^\s+TOTALS over all)re");
   const std::regex total_re(R"re(^\s+total elements, all collections: (\d+))re");
   const std::regex coll_re(R"re(^\s+(\S+)\s+(\S+)\s+(\d+)\s*$)re");
@@ -194,7 +196,8 @@ TEST(LcioWalkTest, SimCalorimeterHitsMatchDumpevent) {
     std::ifstream in(kDataDir + "/examples_python_test.dumpevent_first3.txt");
     const std::regex event_re(R"re(^\s+Event\s+:\s+(-?\d+) - run:)re");
     const std::regex coll_re(R"re(^ collection name : (\S+))re");
-    const std::regex row_re(R"re(^ \[\d{8}\] \|([0-9-]{8,})\|([0-9-]{8,})\|([+-][0-9.]+e[+-]\d+)\|)re");
+    const std::regex row_re(
+        R"re(^ \[\d{8}\] \|([0-9-]{8,})\|([0-9-]{8,})\|([+-][0-9.]+e[+-]\d+)\|)re");
     std::string line, collection;
     int event = -1;
     bool simcal = false;
@@ -220,22 +223,22 @@ TEST(LcioWalkTest, SimCalorimeterHitsMatchDumpevent) {
   std::map<std::pair<int, std::string>, std::vector<std::string>> decoded;
   size_t event_index = 0;
   int last_event = -1;
-  WalkFile(kDataDir + "/examples_python_test.slcio",
-           [&](const EventSummary& ev, const CollectionSummary& c, const CollectionHeader& h,
-               uint32_t version, SioCursor* in) {
-             if (ev.event != last_event) {
-               if (last_event >= 0) ++event_index;
-               last_event = ev.event;
-             }
-             if (event_index >= 3 || c.type != kSimCalorimeterHitType) return;
-             auto& rows = decoded[{ev.event, c.name}];
-             for (uint32_t n = 0; n < h.n_elements; ++n) {
-               const SimCalorimeterHitData hit = ReadSimCalorimeterHit(in, h.flag, version);
-               rows.push_back(Id8(hit.cell_id0) + "|" + Id8(hit.cell_id1) + "|" +
-                              Energy(hit.energy));
-             }
-             EXPECT_TRUE(in->at_end()) << c.name << ": bytes left after the last hit";
-           });
+  WalkFile(
+      kDataDir + "/examples_python_test.slcio",
+      [&](const EventSummary& ev, const CollectionSummary& c, const CollectionHeader& h,
+          uint32_t version, SioCursor* in) {
+        if (ev.event != last_event) {
+          if (last_event >= 0) ++event_index;
+          last_event = ev.event;
+        }
+        if (event_index >= 3 || c.type != kSimCalorimeterHitType) return;
+        auto& rows = decoded[{ev.event, c.name}];
+        for (uint32_t n = 0; n < h.n_elements; ++n) {
+          const SimCalorimeterHitData hit = ReadSimCalorimeterHit(in, h.flag, version);
+          rows.push_back(Id8(hit.cell_id0) + "|" + Id8(hit.cell_id1) + "|" + Energy(hit.energy));
+        }
+        EXPECT_TRUE(in->at_end()) << c.name << ": bytes left after the last hit";
+      });
   ASSERT_EQ(decoded.size(), dumped.size());
   size_t compared = 0;
   for (const auto& [key, rows] : dumped) {
@@ -260,8 +263,9 @@ TEST(LcioWalkTest, CorruptRealFileNamesRecordAndOffset) {
   ASSERT_EQ(bytes.size(), 2384u);
   // The siodump gives record 4 (LCEvent) at byte 520: overwrite its marker.
   bytes[520 + 4] = 0;
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "sdhcal_lcio_walk_corrupt.slcio").string();
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("sdhcal_lcio_walk_corrupt_" + std::to_string(::getpid()) + ".slcio"))
+                               .string();
   std::ofstream(path, std::ios::binary) << bytes;
   try {
     WalkFile(path);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "io/atomic_file.h"
+#include "io/input_error.h"
 #include "io/output_transaction.h"
 #include "tests/robustness/robust_files.h"
 
@@ -49,12 +50,19 @@ TEST_P(OutputSetTest, NothingIsLeftWhenOneOutputFails) {
   int status = 0;
   // Features and constants for the report case.
   if (c.name.rfind("Report", 0) == 0) {
-    ASSERT_EQ(0, (RunIn("simulate --events=300 --energy=20 --output={d}/s.h5", dir, &status), status));
+    ASSERT_EQ(0,
+              (RunIn("simulate --events=300 --energy=20 --output={d}/s.h5", dir, &status), status));
     ASSERT_EQ(0, (RunIn("reco --input={d}/s.h5 --features={d}/f.csv", dir, &status), status));
-    ASSERT_EQ(0, (RunIn("calibrate --features={d}/f.csv --method=standard --linearity_degree=0 --output={d}/std.json",
-                      dir, &status), status));
-    ASSERT_EQ(0, (RunIn("calibrate --features={d}/f.csv --method=ht --linearity_degree=0 --output={d}/ht.json", dir,
-                      &status), status));
+    ASSERT_EQ(0, (RunIn("calibrate --features={d}/f.csv --method=standard --linearity_degree=0 "
+                        "--output={d}/std.json",
+                        dir, &status),
+                  status));
+    ASSERT_EQ(
+        0,
+        (RunIn(
+             "calibrate --features={d}/f.csv --method=ht --linearity_degree=0 --output={d}/ht.json",
+             dir, &status),
+         status));
   }
   const std::vector<std::string> before = ListDir(dir), rep_before = ListDir(dir / "rep");
   const std::string out = RunIn(c.args, dir, &status);
@@ -81,8 +89,8 @@ INSTANTIATE_TEST_SUITE_P(
         SetCase{"SimulateHitsIntoMissingFolder",
                 "simulate --events=3 --output={d}/no/such/hits.csv --truth={d}/truth.csv",
                 "no/such/hits.csv"},
-        SetCase{"EffmapIntoAFileAsFolder",
-                "effmap --input={d}/in.h5 --output_dir={d}/in.h5/x", "in.h5"},
+        SetCase{"EffmapIntoAFileAsFolder", "effmap --input={d}/in.h5 --output_dir={d}/in.h5/x",
+                "in.h5"},
         SetCase{"ReportOneTargetIsADirectory",
                 "report --features={d}/f.csv --standard={d}/std.json --ht={d}/ht.json "
                 "--output_dir={d}/rep --bootstrap=0",
@@ -122,10 +130,9 @@ INSTANTIATE_TEST_SUITE_P(
         SetCase{"TracksThroughASymlink",
                 "reco --input={d}/in.h5 --features={d}/x.csv --tracks={d}/link.csv",
                 "each output needs its own file"},
-        SetCase{"FeaturesOverTheInput",
-                "reco --input={d}/in.csv --features={d}/in.csv", "is also an output"},
-        SetCase{"FeaturesOverAHardLinkOfTheInput",
-                "reco --input={d}/in.h5 --features={d}/hard.csv",
+        SetCase{"FeaturesOverTheInput", "reco --input={d}/in.csv --features={d}/in.csv",
+                "is also an output"},
+        SetCase{"FeaturesOverAHardLinkOfTheInput", "reco --input={d}/in.h5 --features={d}/hard.csv",
                 "is the same file as the output"},
         SetCase{"SimulateHitsAndTruthSame",
                 "simulate --events=3 --output={d}/x.csv --truth={d}/x.csv", "the same file"},
@@ -166,6 +173,38 @@ TEST(AllOrNothingTest, SignalBetweenRenamesRemovesEveryOutput) {
   fs::remove_all(dir);
 }
 
+// A rename that fails inside Commit (here the second output's temporary file vanishes after
+// the first rename) names the file it could not rename and removes every output. (The
+// message once read a path out of the staged list after clearing it: AddressSanitizer found
+// it when two test runs shared a folder.)
+TEST(AllOrNothingTest, FailedRenameNamesTheFileAndRemovesEveryOutput) {
+  static fs::path dir;
+  dir = testing::ScratchDir();
+  internal::SetAfterRenameHook([](size_t renamed) {
+    if (renamed != 1) return;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.path().filename() != "a.txt") fs::remove(e.path());
+    }
+  });
+  std::string message;
+  {
+    OutputTransaction outputs;
+    WriteFileAtomically((dir / "a.txt").string(), "first\n");
+    WriteFileAtomically((dir / "b.txt").string(), "second\n");
+    try {
+      outputs.Commit();
+    } catch (const OutputError& e) {
+      message = e.what();
+    }
+  }
+  internal::SetAfterRenameHook(nullptr);
+  EXPECT_NE(message.find((dir / "b.txt").string() + ": cannot rename into place"),
+            std::string::npos)
+      << message;
+  EXPECT_TRUE(ListDir(dir).empty()) << ListDir(dir).size() << " files left";
+  fs::remove_all(dir);
+}
+
 // The signals named in issue 16 and the other terminating ones, sent while `simulate` writes.
 class SignalTest : public ::testing::TestWithParam<int> {};
 
@@ -177,8 +216,8 @@ TEST_P(SignalTest, InterruptedRunLeavesNothing) {
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     const std::string o = "--output=" + out, t = "--truth=" + truth;
-    execl(SDHCAL_BINARY, SDHCAL_BINARY, "simulate", "--events=200000", "--energy=50",
-          "--threads=1", o.c_str(), t.c_str(), static_cast<char*>(nullptr));
+    execl(SDHCAL_BINARY, SDHCAL_BINARY, "simulate", "--events=200000", "--energy=50", "--threads=1",
+          o.c_str(), t.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   // Wait until the run has created its temporary files, then interrupt it.
