@@ -33,8 +33,8 @@ void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
   acc->hot_bins.clear();
   const int n = static_cast<int>(z.size());
   acc->n_points = n;
-  if (n == 0) return;
   acc->has_point_bins = n <= HoughAccumulator::kMaxStoredPoints;
+  if (n == 0) return;
   const size_t stored = acc->has_point_bins ? static_cast<size_t>(end - first) * n : 0;
   if (acc->point_bins.size() < stored) acc->point_bins.resize(stored);
   if (acc->row_bins.size() < static_cast<size_t>(n)) acc->row_bins.resize(n);

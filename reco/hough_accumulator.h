@@ -45,7 +45,6 @@ struct HoughAccumulator {
     if (i < 0 || i >= n_theta || b < 0 || b >= n_rho) return 0;
     return counts[static_cast<size_t>(i) * n_rho + b];
   }
-  static constexpr int16_t kOutside = kRhoOutside;
 };
 
 /// Fills *acc with the points (z[p], u[p]) (cm): for each non-vetoed θ_i, one entry in the ρ

@@ -13,12 +13,11 @@ HoughBinning::HoughBinning(const HoughConfig& config, double transverse_width_cm
       rho_min_(config.rho_min_cm),
       rho_bin_(config.rho_bin_cm),
       inv_rho_bin_(1.0 / config.rho_bin_cm) {
-  if (config.n_theta < 1 || !(config.rho_bin_cm > 0) ||
-      !(config.rho_max_cm > config.rho_min_cm)) {
+  if (config.n_theta < 1 || !(config.rho_bin_cm > 0) || !(config.rho_max_cm > config.rho_min_cm)) {
     throw std::invalid_argument("Hough binning: need n_theta >= 1, rho_bin > 0, rho_max > rho_min");
   }
   n_rho_ = static_cast<int>(std::ceil((config.rho_max_cm - config.rho_min_cm) / rho_bin_ - 1e-9));
-  if (n_rho_ > 16000) throw std::invalid_argument("Hough binning: too many rho bins");
+  if (n_rho_ > kMaxRhoBins) throw std::invalid_argument("Hough binning: too many rho bins");
   cos_.resize(n_theta_);
   sin_.resize(n_theta_);
   for (int i = 0; i < n_theta_; ++i) {
@@ -40,6 +39,5 @@ HoughBinning::HoughBinning(const HoughConfig& config, double transverse_width_cm
 }
 
 double HoughBinning::Theta(int i) const { return i * std::numbers::pi / n_theta_; }
-
 
 }  // namespace sdhcal

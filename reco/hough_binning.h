@@ -34,6 +34,10 @@ class HoughBinning {
   }
   double inv_rho_bin() const { return inv_rho_bin_; }
 
+  /// Most ρ bins an axis may have (the bins are stored as 16-bit numbers, and kRhoOutside
+  /// lies below them).
+  static constexpr int kMaxRhoBins = 16000;
+
   /// floor(t) for |t| < 16384 without a libm call (vectorisable); the accumulator fill and
   /// RhoBin share it so that they always agree.
   static int FloorToBin(double t) { return static_cast<int>(t + 16384.0) - 16384; }

@@ -12,8 +12,7 @@ namespace sdhcal {
 namespace {
 
 // A row of zeros standing for the rows beyond the θ axis.
-constexpr int kMaxRho = 16000;
-const uint16_t kZeroRow[kMaxRho + 16] = {};
+const uint16_t kZeroRow[HoughBinning::kMaxRhoBins + 16] = {};
 
 // Whether bin b of `row` (count c ≥ the threshold) is a peak: no neighbour has more entries,
 // and of equal ones only the lowest flat index (the row above, the bin to the left) wins.
@@ -141,32 +140,13 @@ void CollectPeakPoints(const HoughAccumulator& acc, const HoughBinning& binning,
     RhoBinsAtTheta(binning, peak.theta_index, z, u, acc.row_bins.data());
     bins = acc.row_bins.data();
   }
-  // At most n points are taken; `kept` advances over them in increasing order.
+  // At most n points are taken, in increasing order.
   points->resize(n);
   int* out = points->data();
-  int kept = 0, p = 0;
-  const auto taken = [&](int q) { return bins[q] >= lo && bins[q] <= hi && !(skip && skip[q]); };
-#if defined(__SSE2__)
-  // Eight bins per compare (kRhoOutside is below lo ≥ 0); a peak takes a few of the points,
-  // so most masks are empty and the others are walked bit by bit.
-  const __m128i below = _mm_set1_epi16(static_cast<int16_t>(lo - 1));
-  const __m128i above = _mm_set1_epi16(static_cast<int16_t>(hi + 1));
-  const __m128i zero = _mm_setzero_si128();
-  for (; p + 8 <= n; p += 8) {
-    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bins + p));
-    const __m128i in = _mm_and_si128(_mm_cmpgt_epi16(b, below), _mm_cmplt_epi16(b, above));
-    unsigned mask = static_cast<unsigned>(_mm_movemask_epi8(_mm_packs_epi16(in, zero)));
-    if (!mask) continue;
-    if (skip) {
-      const __m128i k = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(skip + p));
-      mask &= static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(k, zero)));
-    }
-    for (; mask; mask &= mask - 1) out[kept++] = p + std::countr_zero(mask);
-  }
-#endif
-  for (; p < n; ++p) {
-    if (taken(p)) out[kept++] = p;
-  }
+  int kept = 0;
+  ForEachBinInRange(bins, n, lo, hi, [&](int p) {
+    if (!(skip && skip[p])) out[kept++] = p;
+  });
   points->resize(kept);
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/config_check.h"
+#include "reco/hough_binning.h"
 
 namespace sdhcal {
 namespace {
@@ -36,8 +37,10 @@ void RecoConfig::Validate(const Geometry& g) const {
   r.Closed(c.hough.rho_max_cm, -100000, 100000, "hough.rho_max_cm (--ht_rho_max_cm)");
   Require(c.hough.rho_max_cm > c.hough.rho_min_cm,
           "hough.rho_max_cm (--ht_rho_max_cm) must exceed hough.rho_min_cm (--ht_rho_min_cm)");
-  Require((c.hough.rho_max_cm - c.hough.rho_min_cm) / c.hough.rho_bin_cm <= 16000,
-          "too many rho bins (--ht_rho_min_cm, --ht_rho_max_cm, --ht_rho_bin_cm: at most 16000)");
+  Require(
+      (c.hough.rho_max_cm - c.hough.rho_min_cm) / c.hough.rho_bin_cm <= HoughBinning::kMaxRhoBins,
+      "too many rho bins (--ht_rho_min_cm, --ht_rho_max_cm, --ht_rho_bin_cm: at most " +
+          std::to_string(HoughBinning::kMaxRhoBins) + ")");
   r.Int(c.hough.min_votes, 2, 60000, "hough.min_votes (--ht_min_votes)");
   r.Int(c.hough.collect_rho_bins, 0, 100, "hough.collect_rho_bins (--ht_collect_rho_bins)");
   r.Int(c.cleaning.layer_window, 1, layers, "cleaning.layer_window (--ht_clean_layers)");
@@ -49,8 +52,7 @@ void RecoConfig::Validate(const Geometry& g) const {
   r.Closed(c.growth.max_distance_cm, 0, 1000, "growth.max_distance_cm (--ht_grow_distance_cm)");
   r.Int(c.growth.layer_margin, 0, layers, "growth.layer_margin (--ht_grow_layer_margin)");
   r.Int(c.growth.max_iterations, 1, 10000, "growth.max_iterations (--ht_grow_max_iterations)");
-  r.Closed(c.trim.max_distance_cm, 0, 1000,
-           "trim.max_distance_cm (--ht_trim_distance_cm, 0: off)");
+  r.Closed(c.trim.max_distance_cm, 0, 1000, "trim.max_distance_cm (--ht_trim_distance_cm, 0: off)");
   r.Int(c.trim.max_iterations, 1, 10000, "trim.max_iterations");
   r.AboveUpTo(c.fit.max_chi2ndf, 0, 1e6, "fit.max_chi2ndf (--ht_quality_max_chi2ndf)");
   r.Int(c.observables.incoming_fit_layers, 2, layers,
@@ -79,8 +81,8 @@ void RecoConfig::Validate(const Geometry& g) const {
       }
     }
     Require(c.hough.rho_min_cm <= lo && c.hough.rho_max_cm > hi,
-            "the rho axis (--ht_rho_min_cm, --ht_rho_max_cm) [" + FormatDouble(c.hough.rho_min_cm) + ", " +
-                FormatDouble(c.hough.rho_max_cm) + ") cm does not cover the detector's [" +
+            "the rho axis (--ht_rho_min_cm, --ht_rho_max_cm) [" + FormatDouble(c.hough.rho_min_cm) +
+                ", " + FormatDouble(c.hough.rho_max_cm) + ") cm does not cover the detector's [" +
                 FormatDouble(std::floor(lo)) + ", " + FormatDouble(std::ceil(hi)) + "] cm");
   }
 }

@@ -1,11 +1,6 @@
 #include "reco/zy_index.h"
 
 #include <algorithm>
-#include <bit>
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace sdhcal {
 namespace {
@@ -17,23 +12,6 @@ static_assert((ZyIndex::kClasses & (ZyIndex::kClasses - 1)) == 0, "labels are ta
 // Up to this many hot bins in a row, each one's points are found by comparing bins (one pass
 // per hot bin, 8 points a compare) rather than by a tag look-up per point.
 constexpr int kFewHot = 4;
-
-// Calls f(p) for every p < n with bins[p] == bin, in increasing p.
-template <typename F>
-void ForEachPointInBin(const int16_t* bins, int n, int bin, F f) {
-  int p = 0;
-#if defined(__SSE2__)
-  const __m128i want = _mm_set1_epi16(static_cast<int16_t>(bin));
-  for (; p + 8 <= n; p += 8) {
-    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bins + p));
-    unsigned mask = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi16(b, want))) & 0x5555u;
-    for (; mask; mask &= mask - 1) f(p + std::countr_zero(mask) / 2);
-  }
-#endif
-  for (; p < n; ++p) {
-    if (bins[p] == bin) f(p);
-  }
-}
 
 }  // namespace
 
@@ -80,7 +58,8 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
       // has label h mod kClasses).
       for (int h = 0; h < n_hot; ++h) {
         uint64_t* lane = hot + (h & (ZyIndex::kClasses - 1)) * x.words;
-        ForEachPointInBin(bins, n, x.hot_list[h], [&](int p) { lane[p * point_stride] |= bit; });
+        const int bin = x.hot_list[h];
+        ForEachBinInRange(bins, n, bin, bin, [&](int p) { lane[p * point_stride] |= bit; });
       }
     } else if (n_hot > 0) {
       // Hot bin number h gets label h mod kClasses; tags hold kTagHot | label (0: not hot,
