@@ -142,12 +142,7 @@ void CollectPeakPoints(const HoughAccumulator& acc, const HoughBinning& binning,
   }
   // At most n points are taken, in increasing order.
   points->resize(n);
-  int* out = points->data();
-  int kept = 0;
-  ForEachBinInRange(bins, n, lo, hi, [&](int p) {
-    if (!(skip && skip[p])) out[kept++] = p;
-  });
-  points->resize(kept);
+  points->resize(CompactBinsInRange(bins, n, lo, hi, skip, points->data()));
 }
 
 }  // namespace sdhcal

@@ -69,6 +69,74 @@ int CountRowListing(const int16_t* bins, int n, bool any_outside, uint16_t* row,
   return static_cast<int>(out->size() - start);
 }
 
+namespace {
+
+// lanes[m]: the lanes set in the 4-bit mask m, in increasing order, then zeros (lane l of a
+// group of four is index base + l); count[m]: how many (the baseline x86-64 has no popcount
+// instruction).
+struct LaneTable {
+  alignas(16) int32_t lanes[16][4] = {};
+  int count[16] = {};
+  constexpr LaneTable() {
+    for (int m = 0; m < 16; ++m) {
+      for (int l = 0; l < 4; ++l) {
+        if (m >> l & 1) lanes[m][count[m]++] = l;
+      }
+    }
+  }
+};
+constexpr LaneTable kLanes;
+
+#if defined(__SSE2__)
+// Writes base + l for each 16-bit lane l of `keep` (all-ones or zero) that is set to
+// out[kept …], in increasing l, without branches; returns the new count. Writes 8 entries
+// past `kept` whatever the count.
+int CompactLanes(__m128i keep, int base, int* out, int kept) {
+  // One mask bit per lane (lanes are all-ones or zero, so packing keeps them).
+  const unsigned mask =
+      static_cast<unsigned>(_mm_movemask_epi8(_mm_packs_epi16(keep, _mm_setzero_si128())));
+  const auto lanes = [](unsigned m) {
+    return _mm_load_si128(reinterpret_cast<const __m128i*>(kLanes.lanes[m]));
+  };
+  const unsigned m_lo = mask & 15u, m_hi = mask >> 4;
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out + kept),
+                   _mm_add_epi32(_mm_set1_epi32(base), lanes(m_lo)));
+  kept += kLanes.count[m_lo];
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out + kept),
+                   _mm_add_epi32(_mm_set1_epi32(base + 4), lanes(m_hi)));
+  return kept + kLanes.count[m_hi];
+}
+#endif
+
+}  // namespace
+
+int CompactBinsInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t* skip, int* out) {
+  int kept = 0;
+  int p = 0;
+#if defined(__SSE2__)
+  const __m128i below = _mm_set1_epi16(static_cast<int16_t>(lo - 1));
+  const __m128i above = _mm_set1_epi16(static_cast<int16_t>(hi + 1));
+  const __m128i zero = _mm_setzero_si128();
+  for (; p + 8 <= n; p += 8) {
+    // Signed compares: kRhoOutside is below any lo ≥ 0.
+    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bins + p));
+    __m128i keep = _mm_and_si128(_mm_cmpgt_epi16(b, below), _mm_cmplt_epi16(b, above));
+    if (skip) {
+      // skip bytes widened to 16-bit lanes: 0 ⇔ kept.
+      const __m128i s8 = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(skip + p));
+      keep = _mm_and_si128(keep, _mm_cmpeq_epi16(_mm_unpacklo_epi8(s8, zero), zero));
+    }
+    // The last group writes at most out[p + 7] < n.
+    kept = CompactLanes(keep, p, out, kept);
+  }
+#endif
+  for (; p < n; ++p) {
+    out[kept] = p;
+    kept += (bins[p] >= lo) & (bins[p] <= hi) & !(skip && skip[p]);
+  }
+  return kept;
+}
+
 int AppendAtLeast(const uint16_t* row, int lo, int hi, int threshold, int base,
                   std::vector<int>* out) {
   if (lo > hi) return 0;

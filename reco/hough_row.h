@@ -67,6 +67,12 @@ void ForEachBinInRange(const int16_t* bins, int n, int lo, int hi, F f) {
   }
 }
 
+/// Writes to out, in increasing p, every p < n with lo ≤ bins[p] ≤ hi and !(skip && skip[p])
+/// (skip may be null), and returns how many. Branch-free (a table of lane permutations per 4
+/// points), since which points match is data-dependent: out must have room for n entries, of
+/// which those beyond the count may be overwritten.
+int CompactBinsInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t* skip, int* out);
+
 /// Appends base + b to *out for every b in [lo, hi] with row[b] ≥ threshold (≥ 1), in
 /// increasing b. Returns how many were appended.
 int AppendAtLeast(const uint16_t* row, int lo, int hi, int threshold, int base,

@@ -11,8 +11,8 @@
 namespace sdhcal {
 
 bool ConfirmInZY(const Clusters& clusters, const HoughBinning& binning_zy,
-                 const HoughConfig& config, std::vector<int>* track,
-                 SecondTransformScratch* s, HoughPeak* peak) {
+                 const HoughConfig& config, std::vector<int>* track, SecondTransformScratch* s,
+                 HoughPeak* peak) {
   const int m = static_cast<int>(track->size());
   const int nr = binning_zy.n_rho();
   s->z.resize(m);
@@ -71,16 +71,17 @@ namespace {
 // lowest bin), counted in `count` (all zero on entry and on return).
 void BestBinOfRow(const int16_t* bins, const uint64_t* members, int point_words, const int* pts,
                   uint16_t* count, int* row_best, int* row_bin) {
+  uint32_t best = 0;
   for (int k = 0; k < point_words; ++k) {
     for (uint64_t b = members[k]; b; b &= b - 1) {
+      // The fullest bin as count << 16 | (0xFFFF − bin): a max without branches.
       const int bin = bins[pts[k * 64 + std::countr_zero(b)]];
-      const int c = ++count[bin];
-      if (c > *row_best || (c == *row_best && bin < *row_bin)) {
-        *row_best = c;
-        *row_bin = bin;
-      }
+      const uint32_t c = ++count[bin];
+      best = std::max(best, c << 16 | (0xFFFFu - static_cast<uint32_t>(bin)));
     }
   }
+  *row_best = static_cast<int>(best >> 16);
+  *row_bin = static_cast<int>(0xFFFFu - (best & 0xFFFFu));
   for (int k = 0; k < point_words; ++k) {
     for (uint64_t b = members[k]; b; b &= b - 1) {
       count[bins[pts[k * 64 + std::countr_zero(b)]]] = 0;
@@ -125,7 +126,8 @@ bool ConfirmInZYIndexed(const ZyIndex& x, const HoughConfig& config, std::vector
     for (int q = 0; q < m; ++q) {
       const uint64_t* h = x.Masks(pts[q]);
       uint64_t hot = 0;
-      for (int k = 0; k < ZyIndex::kClasses; ++k) hot |= h[k * words + w] & s->at_least[k * words + w];
+      for (int k = 0; k < ZyIndex::kClasses; ++k)
+        hot |= h[k * words + w] & s->at_least[k * words + w];
       for (uint64_t b = hot; b; b &= b - 1) {
         row_points[std::countr_zero(b) * point_words + (q >> 6)] |= uint64_t{1} << (q & 63);
       }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include "reco/hough_accumulator.h"
 #include "reco/hough_binning.h"
 #include "reco/hough_peaks.h"
+#include "reco/hough_row.h"
 
 namespace sdhcal {
 namespace {
@@ -35,8 +37,8 @@ TEST(HoughBinning, ThetaSamplesIncludeHalfPiAndRhoAxisIsWidened) {
 TEST(HoughBinning, InLayerVetoRemovesAnglesThatCannotCrossSevenLayers) {
   // W |tan θ| < 6 pitches: θ < 8.92° with W = 99.9 cm and pitch 2.6131 cm.
   const HoughBinning b = PaperBinning();
-  EXPECT_EQ(b.first_theta(), 5);   // 9.0° survives, 7.2° does not
-  EXPECT_EQ(b.end_theta(), 96);    // 171.0° survives, 172.8° does not
+  EXPECT_EQ(b.first_theta(), 5);  // 9.0° survives, 7.2° does not
+  EXPECT_EQ(b.end_theta(), 96);   // 171.0° survives, 172.8° does not
   HoughConfig off;
   off.in_layer_veto = false;
   const HoughBinning all(off, 99.9, 2.6131);
@@ -174,6 +176,34 @@ TEST(HoughPeaks, CollectionTakesPlusMinusOneBinAndSkipsUsedPoints) {
   EXPECT_EQ(points, std::vector<int>({0, 2}));
   CollectPeakPoints(acc, b, z, u, peak, 0, nullptr, &points);
   EXPECT_EQ(points, std::vector<int>({0}));
+}
+
+// The branch-free compaction against a plain loop: every length 0 … 40 (whole groups of 8
+// and tails), every skip pattern of a seeded generator, bins off the axis, and ranges at 0.
+TEST(HoughRow, CompactionTakesExactlyThePointsInRangeInOrder) {
+  uint32_t state = 12345;
+  const auto next = [&state] { return state = state * 1664525u + 1013904223u; };
+  for (int n = 0; n <= 40; ++n) {
+    for (int trial = 0; trial < 20; ++trial) {
+      std::vector<int16_t> bins(n);
+      std::vector<uint8_t> skip(n);
+      for (int p = 0; p < n; ++p) {
+        bins[p] = next() % 7 == 0 ? kRhoOutside : static_cast<int16_t>(next() % 12);
+        skip[p] = next() % 4 == 0;
+      }
+      const int lo = static_cast<int>(next() % 6), hi = lo + static_cast<int>(next() % 4) - 1;
+      const uint8_t* const skips[] = {nullptr, skip.data()};
+      for (const uint8_t* s : skips) {
+        std::vector<int> want;
+        for (int p = 0; p < n; ++p) {
+          if (bins[p] >= lo && bins[p] <= hi && !(s && s[p])) want.push_back(p);
+        }
+        std::vector<int> got(n);
+        got.resize(CompactBinsInRange(bins.data(), n, lo, hi, s, got.data()));
+        ASSERT_EQ(got, want) << "n " << n << " range [" << lo << ", " << hi << "]";
+      }
+    }
+  }
 }
 
 }  // namespace
