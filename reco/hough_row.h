@@ -3,14 +3,9 @@
 // index (zy_index.h), so that both bin and count in the same way (paper §2.2, SPEC §3.3).
 #pragma once
 
-#include <bit>
 #include <cstdint>
 #include <span>
 #include <vector>
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include "reco/hough_binning.h"
 
@@ -42,30 +37,6 @@ void CountRow(const int16_t* bins, int n, bool any_outside, uint16_t* row);
 /// Returns how many were appended.
 int CountRowListing(const int16_t* bins, int n, bool any_outside, uint16_t* row, int threshold,
                     int base, std::vector<int>* out);
-
-/// Calls f(p), in increasing p, for every p < n with lo ≤ bins[p] ≤ hi, comparing 8 bins at a
-/// time (kRhoOutside is below any lo ≥ 0). Few points of a row fall in a narrow range, so
-/// most comparisons find none and the others are walked bit by bit.
-template <typename F>
-void ForEachBinInRange(const int16_t* bins, int n, int lo, int hi, F f) {
-  int p = 0;
-#if defined(__SSE2__)
-  const __m128i below = _mm_set1_epi16(static_cast<int16_t>(lo - 1));
-  const __m128i above = _mm_set1_epi16(static_cast<int16_t>(hi + 1));
-  for (; p + 8 <= n; p += 8) {
-    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bins + p));
-    const __m128i in = _mm_and_si128(_mm_cmpgt_epi16(b, below), _mm_cmplt_epi16(b, above));
-    // Two mask bits per 16-bit lane: keep the even ones.
-    for (unsigned mask = static_cast<unsigned>(_mm_movemask_epi8(in)) & 0x5555u; mask;
-         mask &= mask - 1) {
-      f(p + std::countr_zero(mask) / 2);
-    }
-  }
-#endif
-  for (; p < n; ++p) {
-    if (bins[p] >= lo && bins[p] <= hi) f(p);
-  }
-}
 
 /// Writes to out, in increasing p, every p < n with lo ≤ bins[p] ≤ hi and !(skip && skip[p])
 /// (skip may be null), and returns how many. Branch-free (a table of lane permutations per 4

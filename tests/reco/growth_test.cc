@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <numbers>
 
 #include "tests/reco/synthetic_events.h"
 
@@ -34,7 +36,7 @@ TEST(Growth, AddsNearbyUnassignedSmallClustersAndExtendsTheEnds) {
   Fixture f;
   // A beam-parallel track at pad (20, 30) in layers 10 … 40; the seed holds 10 … 20 only.
   for (int k = 10; k <= 40; ++k) AddHit(f.g, &f.e, 20, 30, k);
-  AddHit(f.g, &f.e, 23, 30, 15);            // 3.1 cm away: not added
+  AddHit(f.g, &f.e, 23, 30, 15);                                  // 3.1 cm away: not added
   for (int i = 0; i < 5; ++i) AddHit(f.g, &f.e, 40 + i, 60, 25);  // far 5-hit blob
   f.Build();
   std::vector<int> track;
@@ -68,6 +70,78 @@ TEST(Growth, SkipsAssignedAndBigClustersAndCanBeSwitchedOff) {
   // Layer 10, then layer 12 (within two layers of 10); 11 is owned, 13 is too big.
   EXPECT_EQ(track.back(), 12);
   EXPECT_EQ(track[10], 10);
+}
+
+// Growth's first pass takes exactly the clusters that DistanceToLine puts within the limit,
+// on steep lines and with clusters a hair's breadth either side of it (its quick in-plane
+// test must never leave one out).
+TEST(Growth, TakesExactlyTheClustersWithinTheDistanceOfSteepLines) {
+  const Geometry g;
+  const GrowthConfig config = [] {
+    GrowthConfig c;
+    c.max_iterations = 1;
+    return c;
+  }();
+  uint64_t state = 777;
+  const auto uniform = [&state] {  // [0, 1)
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  const double offsets[] = {-1e-7, -1e-13, 0.0, 1e-13, 1e-7};
+  for (int trial = 0; trial < 40; ++trial) {
+    TrackFit fit;
+    // A third of the lines have no y slope, with offsets along x, and a third no x slope,
+    // with offsets along y: offsets along the line's slope are where the quick test is tight.
+    const int kind = trial % 3;
+    fit.x = {40 + 20 * uniform(), kind == 1 ? 0.0 : 6 * uniform() - 3, 0, 10, true};
+    fit.y = {40 + 20 * uniform(), kind == 0 ? 0.0 : 6 * uniform() - 3, 0, 10, true};
+    const double d[3] = {fit.x.slope, fit.y.slope, 1.0};
+    const double d_norm = std::sqrt(d[0] * d[0] + d[1] * d[1] + 1.0);
+    Clusters clusters;
+    for (int k = 0; k < g.n_layers; ++k) {
+      clusters.layer_begin.push_back(clusters.size());
+      for (int j = 0; j < 20; ++j) {
+        // An in-plane offset at angle phi whose 3D distance is max · (1 + offset), or random.
+        const double pi = std::numbers::pi;
+        const double phi = kind == 2 ? 2 * pi * uniform() : kind * pi / 2 + (j % 2) * pi;
+        const double e[3] = {std::cos(phi), std::sin(phi), 0.0};
+        const double cx = e[1] * d[2] - e[2] * d[1], cy = e[2] * d[0] - e[0] * d[2],
+                     cz = e[0] * d[1] - e[1] * d[0];
+        const double per_unit = std::sqrt(cx * cx + cy * cy + cz * cz) / d_norm;
+        const double distance = j < 15 ? config.max_distance_cm * (1 + offsets[j % 5])
+                                       : 3 * config.max_distance_cm * uniform();
+        Cluster c;
+        c.layer = k;
+        c.z_cm = g.Z(k);
+        c.x_cm = fit.x.At(c.z_cm) + e[0] * distance / per_unit;
+        c.y_cm = fit.y.At(c.z_cm) + e[1] * distance / per_unit;
+        c.n_hits = 1;
+        c.size_i = c.size_j = 1;
+        clusters.clusters.push_back(c);
+      }
+    }
+    clusters.layer_begin.push_back(clusters.size());
+    // The track: one cluster of layer 2 and one of layer 45, so that every layer is searched.
+    std::vector<int> track = {clusters.layer_begin[2], clusters.layer_begin[45]};
+    std::vector<int> want;
+    for (int c = 0; c < clusters.size(); ++c) {
+      const Cluster& cl = clusters[c];
+      if (c != track[0] && c != track[1] &&
+          DistanceToLine(fit, cl.x_cm, cl.y_cm, cl.z_cm) <= config.max_distance_cm) {
+        want.push_back(c);
+      }
+    }
+    const std::vector<int> owner(clusters.size(), -1);
+    std::vector<int> grown = track;
+    TrackFit grown_fit = fit;
+    GrowTrack(clusters, config, g.pad_pitch_cm, owner, &grown, &grown_fit);
+    std::vector<int> added;
+    for (const int c : grown) {
+      if (c != track[0] && c != track[1]) added.push_back(c);
+    }
+    ASSERT_EQ(added, want) << "trial " << trial;
+    ASSERT_GT(want.size(), 100u);  // the boundary cases are really there
+  }
 }
 
 }  // namespace
