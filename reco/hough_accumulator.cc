@@ -38,12 +38,13 @@ void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
   const size_t stored = acc->has_point_bins ? static_cast<size_t>(end - first) * n : 0;
   if (acc->point_bins.size() < stored) acc->point_bins.resize(stored);
   if (acc->row_bins.size() < static_cast<size_t>(n)) acc->row_bins.resize(n);
+  const PointBox box(z, u);
   for (int i = first; i < end; ++i) {
     // The row's bins and their range (one vectorised pass), its votes, its candidates.
     int16_t* bins = acc->has_point_bins
                         ? acc->point_bins.data() + static_cast<size_t>(i - first) * n
                         : acc->row_bins.data();
-    const RowBins r = RhoBinsAtTheta(binning, i, z, u, bins);
+    const RowBins r = RhoBinsAtTheta(binning, i, z, u, bins, &box);
     if (r.lo > r.hi) continue;
     uint16_t* row = acc->counts.data() + static_cast<size_t>(i) * nr;
     acc->row_lo[i] = static_cast<int16_t>(r.lo);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -11,9 +12,33 @@
 
 namespace sdhcal {
 
+PointBox::PointBox(std::span<const double> z, std::span<const double> u) {
+  if (z.empty()) return;
+  z_lo = z_hi = z[0];
+  u_lo = u_hi = u[0];
+  for (size_t p = 0; p < z.size(); ++p) {
+    finite &= std::isfinite(z[p]) & std::isfinite(u[p]);
+    z_lo = std::min(z_lo, z[p]);
+    z_hi = std::max(z_hi, z[p]);
+    u_lo = std::min(u_lo, u[p]);
+    u_hi = std::max(u_hi, u[p]);
+  }
+}
+
+bool PointBox::OnAxis(const HoughBinning& binning, int i) const {
+  if (!finite || z_lo > z_hi) return false;
+  const double c = binning.cos_theta()[i], s = binning.sin_theta()[i];
+  // ρ is linear in z and u: its extremes over the box are at corners.
+  const double rho_lo = std::min(z_lo * c, z_hi * c) + std::min(u_lo * s, u_hi * s);
+  const double rho_hi = std::max(z_lo * c, z_hi * c) + std::max(u_lo * s, u_hi * s);
+  constexpr double kMarginCm = 1e-6;
+  const double axis_hi = binning.rho_min() + binning.n_rho() / binning.inv_rho_bin();
+  return rho_lo - kMarginCm >= binning.rho_min() && rho_hi + kMarginCm < axis_hi - kMarginCm;
+}
+
 SDHCAL_SIMD_CLONES
 RowBins RhoBinsAtTheta(const HoughBinning& binning, int i, std::span<const double> z,
-                       std::span<const double> u, int16_t* out) {
+                       std::span<const double> u, int16_t* out, const PointBox* box) {
   const double c = binning.cos_theta()[i], s = binning.sin_theta()[i];
   const double rho_min = binning.rho_min(), inv = binning.inv_rho_bin();
   const int nr = binning.n_rho();
@@ -21,6 +46,18 @@ RowBins RhoBinsAtTheta(const HoughBinning& binning, int i, std::span<const doubl
   const double* zp = z.data();
   const double* up = u.data();
   // The same expression as HoughBinning::RhoBin, so both give the same bin to the last bit.
+  if (box && box->OnAxis(binning, i)) {
+    // Every bin is on the axis: no test per point.
+    int16_t lo = static_cast<int16_t>(nr), hi = -1;
+    for (int p = 0; p < n; ++p) {
+      const int16_t v =
+          static_cast<int16_t>(HoughBinning::FloorToBin((zp[p] * c + up[p] * s - rho_min) * inv));
+      out[p] = v;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    return {0, lo, hi};
+  }
   // The range in the same pass, as plain min/max reductions so that it vectorises: as an
   // unsigned 16-bit number kRhoOutside is above every bin, as a signed one below.
   int outside = 0;

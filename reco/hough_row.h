@@ -21,11 +21,23 @@ struct RowBins {
   int hi = -1;      ///< highest bin on the axis
 };
 
+/// The bounding box of a point set (cm), for RhoBinsAtTheta: where the whole box lies on a
+/// row's ρ axis, the per-point tests for points off the axis are skipped.
+struct PointBox {
+  double z_lo = 0, z_hi = -1, u_lo = 0, u_hi = -1;  ///< empty (z_lo > z_hi) for no points
+  bool finite = true;  ///< false if a coordinate is NaN or infinite (then never used)
+
+  PointBox(std::span<const double> z, std::span<const double> u);
+  /// True when every point in the box has its ρ bin at θ_i on the axis, by a margin of 1e-6 cm,
+  /// far above the rounding of ρ (~1e-13 cm), so that the result is exact.
+  bool OnAxis(const HoughBinning& binning, int i) const;
+};
+
 /// ρ bins of the points (z[p], u[p]) (cm) at θ_i: out[p] = binning.RhoBin(i, z[p], u[p]),
 /// or kRhoOutside when that is not in [0, n_rho). One vectorised loop, so that every user
-/// agrees with RhoBin to the last bit.
+/// agrees with RhoBin to the last bit. `box` (optional) must be the points' PointBox.
 RowBins RhoBinsAtTheta(const HoughBinning& binning, int i, std::span<const double> z,
-                       std::span<const double> u, int16_t* out);
+                       std::span<const double> u, int16_t* out, const PointBox* box = nullptr);
 
 /// Adds one vote per bin of bins[0..n) to row, skipping kRhoOutside (`any_outside` says
 /// whether there is one).

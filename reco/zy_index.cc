@@ -58,9 +58,10 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
   // Row by row: a row's counts are final once its points have voted, so one zeroed row of
   // counts suffices (it stays in L1).
   const int votes = std::max(1, min_votes);
+  const PointBox box(z, y);
   for (int r = 0; r < rows; ++r) {
     int16_t* bins = x.bins.data() + static_cast<size_t>(r) * n;  // data(): n may be 0
-    const RowBins range = RhoBinsAtTheta(binning_zy, x.first_theta + r, z, y, bins);
+    const RowBins range = RhoBinsAtTheta(binning_zy, x.first_theta + r, z, y, bins, &box);
     if (range.lo > range.hi) continue;
     x.hot_list.clear();
     int n_hot;

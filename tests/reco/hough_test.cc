@@ -206,5 +206,47 @@ TEST(HoughRow, CompactionTakesExactlyThePointsInRangeInOrder) {
   }
 }
 
+// With the points' bounding box, RhoBinsAtTheta skips its off-axis tests where the whole
+// box is on the axis: the bins and range are the same as without it, at every θ, for boxes
+// inside the axis, straddling its ends, and exactly at them.
+TEST(HoughRow, BoundingBoxGivesTheSameBins) {
+  const Geometry g;
+  HoughConfig narrow;
+  narrow.rho_min_cm = -20;
+  narrow.rho_max_cm = 60;
+  const HoughBinning binnings[] = {PaperBinning(), HoughBinning(narrow, g.WidthX(), 2.8)};
+  uint32_t state = 99;
+  const auto uniform = [&state] {
+    state = state * 1664525u + 1013904223u;
+    return (state >> 8) * (1.0 / 16777216.0);
+  };
+  int fast_rows = 0, slow_rows = 0;
+  for (const HoughBinning& b : binnings) {
+    for (int trial = 0; trial < 30; ++trial) {
+      const int n = 1 + trial * 3;
+      std::vector<double> z(n), u(n);
+      for (int p = 0; p < n; ++p) {
+        z[p] = 125 * uniform();
+        u[p] = trial % 3 == 0 ? 30 + 10 * uniform() : 96 * uniform();
+      }
+      // Points exactly on the lowest ρ edge at θ = 0 (ρ = z = ρ_min is bin 0 if ≥ 0).
+      if (trial % 5 == 0) z[0] = std::max(0.0, b.rho_min());
+      const PointBox box(z, u);
+      for (int i = b.first_theta(); i < b.end_theta(); ++i) {
+        std::vector<int16_t> plain(n), boxed(n);
+        const RowBins r1 = RhoBinsAtTheta(b, i, z, u, plain.data());
+        const RowBins r2 = RhoBinsAtTheta(b, i, z, u, boxed.data(), &box);
+        ASSERT_EQ(plain, boxed) << "theta " << i << " trial " << trial;
+        ASSERT_EQ(r1.outside, r2.outside);
+        ASSERT_EQ(r1.lo, r2.lo);
+        ASSERT_EQ(r1.hi, r2.hi);
+        (box.OnAxis(b, i) ? fast_rows : slow_rows)++;
+      }
+    }
+  }
+  EXPECT_GT(fast_rows, 1000);  // both paths are exercised
+  EXPECT_GT(slow_rows, 1000);
+}
+
 }  // namespace
 }  // namespace sdhcal
