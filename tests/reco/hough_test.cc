@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -246,6 +247,29 @@ TEST(HoughRow, BoundingBoxGivesTheSameBins) {
   }
   EXPECT_GT(fast_rows, 1000);  // both paths are exercised
   EXPECT_GT(slow_rows, 1000);
+}
+
+// A NaN or an infinity anywhere (first, inside a pair, in the odd tail) makes the box unusable,
+// so that RhoBinsAtTheta never takes its fast path with such a point.
+TEST(HoughRow, BoundingBoxOfNonFinitePointsIsNeverOnTheAxis) {
+  const HoughBinning b = PaperBinning();
+  for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity()}) {
+    for (int n = 1; n <= 7; ++n) {
+      for (int at = 0; at < n; ++at) {
+        for (const bool in_z : {true, false}) {
+          std::vector<double> z(n, 50.0), u(n, 40.0);
+          (in_z ? z : u)[at] = bad;
+          const PointBox box(z, u);
+          EXPECT_FALSE(box.finite) << "n " << n << " at " << at;
+          EXPECT_FALSE(box.OnAxis(b, 50));
+        }
+      }
+      const std::vector<double> z(n, 50.0), u(n, 40.0);
+      EXPECT_TRUE(PointBox(z, u).OnAxis(b, 50));
+      EXPECT_EQ(PointBox(z, u).z_lo, 50.0);
+    }
+  }
 }
 
 }  // namespace
