@@ -1,8 +1,16 @@
 #include "reco/clustering.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <cstddef>
+#include <cstring>
 #include <stdexcept>
 #include <string>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace sdhcal {
 
@@ -20,95 +28,338 @@ void Clusters::Clear() {
 
 namespace {
 
-// Counting sort of the hits by layer (stable: input order within a layer): s->order lists
-// hit indices layer by layer, s->layer_count[k] is where layer k starts.
-void SortByLayer(const Event& event, const Geometry& geometry, ClusterScratch* s) {
-  const int n_layers = geometry.n_layers;
-  const int n_hits = static_cast<int>(event.hits.size());
-  s->layer_count.assign(n_layers + 1, 0);
+// The 4-byte row loads of the grid's last row read this many bytes past it.
+constexpr size_t kGridSlack = 4;
+
+// Threshold t counts as clamp(t, 1, 3): slot clamp(t, 1, 3) − 1.
+constexpr std::array<uint8_t, 256> kThresholdSlot = [] {
+  std::array<uint8_t, 256> a{};
+  for (int t = 0; t < 256; ++t) a[t] = static_cast<uint8_t>(std::clamp(t, 1, 3) - 1);
+  return a;
+}();
+
+// The three threshold counts of a growing cluster packed in one word, kThresholdBits each
+// (a cluster has at most 255 × 255 < 2^21 distinct pads): one add per hit.
+constexpr int kThresholdBits = 21;
+constexpr std::array<uint64_t, 256> kThresholdCount = [] {
+  std::array<uint64_t, 256> a{};
+  for (int t = 0; t < 256; ++t) a[t] = uint64_t{1} << (kThresholdBits * kThresholdSlot[t]);
+  return a;
+}();
+
+void UnpackThresholds(uint64_t packed, int* n_threshold) {
+  constexpr uint64_t kMask = (uint64_t{1} << kThresholdBits) - 1;
+  for (int t = 0; t < 3; ++t) {
+    n_threshold[t] = static_cast<int>((packed >> (kThresholdBits * t)) & kMask);
+  }
+}
+
+// Throws for the first hit of `event` outside `geometry` (the caller knows there is one).
+void ThrowFirstOutside(const Event& event, const Geometry& geometry) {
   for (const Hit& h : event.hits) {
     if (!geometry.Contains(h.i, h.j, h.k)) {
       throw std::invalid_argument("event " + std::to_string(event.event) + ": hit (" +
                                   std::to_string(h.i) + "," + std::to_string(h.j) + "," +
                                   std::to_string(h.k) + ") is outside the geometry");
     }
-    ++s->layer_count[h.k + 1];
   }
-  for (int k = 0; k < n_layers; ++k) s->layer_count[k + 1] += s->layer_count[k];
-  s->order.resize(n_hits);
-  // layer_count[k] is now the start of layer k; use a moving cursor copy.
-  s->stack.assign(s->layer_count.begin(), s->layer_count.end());
-  for (int h = 0; h < n_hits; ++h) s->order[s->stack[event.hits[h].k]++] = h;
 }
 
-// The 8-connected cluster of layer k grown from hit `seed` over the pads stamped `occupied`
-// (each visited pad is set to 0); its hits are appended to out->hit_index.
-Cluster GrowCluster(const Event& event, const Geometry& geometry, int k, int seed, int stride,
-                    uint32_t occupied, ClusterScratch* s, Clusters* out) {
-  const Hit& hs = event.hits[seed];
-  const int seed_cell = (hs.j + 1) * stride + (hs.i + 1);
+// True when every hit lies inside `geometry`.
+bool AllInside(const Event& event, const Geometry& g) {
+  const Hit* hits = event.hits.data();
+  const int n = static_cast<int>(event.hits.size());
+  int h = 0;
+  bool inside = true;
+#if defined(__SSE2__)
+  static_assert(sizeof(Hit) == 8 && offsetof(Hit, i) == 0 && offsetof(Hit, j) == 1 &&
+                offsetof(Hit, k) == 2);
+  if (std::min({g.n_pads_x, g.n_pads_y, g.n_layers}) >= 1) {
+    // Two hits per 16 bytes. Saturating subtraction: v ⊖ (limit − 1) ≠ 0 ⇔ v ≥ limit; the
+    // other bytes of a hit are compared with 255, never flagged.
+    auto last = [](int limit) { return static_cast<char>(std::min(limit, 256) - 1); };
+    const char lx = last(g.n_pads_x), ly = last(g.n_pads_y), lk = last(g.n_layers), any = -1;
+    const __m128i limits =
+        _mm_setr_epi8(lx, ly, lk, any, any, any, any, any, lx, ly, lk, any, any, any, any, any);
+    __m128i over = _mm_setzero_si128();
+    for (; h + 2 <= n; h += 2) {
+      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(hits + h));
+      over = _mm_or_si128(over, _mm_subs_epu8(v, limits));
+    }
+    inside = _mm_movemask_epi8(_mm_cmpeq_epi8(over, _mm_setzero_si128())) == 0xFFFF;
+  }
+#endif
+  for (; h < n; ++h) inside &= g.Contains(hits[h].i, hits[h].j, hits[h].k);
+  return inside;
+}
+
+// When the hits are in layer order (as the simulation and the readers write them), sets
+// start[k] to where layer k starts for k = 0 … n_layers and returns true; else false.
+// Every k must be < n_layers.
+bool LayerStartsIfSorted(const Event& event, int n_layers, int* start) {
+  const Hit* hits = event.hits.data();
+  const int n = static_cast<int>(event.hits.size());
+  int prev = 0;
+  start[0] = 0;
+  for (int h = 0; h < n; ++h) {
+    const int k = hits[h].k;
+    if (k == prev) continue;
+    if (k < prev) return false;
+    for (int l = prev + 1; l <= k; ++l) start[l] = h;
+    prev = k;
+  }
+  for (int l = prev + 1; l <= n_layers; ++l) start[l] = n;
+  return true;
+}
+
+// Counting sort of the hits by layer (stable: input order within a layer) into s->order;
+// s->layer_count[k] is where layer k starts.
+void CountingSort(const Event& event, int n_layers, ClusterScratch* s) {
+  const Hit* hits = event.hits.data();
+  const int n = static_cast<int>(event.hits.size());
+  int* count = s->layer_count.data();
+  std::fill(count, count + n_layers + 2, 0);
+  for (int h = 0; h < n; ++h) ++count[hits[h].k + 2];
+  // count[k + 1] becomes the start of layer k; the scatter moves it on to the start of k + 1,
+  // leaving count[k] = start of layer k.
+  for (int m = 2; m <= n_layers; ++m) count[m] += count[m - 1];
+  if (static_cast<int>(s->order.size()) < n) s->order.resize(n);
+  int* order = s->order.data();
+  for (int h = 0; h < n; ++h) order[count[hits[h].k + 1]++] = h;
+}
+
+// Checks the hits and orders them by layer: returns the hit indices layer by layer (layer k
+// from s->layer_count[k]). Throws for a hit outside the geometry.
+const int* SortByLayer(const Event& event, const Geometry& geometry, ClusterScratch* s) {
+  if (!AllInside(event, geometry)) ThrowFirstOutside(event, geometry);
+  const int n = static_cast<int>(event.hits.size());
+  s->layer_count.resize(geometry.n_layers + 2);
+  if (LayerStartsIfSorted(event, geometry.n_layers, s->layer_count.data())) {
+    // Grown, never refilled: the identity is the same for every event.
+    for (int h = static_cast<int>(s->identity.size()); h < n; ++h) s->identity.push_back(h);
+    return s->identity.data();
+  }
+  CountingSort(event, geometry.n_layers, s);
+  return s->order.data();
+}
+
+// Marks the pads of order[begin, end) as occupied, notes their cells in s->cells[begin, end)
+// and their hits in s->grid_hit, the first copy of a repeated pad winning (hence the reverse
+// order). Returns the number of repeated copies.
+int MarkLayer(const Hit* hits, const int* order, int begin, int end, size_t stride,
+              ClusterScratch* s) {
+  uint32_t* cells = s->cells.data();
+  uint8_t* occupied = s->occupied.data();
+  int32_t* grid_hit = s->grid_hit.data();
+  int repeated = 0;
+  for (int o = end - 1; o >= begin; --o) {
+    const int hit = order[o];
+    const size_t cell = (hits[hit].j + size_t{1}) * stride + hits[hit].i + 1;
+    cells[o] = static_cast<uint32_t>(cell);
+    repeated += occupied[cell];
+    occupied[cell] = 1;
+    grid_hit[cell] = hit;
+  }
+  return repeated;
+}
+
+// The first three of the four bytes at p (one load), nonzero if one of them is.
+uint32_t Load3(const uint8_t* p) {
+  constexpr uint32_t kMask = std::endian::native == std::endian::little ? 0x00FFFFFFu : 0xFFFFFF00u;
+  uint32_t v;
+  std::memcpy(&v, p, sizeof v);
+  return v & kMask;
+}
+
+// True when one of the 8 neighbours of `cell` (itself cleared) is occupied.
+bool AnyNeighbour(const uint8_t* occupied, size_t cell, size_t stride) {
+  return (Load3(occupied + cell - stride - 1) | Load3(occupied + cell - 1) |
+          Load3(occupied + cell + stride - 1)) != 0;
+}
+
+// Adds `cell` to the stack if it is occupied, and clears it (branch-free).
+void PushIfOccupied(size_t cell, uint8_t* occupied, uint32_t* stack, size_t* top) {
+  stack[*top] = static_cast<uint32_t>(cell);
+  *top += occupied[cell];
+  occupied[cell] = 0;
+}
+
+// Pushes the occupied neighbours of `cell` in the reference order (rows dj = −1, 0, 1, and
+// di = −1, 0, 1 within a row), skipping empty rows, and clears them.
+void PushNeighbours(size_t cell, size_t stride, uint8_t* occupied, uint32_t* stack, size_t* top) {
+  const size_t up = cell - stride - 1, down = cell + stride - 1;
+  if (Load3(occupied + up) != 0) {
+    for (size_t d = 0; d < 3; ++d) PushIfOccupied(up + d, occupied, stack, top);
+  }
+  if ((occupied[cell - 1] | occupied[cell + 1]) != 0) {
+    PushIfOccupied(cell - 1, occupied, stack, top);
+    PushIfOccupied(cell + 1, occupied, stack, top);
+  }
+  if (Load3(occupied + down) != 0) {
+    for (size_t d = 0; d < 3; ++d) PushIfOccupied(down + d, occupied, stack, top);
+  }
+}
+
+// A grown cluster's sums over its distinct pads.
+struct Extent {
+  int n = 0, sum_i = 0, sum_j = 0, min_i = 0, max_i = 0, min_j = 0, max_j = 0;
+  uint64_t thresholds = 0;  ///< packed, see kThresholdCount
+};
+
+#if defined(__SSE2__)
+// Sums, minima and maxima of i and j in vector lanes: a hit's bytes (i, j, k, threshold, …)
+// widened to 16 bits for the minima and maxima, to 32 bits for the sums (< 2^31).
+class PadSums {
+ public:
+  explicit PadSums(const Hit& h) : min_(Widen(h)), max_(min_), sum_(Sum32(min_)) {}
+  void Add(const Hit& h) {
+    const __m128i v = Widen(h);
+    min_ = _mm_min_epi16(min_, v);
+    max_ = _mm_max_epi16(max_, v);
+    sum_ = _mm_add_epi32(sum_, Sum32(v));
+  }
+  void Finish(Extent* e) const {
+    e->min_i = _mm_extract_epi16(min_, 0);
+    e->min_j = _mm_extract_epi16(min_, 1);
+    e->max_i = _mm_extract_epi16(max_, 0);
+    e->max_j = _mm_extract_epi16(max_, 1);
+    e->sum_i = _mm_cvtsi128_si32(sum_);
+    e->sum_j = _mm_cvtsi128_si32(_mm_srli_si128(sum_, 4));
+  }
+
+ private:
+  static __m128i Widen(const Hit& h) {
+    return _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(&h)),
+                             _mm_setzero_si128());
+  }
+  static __m128i Sum32(__m128i v16) { return _mm_unpacklo_epi16(v16, _mm_setzero_si128()); }
+  __m128i min_, max_, sum_;
+};
+#else
+class PadSums {
+ public:
+  explicit PadSums(const Hit& h) {
+    e_.min_i = e_.max_i = h.i;
+    e_.min_j = e_.max_j = h.j;
+    Sum(h);
+  }
+  void Add(const Hit& h) {
+    e_.min_i = std::min<int>(e_.min_i, h.i);
+    e_.max_i = std::max<int>(e_.max_i, h.i);
+    e_.min_j = std::min<int>(e_.min_j, h.j);
+    e_.max_j = std::max<int>(e_.max_j, h.j);
+    Sum(h);
+  }
+  void Finish(Extent* e) const {
+    e->min_i = e_.min_i;
+    e->max_i = e_.max_i;
+    e->min_j = e_.min_j;
+    e->max_j = e_.max_j;
+    e->sum_i = e_.sum_i;
+    e->sum_j = e_.sum_j;
+  }
+
+ private:
+  void Sum(const Hit& h) {
+    e_.sum_i += h.i;
+    e_.sum_j += h.j;
+  }
+  Extent e_;
+};
+#endif
+
+// The 8-connected pads from seed_cell (cleared, with an occupied neighbour), visited in the
+// order of a stack that pushes the neighbours in the reference order and pops the last:
+// the reference's hit order. Their hits go to hit_out[0, e.n).
+Extent Grow(const Hit* hits, size_t seed_cell, size_t stride, ClusterScratch* s, int* hit_out) {
+  const int32_t* grid_hit = s->grid_hit.data();
+  uint8_t* occupied = s->occupied.data();
+  uint32_t* stack = s->stack.data();
+  const int seed = grid_hit[seed_cell];
+  PadSums sums(hits[seed]);
+  uint64_t thresholds = kThresholdCount[hits[seed].threshold];
+  int n = 0;
+  hit_out[n++] = seed;
+  size_t top = 0;
+  PushNeighbours(seed_cell, stride, occupied, stack, &top);
+  while (top > 0) {
+    const size_t cell = stack[--top];
+    const int hit = grid_hit[cell];
+    hit_out[n++] = hit;
+    sums.Add(hits[hit]);
+    thresholds += kThresholdCount[hits[hit].threshold];
+    if (AnyNeighbour(occupied, cell, stride)) PushNeighbours(cell, stride, occupied, stack, &top);
+  }
+  Extent e;
+  e.n = n;
+  e.thresholds = thresholds;
+  sums.Finish(&e);
+  return e;
+}
+
+// The clusters of layer k, whose hits order[begin, end) are marked: seeds in input order,
+// a lone pad (the commonest cluster) without the growth. Hits go to hit_index[*written, …).
+void ClusterLayer(const Event& event, const Geometry& geometry, int k, const int* order, int begin,
+                  int end, size_t stride, ClusterScratch* s, int* hit_index, int* written,
+                  std::vector<Cluster>* clusters) {
+  const Hit* hits = event.hits.data();
+  const uint32_t* cells = s->cells.data();
+  uint8_t* occupied = s->occupied.data();
   Cluster c;
   c.layer = k;
   c.z_cm = geometry.Z(k);
-  c.hit_begin = static_cast<int>(out->hit_index.size());
-  int min_i = hs.i, max_i = hs.i, min_j = hs.j, max_j = hs.j;
-  long sum_i = 0, sum_j = 0;
-  s->grid[seed_cell] = 0;
-  s->stack.clear();
-  s->stack.push_back(seed_cell);
-  while (!s->stack.empty()) {
-    const int cell = s->stack.back();
-    s->stack.pop_back();
-    const int hit = static_cast<int>(s->grid_hit[cell]);
-    const Hit& h = event.hits[hit];
-    out->hit_index.push_back(hit);
-    sum_i += h.i;
-    sum_j += h.j;
-    min_i = std::min<int>(min_i, h.i);
-    max_i = std::max<int>(max_i, h.i);
-    min_j = std::min<int>(min_j, h.j);
-    max_j = std::max<int>(max_j, h.j);
-    ++c.n_threshold[std::clamp<int>(h.threshold, 1, 3) - 1];
-    for (int dj = -1; dj <= 1; ++dj) {
-      for (int di = -1; di <= 1; ++di) {
-        const int nb = cell + dj * stride + di;
-        if (s->grid[nb] == occupied) {
-          s->grid[nb] = 0;
-          s->stack.push_back(nb);
-        }
-      }
+  for (int o = begin; o < end; ++o) {
+    const size_t cell = cells[o];
+    if (occupied[cell] == 0) continue;  // already clustered, or a repeated pad's copy
+    occupied[cell] = 0;
+    c.hit_begin = *written;
+    if (!AnyNeighbour(occupied, cell, stride)) {
+      // x / 1 is x: the same barycentre as the general case.
+      const Hit& h = hits[order[o]];
+      hit_index[(*written)++] = order[o];
+      c.n_hits = c.size_i = c.size_j = 1;
+      c.x_cm = geometry.X(static_cast<double>(h.i));
+      c.y_cm = geometry.Y(static_cast<double>(h.j));
+      c.n_threshold[0] = c.n_threshold[1] = c.n_threshold[2] = 0;
+      c.n_threshold[kThresholdSlot[h.threshold]] = 1;
+    } else {
+      const Extent e = Grow(hits, cell, stride, s, hit_index + *written);
+      *written += e.n;
+      c.n_hits = e.n;
+      c.x_cm = geometry.X(static_cast<double>(e.sum_i) / e.n);
+      c.y_cm = geometry.Y(static_cast<double>(e.sum_j) / e.n);
+      c.size_i = e.max_i - e.min_i + 1;
+      c.size_j = e.max_j - e.min_j + 1;
+      UnpackThresholds(e.thresholds, c.n_threshold);
     }
+    c.hit_end = *written;
+    clusters->push_back(c);
   }
-  c.hit_end = static_cast<int>(out->hit_index.size());
-  c.n_hits = c.hit_end - c.hit_begin;
-  c.x_cm = geometry.X(static_cast<double>(sum_i) / c.n_hits);
-  c.y_cm = geometry.Y(static_cast<double>(sum_j) / c.n_hits);
-  c.size_i = max_i - min_i + 1;
-  c.size_j = max_j - min_j + 1;
-  return c;
 }
 
 // Repeated pads of the layer's hits order[begin, end): attach each to the cluster holding its
-// pad's first copy. Rare, so a linear search over the layer's clusters is fine.
-void AttachRepeatedPads(const Event& event, int begin, int end, int stride,
-                        int layer_first_cluster, const ClusterScratch& s, Clusters* out) {
+// pad's first copy, at that cluster's end (hit_index[0, *written) shifts up by one). Rare, so
+// a linear search over the layer's clusters is fine.
+void AttachRepeatedPads(const Event& event, const int* order, int begin, int end,
+                        int layer_first_cluster, const ClusterScratch& s, int* hit_index,
+                        int* written, Clusters* out) {
   for (int o = begin; o < end; ++o) {
-    const int hit = s.order[o];
-    const Hit& h = event.hits[hit];
-    const int cell = (h.j + 1) * stride + (h.i + 1);
-    const int first = static_cast<int>(s.grid_hit[cell]);
+    const int hit = order[o];
+    const int first = s.grid_hit[s.cells[o]];
     if (first == hit) continue;
-    for (int ci = layer_first_cluster; ci < static_cast<int>(out->clusters.size()); ++ci) {
+    for (int ci = layer_first_cluster; ci < out->size(); ++ci) {
       Cluster& c = out->clusters[ci];
-      bool holds = false;
-      for (int x = c.hit_begin; x < c.hit_end && !holds; ++x) holds = out->hit_index[x] == first;
-      if (!holds) continue;
-      // Insert at the cluster's end; shift later clusters' ranges.
-      out->hit_index.insert(out->hit_index.begin() + c.hit_end, hit);
+      if (std::find(hit_index + c.hit_begin, hit_index + c.hit_end, first) ==
+          hit_index + c.hit_end) {
+        continue;
+      }
+      std::copy_backward(hit_index + c.hit_end, hit_index + *written, hit_index + *written + 1);
+      hit_index[c.hit_end] = hit;
+      ++*written;
       ++c.hit_end;
       ++c.n_hits;
-      ++c.n_threshold[std::clamp<int>(h.threshold, 1, 3) - 1];
-      for (int cj = ci + 1; cj < static_cast<int>(out->clusters.size()); ++cj) {
+      ++c.n_threshold[kThresholdSlot[event.hits[hit].threshold]];
+      for (int cj = ci + 1; cj < out->size(); ++cj) {
         ++out->clusters[cj].hit_begin;
         ++out->clusters[cj].hit_end;
       }
@@ -117,60 +368,48 @@ void AttachRepeatedPads(const Event& event, int begin, int end, int stride,
   }
 }
 
+// Sizes the buffers for `n` hits (they only grow) and the grid for `geometry`.
+void Prepare(const Geometry& geometry, int n, ClusterScratch* s) {
+  const size_t grid_size =
+      static_cast<size_t>(geometry.n_pads_x + 2) * static_cast<size_t>(geometry.n_pads_y + 2);
+  if (s->grid_hit.size() != grid_size) {
+    s->occupied.assign(grid_size + kGridSlack, 0);
+    s->grid_hit.assign(grid_size, 0);
+  }
+  if (static_cast<int>(s->cells.size()) < n) s->cells.resize(n);
+  if (static_cast<int>(s->stack.size()) < n) s->stack.resize(n);
+}
+
 }  // namespace
 
-void BuildClusters(const Event& event, const Geometry& geometry, ClusterScratch* s,
-                   Clusters* out) {
+void BuildClusters(const Event& event, const Geometry& geometry, ClusterScratch* s, Clusters* out) {
   out->Clear();
   const int n_layers = geometry.n_layers;
+  const int n_hits = static_cast<int>(event.hits.size());
   // Grid of one layer with a one-pad border, so the 8 neighbours need no bounds check.
-  const int stride = geometry.n_pads_x + 2;
-  const size_t grid_size = static_cast<size_t>(stride) * (geometry.n_pads_y + 2);
-  if (s->grid.size() != grid_size) {
-    s->grid.assign(grid_size, 0);
-    s->grid_hit.assign(grid_size, 0);
-    s->stamp = 0;
-  }
-  SortByLayer(event, geometry, s);
-  out->layer_begin.assign(n_layers + 1, 0);
-  out->hit_index.reserve(event.hits.size());
-
+  const size_t stride = static_cast<size_t>(geometry.n_pads_x + 2);
+  Prepare(geometry, n_hits, s);
+  const int* order = SortByLayer(event, geometry, s);
+  // Nothing below throws (every buffer is sized here), so the grid is left clear.
+  out->layer_begin.resize(n_layers + 1);
+  out->hit_index.resize(n_hits);
+  out->clusters.reserve(n_hits);
+  int* hit_index = out->hit_index.data();
+  int written = 0;
   for (int k = 0; k < n_layers; ++k) {
-    out->layer_begin[k] = static_cast<int>(out->clusters.size());
+    out->layer_begin[k] = out->size();
     const int begin = s->layer_count[k], end = s->layer_count[k + 1];
     if (begin == end) continue;
-    // A fresh stamp marks this layer's pads; a wrap-around clears the grid once.
-    if (++s->stamp == 0) {
-      std::fill(s->grid.begin(), s->grid.end(), 0);
-      s->stamp = 1;
-    }
-    const uint32_t occupied = s->stamp;
-    // Stamps: `occupied` = pad fired, not yet clustered. Visited pads are set to 0.
-    for (int o = begin; o < end; ++o) {
-      const Hit& h = event.hits[s->order[o]];
-      const int cell = (h.j + 1) * stride + (h.i + 1);
-      if (s->grid[cell] != occupied) {
-        s->grid[cell] = occupied;
-        s->grid_hit[cell] = static_cast<uint32_t>(s->order[o]);
-      }
-    }
-    const int layer_first_cluster = static_cast<int>(out->clusters.size());
-    for (int o = begin; o < end; ++o) {
-      const int seed = s->order[o];
-      const Hit& hs = event.hits[seed];
-      const int seed_cell = (hs.j + 1) * stride + (hs.i + 1);
-      if (s->grid[seed_cell] != occupied || s->grid_hit[seed_cell] != static_cast<uint32_t>(seed)) {
-        continue;  // already clustered, or a repeated pad (handled below)
-      }
-      out->clusters.push_back(GrowCluster(event, geometry, k, seed, stride, occupied, s, out));
-    }
-    const int clustered = static_cast<int>(out->hit_index.size());
-    const int first_hit_of_layer = out->clusters[layer_first_cluster].hit_begin;
-    if (clustered - first_hit_of_layer != end - begin) {
-      AttachRepeatedPads(event, begin, end, stride, layer_first_cluster, *s, out);
+    const int repeated = MarkLayer(event.hits.data(), order, begin, end, stride, s);
+    const int layer_first_cluster = out->size();
+    ClusterLayer(event, geometry, k, order, begin, end, stride, s, hit_index, &written,
+                 &out->clusters);
+    if (repeated > 0) {
+      AttachRepeatedPads(event, order, begin, end, layer_first_cluster, *s, hit_index, &written,
+                         out);
     }
   }
-  out->layer_begin[n_layers] = static_cast<int>(out->clusters.size());
+  out->layer_begin[n_layers] = out->size();
 }
 
 }  // namespace sdhcal

@@ -11,15 +11,15 @@ namespace sdhcal {
 
 /// Hits of one layer that touch by an edge or a corner. Positions in cm.
 struct Cluster {
-  int layer = 0;        ///< layer k, 0-based
-  double x_cm = 0;      ///< unweighted barycentre of the pad centres along x
-  double y_cm = 0;      ///< unweighted barycentre along y
-  double z_cm = 0;      ///< layer position z = k · layer pitch
-  int n_hits = 0;       ///< number of hits (pads)
-  int size_i = 0;       ///< transverse extent along x in pads: max i − min i + 1
-  int size_j = 0;       ///< transverse extent along y in pads: max j − min j + 1
+  int layer = 0;                   ///< layer k, 0-based
+  double x_cm = 0;                 ///< unweighted barycentre of the pad centres along x
+  double y_cm = 0;                 ///< unweighted barycentre along y
+  double z_cm = 0;                 ///< layer position z = k · layer pitch
+  int n_hits = 0;                  ///< number of hits (pads)
+  int size_i = 0;                  ///< transverse extent along x in pads: max i − min i + 1
+  int size_j = 0;                  ///< transverse extent along y in pads: max j − min j + 1
   int n_threshold[3] = {0, 0, 0};  ///< hits whose highest threshold is exactly 1, 2, 3
-  int hit_begin = 0;    ///< this cluster's hits are Clusters::hit_index[hit_begin, hit_end)
+  int hit_begin = 0;  ///< this cluster's hits are Clusters::hit_index[hit_begin, hit_end)
   int hit_end = 0;
 };
 
@@ -37,14 +37,16 @@ struct Clusters {
   void Clear();
 };
 
-/// Caller-owned buffers for BuildClusters, one per thread.
+/// Caller-owned buffers for BuildClusters, one per thread. Between calls every `occupied`
+/// byte is 0: each layer's clustering clears the pads it marked.
 struct ClusterScratch {
-  std::vector<uint32_t> grid;      ///< per-pad stamp of one layer (padded by one pad each side)
-  std::vector<uint32_t> grid_hit;  ///< hit index stored at each grid cell
-  std::vector<int> order;          ///< hit indices sorted by layer (counting sort)
-  std::vector<int> layer_count;
-  std::vector<int> stack;
-  uint32_t stamp = 0;              ///< grid cells equal to `stamp` are occupied in this layer
+  std::vector<uint8_t> occupied;  ///< per pad of one layer (one-pad border): 1 = not yet clustered
+  std::vector<int32_t> grid_hit;  ///< hit index of each marked pad's first copy
+  std::vector<int> order;         ///< hit indices sorted by layer, when the input is not
+  std::vector<int> identity;      ///< 0, 1, 2, …: the order of hits already sorted by layer
+  std::vector<int> layer_count;   ///< layer k's hits: order[layer_count[k], layer_count[k + 1])
+  std::vector<uint32_t> cells;    ///< grid cell of each hit of the order
+  std::vector<uint32_t> stack;    ///< cells waiting to be visited by the growth
 };
 
 /// Groups the hits of `event` into 8-connected clusters per layer and fills *out.

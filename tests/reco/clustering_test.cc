@@ -2,8 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <random>
 #include <stdexcept>
+#include <string>
 
+#include "sim/simulator.h"
+#include "tests/reco/clustering_reference.h"
 #include "tests/reco/synthetic_events.h"
 
 namespace sdhcal {
@@ -51,8 +58,8 @@ TEST(Clustering, HitIndicesAndThresholdCountsCoverEveryHitOnce) {
   for (int j = 20; j < 25; ++j) AddHit(g, &e, 30, j, 0, 1);
   for (int j = 20; j < 25; ++j) AddHit(g, &e, 34, j, 0, 3);
   for (int i = 31; i < 34; ++i) AddHit(g, &e, i, 20, 0, 2);
-  AddHit(g, &e, 0, 0, 47, 1);   // corner pad of the last layer
-  AddHit(g, &e, 95, 95, 47, 2); // opposite corner
+  AddHit(g, &e, 0, 0, 47, 1);    // corner pad of the last layer
+  AddHit(g, &e, 95, 95, 47, 2);  // opposite corner
   const Clusters c = Build(e, g);
   ASSERT_EQ(c.size(), 3);
   EXPECT_EQ(c[0].n_hits, 13);
@@ -95,6 +102,195 @@ TEST(Clustering, EmptyEventAndOutOfGeometryHit) {
   ClusterScratch s;
   Clusters out;
   EXPECT_THROW(BuildClusters(e, small, &s, &out), std::invalid_argument);
+}
+
+// The fast BuildClusters against the plain reference (clustering_reference.h), exactly:
+// every field of every cluster (barycentres bit for bit), hit_index and layer_begin.
+void ExpectSameAsReference(const Event& e, const Geometry& g, ClusterScratch* s,
+                           reference::ClusterScratch* rs, const std::string& what) {
+  Clusters fast, ref;
+  BuildClusters(e, g, s, &fast);
+  reference::BuildClusters(e, g, rs, &ref);
+  ASSERT_EQ(fast.layer_begin, ref.layer_begin) << what;
+  ASSERT_EQ(fast.hit_index, ref.hit_index) << what;
+  ASSERT_EQ(fast.size(), ref.size()) << what;
+  for (int c = 0; c < ref.size(); ++c) {
+    const Cluster &a = fast[c], &b = ref[c];
+    ASSERT_EQ(a.layer, b.layer) << what << ", cluster " << c;
+    ASSERT_EQ(std::bit_cast<uint64_t>(a.x_cm), std::bit_cast<uint64_t>(b.x_cm)) << what << c;
+    ASSERT_EQ(std::bit_cast<uint64_t>(a.y_cm), std::bit_cast<uint64_t>(b.y_cm)) << what << c;
+    ASSERT_EQ(std::bit_cast<uint64_t>(a.z_cm), std::bit_cast<uint64_t>(b.z_cm)) << what << c;
+    ASSERT_EQ(a.n_hits, b.n_hits) << what << ", cluster " << c;
+    ASSERT_EQ(a.size_i, b.size_i) << what << ", cluster " << c;
+    ASSERT_EQ(a.size_j, b.size_j) << what << ", cluster " << c;
+    for (int t = 0; t < 3; ++t) ASSERT_EQ(a.n_threshold[t], b.n_threshold[t]) << what << c;
+    ASSERT_EQ(a.hit_begin, b.hit_begin) << what << ", cluster " << c;
+    ASSERT_EQ(a.hit_end, b.hit_end) << what << ", cluster " << c;
+  }
+}
+
+// Simulated showers as the simulation writes them (sorted by layer), then shuffled (the
+// counting sort) and with a few pads repeated; the scratch is reused throughout.
+TEST(ClusteringOracle, SimulatedShowersMatchTheReference) {
+  const Geometry g;
+  ClusterScratch s;
+  reference::ClusterScratch rs;
+  std::mt19937_64 rng(1818);
+  int events = 0;
+  for (const auto& [particle, energy] : {std::pair<const char*, double>{"pi-", 10.0},
+                                         {"pi-", 40.0},
+                                         {"pi-", 80.0},
+                                         {"e-", 50.0},
+                                         {"mu-", 40.0}}) {
+    SimConfig sc;
+    sc.beam.particle = particle;
+    sc.beam.energy_gev = energy;
+    sc.seed = 1818;
+    const Simulator sim(sc, g);
+    SimEvent ev;
+    for (int n = 0; n < 24; ++n) {
+      sim.Generate(n, &ev);
+      const std::string what = std::string(particle) + " event " + std::to_string(n);
+      ExpectSameAsReference(ev.event, g, &s, &rs, what);
+      Event shuffled = ev.event;
+      std::shuffle(shuffled.hits.begin(), shuffled.hits.end(), rng);
+      ExpectSameAsReference(shuffled, g, &s, &rs, what + " shuffled");
+      Event repeated = ev.event;
+      for (int r = 0; r < 5 && !ev.event.hits.empty(); ++r) {
+        Hit copy = ev.event.hits[rng() % ev.event.hits.size()];
+        copy.threshold = static_cast<uint8_t>(rng() % 5);
+        repeated.hits.insert(repeated.hits.begin() + rng() % (repeated.hits.size() + 1), copy);
+      }
+      ExpectSameAsReference(repeated, g, &s, &rs, what + " repeated");
+      if (HasFatalFailure()) return;
+      ++events;
+    }
+  }
+  EXPECT_EQ(events, 120);
+}
+
+// Random hits: dense blobs, lines along the four borders, scattered pads, repeated pads,
+// thresholds 0 … 4 (clamped), empty layers, in random or layer order, on geometries from
+// 1 × 1 pads to 255 × 255, one scratch for all (its grid must be left clear).
+TEST(ClusteringOracle, RandomHitSetsMatchTheReference) {
+  std::mt19937_64 rng(1819);
+  ClusterScratch s;
+  reference::ClusterScratch rs;
+  const int shapes[][3] = {{96, 96, 48},  {1, 1, 1},    {3, 2, 4}, {255, 255, 3},
+                           {17, 96, 255}, {96, 96, 48}, {8, 8, 2}};
+  for (const auto& shape : shapes) {
+    Geometry g;
+    g.n_pads_x = shape[0];
+    g.n_pads_y = shape[1];
+    g.n_layers = shape[2];
+    auto pad = [&](int n) { return static_cast<uint8_t>(rng() % n); };
+    for (int trial = 0; trial < 40; ++trial) {
+      Event e;
+      e.event = trial;
+      const int n_layers_used = 1 + static_cast<int>(rng() % std::min(g.n_layers, 6));
+      auto layer = [&] {
+        return static_cast<uint8_t>(pad(g.n_layers) % n_layers_used * 2 % g.n_layers);
+      };
+      auto add = [&](int i, int j, int k) {
+        if (i < 0 || j < 0 || i >= g.n_pads_x || j >= g.n_pads_y) return;
+        e.hits.push_back(Hit{static_cast<uint8_t>(i), static_cast<uint8_t>(j),
+                             static_cast<uint8_t>(k), pad(5), -1});
+      };
+      const int blobs = static_cast<int>(rng() % 4);
+      for (int b = 0; b < blobs; ++b) {
+        const int ci = pad(g.n_pads_x), cj = pad(g.n_pads_y), k = layer();
+        const int r = 1 + static_cast<int>(rng() % 6);
+        for (int dj = -r; dj <= r; ++dj) {
+          for (int di = -r; di <= r; ++di) {
+            if (rng() % 10 < 7) add(ci + di, cj + dj, k);
+          }
+        }
+      }
+      for (int side = 0; side < 4; ++side) {
+        if (rng() % 2) continue;
+        const int k = layer();
+        for (int t = 0; t < 96; ++t) {
+          if (rng() % 3 == 0) continue;
+          const int i = side == 0 ? 0 : side == 1 ? g.n_pads_x - 1 : t;
+          const int j = side == 2 ? 0 : side == 3 ? g.n_pads_y - 1 : t;
+          add(i, j, k);
+        }
+      }
+      const int scattered = static_cast<int>(rng() % 300);
+      for (int h = 0; h < scattered; ++h) add(pad(g.n_pads_x), pad(g.n_pads_y), layer());
+      const int repeats = e.hits.empty() ? 0 : static_cast<int>(rng() % 4) * (rng() % 2);
+      for (int r = 0; r < repeats; ++r) {
+        Hit copy = e.hits[rng() % e.hits.size()];
+        copy.threshold = pad(5);
+        e.hits.push_back(copy);
+      }
+      std::shuffle(e.hits.begin(), e.hits.end(), rng);
+      const std::string what = std::to_string(g.n_pads_x) + "x" + std::to_string(g.n_pads_y) + "x" +
+                               std::to_string(g.n_layers) + " trial " + std::to_string(trial);
+      ExpectSameAsReference(e, g, &s, &rs, what);
+      std::stable_sort(e.hits.begin(), e.hits.end(),
+                       [](const Hit& a, const Hit& b) { return a.k < b.k; });
+      ExpectSameAsReference(e, g, &s, &rs, what + " layer order");
+      if (HasFatalFailure()) return;
+    }
+  }
+}
+
+// The first hit outside the geometry names the event and pad, as the reference does,
+// wherever it sits (the check runs two hits at a time) and whichever index is out.
+TEST(ClusteringOracle, OutOfGeometryMessageMatchesTheReference) {
+  Geometry g;
+  g.n_pads_x = 20;
+  g.n_pads_y = 30;
+  g.n_layers = 5;
+  ClusterScratch s;
+  reference::ClusterScratch rs;
+  for (int n : {1, 2, 7, 8}) {
+    for (int bad = 0; bad < n; ++bad) {
+      for (int which = 0; which < 3; ++which) {
+        Event e;
+        e.event = 40 + bad;
+        for (int h = 0; h < n; ++h) e.hits.push_back(Hit{19, 29, 4, 1, -1});
+        Hit& b = e.hits[bad];
+        (which == 0 ? b.i : which == 1 ? b.j : b.k) = which == 0 ? 20 : which == 1 ? 30 : 5;
+        if (bad + 1 < n) e.hits[n - 1].i = 255;  // a later one is not reported
+        std::string fast_what, ref_what;
+        Clusters out;
+        try {
+          BuildClusters(e, g, &s, &out);
+        } catch (const std::invalid_argument& x) {
+          fast_what = x.what();
+        }
+        try {
+          reference::BuildClusters(e, g, &rs, &out);
+        } catch (const std::invalid_argument& x) {
+          ref_what = x.what();
+        }
+        ASSERT_FALSE(ref_what.empty());
+        ASSERT_EQ(fast_what, ref_what);
+      }
+    }
+  }
+  // The scratch still clusters correctly after the throws.
+  Event e;
+  AddHit(g, &e, 3, 3, 1);
+  AddHit(g, &e, 4, 4, 1);
+  ExpectSameAsReference(e, g, &s, &rs, "after the throws");
+}
+
+TEST(ClusteringOracle, EmptyEventsAndLayersMatchTheReference) {
+  ClusterScratch s;
+  reference::ClusterScratch rs;
+  Geometry g;
+  Event e;
+  ExpectSameAsReference(e, g, &s, &rs, "empty");
+  AddHit(g, &e, 95, 95, 47);
+  ExpectSameAsReference(e, g, &s, &rs, "last pad");
+  e.hits.push_back(e.hits[0]);
+  ExpectSameAsReference(e, g, &s, &rs, "last pad twice");
+  Geometry none = g;
+  none.n_layers = 0;
+  ExpectSameAsReference(Event(), none, &s, &rs, "no layers");
 }
 
 }  // namespace
