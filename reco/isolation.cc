@@ -1,8 +1,87 @@
 #include "reco/isolation.h"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace sdhcal {
+namespace {
+
+// The reference loop over a layer's clusters [begin, end): a small cluster is isolated when
+// at most max_neighbours other clusters, none dense, lie in its square.
+void SelectIsolatedPlain(const Clusters& clusters, const IsolationConfig& config, int begin,
+                         int end, std::vector<int>* candidates) {
+  for (int c = begin; c < end; ++c) {
+    const Cluster& a = clusters[c];
+    if (a.n_hits > config.max_hits) continue;
+    // Branch-free over the layer (the window test is data-dependent and would
+    // mispredict): count the other clusters in the square, note any dense one.
+    int neighbours = 0;
+    bool dense = false;
+    for (int d = begin; d < end; ++d) {
+      const Cluster& b = clusters[d];
+      const bool in = (d != c) & (std::abs(b.x_cm - a.x_cm) < config.half_window_cm) &
+                      (std::abs(b.y_cm - a.y_cm) < config.half_window_cm);
+      neighbours += in;
+      dense |= in & (b.n_hits > config.dense_neighbour_hits);
+    }
+    const bool isolated = neighbours <= config.max_neighbours && !dense;
+    if (isolated) candidates->push_back(c);
+  }
+}
+
+#if defined(__SSE2__)
+// Layers with more clusters take the plain loop (none of the simulated showers has 30).
+constexpr int kMaxLayerClusters = 256;
+
+// A neighbour counts 1, a dense one 2^32 more: the weighted count is ≤ max_neighbours (an
+// int) exactly when there are at most max_neighbours neighbours and no dense one.
+constexpr int64_t kDenseWeight = int64_t{1} << 32;
+
+// The same comparisons as the plain loop, two neighbours at a time, on the layer's
+// barycentres copied side by side; the cluster itself is counted, then taken off.
+void SelectIsolatedSse2(const Clusters& clusters, const IsolationConfig& config, int begin, int end,
+                        std::vector<int>* candidates) {
+  alignas(16) double x[kMaxLayerClusters + 1], y[kMaxLayerClusters + 1];
+  alignas(16) int64_t weight[kMaxLayerClusters + 1];
+  const int m = end - begin;
+  for (int d = 0; d < m; ++d) {
+    const Cluster& b = clusters[begin + d];
+    x[d] = b.x_cm;
+    y[d] = b.y_cm;
+    weight[d] = 1 + (b.n_hits > config.dense_neighbour_hits ? kDenseWeight : 0);
+  }
+  // A NaN pad is never in a window.
+  x[m] = y[m] = std::numeric_limits<double>::quiet_NaN();
+  weight[m] = 0;
+  const __m128d hw = _mm_set1_pd(config.half_window_cm);
+  const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7FFFFFFFFFFFFFFF));
+  for (int c = 0; c < m; ++c) {
+    if (clusters[begin + c].n_hits > config.max_hits) continue;
+    const __m128d ax = _mm_set1_pd(x[c]), ay = _mm_set1_pd(y[c]);
+    __m128i count = _mm_setzero_si128();
+    for (int d = 0; d < m; d += 2) {
+      const __m128d dx = _mm_and_pd(_mm_sub_pd(_mm_load_pd(x + d), ax), abs_mask);
+      const __m128d dy = _mm_and_pd(_mm_sub_pd(_mm_load_pd(y + d), ay), abs_mask);
+      const __m128i in = _mm_castpd_si128(_mm_and_pd(_mm_cmplt_pd(dx, hw), _mm_cmplt_pd(dy, hw)));
+      count = _mm_add_epi64(
+          count, _mm_and_si128(in, _mm_load_si128(reinterpret_cast<const __m128i*>(weight + d))));
+    }
+    alignas(16) int64_t lanes[2];
+    _mm_store_si128(reinterpret_cast<__m128i*>(lanes), count);
+    const bool self = (std::abs(x[c] - x[c]) < config.half_window_cm) &
+                      (std::abs(y[c] - y[c]) < config.half_window_cm);
+    const int64_t weighted = lanes[0] + lanes[1] - (self ? weight[c] : 0);
+    if (weighted <= config.max_neighbours) candidates->push_back(begin + c);
+  }
+}
+#endif
+
+}  // namespace
 
 void SelectIsolated(const Clusters& clusters, const IsolationConfig& config,
                     std::vector<int>* candidates) {
@@ -10,23 +89,13 @@ void SelectIsolated(const Clusters& clusters, const IsolationConfig& config,
   const int n_layers = static_cast<int>(clusters.layer_begin.size()) - 1;
   for (int k = 0; k < n_layers; ++k) {
     const int begin = clusters.layer_begin[k], end = clusters.layer_begin[k + 1];
-    for (int c = begin; c < end; ++c) {
-      const Cluster& a = clusters[c];
-      if (a.n_hits > config.max_hits) continue;
-      // Branch-free over the layer (the window test is data-dependent and would
-      // mispredict): count the other clusters in the square, note any dense one.
-      int neighbours = 0;
-      bool dense = false;
-      for (int d = begin; d < end; ++d) {
-        const Cluster& b = clusters[d];
-        const bool in = (d != c) & (std::abs(b.x_cm - a.x_cm) < config.half_window_cm) &
-                        (std::abs(b.y_cm - a.y_cm) < config.half_window_cm);
-        neighbours += in;
-        dense |= in & (b.n_hits > config.dense_neighbour_hits);
-      }
-      const bool isolated = neighbours <= config.max_neighbours && !dense;
-      if (isolated) candidates->push_back(c);
+#if defined(__SSE2__)
+    if (end - begin <= kMaxLayerClusters) {
+      SelectIsolatedSse2(clusters, config, begin, end, candidates);
+      continue;
     }
+#endif
+    SelectIsolatedPlain(clusters, config, begin, end, candidates);
   }
 }
 

@@ -2,6 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+
+#include "sim/simulator.h"
+#include "tests/reco/clustering_reference.h"
 #include "tests/reco/synthetic_events.h"
 
 namespace sdhcal {
@@ -88,6 +95,109 @@ TEST(Isolation, ConfigIsHonoured) {
   EXPECT_TRUE(Isolated(e, strict).empty());
   strict.half_window_cm = 3.0;
   EXPECT_EQ(Isolated(e, strict).size(), 2u);
+}
+
+// Configurations around the paper's: windows that are smaller, larger, infinite or NaN,
+// no neighbour allowed, every cluster dense, every cluster small, an int-max count.
+std::vector<IsolationConfig> OracleConfigs() {
+  std::vector<IsolationConfig> configs(8);
+  configs[1].half_window_cm = 3.0;
+  configs[2].half_window_cm = 12.0;
+  configs[2].max_neighbours = 5;
+  configs[3].max_neighbours = 0;
+  configs[3].dense_neighbour_hits = 0;
+  configs[4].max_hits = 1000;
+  configs[4].dense_neighbour_hits = 2;
+  configs[5].half_window_cm = std::numeric_limits<double>::infinity();
+  configs[5].max_neighbours = std::numeric_limits<int>::max();
+  configs[6].half_window_cm = std::numeric_limits<double>::quiet_NaN();
+  configs[7].max_neighbours = -1;
+  return configs;
+}
+
+void ExpectSameAsReference(const Clusters& clusters, const std::string& what) {
+  std::vector<int> fast, ref;
+  for (const IsolationConfig& config : OracleConfigs()) {
+    SelectIsolated(clusters, config, &fast);
+    reference::SelectIsolated(clusters, config, &ref);
+    ASSERT_EQ(fast, ref) << what << ", window " << config.half_window_cm << ", max "
+                         << config.max_neighbours;
+  }
+}
+
+TEST(IsolationOracle, SimulatedShowersMatchTheReference) {
+  const Geometry g;
+  ClusterScratch s;
+  Clusters clusters;
+  int events = 0;
+  for (const auto& [particle, energy] : {std::pair<const char*, double>{"pi-", 10.0},
+                                         {"pi-", 40.0},
+                                         {"pi-", 80.0},
+                                         {"e-", 50.0},
+                                         {"mu-", 40.0}}) {
+    SimConfig sc;
+    sc.beam.particle = particle;
+    sc.beam.energy_gev = energy;
+    sc.seed = 1820;
+    const Simulator sim(sc, g);
+    SimEvent ev;
+    for (int n = 0; n < 24; ++n) {
+      sim.Generate(n, &ev);
+      BuildClusters(ev.event, g, &s, &clusters);
+      ExpectSameAsReference(clusters, std::string(particle) + " event " + std::to_string(n));
+      if (HasFatalFailure()) return;
+      ++events;
+    }
+  }
+  EXPECT_EQ(events, 120);
+}
+
+// Hand-made cluster sets: random barycentres on and off the pad grid, exact ties at the
+// window's edge, clusters at the same place, layers of 0 … 300 clusters (the largest take
+// the plain loop), odd and even sizes.
+TEST(IsolationOracle, RandomClusterSetsMatchTheReference) {
+  std::mt19937_64 rng(1821);
+  const Geometry g;
+  for (int trial = 0; trial < 60; ++trial) {
+    Clusters c;
+    const int n_layers = 1 + static_cast<int>(rng() % 6);
+    for (int k = 0; k < n_layers; ++k) {
+      c.layer_begin.push_back(c.size());
+      const int m = trial % 10 == 9 && k == 0 ? 250 + static_cast<int>(rng() % 60)
+                                              : static_cast<int>(rng() % 40);
+      const double spread = 5.0 + static_cast<double>(rng() % 60);
+      for (int d = 0; d < m; ++d) {
+        Cluster cl;
+        cl.layer = k;
+        cl.n_hits = 1 + static_cast<int>(rng() % 9);
+        switch (rng() % 4) {
+          case 0:  // on a pad centre
+            cl.x_cm = g.X(static_cast<double>(rng() % 96));
+            cl.y_cm = g.Y(static_cast<double>(rng() % 96));
+            break;
+          case 1:  // anywhere near the shower axis
+            cl.x_cm = 50 + spread * (static_cast<double>(rng() % 10000) / 10000 - 0.5);
+            cl.y_cm = 50 + spread * (static_cast<double>(rng() % 10000) / 10000 - 0.5);
+            break;
+          case 2:  // exactly one window away from the previous one, or on top of it
+            if (d > 0) {
+              cl.x_cm = c.clusters.back().x_cm + (rng() % 2 ? 5.0 : 0.0);
+              cl.y_cm = c.clusters.back().y_cm - (rng() % 2 ? 5.0 : 0.0);
+              break;
+            }
+            [[fallthrough]];
+          default:  // a barycentre of a few pads
+            cl.x_cm = g.X(static_cast<double>(rng() % 400) / 3.0);
+            cl.y_cm = g.Y(static_cast<double>(rng() % 400) / 7.0);
+        }
+        c.clusters.push_back(cl);
+      }
+    }
+    c.layer_begin.push_back(c.size());
+    ExpectSameAsReference(c, "trial " + std::to_string(trial));
+    if (HasFatalFailure()) return;
+  }
+  ExpectSameAsReference(Clusters(), "no layers");
 }
 
 }  // namespace
