@@ -102,6 +102,12 @@ bool LayerStartsIfSorted(const Event& event, int n_layers, int* start) {
   int prev = 0;
   start[0] = 0;
   for (int h = 0; h < n; ++h) {
+    // Layers change rarely: skip four hits of the current layer with one test.
+    while (h + 4 <= n && ((hits[h].k ^ prev) | (hits[h + 1].k ^ prev) | (hits[h + 2].k ^ prev) |
+                          (hits[h + 3].k ^ prev)) == 0) {
+      h += 4;
+    }
+    if (h == n) break;
     const int k = hits[h].k;
     if (k == prev) continue;
     if (k < prev) return false;
@@ -145,22 +151,19 @@ const int* SortByLayer(const Event& event, const Geometry& geometry, ClusterScra
 
 // Marks the pads of order[begin, end) as occupied, notes their cells in s->cells[begin, end)
 // and their hits in s->grid_hit, the first copy of a repeated pad winning (hence the reverse
-// order). Returns the number of repeated copies.
-int MarkLayer(const Hit* hits, const int* order, int begin, int end, size_t stride,
-              ClusterScratch* s) {
+// order).
+void MarkLayer(const Hit* hits, const int* order, int begin, int end, size_t stride,
+               ClusterScratch* s) {
   uint32_t* cells = s->cells.data();
   uint8_t* occupied = s->occupied.data();
   int32_t* grid_hit = s->grid_hit.data();
-  int repeated = 0;
   for (int o = end - 1; o >= begin; --o) {
     const int hit = order[o];
     const size_t cell = (hits[hit].j + size_t{1}) * stride + hits[hit].i + 1;
     cells[o] = static_cast<uint32_t>(cell);
-    repeated += occupied[cell];
     occupied[cell] = 1;
     grid_hit[cell] = hit;
   }
-  return repeated;
 }
 
 // The first three of the four bytes at p (one load), nonzero if one of them is.
@@ -281,14 +284,24 @@ Extent Grow(const Hit* hits, size_t seed_cell, size_t stride, ClusterScratch* s,
   int n = 0;
   hit_out[n++] = seed;
   size_t top = 0;
-  PushNeighbours(seed_cell, stride, occupied, stack, &top);
-  while (top > 0) {
-    const size_t cell = stack[--top];
-    const int hit = grid_hit[cell];
-    hit_out[n++] = hit;
-    sums.Add(hits[hit]);
-    thresholds += kThresholdCount[hits[hit].threshold];
-    if (AnyNeighbour(occupied, cell, stride)) PushNeighbours(cell, stride, occupied, stack, &top);
+  // One call site, so that PushNeighbours is inlined: push around `cell`, then pop and visit
+  // pads until one has an occupied neighbour (or none is left).
+  size_t cell = seed_cell;
+  bool more = true;
+  while (more) {
+    PushNeighbours(cell, stride, occupied, stack, &top);
+    more = false;
+    while (top > 0) {
+      cell = stack[--top];
+      const int hit = grid_hit[cell];
+      hit_out[n++] = hit;
+      sums.Add(hits[hit]);
+      thresholds += kThresholdCount[hits[hit].threshold];
+      if (AnyNeighbour(occupied, cell, stride)) {
+        more = true;
+        break;
+      }
+    }
   }
   Extent e;
   e.n = n;
@@ -400,11 +413,12 @@ void BuildClusters(const Event& event, const Geometry& geometry, ClusterScratch*
     out->layer_begin[k] = out->size();
     const int begin = s->layer_count[k], end = s->layer_count[k + 1];
     if (begin == end) continue;
-    const int repeated = MarkLayer(event.hits.data(), order, begin, end, stride, s);
-    const int layer_first_cluster = out->size();
+    MarkLayer(event.hits.data(), order, begin, end, stride, s);
+    const int layer_first_cluster = out->size(), layer_first_hit = written;
     ClusterLayer(event, geometry, k, order, begin, end, stride, s, hit_index, &written,
                  &out->clusters);
-    if (repeated > 0) {
+    // The growth skips the copies of a repeated pad.
+    if (written - layer_first_hit != end - begin) {
       AttachRepeatedPads(event, order, begin, end, layer_first_cluster, *s, hit_index, &written,
                          out);
     }
