@@ -37,6 +37,8 @@ void SelectIsolatedPlain(const Clusters& clusters, const IsolationConfig& config
 #if defined(__SSE2__)
 // Layers with more clusters take the plain loop (none of the simulated showers has 30).
 constexpr int kMaxLayerClusters = 256;
+// Layers with fewer clusters take the plain loop too: it has less to set up.
+constexpr int kMaxPlainClusters = 2;
 
 // A neighbour counts 1, a dense one 2^32 more: the weighted count is ≤ max_neighbours (an
 // int) exactly when there are at most max_neighbours neighbours and no dense one.
@@ -89,8 +91,9 @@ void SelectIsolated(const Clusters& clusters, const IsolationConfig& config,
   const int n_layers = static_cast<int>(clusters.layer_begin.size()) - 1;
   for (int k = 0; k < n_layers; ++k) {
     const int begin = clusters.layer_begin[k], end = clusters.layer_begin[k + 1];
+    if (begin == end) continue;
 #if defined(__SSE2__)
-    if (end - begin <= kMaxLayerClusters) {
+    if (end - begin > kMaxPlainClusters && end - begin <= kMaxLayerClusters) {
       SelectIsolatedSse2(clusters, config, begin, end, candidates);
       continue;
     }

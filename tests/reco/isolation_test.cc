@@ -152,9 +152,9 @@ TEST(IsolationOracle, SimulatedShowersMatchTheReference) {
   EXPECT_EQ(events, 120);
 }
 
-// Hand-made cluster sets: random barycentres on and off the pad grid, exact ties at the
-// window's edge, clusters at the same place, layers of 0 … 300 clusters (the largest take
-// the plain loop), odd and even sizes.
+// Hand-made cluster sets: random barycentres on and off the pad grid (a few NaN, infinite
+// or huge), exact ties at the window's edge, pairs just inside it, clusters at the same
+// place, layers of 0 … 300 clusters (the largest take the plain loop), odd and even sizes.
 TEST(IsolationOracle, RandomClusterSetsMatchTheReference) {
   std::mt19937_64 rng(1821);
   const Geometry g;
@@ -179,16 +179,22 @@ TEST(IsolationOracle, RandomClusterSetsMatchTheReference) {
             cl.x_cm = 50 + spread * (static_cast<double>(rng() % 10000) / 10000 - 0.5);
             cl.y_cm = 50 + spread * (static_cast<double>(rng() % 10000) / 10000 - 0.5);
             break;
-          case 2:  // exactly one window away from the previous one, or on top of it
+          case 2:  // one window away from the previous one, just inside, or on top of it
             if (d > 0) {
-              cl.x_cm = c.clusters.back().x_cm + (rng() % 2 ? 5.0 : 0.0);
-              cl.y_cm = c.clusters.back().y_cm - (rng() % 2 ? 5.0 : 0.0);
+              const double offsets[] = {5.0, 5.0 * (1 - 1e-12), 0.0};
+              cl.x_cm = c.clusters.back().x_cm + offsets[rng() % 3];
+              cl.y_cm = c.clusters.back().y_cm - offsets[rng() % 3];
               break;
             }
             [[fallthrough]];
-          default:  // a barycentre of a few pads
-            cl.x_cm = g.X(static_cast<double>(rng() % 400) / 3.0);
+          default:  // a barycentre of a few pads, or off the detector
+            cl.x_cm = g.X(static_cast<double>(rng() % 400) / 3.0) - (rng() % 3 ? 0 : 40);
             cl.y_cm = g.Y(static_cast<double>(rng() % 400) / 7.0);
+        }
+        if (rng() % 64 == 0) {  // not a barycentre BuildClusters gives, still compared alike
+          const double odd[] = {std::numeric_limits<double>::quiet_NaN(),
+                                std::numeric_limits<double>::infinity(), -1e300, 1e17};
+          (rng() % 2 ? cl.x_cm : cl.y_cm) = odd[rng() % 4];
         }
         c.clusters.push_back(cl);
       }
