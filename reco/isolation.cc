@@ -44,41 +44,61 @@ constexpr int kMaxPlainClusters = 2;
 // int) exactly when there are at most max_neighbours neighbours and no dense one.
 constexpr int64_t kDenseWeight = int64_t{1} << 32;
 
-// The same comparisons as the plain loop, two neighbours at a time, on the layer's
-// barycentres copied side by side; the cluster itself is counted, then taken off.
+// The plain loop's window test of columns d, d + 1 against (ax, ay), as two lane masks.
+__m128i InWindow(const double* x, const double* y, int d, __m128d ax, __m128d ay, __m128d hw) {
+  const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7FFFFFFFFFFFFFFF));
+  const __m128d dx = _mm_and_pd(_mm_sub_pd(_mm_load_pd(x + d), ax), abs_mask);
+  const __m128d dy = _mm_and_pd(_mm_sub_pd(_mm_load_pd(y + d), ay), abs_mask);
+  return _mm_castpd_si128(_mm_and_pd(_mm_cmplt_pd(dx, hw), _mm_cmplt_pd(dy, hw)));
+}
+
+// For the lanes `in` of columns d, d + 1 (d even): their weights to *sum, a's weight `wa`
+// to their counts.
+void AddPair(__m128i in, __m128i wa, int d, const int64_t* weight, int64_t* count, __m128i* sum) {
+  const __m128i w = _mm_load_si128(reinterpret_cast<const __m128i*>(weight + d));
+  *sum = _mm_add_epi64(*sum, _mm_and_si128(in, w));
+  auto* c = reinterpret_cast<__m128i*>(count + d);
+  _mm_store_si128(c, _mm_add_epi64(_mm_load_si128(c), _mm_and_si128(in, wa)));
+}
+
+// The same comparisons as the plain loop on the layer's barycentres copied side by side, each
+// pair once (|x_b − x_a| and |x_a − x_b| are the same double): the pair (a, b), two b at a
+// time, adds b's weight to a's count and a's to b's.
 void SelectIsolatedSse2(const Clusters& clusters, const IsolationConfig& config, int begin, int end,
                         std::vector<int>* candidates) {
   alignas(16) double x[kMaxLayerClusters + 1], y[kMaxLayerClusters + 1];
-  alignas(16) int64_t weight[kMaxLayerClusters + 1];
+  alignas(16) int64_t weight[kMaxLayerClusters + 1], count[kMaxLayerClusters + 1];
   const int m = end - begin;
   for (int d = 0; d < m; ++d) {
     const Cluster& b = clusters[begin + d];
     x[d] = b.x_cm;
     y[d] = b.y_cm;
     weight[d] = 1 + (b.n_hits > config.dense_neighbour_hits ? kDenseWeight : 0);
+    count[d] = 0;
   }
   // A NaN pad is never in a window.
   x[m] = y[m] = std::numeric_limits<double>::quiet_NaN();
-  weight[m] = 0;
+  weight[m] = count[m] = 0;
   const __m128d hw = _mm_set1_pd(config.half_window_cm);
-  const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7FFFFFFFFFFFFFFF));
-  for (int c = 0; c < m; ++c) {
-    if (clusters[begin + c].n_hits > config.max_hits) continue;
-    const __m128d ax = _mm_set1_pd(x[c]), ay = _mm_set1_pd(y[c]);
-    __m128i count = _mm_setzero_si128();
-    for (int d = 0; d < m; d += 2) {
-      const __m128d dx = _mm_and_pd(_mm_sub_pd(_mm_load_pd(x + d), ax), abs_mask);
-      const __m128d dy = _mm_and_pd(_mm_sub_pd(_mm_load_pd(y + d), ay), abs_mask);
-      const __m128i in = _mm_castpd_si128(_mm_and_pd(_mm_cmplt_pd(dx, hw), _mm_cmplt_pd(dy, hw)));
-      count = _mm_add_epi64(
-          count, _mm_and_si128(in, _mm_load_si128(reinterpret_cast<const __m128i*>(weight + d))));
+  for (int a = 0; a + 1 < m; ++a) {
+    const __m128d ax = _mm_set1_pd(x[a]), ay = _mm_set1_pd(y[a]);
+    const __m128i wa = _mm_set1_epi64x(weight[a]);
+    __m128i sum = _mm_setzero_si128();
+    int d = a + 1;
+    if (d % 2 == 1) {  // the columns a, a + 1, a itself masked
+      const __m128i in = _mm_and_si128(InWindow(x, y, a, ax, ay, hw), _mm_set_epi64x(-1, 0));
+      AddPair(in, wa, a, weight, count, &sum);
+      ++d;
     }
+    for (; d < m; d += 2) AddPair(InWindow(x, y, d, ax, ay, hw), wa, d, weight, count, &sum);
     alignas(16) int64_t lanes[2];
-    _mm_store_si128(reinterpret_cast<__m128i*>(lanes), count);
-    const bool self = (std::abs(x[c] - x[c]) < config.half_window_cm) &
-                      (std::abs(y[c] - y[c]) < config.half_window_cm);
-    const int64_t weighted = lanes[0] + lanes[1] - (self ? weight[c] : 0);
-    if (weighted <= config.max_neighbours) candidates->push_back(begin + c);
+    _mm_store_si128(reinterpret_cast<__m128i*>(lanes), sum);
+    count[a] += lanes[0] + lanes[1];
+  }
+  for (int c = 0; c < m; ++c) {
+    if (clusters[begin + c].n_hits <= config.max_hits && count[c] <= config.max_neighbours) {
+      candidates->push_back(begin + c);
+    }
   }
 }
 #endif
