@@ -318,26 +318,28 @@ void ClusterLayer(const Event& event, const Geometry& geometry, int k, const int
   const Hit* hits = event.hits.data();
   const uint32_t* cells = s->cells.data();
   uint8_t* occupied = s->occupied.data();
-  Cluster c;
-  c.layer = k;
-  c.z_cm = geometry.Z(k);
+  const double z_cm = geometry.Z(k);
+  int w = *written;
   for (int o = begin; o < end; ++o) {
     const size_t cell = cells[o];
     if (occupied[cell] == 0) continue;  // already clustered, or a repeated pad's copy
     occupied[cell] = 0;
-    c.hit_begin = *written;
+    // Built in place (capacity reserved): no copy of a local.
+    Cluster& c = clusters->emplace_back();
+    c.layer = k;
+    c.z_cm = z_cm;
+    c.hit_begin = w;
     if (!AnyNeighbour(occupied, cell, stride)) {
       // x / 1 is x: the same barycentre as the general case.
       const Hit& h = hits[order[o]];
-      hit_index[(*written)++] = order[o];
+      hit_index[w++] = order[o];
       c.n_hits = c.size_i = c.size_j = 1;
       c.x_cm = geometry.X(static_cast<double>(h.i));
       c.y_cm = geometry.Y(static_cast<double>(h.j));
-      c.n_threshold[0] = c.n_threshold[1] = c.n_threshold[2] = 0;
       c.n_threshold[kThresholdSlot[h.threshold]] = 1;
     } else {
-      const Extent e = Grow(hits, cell, stride, s, hit_index + *written);
-      *written += e.n;
+      const Extent e = Grow(hits, cell, stride, s, hit_index + w);
+      w += e.n;
       c.n_hits = e.n;
       c.x_cm = geometry.X(static_cast<double>(e.sum_i) / e.n);
       c.y_cm = geometry.Y(static_cast<double>(e.sum_j) / e.n);
@@ -345,9 +347,9 @@ void ClusterLayer(const Event& event, const Geometry& geometry, int k, const int
       c.size_j = e.max_j - e.min_j + 1;
       UnpackThresholds(e.thresholds, c.n_threshold);
     }
-    c.hit_end = *written;
-    clusters->push_back(c);
+    c.hit_end = w;
   }
+  *written = w;
 }
 
 // Repeated pads of the layer's hits order[begin, end): attach each to the cluster holding its
