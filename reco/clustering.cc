@@ -149,20 +149,32 @@ const int* SortByLayer(const Event& event, const Geometry& geometry, ClusterScra
   return s->order.data();
 }
 
-// Marks the pads of order[begin, end) as occupied, notes their cells in s->cells[begin, end)
-// and their hits in s->grid_hit, the first copy of a repeated pad winning (hence the reverse
-// order).
-void MarkLayer(const Hit* hits, const int* order, int begin, int end, size_t stride,
-               ClusterScratch* s) {
+// Marks the pads of hit_of(o) for o in [begin, end) as occupied, notes their cells in
+// s->cells[begin, end) and their hits in s->grid_hit, the first copy of a repeated pad
+// winning (hence the reverse order).
+template <typename HitOf>
+void MarkPads(const Hit* hits, HitOf hit_of, int begin, int end, size_t stride, ClusterScratch* s) {
   uint32_t* cells = s->cells.data();
   uint8_t* occupied = s->occupied.data();
   int32_t* grid_hit = s->grid_hit.data();
   for (int o = end - 1; o >= begin; --o) {
-    const int hit = order[o];
+    const int hit = hit_of(o);
     const size_t cell = (hits[hit].j + size_t{1}) * stride + hits[hit].i + 1;
     cells[o] = static_cast<uint32_t>(cell);
     occupied[cell] = 1;
     grid_hit[cell] = hit;
+  }
+}
+
+// MarkPads for the hits order[begin, end); hits already in layer order need no look-up.
+void MarkLayer(const Hit* hits, const int* order, bool identity, int begin, int end, size_t stride,
+               ClusterScratch* s) {
+  if (identity) {
+    MarkPads(
+        hits, [](int o) { return o; }, begin, end, stride, s);
+  } else {
+    MarkPads(
+        hits, [order](int o) { return order[o]; }, begin, end, stride, s);
   }
 }
 
@@ -405,6 +417,7 @@ void BuildClusters(const Event& event, const Geometry& geometry, ClusterScratch*
   const size_t stride = static_cast<size_t>(geometry.n_pads_x + 2);
   Prepare(geometry, n_hits, s);
   const int* order = SortByLayer(event, geometry, s);
+  const bool identity = order == s->identity.data();
   // Nothing below throws (every buffer is sized here), so the grid is left clear.
   out->layer_begin.resize(n_layers + 1);
   out->hit_index.resize(n_hits);
@@ -415,7 +428,7 @@ void BuildClusters(const Event& event, const Geometry& geometry, ClusterScratch*
     out->layer_begin[k] = out->size();
     const int begin = s->layer_count[k], end = s->layer_count[k + 1];
     if (begin == end) continue;
-    MarkLayer(event.hits.data(), order, begin, end, stride, s);
+    MarkLayer(event.hits.data(), order, identity, begin, end, stride, s);
     const int layer_first_cluster = out->size(), layer_first_hit = written;
     ClusterLayer(event, geometry, k, order, begin, end, stride, s, hit_index, &written,
                  &out->clusters);
