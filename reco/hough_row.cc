@@ -213,26 +213,32 @@ int CompactBinsInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t
 
 int AppendAtLeast(const uint16_t* row, int lo, int hi, int threshold, int base,
                   std::vector<int>* out) {
-  if (lo > hi) return 0;
   const size_t start = out->size();
-  int b = lo;
+  // Compacted into a local buffer a chunk of bins at a time (a compaction step writes 8
+  // entries past its count), then appended at once.
+  constexpr int kChunk = 256;
+  int chunk[kChunk + 8];
+  for (int from = lo; from <= hi; from += kChunk) {
+    const int to = std::min(hi, from + kChunk - 1);
+    int kept = 0;
+    int b = from;
 #if defined(__SSE2__)
-  // Eight bins per compare: row[b] ≥ threshold ⇔ row[b] − (threshold − 1) saturates above 0.
-  // Few bins of a row pass, so each is appended on its own.
-  const __m128i below = _mm_set1_epi16(static_cast<int16_t>(threshold - 1));
-  const __m128i zero = _mm_setzero_si128();
-  for (; b + 8 <= hi + 1; b += 8) {
-    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + b));
-    const __m128i none = _mm_cmpeq_epi16(_mm_subs_epu16(v, below), zero);
-    // Two mask bits per 16-bit lane: keep the even ones.
-    for (unsigned mask = ~static_cast<unsigned>(_mm_movemask_epi8(none)) & 0x5555u; mask;
-         mask &= mask - 1) {
-      out->push_back(base + b + std::countr_zero(mask) / 2);
+    // Eight bins per compare: row[b] ≥ threshold ⇔ row[b] − (threshold − 1) saturates above
+    // 0. Which bins pass is data-dependent, so they are compacted without branches.
+    const __m128i below = _mm_set1_epi16(static_cast<int16_t>(threshold - 1));
+    const __m128i zero = _mm_setzero_si128();
+    const __m128i ones = _mm_set1_epi16(-1);
+    for (; b + 8 <= to + 1; b += 8) {
+      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + b));
+      const __m128i keep = _mm_xor_si128(_mm_cmpeq_epi16(_mm_subs_epu16(v, below), zero), ones);
+      kept = CompactLanes(keep, base + b, chunk, kept);
     }
-  }
 #endif
-  for (; b <= hi; ++b) {
-    if (row[b] >= threshold) out->push_back(base + b);
+    for (; b <= to; ++b) {
+      chunk[kept] = base + b;
+      kept += row[b] >= threshold;
+    }
+    out->insert(out->end(), chunk, chunk + kept);
   }
   return static_cast<int>(out->size() - start);
 }
