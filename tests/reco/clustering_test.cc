@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/simulator.h"
 #include "tests/reco/clustering_reference.h"
+#include "tests/reco/simulated_samples.h"
 #include "tests/reco/synthetic_events.h"
 
 namespace sdhcal {
@@ -136,36 +136,21 @@ TEST(ClusteringOracle, SimulatedShowersMatchTheReference) {
   ClusterScratch s;
   reference::ClusterScratch rs;
   std::mt19937_64 rng(1818);
-  int events = 0;
-  for (const auto& [particle, energy] : {std::pair<const char*, double>{"pi-", 10.0},
-                                         {"pi-", 40.0},
-                                         {"pi-", 80.0},
-                                         {"e-", 50.0},
-                                         {"mu-", 40.0}}) {
-    SimConfig sc;
-    sc.beam.particle = particle;
-    sc.beam.energy_gev = energy;
-    sc.seed = 1818;
-    const Simulator sim(sc, g);
-    SimEvent ev;
-    for (int n = 0; n < 24; ++n) {
-      sim.Generate(n, &ev);
-      const std::string what = std::string(particle) + " event " + std::to_string(n);
-      ExpectSameAsReference(ev.event, g, &s, &rs, what);
-      Event shuffled = ev.event;
-      std::shuffle(shuffled.hits.begin(), shuffled.hits.end(), rng);
-      ExpectSameAsReference(shuffled, g, &s, &rs, what + " shuffled");
-      Event repeated = ev.event;
-      for (int r = 0; r < 5 && !ev.event.hits.empty(); ++r) {
-        Hit copy = ev.event.hits[rng() % ev.event.hits.size()];
-        copy.threshold = static_cast<uint8_t>(rng() % 5);
-        repeated.hits.insert(repeated.hits.begin() + rng() % (repeated.hits.size() + 1), copy);
-      }
-      ExpectSameAsReference(repeated, g, &s, &rs, what + " repeated");
-      if (HasFatalFailure()) return;
-      ++events;
-    }
-  }
+  const int events = testing::ForEachSimulatedEvent(
+      g, {{"pi-", 10}, {"pi-", 40}, {"pi-", 80}, {"e-", 50}, {"mu-", 40}}, 1818, 24,
+      [&](const Event& event, const std::string& what) {
+        ExpectSameAsReference(event, g, &s, &rs, what);
+        Event shuffled = event;
+        std::shuffle(shuffled.hits.begin(), shuffled.hits.end(), rng);
+        ExpectSameAsReference(shuffled, g, &s, &rs, what + " shuffled");
+        Event repeated = event;
+        for (int r = 0; r < 5 && !event.hits.empty(); ++r) {
+          Hit copy = event.hits[rng() % event.hits.size()];
+          copy.threshold = static_cast<uint8_t>(rng() % 5);
+          repeated.hits.insert(repeated.hits.begin() + rng() % (repeated.hits.size() + 1), copy);
+        }
+        ExpectSameAsReference(repeated, g, &s, &rs, what + " repeated");
+      });
   EXPECT_EQ(events, 120);
 }
 

@@ -12,8 +12,8 @@
 #include "reco/hough_accumulator.h"
 #include "reco/hough_peaks.h"
 #include "reco/isolation.h"
-#include "sim/simulator.h"
 #include "tests/reco/hough_reference.h"
+#include "tests/reco/simulated_samples.h"
 
 namespace sdhcal {
 namespace {
@@ -64,18 +64,11 @@ TEST(HoughOracle, SimulatedShowersMatchTheReference) {
   ClusterScratch scratch;
   Clusters clusters;
   std::vector<int> candidates;
-  int events = 0, peaks = 0;
-  for (const char* particle : {"pi-", "e-", "mu-"}) {
-    for (const double energy : {10.0, 80.0}) {
-      SimConfig sc;
-      sc.beam.particle = particle;
-      sc.beam.energy_gev = energy;
-      sc.seed = 1818;
-      const Simulator sim(sc, g);
-      SimEvent ev;
-      for (int n = 0; n < 6; ++n) {
-        sim.Generate(n, &ev);
-        BuildClusters(ev.event, g, &scratch, &clusters);
+  int peaks = 0;
+  const int events = testing::ForEachSimulatedEvent(
+      g, {{"pi-", 10}, {"pi-", 80}, {"e-", 10}, {"e-", 80}, {"mu-", 10}, {"mu-", 80}}, 1818, 6,
+      [&](const Event& event, const std::string&) {
+        BuildClusters(event, g, &scratch, &clusters);
         SelectIsolated(clusters, IsolationConfig(), &candidates);
         Points p;
         for (const int c : candidates) {
@@ -83,11 +76,7 @@ TEST(HoughOracle, SimulatedShowersMatchTheReference) {
           p.u.push_back(clusters[c].x_cm);
         }
         ExpectSameAsReference(zx, p, config.min_votes, &acc, &rng, &peaks);
-        if (HasFatalFailure()) return;
-        ++events;
-      }
-    }
-  }
+      });
   EXPECT_EQ(events, 36);
   EXPECT_GT(peaks, 100);  // the showers do have peaks
 }

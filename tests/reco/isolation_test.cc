@@ -7,8 +7,8 @@
 #include <random>
 #include <string>
 
-#include "sim/simulator.h"
 #include "tests/reco/clustering_reference.h"
+#include "tests/reco/simulated_samples.h"
 #include "tests/reco/synthetic_events.h"
 
 namespace sdhcal {
@@ -129,26 +129,12 @@ TEST(IsolationOracle, SimulatedShowersMatchTheReference) {
   const Geometry g;
   ClusterScratch s;
   Clusters clusters;
-  int events = 0;
-  for (const auto& [particle, energy] : {std::pair<const char*, double>{"pi-", 10.0},
-                                         {"pi-", 40.0},
-                                         {"pi-", 80.0},
-                                         {"e-", 50.0},
-                                         {"mu-", 40.0}}) {
-    SimConfig sc;
-    sc.beam.particle = particle;
-    sc.beam.energy_gev = energy;
-    sc.seed = 1820;
-    const Simulator sim(sc, g);
-    SimEvent ev;
-    for (int n = 0; n < 24; ++n) {
-      sim.Generate(n, &ev);
-      BuildClusters(ev.event, g, &s, &clusters);
-      ExpectSameAsReference(clusters, std::string(particle) + " event " + std::to_string(n));
-      if (HasFatalFailure()) return;
-      ++events;
-    }
-  }
+  const int events = testing::ForEachSimulatedEvent(
+      g, {{"pi-", 10}, {"pi-", 40}, {"pi-", 80}, {"e-", 50}, {"mu-", 40}}, 1820, 24,
+      [&](const Event& event, const std::string& what) {
+        BuildClusters(event, g, &s, &clusters);
+        ExpectSameAsReference(clusters, what);
+      });
   EXPECT_EQ(events, 120);
 }
 
