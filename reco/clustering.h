@@ -6,6 +6,7 @@
 
 #include "core/event.h"
 #include "core/geometry.h"
+#include "reco/hits_by_layer.h"
 
 namespace sdhcal {
 
@@ -42,9 +43,7 @@ struct Clusters {
 struct ClusterScratch {
   std::vector<uint8_t> occupied;  ///< per pad of one layer (one-pad border): 1 = not yet clustered
   std::vector<int32_t> grid_hit;  ///< hit index of each marked pad's first copy
-  std::vector<int> order;         ///< hit indices sorted by layer, when the input is not
-  std::vector<int> identity;      ///< 0, 1, 2, …: the order of hits already sorted by layer
-  std::vector<int> layer_count;   ///< layer k's hits: order[layer_count[k], layer_count[k + 1])
+  HitsByLayer by_layer;           ///< the hits' order, layer by layer
   std::vector<uint32_t> cells;    ///< grid cell of each hit of the order
   std::vector<uint32_t> stack;    ///< cells waiting to be visited by the growth
 };
