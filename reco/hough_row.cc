@@ -1,7 +1,6 @@
 #include "reco/hough_row.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 
 #if defined(__SSE2__)
