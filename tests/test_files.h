@@ -57,6 +57,17 @@ inline std::vector<std::string> ListDir(const std::filesystem::path& dir) {
   return out;
 }
 
+#ifdef SDHCAL_BINARY
+/// "SDHCAL_BINARY args": the command line of the tool under test. Appended piece by piece:
+/// GCC 12 reports a false -Warray-bounds for `std::string(literal) + " " + args` at -O1.
+inline std::string SdhcalCommand(const std::string& args) {
+  std::string command = SDHCAL_BINARY;
+  command += ' ';
+  command += args;
+  return command;
+}
+#endif
+
 /// Runs a shell command; returns its exit status and fills *output with stdout+stderr.
 inline int RunCommand(const std::string& command, std::string* output) {
   std::string full = command + " 2>&1";

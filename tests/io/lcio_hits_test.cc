@@ -248,7 +248,7 @@ TEST(LcioHitsTest, CorruptFilesGiveLocatedErrorsAfterTheGoodEvents) {
 // ---------------------------------------------------------------- the command line
 
 int RunSdhcal(const std::string& args) {
-  return std::system((std::string(SDHCAL_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
+  return std::system((sdhcal::testing::SdhcalCommand(args) + " >/dev/null 2>&1").c_str());
 }
 
 TEST(LcioHitsTest, ConvertGoesBothWaysLosslessly) {

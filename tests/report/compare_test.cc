@@ -25,6 +25,7 @@
 #include "io/tracks_csv.h"
 #include "report/compare_report.h"
 #include "tests/report/svg_xml.h"
+#include "tests/test_files.h"
 
 namespace sdhcal::report {
 namespace {
@@ -309,7 +310,7 @@ TEST_F(CompareFilesTest, ReportHoldsEverySeries) {
 
 // Runs `sdhcal ARGS`; returns the exit code and stdout + stderr.
 std::pair<int, std::string> Sdhcal(const std::string& args) {
-  FILE* pipe = popen((std::string(SDHCAL_BINARY) + " " + args + " 2>&1").c_str(), "r");
+  FILE* pipe = popen((sdhcal::testing::SdhcalCommand(args) + " 2>&1").c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
   while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);

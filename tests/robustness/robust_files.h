@@ -156,7 +156,7 @@ inline RunResult RunSdhcal(const std::string& args, int limit_s = 60) {
   RunResult r;
   const auto t0 = std::chrono::steady_clock::now();
   r.status = testing::RunCommand("timeout -k 5 " + std::to_string(limit_s) + " " +
-                                     std::string(SDHCAL_BINARY) + " " + args,
+                                     sdhcal::testing::SdhcalCommand(args),
                                  &r.output);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

@@ -24,7 +24,7 @@ struct CliRun {
 
 inline CliRun Sdhcal(const std::string& args) {
   CliRun r;
-  r.code = RunCommand(std::string(SDHCAL_BINARY) + " " + args, &r.output);
+  r.code = RunCommand(sdhcal::testing::SdhcalCommand(args), &r.output);
   return r;
 }
 

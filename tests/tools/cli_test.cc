@@ -10,7 +10,7 @@ using sdhcal::testing::RunCommand;
 
 std::string Sdhcal(const std::string& args, int* rc) {
   std::string out;
-  *rc = RunCommand(std::string(SDHCAL_BINARY) + " " + args, &out);
+  *rc = RunCommand(sdhcal::testing::SdhcalCommand(args), &out);
   return out;
 }
 

@@ -17,7 +17,7 @@ using sdhcal::testing::ReadText;
 using sdhcal::testing::RunCommand;
 
 int Sdhcal(const std::string& args, std::string* out) {
-  return RunCommand(std::string(SDHCAL_BINARY) + " " + args, out);
+  return RunCommand(sdhcal::testing::SdhcalCommand(args), out);
 }
 
 class CompareHitsCliTest : public ::testing::Test {

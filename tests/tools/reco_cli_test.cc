@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include "tests/test_files.h"
+
 namespace {
 
 std::string Slurp(const std::string& path) {
@@ -21,7 +23,7 @@ std::string Slurp(const std::string& path) {
 }
 
 int Sdhcal(const std::string& args) {
-  return std::system((std::string(SDHCAL_BINARY) + " " + args + " > /dev/null 2>&1").c_str());
+  return std::system((sdhcal::testing::SdhcalCommand(args) + " > /dev/null 2>&1").c_str());
 }
 
 TEST(RecoCli, OutputDoesNotDependOnThreadsOrInputFormat) {

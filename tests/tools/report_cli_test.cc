@@ -14,6 +14,7 @@
 #include "calib/constants.h"
 #include "tests/sample_rng.h"
 #include "io/features_csv.h"
+#include "tests/test_files.h"
 
 namespace sdhcal {
 namespace {
@@ -24,7 +25,7 @@ struct CliResult {
 };
 
 CliResult Sdhcal(const std::string& args) {
-  const std::string cmd = std::string(SDHCAL_BINARY) + " " + args + " 2>&1";
+  const std::string cmd = sdhcal::testing::SdhcalCommand(args) + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;

@@ -1,0 +1,1 @@
+// The target that builds the tests' shared precompiled header (tests/CMakeLists.txt).
