@@ -4,13 +4,16 @@
 // so gives every error message as before. CsvHitReader<false> is that plain reader alone.
 #include <algorithm>
 #include <charconv>
+#include <cstddef>
 #include <cstring>
+#include <type_traits>
 #include <vector>
 
 #include "core/printable.h"
 #include "io/csv_fast_row.h"
 #include "io/csv_hits.h"
 #include "io/csv_hits_reference.h"
+#include "io/csv_metadata.h"
 #include "io/input_error.h"
 #include "io/line_reader.h"
 #include "io/pad_set.h"
@@ -18,31 +21,13 @@
 namespace sdhcal {
 namespace {
 
+static_assert(offsetof(Hit, i) == 0 && offsetof(Hit, j) == 1 && offsetof(Hit, k) == 2 &&
+                  offsetof(Hit, threshold) == 3 && offsetof(Hit, segment) == 4 &&
+                  sizeof(Hit) == 8 && std::is_trivially_copyable_v<Hit>,
+              "AddFastRows writes a Hit as i, j, k, threshold and segment in 8 bytes");
+
 enum Column { kEvent, kI, kJ, kK, kThreshold, kSegment, kNumColumns };
 constexpr const char* kColumnNames[kNumColumns] = {"event", "i", "j", "k", "threshold", "segment"};
-
-int HexDigit(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  return -1;
-}
-
-// The inverse of EscapeMetadata. A '%' without two hex digits after it is kept as it is, so
-// that files written before escaping ("efficiency=96%") read as before.
-std::string UnescapeMetadata(std::string_view s) {
-  std::string out;
-  out.reserve(s.size());
-  for (size_t n = 0; n < s.size(); ++n) {
-    if (s[n] == '%' && n + 2 < s.size() && HexDigit(s[n + 1]) >= 0 && HexDigit(s[n + 2]) >= 0) {
-      out += static_cast<char>(HexDigit(s[n + 1]) * 16 + HexDigit(s[n + 2]));
-      n += 2;
-    } else {
-      out += s[n];
-    }
-  }
-  return out;
-}
 
 // One parsed CSV row, before it is turned into a Hit.
 struct Row {
@@ -88,10 +73,14 @@ class CsvHitReader final : public HitReader {
     AddReference(pending_, event);
     Row row;
     for (;;) {
+#if SDHCAL_CSV_FAST
       if constexpr (kFast) {
-        if (fast_columns_ && has_segment_) AddFastRows<5>(event);
-        if (fast_columns_ && !has_segment_) AddFastRows<4>(event);
+        if (fast_columns_) {
+          if (has_segment_) crlf_ ? AddFastRows<5, true>(event) : AddFastRows<5, false>(event);
+          if (!has_segment_) crlf_ ? AddFastRows<4, true>(event) : AddFastRows<4, false>(event);
+        }
       }
+#endif
       if (!ReadRowReference(&row)) break;
       if (row.event != event->event) {
         pending_ = row;
@@ -155,68 +144,124 @@ class CsvHitReader final : public HitReader {
       }
     }
     has_segment_ = seen[kSegment];
-    fast_columns_ = true;  // the fast path takes the writers' column order only
+    fast_columns_ = csv_fast::Available();  // and only the writers' column order
+    // The rows are expected to end as the header does (the line reader keeps what follows
+    // the view, "\n" or "\r\n"); a row that ends otherwise goes the plain way.
+    crlf_ = line.data()[line.size()] == '\r';
     for (size_t f = 0; f < order_.size(); ++f) fast_columns_ &= order_[f] == Column(f);
   }
 
+#if SDHCAL_CSV_FAST
   // Adds the rows of `event` that need nothing but the fast path, straight from the line
-  // reader's buffer: the event number's text (with its comma) compared with that of the row
-  // before as two words, the rest by csv_fast::ParseFields, every check of AddReference for
-  // a hit that passes them all (a negative index wraps to a large unsigned one, so each range
-  // is one compare). Stops before the first row that needs more (another event, any other
-  // shape, a failed check, the buffer's end): the plain path reads it as before.
-  template <int n_fields>
-  void AddFastRows(Event* event) {
+  // reader's buffer: the row's first 16 bytes compared with the event number's text (with
+  // its comma) of the row before, the rest by csv_fast::ParseRow, every check of
+  // AddReference for a hit that passes them all as one compare of the digit lanes with
+  // their ranges. Stops before the first row that needs more (another event, any other
+  // shape, a failed check, the buffer's end): the plain path reads it as before. What the
+  // loop uses is in locals and the hits go to a local batch first: a Hit's bytes may alias
+  // anything, so a store straight into the vector would make the compiler reload it all.
+  template <int n_fields, bool crlf>
+  SDHCAL_SSSE3 void AddFastRows(Event* event) {
     const char* const start = lines_.buffered();
     const char* p = start;
     long rows = 0;
     if (prefix_event_ != event->event) prefix_len_ = 0;  // the text of an earlier event
-    const csv_fast::Shapes& shapes = csv_fast::ShapesOf<n_fields>();
-    for (;; ++rows) {
-      uint64_t w[2];
-      std::memcpy(w, p, sizeof w);  // within the buffer's slack; '\0' ends the data
-      if ((((w[0] ^ prefix_[0]) & prefix_mask_[0]) | ((w[1] ^ prefix_[1]) & prefix_mask_[1])) !=
-              0 ||
-          prefix_len_ == 0) {
-        if (!NewPrefix(p, w, event->event)) break;
+    const csv_fast::Shapes::Index shapes = csv_fast::ShapesOf<n_fields>().index();
+    // Each lane's value v passes when low < v < high (Shapes has the lanes): I, J, K within
+    // the geometry, T in 1 … 3 (with no digits before its last two when it is the last
+    // field), S's two pairs of digits, and 0 in the lanes above.
+    const auto bound = [](int n) { return static_cast<int16_t>(std::clamp(n, 0, 32767)); };
+    const int16_t nx = bound(geometry_.n_pads_x), ny = bound(geometry_.n_pads_y);
+    const __m128i low = _mm_setr_epi16(-1, -1, -1, 0, -1, -1, -1, -1);
+    const __m128i high = n_fields == 5
+                             ? _mm_setr_epi16(nx, ny, bound(geometry_.n_layers), 4, 100, 100, 1, 1)
+                             : _mm_setr_epi16(nx, ny, bound(geometry_.n_layers), 4, 1, 1, 1, 1);
+    // pmaddwd: i + nx · j, k (times nx · ny below: it may not fit 16 bits), S, 0.
+    const __m128i weights = _mm_setr_epi16(1, nx, 1, 0, 1, 100, 0, 0);
+    const uint32_t layer_pads = static_cast<uint32_t>(nx) * static_cast<uint32_t>(ny);
+    uint64_t* const pad_bits = pads_.words();
+    // Raw storage: the hits are written whole (no default values first) and then copied.
+    constexpr size_t kBatch = 256;
+    alignas(Hit) unsigned char batch_bytes[kBatch * sizeof(Hit)];
+    Hit* const batch = reinterpret_cast<Hit*>(batch_bytes);
+    // The inner loop makes no call, so that all of this stays in registers; the outer one
+    // takes a new event text and empties the batch.
+    for (bool more = true; more;) {
+      if (prefix_len_ == 0 || !PrefixMatches(p)) {
+        if (!NewPrefix(p, event->event)) break;
       }
-      int64_t v[n_fields];
-      const size_t len = csv_fast::ParseFields<n_fields, n_fields == 5>(p + prefix_len_, shapes, v);
-      if (len == 0) break;
-      const uint64_t i = static_cast<uint64_t>(v[0]), j = static_cast<uint64_t>(v[1]),
-                     k = static_cast<uint64_t>(v[2]), t = static_cast<uint64_t>(v[3]) - 1;
-      if (i >= nx_ || j >= ny_ || k >= nk_ || t > 2) break;
-      Hit h;
-      h.i = static_cast<uint8_t>(i);
-      h.j = static_cast<uint8_t>(j);
-      h.k = static_cast<uint8_t>(k);
-      h.threshold = static_cast<uint8_t>(t + 1);
-      if constexpr (n_fields == 5) {
-        if (v[4] < -1) break;  // and ≤ 9999 (4 digits), so within int32
-        h.segment = static_cast<int32_t>(v[4]);
+      const __m128i prefix = _mm_load_si128(reinterpret_cast<const __m128i*>(prefix_));
+      const __m128i after_prefix = _mm_load_si128(reinterpret_cast<const __m128i*>(prefix_after_));
+      const size_t prefix_len = prefix_len_;
+      size_t batched = 0;
+      more = false;
+      while (batched < kBatch) {
+        // Within the buffer's slack; '\0' ends the data.
+        const __m128i head = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+        if (_mm_movemask_epi8(_mm_or_si128(_mm_cmpeq_epi8(head, prefix), after_prefix)) != 0xFFFF) {
+          more = true;  // perhaps the next event's first row, perhaps more of this event
+          break;
+        }
+        __m128i lanes;
+        bool negative = false;
+        const size_t len = csv_fast::ParseRow<n_fields, n_fields == 5, crlf>(p + prefix_len, shapes,
+                                                                             &lanes, &negative);
+        if (len == 0) break;
+        const __m128i in_range =
+            _mm_and_si128(_mm_cmpgt_epi16(lanes, low), _mm_cmpgt_epi16(high, lanes));
+        if (_mm_movemask_epi8(in_range) != 0xFFFF) break;
+        const __m128i sums = _mm_madd_epi16(lanes, weights);
+        uint64_t segment = static_cast<uint32_t>(-1);
+        if constexpr (n_fields == 5) {
+          const int32_t s = _mm_cvtsi128_si32(_mm_shuffle_epi32(sums, 2));
+          if (negative && s > 1) break;  // below -1
+          segment = static_cast<uint32_t>(negative ? -s : s);
+        }
+        const uint32_t pad = static_cast<uint32_t>(_mm_cvtsi128_si32(sums)) +
+                             static_cast<uint32_t>(_mm_extract_epi16(lanes, 2)) * layer_pads;
+        uint64_t& word = pad_bits[pad >> 6];
+        const uint64_t bit = uint64_t{1} << (pad & 63);
+        if (word & bit) break;  // twice in the event: the plain path gives the error
+        word |= bit;
+        // Lanes 0 … 3 as bytes are i, j, k, threshold, a Hit's first four bytes; then S.
+        const uint64_t hit =
+            static_cast<uint32_t>(_mm_cvtsi128_si32(_mm_packus_epi16(lanes, lanes))) | segment
+                                                                                           << 32;
+        std::memcpy(batch_bytes + batched * sizeof(Hit), &hit, sizeof hit);
+        ++batched;
+        ++rows;
+        p += prefix_len + len;
       }
-      if (!pads_.Insert(h)) break;
-      event->hits.push_back(h);
-      p += prefix_len_ + len;
+      event->hits.insert(event->hits.end(), batch, batch + batched);
+      more = more || batched == kBatch;
     }
     lines_.Skip(static_cast<size_t>(p - start), rows);
   }
 
+  // Whether the row at p starts with the event text of the rows before.
+  SDHCAL_SSSE3 bool PrefixMatches(const char* p) const {
+    const __m128i head = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+    const __m128i prefix = _mm_load_si128(reinterpret_cast<const __m128i*>(prefix_));
+    const __m128i after = _mm_load_si128(reinterpret_cast<const __m128i*>(prefix_after_));
+    return _mm_movemask_epi8(_mm_or_si128(_mm_cmpeq_epi8(head, prefix), after)) == 0xFFFF;
+  }
+#endif
+
   // For a row whose event text differs from the last one: true, remembering its text, when
   // it is the number `event`.
-  bool NewPrefix(const char* p, const uint64_t (&w)[2], uint64_t event) {
+  bool NewPrefix(const char* p, uint64_t event) {
     const size_t avail = static_cast<size_t>(lines_.buffered_end() - p);
-    const char* comma = static_cast<const char*>(std::memchr(p, ',', std::min(avail, sizeof w)));
+    const char* comma =
+        static_cast<const char*>(std::memchr(p, ',', std::min(avail, sizeof prefix_)));
     if (!comma) return false;
     uint64_t value = 0;
     const std::from_chars_result r = std::from_chars(p, comma, value);
     if (r.ec != std::errc() || r.ptr != comma || value != event) return false;
     prefix_len_ = static_cast<size_t>(comma + 1 - p);
-    char mask[sizeof w] = {};
-    std::memset(mask, 0xFF, prefix_len_);
-    std::memcpy(prefix_mask_, mask, sizeof w);
-    prefix_[0] = w[0] & prefix_mask_[0];
-    prefix_[1] = w[1] & prefix_mask_[1];
+    for (size_t b = 0; b < sizeof prefix_; ++b) {
+      prefix_[b] = b < prefix_len_ ? p[b] : 0;
+      prefix_after_[b] = b < prefix_len_ ? 0 : 0xFF;
+    }
     prefix_event_ = event;
     return true;
   }
@@ -317,8 +362,11 @@ class CsvHitReader final : public HitReader {
   uint64_t previous_event_ = 0;
   bool have_previous_ = false;
   bool fast_columns_ = false;
-  // The text "EVENT," of the last event number read by AddFastRows, as it lies in memory.
-  uint64_t prefix_[2] = {}, prefix_mask_[2] = {};
+  bool crlf_ = false;  // the header line ends with "\r\n"
+  // The text "EVENT," of the last event number read by AddFastRows, as it lies in memory,
+  // and 0xFF at each byte after it.
+  alignas(16) char prefix_[16] = {};
+  alignas(16) uint8_t prefix_after_[16] = {};
   size_t prefix_len_ = 0;  // 0: none
   uint64_t prefix_event_ = 0;
 };

@@ -4,31 +4,11 @@
 #include <cstring>
 
 #include "io/atomic_file.h"
+#include "io/csv_metadata.h"
 #include "io/hit_checks.h"
 
 namespace sdhcal {
 namespace {
-
-// Metadata lines are "# key=value" (docs/FORMAT.md): the bytes such a line cannot carry are
-// written as %XX (two hex digits): control bytes (newline, CR, tab, NUL, …), DEL and '%'
-// itself; in a key also '=' and a leading space (the reader splits at the first '=' and skips
-// the spaces after '#'). Bytes 0x80 and above (UTF-8 or not) are written as they are.
-std::string EscapeMetadata(std::string_view s, bool key) {
-  static const char kHex[] = "0123456789ABCDEF";
-  std::string out;
-  out.reserve(s.size());
-  for (size_t n = 0; n < s.size(); ++n) {
-    const unsigned char c = static_cast<unsigned char>(s[n]);
-    if (c < 0x20 || c == 0x7f || c == '%' || (key && (c == '=' || (n == 0 && c == ' ')))) {
-      out += '%';
-      out += kHex[c >> 4];
-      out += kHex[c & 15];
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out;
-}
 
 // Writes the decimal digits of u at p (at most 20 characters); returns the end.
 char* WriteUint(char* p, uint64_t u) {

@@ -25,6 +25,9 @@ class PadSet {
     word |= bit;
     return true;
   }
+  /// The bits, one per pad index (k · n_pads_y + j) · n_pads_x + i, for a caller that sets
+  /// them itself (the fast CSV path); Clear must still see every pad set.
+  uint64_t* words() { return bits_.data(); }
   /// Removes every pad of `hits` (which must be the pads inserted since the last Clear).
   void Clear(const std::vector<Hit>& hits) {
     if (hits.size() * 8 >= bits_.size()) {

@@ -1,7 +1,7 @@
 // The fast hits CSV reader against the plain one it replaced (issue 18): on simulated showers
 // and on randomly mutated lines, both must give the same events, hits, metadata and drop
-// count, or the same error message. Also the SSE2 scan of io/csv_fast_row.h against its
-// byte-by-byte version. Every seed is fixed.
+// count, or the same error message. Also the SSSE3 row parser of io/csv_fast_row.h against a
+// plain one. Every seed is fixed.
 #include <gtest/gtest.h>
 
 #include <charconv>
@@ -101,30 +101,95 @@ std::string WithCrlf(const std::string& text) {
   return out;
 }
 
-TEST(CsvFastOracle, ScanMatchesThePlainScan) {
+// What csv_fast::ParseFields must take, written plainly: the line up to its first newline
+// within the window, ended by "\r\n" when `crlf`, n comma-separated fields, the first n − 1
+// of 1 or 2 digits, the last of 1 … 4 bytes, digits led by an optional '-' when
+// `signed_last`; the values as std::from_chars reads them. Returns the bytes with the
+// newline, or 0.
+size_t ParseFieldsPlain(const char* q, int n, bool signed_last, bool crlf, int64_t* v) {
+  const std::string_view window(q, csv_fast::kWindow);
+  const size_t stop = window.find('\n');
+  if (stop == std::string_view::npos) return 0;
+  std::string_view line = window.substr(0, stop);
+  if (crlf) {
+    if (line.empty() || line.back() != '\r') return 0;
+    line.remove_suffix(1);
+  }
+  for (int f = 0; f < n; ++f) {
+    const size_t comma = f < n - 1 ? line.find(',') : line.size();
+    if (comma == std::string_view::npos) return 0;
+    std::string_view field = line.substr(0, comma);
+    const bool last = f == n - 1;
+    if (field.size() > (last ? 4u : 2u)) return 0;
+    if (last && signed_last && !field.empty() && field[0] == '-') field.remove_prefix(1);
+    if (field.empty()) return 0;
+    for (const char c : field) {
+      if (c < '0' || c > '9') return 0;
+    }
+    const std::string_view text = line.substr(0, comma);
+    if (std::from_chars(text.data(), text.data() + text.size(), v[f]).ptr != text.end()) return 0;
+    line.remove_prefix(last ? comma : comma + 1);
+  }
+  return stop + 1;
+}
+
+#if SDHCAL_CSV_FAST
+size_t ParseFieldsFast(const char* q, bool segment, bool crlf, int64_t* v) {
+  using csv_fast::ParseFields;
+  using csv_fast::ShapesOf;
+  if (segment) {
+    return crlf ? ParseFields<5, true, true>(q, ShapesOf<5>(), v)
+                : ParseFields<5, true, false>(q, ShapesOf<5>(), v);
+  }
+  return crlf ? ParseFields<4, false, true>(q, ShapesOf<4>(), v)
+              : ParseFields<4, false, false>(q, ShapesOf<4>(), v);
+}
+#endif
+
+// The SSSE3 row parser against the plain one on windows that are mostly digits and commas,
+// as real rows are, with every other kind of byte mixed in.
+TEST(CsvFastOracle, ParseFieldsTakesExactlyTheWritersShapes) {
+  if (!csv_fast::Available()) GTEST_SKIP() << "no SSSE3: the reader has no fast path here";
+#if SDHCAL_CSV_FAST
   std::mt19937_64 rng(18);
   const std::string alphabet = "0123456789,,,,---\n\r \t+a#\x80\xff";
   char window[csv_fast::kWindow];
-  for (int n = 0; n < 200000; ++n) {
-    const bool digits = n % 2 == 0;  // half mostly digits and commas, as in real rows
-    for (char& c : window) {
-      c = digits && rng() % 4 != 0 ? "0123456789,"[rng() % 11] : alphabet[rng() % alphabet.size()];
+  long taken[2][2] = {};
+  for (int n = 0; n < 400000; ++n) {
+    // A row of 3 … 6 fields of 0 … 5 digits, some led by '-', some ended by "\r\n", then
+    // any bytes; in half of them one byte changed to any other.
+    std::string row;
+    const int fields = 3 + static_cast<int>(rng() % 4);
+    for (int f = 0; f < fields; ++f) {
+      if (f > 0) row += ',';
+      if (rng() % 6 == 0) row += '-';
+      const int digits = rng() % 3 == 0 ? static_cast<int>(rng() % 6) : 1 + f / 4 + rng() % 2;
+      for (int d = 0; d < digits; ++d) row += static_cast<char>('0' + rng() % 10);
     }
-    csv_fast::Window fast, plain;
-    csv_fast::Scan(window, &fast);
-    csv_fast::ScanPlain(window, &plain);
-    ASSERT_EQ(fast.digit, plain.digit);
-    ASSERT_EQ(fast.comma, plain.comma);
-    ASSERT_EQ(fast.minus, plain.minus);
-    ASSERT_EQ(fast.newline, plain.newline);
-    ASSERT_EQ(fast.cr, plain.cr);
-    for (size_t b = 0; b < csv_fast::kWindow; ++b) {
-      if (!(plain.digit >> b & 1)) continue;  // unspecified at other bytes
-      ASSERT_EQ(fast.low[b], plain.low[b]) << Printable(std::string_view(window, 16)) << " @" << b;
-      ASSERT_EQ(fast.high[b], plain.high[b])
-          << Printable(std::string_view(window, 16)) << " @" << b;
+    row += rng() % 4 == 0 ? "\r\n" : "\n";
+    while (row.size() < sizeof window) row += alphabet[rng() % alphabet.size()];
+    if (n % 2 == 0) row[rng() % sizeof window] = alphabet[rng() % alphabet.size()];
+    std::copy_n(row.begin(), sizeof window, window);
+    for (const bool segment : {true, false}) {
+      for (const bool crlf : {false, true}) {
+        const int fields = segment ? 5 : 4;
+        int64_t fast[5] = {}, plain[5] = {};
+        const size_t got = ParseFieldsFast(window, segment, crlf, fast);
+        const size_t expected = ParseFieldsPlain(window, fields, segment, crlf, plain);
+        ASSERT_EQ(got, expected) << Printable(std::string_view(window, sizeof window)) << " crlf "
+                                 << crlf;
+        taken[segment][crlf] += got != 0;
+        for (int f = 0; got != 0 && f < fields; ++f) {
+          ASSERT_EQ(fast[f], plain[f]) << Printable(std::string_view(window, sizeof window));
+        }
+      }
     }
   }
+  // Enough of the windows are rows for the comparison to mean something.
+  for (const auto& by_ending : taken) {
+    for (const long n : by_ending) EXPECT_GT(n, 1000);
+  }
+#endif
 }
 
 TEST(CsvFastOracle, SimulatedShowersReadTheSame) {
@@ -161,6 +226,8 @@ std::vector<std::string> Lines(const std::string& text) {
 // Every row the writer wrote takes the fast path, with the values std::from_chars reads: a
 // fast path that silently left them to the plain one would pass the tests above, only slower.
 TEST(CsvFastOracle, WrittenRowsTakeTheFastPath) {
+  if (!csv_fast::Available()) GTEST_SKIP() << "no SSSE3: the reader has no fast path here";
+#if SDHCAL_CSV_FAST
   const auto dir = ScratchDir();
   const std::string path = (dir / "rows.csv").string();
   for (const bool segment : {true, false}) {
@@ -173,9 +240,7 @@ TEST(CsvFastOracle, WrittenRowsTakeTheFastPath) {
         const size_t length = rest.size();
         rest.resize(csv_fast::kWindow, 'x');
         int64_t v[5] = {}, expected[5] = {};
-        const size_t got =
-            segment ? csv_fast::ParseFields<5, true>(rest.data(), csv_fast::ShapesOf<5>(), v)
-                    : csv_fast::ParseFields<4, false>(rest.data(), csv_fast::ShapesOf<4>(), v);
+        const size_t got = ParseFieldsFast(rest.data(), segment, newline[0] == '\r', v);
         ASSERT_EQ(got, length) << lines[n];
         const char* p = rest.data();
         for (int f = 0; f < (segment ? 5 : 4); ++f) {
@@ -185,6 +250,7 @@ TEST(CsvFastOracle, WrittenRowsTakeTheFastPath) {
       }
     }
   }
+#endif
 }
 
 // One random change to one line: the kinds of damage the bad-input matrices check.
