@@ -4,8 +4,14 @@ set(SDHCAL_SHARED_DATA ${CMAKE_SOURCE_DIR}/../shared/data)
 
 # Compile time is most of CI's (two full builds, Release and sanitizers), and the test files are
 # over half of each. So the tests share one precompiled header of the heavy headers they include
-# (GoogleTest, nlohmann-json, the standard library), and the Release build compiles the test
-# files themselves at -O1: the code they test is the libraries', built at -O3 as users get it.
+# (GoogleTest, nlohmann-json, the standard library), and the test files themselves are compiled
+# at -O1 in Release and -O0 under the sanitizers (which halves their instrumented compile time;
+# -O0 keeps every check): the code they test is the libraries', built as the build type says.
+if(SDHCAL_SANITIZE)
+  set(SDHCAL_TEST_OPTIMIZATION -O0)
+else()
+  set(SDHCAL_TEST_OPTIMIZATION -O1)
+endif()
 function(sdhcal_test_settings target)
   target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main)
   foreach(lib core io reco sim fit calib analysis plot report)
@@ -17,9 +23,10 @@ function(sdhcal_test_settings target)
     SDHCAL_BINARY="$<TARGET_FILE:sdhcal>"
     SDHCAL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SDHCAL_SHARED_DATA="${SDHCAL_SHARED_DATA}")
-  # After the build type's -O3, so it wins; -Winvalid-pch makes a header that cannot be used
-  # (other flags than the one it was built with) an error under -Werror instead of a slow build.
-  target_compile_options(${target} PRIVATE -O1 -Winvalid-pch)
+  # After the build type's -O3 (and the sanitizers' -O1), so it wins; -Winvalid-pch makes a
+  # header that cannot be used (other flags than it was built with) an error under -Werror
+  # instead of a slow build.
+  target_compile_options(${target} PRIVATE ${SDHCAL_TEST_OPTIMIZATION} -Winvalid-pch)
 endfunction()
 
 add_library(sdhcal_test_pch OBJECT pch.cc)
