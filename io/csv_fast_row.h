@@ -57,7 +57,6 @@ struct Shapes {
   static uint32_t Slot(uint32_t key, uint32_t multiplier) {
     return (key * multiplier) >> (32 - kBits);
   }
-  const Entry& Find(uint32_t key) const { return entry[Slot(key, multiplier)]; }
   /// The table by value, for a loop to keep in registers (a Hit's bytes may alias anything,
   /// so a loop that stores hits would reload the multiplier from the table after each).
   struct Index {

@@ -346,11 +346,6 @@ class CsvHitReader final : public HitReader {
   }
 
   Geometry geometry_;
-  // The geometry's ranges as unsigned bounds (a negative size is an empty range, as in
-  // Geometry::Contains).
-  uint64_t nx_ = static_cast<uint64_t>(std::max(0, geometry_.n_pads_x));
-  uint64_t ny_ = static_cast<uint64_t>(std::max(0, geometry_.n_pads_y));
-  uint64_t nk_ = static_cast<uint64_t>(std::max(0, geometry_.n_layers));
   PadSet pads_;
   LineReader lines_;
   RunMetadata metadata_;
