@@ -27,6 +27,14 @@ function(sdhcal_test_settings target)
   # header that cannot be used (other flags than it was built with) an error under -Werror
   # instead of a slow build.
   target_compile_options(${target} PRIVATE ${SDHCAL_TEST_OPTIMIZATION} -Winvalid-pch)
+  # GCC 12 at -O1 gives false -Warray-bounds / -Wstringop-overflow / -Wrestrict for plain
+  # std::string concatenation (inlined libstdc++ memcpy), and whether it fires depends on the
+  # length of a path compiled in (SDHCAL_SOURCE_DIR): CI failed at /check/work/main on a line
+  # that builds cleanly at /work/main. The libraries keep these warnings at their own -O3.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-stringop-overflow
+                                             -Wno-restrict)
+  endif()
 endfunction()
 
 add_library(sdhcal_test_pch OBJECT pch.cc)
