@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "core/simd_level.h"
+
 namespace sdhcal {
 
 void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
@@ -44,12 +46,14 @@ void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
     int16_t* bins = acc->has_point_bins
                         ? acc->point_bins.data() + static_cast<size_t>(i - first) * n
                         : acc->row_bins.data();
+    uint16_t* row = acc->counts.data() + static_cast<size_t>(i) * nr;
     const RowBins r = RhoBinsAtTheta(binning, i, z, u, bins, &box);
     if (r.lo > r.hi) continue;
-    uint16_t* row = acc->counts.data() + static_cast<size_t>(i) * nr;
     acc->row_lo[i] = static_cast<int16_t>(r.lo);
     acc->row_hi[i] = static_cast<int16_t>(r.hi);
-    if (n < r.hi - r.lo + 1) {
+    // Sparse rows list their candidates vote by vote; with AVX-512, a scan of the row 32
+    // bins at a time costs less even there (measured).
+    if (n < r.hi - r.lo + 1 && !UseAvx512()) {
       CountRowListing(bins, n, r.outside > 0, row, min_votes, i * nr, &acc->hot_bins);
     } else {
       CountRow(bins, n, r.outside > 0, row);

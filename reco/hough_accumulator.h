@@ -12,6 +12,14 @@
 
 namespace sdhcal {
 
+/// One accumulator bin: θ sample index, ρ bin index (0-based) and its entries (a peak of
+/// FindPeaks, hough_peaks.h).
+struct HoughPeak {
+  int theta_index = 0;
+  int rho_bin = 0;
+  int votes = 0;
+};
+
 /// The (θ, ρ) histogram of one view. Caller-owned and reused: a fill clears only the bins
 /// the previous fill touched. A display can draw `counts` directly.
 struct HoughAccumulator {
@@ -37,8 +45,9 @@ struct HoughAccumulator {
   static constexpr int kMaxStoredPoints = 512;
 
   // Scratch of the fill, FindPeaks and CollectPeakPoints, not part of the value.
-  mutable std::vector<int16_t> row_bins;  ///< ρ bins of the points at one θ
-  mutable std::vector<int> vote_counts;   ///< FindPeaks: peaks per vote count
+  mutable std::vector<int16_t> row_bins;        ///< ρ bins of the points at one θ
+  mutable std::vector<int> vote_counts;         ///< FindPeaks: peaks per vote count
+  mutable std::vector<HoughPeak> sorted_peaks;  ///< FindPeaks: the sort's output
 
   /// Entries of bin (i, b); 0 outside the grid.
   int Count(int i, int b) const {

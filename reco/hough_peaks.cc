@@ -4,6 +4,9 @@
 #include <bit>
 #include <cstdlib>
 
+#include "core/simd_level.h"
+#include "reco/hough_avx512.h"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -36,6 +39,20 @@ void RowPeaks(const HoughAccumulator& acc, int i, int lo, int hi, std::vector<Ho
     if (row[k] >= threshold && IsPeakAt(up, row, down, k, nr)) peaks->push_back({i, k, row[k]});
   };
   if (b == 0 && b <= hi) scalar(b++);
+#if SDHCAL_HAVE_AVX512
+  if (UseAvx512()) {
+    // 32 bins at a time; masked loads keep the neighbours off the axis at 0.
+    for (; b <= hi; b += 32) {
+      const int count = hi + 1 - b;
+      const uint32_t lanes = count >= 32 ? 0xFFFFFFFFu : (1u << count) - 1u;
+      for (uint32_t m = avx512::PeakLanes(up, row, down, b, lanes, nr, threshold); m; m &= m - 1) {
+        const int k = b + std::countr_zero(m);
+        peaks->push_back({i, k, row[k]});
+      }
+    }
+    return;
+  }
+#endif
 #if defined(__SSE2__)
   // Eight bins at a time, away from the ends of the axis. Unsigned 16-bit compares by
   // saturating subtraction: c > x ⇔ c ⊖ x ≠ 0, and c ≥ x ⇔ x ⊖ c = 0.
@@ -81,8 +98,17 @@ void FindPeaks(const HoughAccumulator& acc, std::vector<HoughPeak>* peaks) {
   for (size_t h = 0; h < hot.size();) {
     const int i = hot[h] / nr;
     const int row_end = (i + 1) * nr;  // no division per bin: there are thousands
-    size_t e = h + 1;
-    while (e < hot.size() && hot[e] < row_end) ++e;
+    // The row's end by a galloping search (a row holds from one to hundreds of them).
+    size_t e = h + 1, step = 1;
+    while (e + step <= hot.size() && hot[e + step - 1] < row_end) {
+      e += step;
+      step *= 2;
+    }
+    e = static_cast<size_t>(
+        std::lower_bound(hot.begin() + static_cast<std::ptrdiff_t>(e),
+                         hot.begin() + static_cast<std::ptrdiff_t>(std::min(e + step, hot.size())),
+                         row_end) -
+        hot.begin());
     const size_t before = peaks->size();
     RowPeaks(acc, i, hot[h] - i * nr, hot[e - 1] - i * nr, peaks);
     for (size_t k = before; k < peaks->size(); ++k) {
@@ -94,18 +120,18 @@ void FindPeaks(const HoughAccumulator& acc, std::vector<HoughPeak>* peaks) {
   const size_t n = peaks->size();
   if (n < 2) return;
   // Decreasing votes, then increasing flat index: a stable counting sort of the flat-ordered
-  // peaks by votes (vote counts span a few dozen values), into the upper half and back.
+  // peaks by votes (vote counts span a few dozen values), into the accumulator's scratch.
   std::vector<int>& start = acc.vote_counts;
   start.assign(max_votes - min_votes + 2, 0);
   for (size_t k = 0; k < n; ++k) ++start[max_votes - (*peaks)[k].votes + 1];
   for (size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
-  peaks->resize(2 * n);
+  std::vector<HoughPeak>& sorted = acc.sorted_peaks;
+  sorted.resize(n);
   for (size_t k = 0; k < n; ++k) {
     const HoughPeak p = (*peaks)[k];
-    (*peaks)[n + start[max_votes - p.votes]++] = p;
+    sorted[start[max_votes - p.votes]++] = p;
   }
-  std::copy(peaks->begin() + n, peaks->end(), peaks->begin());
-  peaks->resize(n);
+  peaks->swap(sorted);  // both keep their capacity for the next calls
 }
 
 bool FindBestBin(const HoughAccumulator& acc, HoughPeak* best) {

@@ -10,13 +10,6 @@
 
 namespace sdhcal {
 
-/// One accumulator bin: θ sample index, ρ bin index (0-based) and its entries.
-struct HoughPeak {
-  int theta_index = 0;
-  int rho_bin = 0;
-  int votes = 0;
-};
-
 /// Fills *peaks (cleared first) with the candidate bins (count ≥ min_votes, i.e. the
 /// accumulator's hot_bins, which must ascend) that are local maxima: no candidate among the 8
 /// adjacent bins has more entries, and of equal neighbours only the one with the lowest flat index

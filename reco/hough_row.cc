@@ -8,6 +8,8 @@
 #endif
 
 #include "core/simd_clones.h"
+#include "core/simd_level.h"
+#include "reco/hough_avx512.h"
 
 namespace sdhcal {
 
@@ -62,9 +64,11 @@ bool PointBox::OnAxis(const HoughBinning& binning, int i) const {
   return rho_lo - kMarginCm >= binning.rho_min() && rho_hi + kMarginCm < axis_hi - kMarginCm;
 }
 
+namespace {
+
 SDHCAL_SIMD_CLONES
-RowBins RhoBinsAtTheta(const HoughBinning& binning, int i, std::span<const double> z,
-                       std::span<const double> u, int16_t* out, const PointBox* box) {
+RowBins RhoBinsPlain(const HoughBinning& binning, int i, std::span<const double> z,
+                     std::span<const double> u, int16_t* out, bool on_axis) {
   const double c = binning.cos_theta()[i], s = binning.sin_theta()[i];
   const double rho_min = binning.rho_min(), inv = binning.inv_rho_bin();
   const int nr = binning.n_rho();
@@ -72,7 +76,7 @@ RowBins RhoBinsAtTheta(const HoughBinning& binning, int i, std::span<const doubl
   const double* zp = z.data();
   const double* up = u.data();
   // The same expression as HoughBinning::RhoBin, so both give the same bin to the last bit.
-  if (box && box->OnAxis(binning, i)) {
+  if (on_axis) {
     // Every bin is on the axis: no test per point.
     int16_t lo = static_cast<int16_t>(nr), hi = -1;
     for (int p = 0; p < n; ++p) {
@@ -100,6 +104,21 @@ RowBins RhoBinsAtTheta(const HoughBinning& binning, int i, std::span<const doubl
   }
   if (outside == n) return {outside, 0, -1};
   return {outside, lo, hi};
+}
+
+}  // namespace
+
+RowBins RhoBinsAtTheta(const HoughBinning& binning, int i, std::span<const double> z,
+                       std::span<const double> u, int16_t* out, const PointBox* box) {
+  const bool on_axis = box && box->OnAxis(binning, i);
+#if SDHCAL_HAVE_AVX512
+  if (UseAvx512()) {
+    return avx512::RhoBins(binning.cos_theta()[i], binning.sin_theta()[i], binning.rho_min(),
+                           binning.inv_rho_bin(), binning.n_rho(), z.data(), u.data(),
+                           static_cast<int>(z.size()), on_axis, out);
+  }
+#endif
+  return RhoBinsPlain(binning, i, z, u, out, on_axis);
 }
 
 void CountRow(const int16_t* __restrict bins, int n, bool any_outside, uint16_t* __restrict row) {
@@ -184,6 +203,9 @@ int CompactLanes(__m128i keep, int base, int* out, int kept) {
 }  // namespace
 
 int CompactBinsInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t* skip, int* out) {
+#if SDHCAL_HAVE_AVX512
+  if (UseAvx512()) return avx512::CompactBinsInRange(bins, n, lo, hi, skip, out);
+#endif
   int kept = 0;
   int p = 0;
 #if defined(__SSE2__)
@@ -212,6 +234,9 @@ int CompactBinsInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t
 
 int AppendAtLeast(const uint16_t* row, int lo, int hi, int threshold, int base,
                   std::vector<int>* out) {
+#if SDHCAL_HAVE_AVX512
+  if (UseAvx512()) return avx512::AppendAtLeast(row, lo, hi, threshold, base, out);
+#endif
   const size_t start = out->size();
   // Compacted into a local buffer a chunk of bins at a time (a compaction step writes 8
   // entries past its count), then appended at once.

@@ -14,6 +14,7 @@
 #include "reco/isolation.h"
 #include "tests/reco/hough_reference.h"
 #include "tests/reco/simulated_samples.h"
+#include "tests/simd_levels.h"
 
 namespace sdhcal {
 namespace {
@@ -23,10 +24,10 @@ struct Points {
 };
 
 // Checks one fill of `acc` (reused) and everything read from it against the reference.
-void ExpectSameAsReference(const HoughBinning& b, const Points& p, int min_votes,
-                           HoughAccumulator* acc, std::mt19937_64* rng, int* peaks_seen) {
+void ExpectSameAsReferenceNow(const HoughBinning& b, const Points& p, int min_votes,
+                              const reference::Accumulator& ref, HoughAccumulator* acc,
+                              std::mt19937_64* rng, int* peaks_seen) {
   FillAccumulator(b, p.z, p.u, min_votes, acc);
-  const reference::Accumulator ref = reference::Fill(b, p.z, p.u, min_votes);
   ASSERT_EQ(acc->counts.size(), ref.counts.size());
   for (size_t f = 0; f < ref.counts.size(); ++f) {
     ASSERT_EQ(acc->counts[f], ref.counts[f]) << "bin " << f << " of " << p.z.size() << " points";
@@ -53,6 +54,14 @@ void ExpectSameAsReference(const HoughBinning& b, const Points& p, int min_votes
       ASSERT_EQ(points, reference::Collect(b, p.z, p.u, peaks[k], collect, skip.data()));
     }
   }
+}
+
+// At every vector path of this CPU (each refilling the same reused accumulator).
+void ExpectSameAsReference(const HoughBinning& b, const Points& p, int min_votes,
+                           HoughAccumulator* acc, std::mt19937_64* rng, int* peaks_seen) {
+  const reference::Accumulator ref = reference::Fill(b, p.z, p.u, min_votes);
+  testing::ForEachSimdLevel(
+      [&] { ExpectSameAsReferenceNow(b, p, min_votes, ref, acc, rng, peaks_seen); });
 }
 
 TEST(HoughOracle, SimulatedShowersMatchTheReference) {

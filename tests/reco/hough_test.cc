@@ -12,6 +12,7 @@
 #include "reco/hough_binning.h"
 #include "reco/hough_peaks.h"
 #include "reco/hough_row.h"
+#include "tests/simd_levels.h"
 
 namespace sdhcal {
 namespace {
@@ -179,12 +180,13 @@ TEST(HoughPeaks, CollectionTakesPlusMinusOneBinAndSkipsUsedPoints) {
   EXPECT_EQ(points, std::vector<int>({0}));
 }
 
-// The branch-free compaction against a plain loop: every length 0 … 40 (whole groups of 8
-// and tails), every skip pattern of a seeded generator, bins off the axis, and ranges at 0.
+// The branch-free compaction against a plain loop, at every vector path: every length 0 … 70
+// (whole groups of 8 and 32, and tails), every skip pattern of a seeded generator, bins off the
+// axis, and ranges at 0.
 TEST(HoughRow, CompactionTakesExactlyThePointsInRangeInOrder) {
   uint32_t state = 12345;
   const auto next = [&state] { return state = state * 1664525u + 1013904223u; };
-  for (int n = 0; n <= 40; ++n) {
+  for (int n = 0; n <= 70; ++n) {
     for (int trial = 0; trial < 20; ++trial) {
       std::vector<int16_t> bins(n);
       std::vector<uint8_t> skip(n);
@@ -199,17 +201,21 @@ TEST(HoughRow, CompactionTakesExactlyThePointsInRangeInOrder) {
         for (int p = 0; p < n; ++p) {
           if (bins[p] >= lo && bins[p] <= hi && !(s && s[p])) want.push_back(p);
         }
-        std::vector<int> got(n);
-        got.resize(CompactBinsInRange(bins.data(), n, lo, hi, s, got.data()));
-        ASSERT_EQ(got, want) << "n " << n << " range [" << lo << ", " << hi << "]";
+        testing::ForEachSimdLevel([&] {
+          std::vector<int> got(n);
+          got.resize(CompactBinsInRange(bins.data(), n, lo, hi, s, got.data()));
+          ASSERT_EQ(got, want) << "n " << n << " range [" << lo << ", " << hi << "]";
+        });
+        if (HasFatalFailure()) return;
       }
     }
   }
 }
 
 // With the points' bounding box, RhoBinsAtTheta skips its off-axis tests where the whole
-// box is on the axis: the bins and range are the same as without it, at every θ, for boxes
-// inside the axis, straddling its ends, and exactly at them.
+// box is on the axis: the bins and range are those of RhoBin point by point, with and without
+// the box, at every vector path and θ, for boxes inside the axis, straddling its ends, and
+// exactly at them, and for point counts that leave every tail length of 4, 8 and 16 lanes.
 TEST(HoughRow, BoundingBoxGivesTheSameBins) {
   const Geometry g;
   HoughConfig narrow;
@@ -224,7 +230,7 @@ TEST(HoughRow, BoundingBoxGivesTheSameBins) {
   int fast_rows = 0, slow_rows = 0;
   for (const HoughBinning& b : binnings) {
     for (int trial = 0; trial < 30; ++trial) {
-      const int n = 1 + trial * 3;
+      const int n = 1 + trial * 3;  // 1 … 88
       std::vector<double> z(n), u(n);
       for (int p = 0; p < n; ++p) {
         z[p] = 125 * uniform();
@@ -234,13 +240,28 @@ TEST(HoughRow, BoundingBoxGivesTheSameBins) {
       if (trial % 5 == 0) z[0] = std::max(0.0, b.rho_min());
       const PointBox box(z, u);
       for (int i = b.first_theta(); i < b.end_theta(); ++i) {
-        std::vector<int16_t> plain(n), boxed(n);
-        const RowBins r1 = RhoBinsAtTheta(b, i, z, u, plain.data());
-        const RowBins r2 = RhoBinsAtTheta(b, i, z, u, boxed.data(), &box);
-        ASSERT_EQ(plain, boxed) << "theta " << i << " trial " << trial;
-        ASSERT_EQ(r1.outside, r2.outside);
-        ASSERT_EQ(r1.lo, r2.lo);
-        ASSERT_EQ(r1.hi, r2.hi);
+        // What one point at a time gives (HoughBinning::RhoBin).
+        std::vector<int16_t> want(n);
+        RowBins r0{0, b.n_rho(), -1};
+        for (int p = 0; p < n; ++p) {
+          const int bin = b.RhoBin(i, z[p], u[p]);
+          const bool in = bin >= 0 && bin < b.n_rho();
+          want[p] = in ? static_cast<int16_t>(bin) : kRhoOutside;
+          r0.outside += !in;
+          if (in) r0.lo = std::min(r0.lo, bin), r0.hi = std::max(r0.hi, bin);
+        }
+        if (r0.outside == n) r0.lo = 0;
+        testing::ForEachSimdLevel([&] {
+          for (const PointBox* with : {static_cast<const PointBox*>(nullptr), &box}) {
+            std::vector<int16_t> got(n);
+            const RowBins r = RhoBinsAtTheta(b, i, z, u, got.data(), with);
+            ASSERT_EQ(got, want) << "theta " << i << " trial " << trial << " box " << !!with;
+            ASSERT_EQ(r.outside, r0.outside);
+            ASSERT_EQ(r.lo, r0.lo);
+            ASSERT_EQ(r.hi, r0.hi);
+          }
+        });
+        if (HasFatalFailure()) return;
         (box.OnAxis(b, i) ? fast_rows : slow_rows)++;
       }
     }

@@ -1,0 +1,186 @@
+#include "reco/hough_avx512.h"
+
+#include "core/simd_level.h"
+
+#if SDHCAL_HAVE_AVX512
+#include <immintrin.h>
+
+// GCC 12's AVX-512 intrinsics start some conversions from _mm*_undefined_*(), which it then
+// reports as maybe uninitialised; the lanes are all written.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+namespace sdhcal::avx512 {
+namespace {
+
+// Lanes [0, count) of a mask of 8, 16 or 32 lanes (count ≤ 32).
+inline uint32_t FirstLanes(int count) { return count >= 32 ? 0xFFFFFFFFu : (1u << count) - 1u; }
+
+// HoughBinning::FloorToBin((z·c + u·s − ρ_min)·inv) + 16384 for the points of lanes m, in the
+// same order of operations. (Helpers, not lambdas: a lambda does not take the target.)
+SDHCAL_AVX512 inline __m256i Eight(__m512d vc, __m512d vs, __m512d vmin, __m512d vinv,
+                                   const double* zp, const double* up, __mmask8 m) {
+  const __m512d vz = _mm512_maskz_loadu_pd(m, zp), vu = _mm512_maskz_loadu_pd(m, up);
+  const __m512d t = _mm512_mul_pd(
+      _mm512_sub_pd(_mm512_add_pd(_mm512_mul_pd(vz, vc), _mm512_mul_pd(vu, vs)), vmin), vinv);
+  return _mm512_cvttpd_epi32(_mm512_add_pd(t, _mm512_set1_pd(16384.0)));
+}
+
+SDHCAL_AVX512 inline __m512i Load32(__mmask32 m, const uint16_t* r) {
+  return _mm512_maskz_loadu_epi16(m, r);
+}
+
+}  // namespace
+
+namespace {
+
+// 16 bins from points p … p + 15 (lanes of `valid`): as int16, with kRhoOutside for the ones
+// off the axis (counted in *outside) unless kOnAxis.
+template <bool kOnAxis>
+SDHCAL_AVX512 inline __m256i Sixteen(__m512d vc, __m512d vs, __m512d vmin, __m512d vinv,
+                                     __m512i n_rho_v, const double* z, const double* u,
+                                     __mmask16 valid, int* outside) {
+  const __m256i a = Eight(vc, vs, vmin, vinv, z, u, static_cast<__mmask8>(valid));
+  const __m256i b = Eight(vc, vs, vmin, vinv, z + 8, u + 8, static_cast<__mmask8>(valid >> 8));
+  __m512i bins = _mm512_sub_epi32(_mm512_inserti64x4(_mm512_castsi256_si512(a), b, 1),
+                                  _mm512_set1_epi32(16384));
+  if (!kOnAxis) {
+    // Unsigned compare: a negative bin is above n_rho.
+    const __mmask16 in = _mm512_cmplt_epu32_mask(bins, n_rho_v);
+    *outside += __builtin_popcount(valid & ~in & 0xFFFFu);
+    bins = _mm512_mask_blend_epi32(in, _mm512_set1_epi32(kRhoOutside), bins);
+  }
+  return _mm512_cvtepi32_epi16(bins);
+}
+
+// RhoBins: whole groups of 16 points without masks, then the rest with one.
+template <bool kOnAxis>
+SDHCAL_AVX512 RowBins RhoBinsImpl(double c, double s, double rho_min, double inv_rho_bin, int n_rho,
+                                  const double* z, const double* u, int n, int16_t* out) {
+  const __m512d vc = _mm512_set1_pd(c), vs = _mm512_set1_pd(s);
+  const __m512d vmin = _mm512_set1_pd(rho_min), vinv = _mm512_set1_pd(inv_rho_bin);
+  const __m512i n_rho_v = _mm512_set1_epi32(n_rho);
+  // Bin range as unsigned (kRhoOutside above every bin) and signed (below every bin) extremes.
+  __m256i lo = _mm256_set1_epi16(-1), hi = _mm256_set1_epi16(kRhoOutside);
+  int outside = 0;
+  int p = 0;
+  for (; p + 16 <= n; p += 16) {
+    const __m256i b16 =
+        Sixteen<kOnAxis>(vc, vs, vmin, vinv, n_rho_v, z + p, u + p, 0xFFFF, &outside);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + p), b16);
+    lo = _mm256_min_epu16(lo, b16);
+    hi = _mm256_max_epi16(hi, b16);
+  }
+  if (p < n) {
+    const __mmask16 valid = static_cast<__mmask16>(FirstLanes(n - p));
+    const __m256i b16 =
+        Sixteen<kOnAxis>(vc, vs, vmin, vinv, n_rho_v, z + p, u + p, valid, &outside);
+    _mm256_mask_storeu_epi16(out + p, valid, b16);
+    lo = _mm256_mask_min_epu16(lo, valid, lo, b16);
+    hi = _mm256_mask_max_epi16(hi, valid, hi, b16);
+  }
+  if (outside == n) return {outside, 0, -1};
+  // Horizontal extremes with phminposuw: the signed maximum as the unsigned minimum of
+  // x ^ 0x7FFF (which reverses the signed order).
+  const __m128i lo8 = _mm_min_epu16(_mm256_castsi256_si128(lo), _mm256_extracti128_si256(lo, 1));
+  const __m128i hi8 = _mm_max_epi16(_mm256_castsi256_si128(hi), _mm256_extracti128_si256(hi, 1));
+  const __m128i flip = _mm_set1_epi16(0x7FFF);
+  const int l = _mm_cvtsi128_si32(_mm_minpos_epu16(lo8)) & 0xFFFF;
+  const int h = static_cast<int16_t>(
+      (_mm_cvtsi128_si32(_mm_minpos_epu16(_mm_xor_si128(hi8, flip))) & 0xFFFF) ^ 0x7FFF);
+  return {outside, l, h};
+}
+
+}  // namespace
+
+RowBins RhoBins(double c, double s, double rho_min, double inv_rho_bin, int n_rho, const double* z,
+                const double* u, int n, bool on_axis, int16_t* out) {
+  return on_axis ? RhoBinsImpl<true>(c, s, rho_min, inv_rho_bin, n_rho, z, u, n, out)
+                 : RhoBinsImpl<false>(c, s, rho_min, inv_rho_bin, n_rho, z, u, n, out);
+}
+
+SDHCAL_AVX512
+int CompactBinsInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t* skip, int* out) {
+  const __m512i vlo = _mm512_set1_epi16(static_cast<int16_t>(lo));
+  const __m512i vhi = _mm512_set1_epi16(static_cast<int16_t>(hi));
+  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  int kept = 0;
+  for (int p = 0; p < n; p += 32) {
+    const __mmask32 lanes = FirstLanes(n - p);
+    // Signed compares: kRhoOutside is below any lo ≥ 0.
+    const __m512i b = _mm512_maskz_loadu_epi16(lanes, bins + p);
+    __mmask32 keep = _mm512_mask_cmpge_epi16_mask(lanes, b, vlo) & _mm512_cmple_epi16_mask(b, vhi);
+    if (skip) {
+      const __m256i s = _mm256_maskz_loadu_epi8(lanes, skip + p);
+      keep &= _mm256_testn_epi8_mask(s, s);
+    }
+    // Each half compacted in a register and stored whole (16 entries from `kept` ≤ p lie
+    // below p + 16 ≤ n when the half is full); a partial half is stored with a mask.
+    for (int half = 0; half < 2; ++half) {
+      const int first = p + 16 * half;
+      if (first >= n) break;
+      const __mmask16 k = static_cast<__mmask16>(keep >> (16 * half));
+      const __m512i idx =
+          _mm512_maskz_compress_epi32(k, _mm512_add_epi32(iota, _mm512_set1_epi32(first)));
+      const int count = __builtin_popcount(k);
+      if (first + 16 <= n) {
+        _mm512_storeu_si512(out + kept, idx);
+      } else {
+        _mm512_mask_storeu_epi32(out + kept, static_cast<__mmask16>(FirstLanes(count)), idx);
+      }
+      kept += count;
+    }
+  }
+  return kept;
+}
+
+SDHCAL_AVX512
+int AppendAtLeast(const uint16_t* row, int lo, int hi, int threshold, int base,
+                  std::vector<int>* out) {
+  const size_t start = out->size();
+  const __m512i at = _mm512_set1_epi16(static_cast<int16_t>(threshold));
+  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  // Compacted into a local buffer a chunk of bins at a time, then appended at once.
+  constexpr int kChunk = 256;
+  alignas(64) int chunk[kChunk + 16];
+  for (int from = lo; from <= hi; from += kChunk) {
+    const int to = from + kChunk - 1 < hi ? from + kChunk - 1 : hi;
+    int kept = 0;
+    for (int b = from; b <= to; b += 32) {
+      const __mmask32 lanes = FirstLanes(to + 1 - b);
+      const __m512i v = _mm512_maskz_loadu_epi16(lanes, row + b);
+      const __mmask32 keep = _mm512_mask_cmpge_epu16_mask(lanes, v, at);
+      if (keep == 0) continue;
+      for (int half = 0; half < 2; ++half) {
+        const __mmask16 k = static_cast<__mmask16>(keep >> (16 * half));
+        const __m512i idx = _mm512_add_epi32(iota, _mm512_set1_epi32(base + b + 16 * half));
+        _mm512_storeu_si512(chunk + kept, _mm512_maskz_compress_epi32(k, idx));
+        kept += __builtin_popcount(k);
+      }
+    }
+    out->insert(out->end(), chunk, chunk + kept);
+  }
+  return static_cast<int>(out->size() - start);
+}
+
+SDHCAL_AVX512
+uint32_t PeakLanes(const uint16_t* up, const uint16_t* row, const uint16_t* down, int b,
+                   uint32_t lanes, int n_rho, int threshold) {
+  // Neighbour lanes off the ρ axis read as 0: bins from n_rho on (b ≥ 1, so b − 1 is on it).
+  const __mmask32 right = FirstLanes(n_rho - 1 - b);  // lanes k with b + k + 1 < n_rho
+  const __m512i c = Load32(lanes, row + b);
+  __mmask32 peak =
+      _mm512_mask_cmpge_epu16_mask(lanes, c, _mm512_set1_epi16(static_cast<int16_t>(threshold)));
+  peak = _mm512_mask_cmpgt_epu16_mask(peak, c, Load32(lanes, up + b - 1));
+  peak = _mm512_mask_cmpgt_epu16_mask(peak, c, Load32(lanes, up + b));
+  peak = _mm512_mask_cmpgt_epu16_mask(peak, c, Load32(lanes & right, up + b + 1));
+  peak = _mm512_mask_cmpgt_epu16_mask(peak, c, Load32(lanes, row + b - 1));
+  peak = _mm512_mask_cmpge_epu16_mask(peak, c, Load32(lanes & right, row + b + 1));
+  peak = _mm512_mask_cmpge_epu16_mask(peak, c, Load32(lanes, down + b - 1));
+  peak = _mm512_mask_cmpge_epu16_mask(peak, c, Load32(lanes, down + b));
+  peak = _mm512_mask_cmpge_epu16_mask(peak, c, Load32(lanes & right, down + b + 1));
+  return peak;
+}
+
+}  // namespace sdhcal::avx512
+
+#endif  // SDHCAL_HAVE_AVX512
