@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/simd_level.h"
+
 namespace sdhcal {
 namespace {
 
@@ -65,7 +67,7 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
     if (range.lo > range.hi) continue;
     x.hot_list.clear();
     int n_hot;
-    if (n < range.hi - range.lo + 1) {
+    if (n < range.hi - range.lo + 1 && !UseAvx512()) {  // as FillAccumulator
       n_hot = CountRowListing(bins, n, range.outside > 0, count, votes, 0, &x.hot_list);
     } else {
       CountRow(bins, n, range.outside > 0, count);
