@@ -1,7 +1,8 @@
 // Functions marked SDHCAL_SIMD_CLONES are compiled for AVX2 and the baseline
 // instruction set (GCC on x86-64 Linux) and the best one for the CPU is chosen at load time.
-// (An AVX-512 version was measured slower on the Xeon this was written on: the core clocks
-// down while 512-bit units are busy.)
+// (A compiler-cloned AVX-512 version was measured slower on the Xeon this was written on: the
+// core clocks down while 512-bit units are busy. The hand-written AVX-512 paths chosen by
+// core/simd_level.h were measured faster on the AMD EPYC of a later session.)
 // The build turns off fused multiply-adds (-ffp-contract=off), so every version rounds each
 // multiply and add as the baseline does and all give the same bits.
 #pragma once

@@ -39,26 +39,56 @@ void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
   if (n == 0) return;
   const size_t stored = acc->has_point_bins ? static_cast<size_t>(end - first) * n : 0;
   if (acc->point_bins.size() < stored) acc->point_bins.resize(stored);
-  if (acc->row_bins.size() < static_cast<size_t>(n)) acc->row_bins.resize(n);
+  if (acc->row_bins.size() < 2 * static_cast<size_t>(n)) acc->row_bins.resize(2 * n);
   const PointBox box(z, u);
-  for (int i = first; i < end; ++i) {
-    // The row's bins and their range (one vectorised pass), its votes, its candidates.
-    int16_t* bins = acc->has_point_bins
-                        ? acc->point_bins.data() + static_cast<size_t>(i - first) * n
-                        : acc->row_bins.data();
-    uint16_t* row = acc->counts.data() + static_cast<size_t>(i) * nr;
-    const RowBins r = RhoBinsAtTheta(binning, i, z, u, bins, &box);
-    if (r.lo > r.hi) continue;
+  // Row i's bins: kept, or in one of two scratch rows (so that rows i and i + 1 can be
+  // counted together).
+  const auto bins_of = [&](int i) {
+    return acc->has_point_bins ? acc->point_bins.data() + static_cast<size_t>(i - first) * n
+                               : acc->row_bins.data() + static_cast<size_t>((i - first) & 1) * n;
+  };
+  // Rows with fewer votes than bins in their range list their candidates vote by vote; with
+  // AVX-512, a scan of the row 32 bins at a time costs less even there (measured).
+  const bool may_list = !UseAvx512();
+  const auto lists = [&](const RowBins& r) { return may_list && n < r.hi - r.lo + 1; };
+  // After a row's votes: its range and its candidates.
+  const auto finish = [&](int i, const RowBins& r) {
     acc->row_lo[i] = static_cast<int16_t>(r.lo);
     acc->row_hi[i] = static_cast<int16_t>(r.hi);
-    // Sparse rows list their candidates vote by vote; with AVX-512, a scan of the row 32
-    // bins at a time costs less even there (measured).
-    if (n < r.hi - r.lo + 1 && !UseAvx512()) {
+    AppendAtLeast(acc->counts.data() + static_cast<size_t>(i) * nr, r.lo, r.hi, min_votes, i * nr,
+                  &acc->hot_bins);
+  };
+  RowBins next;
+  bool have_next = false;  // next holds row i's bins, computed with row i − 1's
+  for (int i = first; i < end; ++i) {
+    // The row's bins and their range (one vectorised pass), its votes, its candidates.
+    int16_t* bins = bins_of(i);
+    uint16_t* row = acc->counts.data() + static_cast<size_t>(i) * nr;
+    const RowBins r = have_next ? next : RhoBinsAtTheta(binning, i, z, u, bins, &box);
+    have_next = false;
+    if (r.lo > r.hi) continue;
+    if (lists(r)) {
+      acc->row_lo[i] = static_cast<int16_t>(r.lo);
+      acc->row_hi[i] = static_cast<int16_t>(r.hi);
       CountRowListing(bins, n, r.outside > 0, row, min_votes, i * nr, &acc->hot_bins);
-    } else {
-      CountRow(bins, n, r.outside > 0, row);
-      AppendAtLeast(row, r.lo, r.hi, min_votes, i * nr, &acc->hot_bins);
+      continue;
     }
+    if (r.outside == 0 && i + 1 < end) {
+      // Two rows' votes interleaved: 14 % faster than one after the other (measured), the
+      // increments of one row not waiting on the other's.
+      next = RhoBinsAtTheta(binning, i + 1, z, u, bins_of(i + 1), &box);
+      have_next = true;
+      if (next.outside == 0 && next.lo <= next.hi && !lists(next)) {
+        CountTwoRows(bins, bins_of(i + 1), n, row, row + nr);
+        finish(i, r);
+        finish(i + 1, next);
+        have_next = false;
+        ++i;
+        continue;
+      }
+    }
+    CountRow(bins, n, r.outside > 0, row);
+    finish(i, r);
   }
 }
 

@@ -141,6 +141,27 @@ void CountRow(const int16_t* __restrict bins, int n, bool any_outside, uint16_t*
   }
 }
 
+void CountTwoRows(const int16_t* __restrict bins_a, const int16_t* __restrict bins_b, int n,
+                  uint16_t* __restrict row_a, uint16_t* __restrict row_b) {
+  int p = 0;
+  for (; p + 4 <= n; p += 4) {
+    const int a0 = bins_a[p], b0 = bins_b[p], a1 = bins_a[p + 1], b1 = bins_b[p + 1];
+    const int a2 = bins_a[p + 2], b2 = bins_b[p + 2], a3 = bins_a[p + 3], b3 = bins_b[p + 3];
+    ++row_a[a0];
+    ++row_b[b0];
+    ++row_a[a1];
+    ++row_b[b1];
+    ++row_a[a2];
+    ++row_b[b2];
+    ++row_a[a3];
+    ++row_b[b3];
+  }
+  for (; p < n; ++p) {
+    ++row_a[bins_a[p]];
+    ++row_b[bins_b[p]];
+  }
+}
+
 int CountRowListing(const int16_t* bins, int n, bool any_outside, uint16_t* row, int threshold,
                     int base, std::vector<int>* out) {
   const size_t start = out->size();

@@ -43,6 +43,11 @@ RowBins RhoBinsAtTheta(const HoughBinning& binning, int i, std::span<const doubl
 /// whether there is one).
 void CountRow(const int16_t* bins, int n, bool any_outside, uint16_t* row);
 
+/// CountRow for two rows whose bins are all on the axis (row_a and row_b do not overlap),
+/// their votes interleaved.
+void CountTwoRows(const int16_t* bins_a, const int16_t* bins_b, int n, uint16_t* row_a,
+                  uint16_t* row_b);
+
 /// CountRow and AppendAtLeast in one pass, for rows with fewer votes than bins in their range
 /// (where candidates are rare and a scan of the whole range would cost more than a compare on
 /// every vote): appends base + b for every bin that reaches `threshold`, in increasing b.

@@ -52,29 +52,56 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
   const size_t cells = static_cast<size_t>(rows) * n;
   if (x.bins.size() < cells) x.bins.resize(cells);
   x.hot.assign(static_cast<size_t>(n) * ZyIndex::kClasses * x.words, 0);
-  if (x.row.size() != static_cast<size_t>(x.n_rho)) {
-    x.row.assign(x.n_rho, 0);
+  if (x.row.size() != 2 * static_cast<size_t>(x.n_rho)) {
+    x.row.assign(2 * static_cast<size_t>(x.n_rho), 0);
     x.tag.assign(x.n_rho, 0);
   }
-  uint16_t* count = x.row.data();
   // Row by row: a row's counts are final once its points have voted, so one zeroed row of
-  // counts suffices (it stays in L1).
+  // counts suffices (it stays in L1); two, so that rows r and r + 1 can be counted together
+  // as in FillAccumulator.
+  uint16_t* const counts[2] = {x.row.data(), x.row.data() + x.n_rho};
   const int votes = std::max(1, min_votes);
+  const bool may_list = !UseAvx512();  // as FillAccumulator
   const PointBox box(z, y);
-  for (int r = 0; r < rows; ++r) {
-    int16_t* bins = x.bins.data() + static_cast<size_t>(r) * n;  // data(): n may be 0
-    const RowBins range = RhoBinsAtTheta(binning_zy, x.first_theta + r, z, y, bins, &box);
-    if (range.lo > range.hi) continue;
+  const auto bins_of = [&](int r) { return x.bins.data() + static_cast<size_t>(r) * n; };
+  // After row r's votes in `count`: its hot points, then the count row zeroed again.
+  const auto finish = [&](int r, const RowBins& range, uint16_t* count) {
     x.hot_list.clear();
-    int n_hot;
-    if (n < range.hi - range.lo + 1 && !UseAvx512()) {  // as FillAccumulator
-      n_hot = CountRowListing(bins, n, range.outside > 0, count, votes, 0, &x.hot_list);
-    } else {
-      CountRow(bins, n, range.outside > 0, count);
-      n_hot = AppendAtLeast(count, range.lo, range.hi, votes, 0, &x.hot_list);
+    if (AppendAtLeast(count, range.lo, range.hi, votes, 0, &x.hot_list) > 0) {
+      MarkHotPoints(bins_of(r), n, r, &x);
     }
-    if (n_hot > 0) MarkHotPoints(bins, n, r, &x);
     std::fill(count + range.lo, count + range.hi + 1, 0);
+  };
+  RowBins next;
+  bool have_next = false;  // next holds row r's bins, computed with row r − 1's
+  for (int r = 0; r < rows; ++r) {
+    int16_t* bins = bins_of(r);  // data(): n may be 0
+    const RowBins range =
+        have_next ? next : RhoBinsAtTheta(binning_zy, x.first_theta + r, z, y, bins, &box);
+    have_next = false;
+    if (range.lo > range.hi) continue;
+    if (may_list && n < range.hi - range.lo + 1) {
+      x.hot_list.clear();
+      if (CountRowListing(bins, n, range.outside > 0, counts[0], votes, 0, &x.hot_list) > 0) {
+        MarkHotPoints(bins, n, r, &x);
+      }
+      std::fill(counts[0] + range.lo, counts[0] + range.hi + 1, 0);
+      continue;
+    }
+    if (range.outside == 0 && r + 1 < rows) {
+      next = RhoBinsAtTheta(binning_zy, x.first_theta + r + 1, z, y, bins_of(r + 1), &box);
+      have_next = true;
+      if (next.outside == 0 && next.lo <= next.hi && !(may_list && n < next.hi - next.lo + 1)) {
+        CountTwoRows(bins, bins_of(r + 1), n, counts[0], counts[1]);
+        finish(r, range, counts[0]);
+        finish(r + 1, next, counts[1]);
+        have_next = false;
+        ++r;
+        continue;
+      }
+    }
+    CountRow(bins, n, range.outside > 0, counts[0]);
+    finish(r, range, counts[0]);
   }
 }
 

@@ -33,7 +33,7 @@ struct ZyIndex {
   /// hot[(p · kClasses + k) · words + w], bit r: the bin of point p at θ′ sample
   /// first_theta + 64w + r holds ≥ min_votes candidates and has label k.
   std::vector<uint64_t> hot;
-  std::vector<uint16_t> row;  ///< scratch: one θ′ row of counts, kept zeroed
+  std::vector<uint16_t> row;  ///< scratch: two θ′ rows of counts, kept zeroed
   std::vector<uint8_t> tag;      ///< scratch: per bin of the row, hot flag and label (kept 0)
   std::vector<int> hot_list;     ///< scratch: the row's hot bins in increasing ρ′
   std::vector<int> hot_points;   ///< scratch: the points between the row's first and last hot bin

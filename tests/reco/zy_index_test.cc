@@ -1,5 +1,8 @@
 // The (z, y) index and the indexed second transform: the index against brute-force counts,
-// and ConfirmInZYIndexed against ConfirmInZY (the reference) on simulated showers.
+// and ConfirmInZYIndexed against ConfirmInZY (the reference) on simulated showers, at every
+// vector path of this CPU.
+#include "reco/zy_index.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,8 +15,8 @@
 #include "reco/hough_peaks.h"
 #include "reco/isolation.h"
 #include "reco/second_transform.h"
-#include "reco/zy_index.h"
 #include "sim/simulator.h"
+#include "tests/simd_levels.h"
 
 namespace sdhcal {
 namespace {
@@ -54,42 +57,45 @@ TEST(ZyIndex, BinsHotFlagsAndLabelsMatchBruteForce) {
   const HoughBinning zy(HoughConfig(), g.WidthY(), g.layer_pitch_cm);
   ZyIndex index;
   int hot_seen = 0;
-  for (const Sample& s : SimulatedSamples("pi-", 50, 4)) {
-    BuildZyIndex(zy, s.z, s.y, 7, &index);
-    const int n = static_cast<int>(s.z.size());
-    ASSERT_EQ(index.n_points, n);
-    for (int i = zy.first_theta(); i < zy.end_theta(); ++i) {
-      std::map<int, int> count;
-      for (int p = 0; p < n; ++p) {
-        ASSERT_EQ(index.Bin(p, i), zy.RhoBin(i, s.z[p], s.y[p]));
-        ++count[index.Bin(p, i)];
-      }
-      // Label of each hot bin: its rank among the row's hot bins in increasing ρ′, mod kClasses
-      // (std::map iterates in increasing bin).
-      std::map<int, int> expected_label;
-      for (const auto& [bin, entries] : count) {
-        if (entries < 7) continue;
-        const int rank = static_cast<int>(expected_label.size());
-        expected_label[bin] = rank % ZyIndex::kClasses;
-      }
-      for (int p = 0; p < n; ++p) {
-        const bool hot = count[index.Bin(p, i)] >= 7;
-        ASSERT_EQ(index.Hot(p, i), hot) << "theta " << i << " point " << p;
-        if (!hot) continue;
-        ++hot_seen;
-        const int r = i - index.first_theta;
-        int labels = 0, l = -1;
-        for (int k = 0; k < ZyIndex::kClasses; ++k) {
-          if ((index.Masks(p)[k * index.words + r / 64] >> (r % 64)) & 1) {
-            ++labels;
-            l = k;
-          }
+  const std::vector<Sample> samples = SimulatedSamples("pi-", 50, 4);
+  testing::ForEachSimdLevel([&] {
+    for (const Sample& s : samples) {
+      BuildZyIndex(zy, s.z, s.y, 7, &index);
+      const int n = static_cast<int>(s.z.size());
+      ASSERT_EQ(index.n_points, n);
+      for (int i = zy.first_theta(); i < zy.end_theta(); ++i) {
+        std::map<int, int> count;
+        for (int p = 0; p < n; ++p) {
+          ASSERT_EQ(index.Bin(p, i), zy.RhoBin(i, s.z[p], s.y[p]));
+          ++count[index.Bin(p, i)];
         }
-        ASSERT_EQ(labels, 1);
-        EXPECT_EQ(l, expected_label.at(index.Bin(p, i)));
+        // Label of each hot bin: its rank among the row's hot bins in increasing ρ′, mod kClasses
+        // (std::map iterates in increasing bin).
+        std::map<int, int> expected_label;
+        for (const auto& [bin, entries] : count) {
+          if (entries < 7) continue;
+          const int rank = static_cast<int>(expected_label.size());
+          expected_label[bin] = rank % ZyIndex::kClasses;
+        }
+        for (int p = 0; p < n; ++p) {
+          const bool hot = count[index.Bin(p, i)] >= 7;
+          ASSERT_EQ(index.Hot(p, i), hot) << "theta " << i << " point " << p;
+          if (!hot) continue;
+          ++hot_seen;
+          const int r = i - index.first_theta;
+          int labels = 0, l = -1;
+          for (int k = 0; k < ZyIndex::kClasses; ++k) {
+            if ((index.Masks(p)[k * index.words + r / 64] >> (r % 64)) & 1) {
+              ++labels;
+              l = k;
+            }
+          }
+          ASSERT_EQ(labels, 1);
+          EXPECT_EQ(l, expected_label.at(index.Bin(p, i)));
+        }
       }
     }
-  }
+  });
   EXPECT_GT(hot_seen, 100);  // the showers do have hot (z, y) bins
 }
 
@@ -168,7 +174,7 @@ void CheckAgainstReference(const HoughConfig& config, int events, int min_confir
 }
 
 TEST(ConfirmInZYIndexed, SameAsConfirmInZYWithThePaperBinning) {
-  CheckAgainstReference(HoughConfig(), 12, 50);
+  testing::ForEachSimdLevel([] { CheckAgainstReference(HoughConfig(), 12, 50); });
 }
 
 TEST(ConfirmInZYIndexed, SameAsConfirmInZYWithOtherVotesAndBinnings) {
@@ -191,8 +197,7 @@ TEST(ConfirmInZYIndexed, RejectsAnIndexBuiltForMoreVotes) {
   std::vector<int> points(10);
   SecondTransformScratch s;
   HoughPeak peak;
-  EXPECT_THROW(ConfirmInZYIndexed(index, HoughConfig(), &points, &s, &peak),
-               std::invalid_argument);
+  EXPECT_THROW(ConfirmInZYIndexed(index, HoughConfig(), &points, &s, &peak), std::invalid_argument);
 }
 
 }  // namespace
