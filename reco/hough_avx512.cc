@@ -17,11 +17,14 @@ inline uint32_t FirstLanes(int count) { return count >= 32 ? 0xFFFFFFFFu : (1u <
 
 // HoughBinning::FloorToBin((z·c + u·s − ρ_min)·inv) + 16384 for the points of lanes m, in the
 // same order of operations. (Helpers, not lambdas: a lambda does not take the target.)
+// With kUnitBin (1 cm bins, the paper's: inv = 1) the multiply by inv is left out, which
+// changes no bit (t · 1 = t for every double, NaN included).
+template <bool kUnitBin>
 SDHCAL_AVX512 inline __m256i Eight(__m512d vc, __m512d vs, __m512d vmin, __m512d vinv,
                                    const double* zp, const double* up, __mmask8 m) {
   const __m512d vz = _mm512_maskz_loadu_pd(m, zp), vu = _mm512_maskz_loadu_pd(m, up);
-  const __m512d t = _mm512_mul_pd(
-      _mm512_sub_pd(_mm512_add_pd(_mm512_mul_pd(vz, vc), _mm512_mul_pd(vu, vs)), vmin), vinv);
+  __m512d t = _mm512_sub_pd(_mm512_add_pd(_mm512_mul_pd(vz, vc), _mm512_mul_pd(vu, vs)), vmin);
+  if (!kUnitBin) t = _mm512_mul_pd(t, vinv);
   return _mm512_cvttpd_epi32(_mm512_add_pd(t, _mm512_set1_pd(16384.0)));
 }
 
@@ -35,25 +38,30 @@ namespace {
 
 // 16 bins from points p … p + 15 (lanes of `valid`): as int16, with kRhoOutside for the ones
 // off the axis (counted in *outside) unless kOnAxis.
-template <bool kOnAxis>
+template <bool kOnAxis, bool kUnitBin>
 SDHCAL_AVX512 inline __m256i Sixteen(__m512d vc, __m512d vs, __m512d vmin, __m512d vinv,
                                      __m512i n_rho_v, const double* z, const double* u,
                                      __mmask16 valid, int* outside) {
-  const __m256i a = Eight(vc, vs, vmin, vinv, z, u, static_cast<__mmask8>(valid));
-  const __m256i b = Eight(vc, vs, vmin, vinv, z + 8, u + 8, static_cast<__mmask8>(valid >> 8));
+  const __m256i a = Eight<kUnitBin>(vc, vs, vmin, vinv, z, u, static_cast<__mmask8>(valid));
+  const __m256i b =
+      Eight<kUnitBin>(vc, vs, vmin, vinv, z + 8, u + 8, static_cast<__mmask8>(valid >> 8));
+  if (kOnAxis) {
+    // Every bin + 16384 lies in [16384, 16384 + n_rho) ⊂ int16 (n_rho ≤ 16000): narrowed
+    // first (packs interleaves 128-bit lanes, the permute puts them back in order).
+    const __m256i packed = _mm256_permute4x64_epi64(_mm256_packs_epi32(a, b), 0xD8);
+    return _mm256_sub_epi16(packed, _mm256_set1_epi16(16384));
+  }
   __m512i bins = _mm512_sub_epi32(_mm512_inserti64x4(_mm512_castsi256_si512(a), b, 1),
                                   _mm512_set1_epi32(16384));
-  if (!kOnAxis) {
-    // Unsigned compare: a negative bin is above n_rho.
-    const __mmask16 in = _mm512_cmplt_epu32_mask(bins, n_rho_v);
-    *outside += __builtin_popcount(valid & ~in & 0xFFFFu);
-    bins = _mm512_mask_blend_epi32(in, _mm512_set1_epi32(kRhoOutside), bins);
-  }
+  // Unsigned compare: a negative bin is above n_rho.
+  const __mmask16 in = _mm512_cmplt_epu32_mask(bins, n_rho_v);
+  *outside += __builtin_popcount(valid & ~in & 0xFFFFu);
+  bins = _mm512_mask_blend_epi32(in, _mm512_set1_epi32(kRhoOutside), bins);
   return _mm512_cvtepi32_epi16(bins);
 }
 
 // RhoBins: whole groups of 16 points without masks, then the rest with one.
-template <bool kOnAxis>
+template <bool kOnAxis, bool kUnitBin>
 SDHCAL_AVX512 RowBins RhoBinsImpl(double c, double s, double rho_min, double inv_rho_bin, int n_rho,
                                   const double* z, const double* u, int n, int16_t* out) {
   const __m512d vc = _mm512_set1_pd(c), vs = _mm512_set1_pd(s);
@@ -65,7 +73,7 @@ SDHCAL_AVX512 RowBins RhoBinsImpl(double c, double s, double rho_min, double inv
   int p = 0;
   for (; p + 16 <= n; p += 16) {
     const __m256i b16 =
-        Sixteen<kOnAxis>(vc, vs, vmin, vinv, n_rho_v, z + p, u + p, 0xFFFF, &outside);
+        Sixteen<kOnAxis, kUnitBin>(vc, vs, vmin, vinv, n_rho_v, z + p, u + p, 0xFFFF, &outside);
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + p), b16);
     lo = _mm256_min_epu16(lo, b16);
     hi = _mm256_max_epi16(hi, b16);
@@ -73,7 +81,7 @@ SDHCAL_AVX512 RowBins RhoBinsImpl(double c, double s, double rho_min, double inv
   if (p < n) {
     const __mmask16 valid = static_cast<__mmask16>(FirstLanes(n - p));
     const __m256i b16 =
-        Sixteen<kOnAxis>(vc, vs, vmin, vinv, n_rho_v, z + p, u + p, valid, &outside);
+        Sixteen<kOnAxis, kUnitBin>(vc, vs, vmin, vinv, n_rho_v, z + p, u + p, valid, &outside);
     _mm256_mask_storeu_epi16(out + p, valid, b16);
     lo = _mm256_mask_min_epu16(lo, valid, lo, b16);
     hi = _mm256_mask_max_epi16(hi, valid, hi, b16);
@@ -94,8 +102,12 @@ SDHCAL_AVX512 RowBins RhoBinsImpl(double c, double s, double rho_min, double inv
 
 RowBins RhoBins(double c, double s, double rho_min, double inv_rho_bin, int n_rho, const double* z,
                 const double* u, int n, bool on_axis, int16_t* out) {
-  return on_axis ? RhoBinsImpl<true>(c, s, rho_min, inv_rho_bin, n_rho, z, u, n, out)
-                 : RhoBinsImpl<false>(c, s, rho_min, inv_rho_bin, n_rho, z, u, n, out);
+  if (inv_rho_bin == 1.0) {
+    return on_axis ? RhoBinsImpl<true, true>(c, s, rho_min, inv_rho_bin, n_rho, z, u, n, out)
+                   : RhoBinsImpl<false, true>(c, s, rho_min, inv_rho_bin, n_rho, z, u, n, out);
+  }
+  return on_axis ? RhoBinsImpl<true, false>(c, s, rho_min, inv_rho_bin, n_rho, z, u, n, out)
+                 : RhoBinsImpl<false, false>(c, s, rho_min, inv_rho_bin, n_rho, z, u, n, out);
 }
 
 SDHCAL_AVX512

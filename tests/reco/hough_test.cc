@@ -221,7 +221,10 @@ TEST(HoughRow, BoundingBoxGivesTheSameBins) {
   HoughConfig narrow;
   narrow.rho_min_cm = -20;
   narrow.rho_max_cm = 60;
-  const HoughBinning binnings[] = {PaperBinning(), HoughBinning(narrow, g.WidthX(), 2.8)};
+  HoughConfig fine;  // not 1 cm bins (the AVX-512 path then multiplies by 1 / bin)
+  fine.rho_bin_cm = 0.7;
+  const HoughBinning binnings[] = {PaperBinning(), HoughBinning(narrow, g.WidthX(), 2.8),
+                                   HoughBinning(fine, g.WidthX(), 2.8)};
   uint32_t state = 99;
   const auto uniform = [&state] {
     state = state * 1664525u + 1013904223u;
