@@ -7,7 +7,9 @@
 
 // GCC 12's AVX-512 intrinsics start some conversions from _mm*_undefined_*(), which it then
 // reports as maybe uninitialised; the lanes are all written.
+#if !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 namespace sdhcal::avx512 {
 namespace {

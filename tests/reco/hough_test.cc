@@ -296,5 +296,24 @@ TEST(HoughRow, BoundingBoxOfNonFinitePointsIsNeverOnTheAxis) {
   }
 }
 
+// The vector path in use: the CPU's best unless a ScopedSimdLevel lowers it, never above
+// what the CPU has, and restored when the scope ends (the tests above rely on it).
+TEST(SimdLevel, ScopedLevelIsCappedAndRestored) {
+  const SimdLevel supported = SupportedSimdLevel();
+  EXPECT_EQ(ActiveSimdLevel(), supported);
+  {
+    const ScopedSimdLevel plain(SimdLevel::kPlain);
+    EXPECT_EQ(ActiveSimdLevel(), SimdLevel::kPlain);
+    EXPECT_FALSE(UseAvx512());
+    {
+      const ScopedSimdLevel best(SimdLevel::kAvx512);
+      EXPECT_EQ(ActiveSimdLevel(), supported);  // capped at what the CPU has
+    }
+    EXPECT_EQ(ActiveSimdLevel(), SimdLevel::kPlain);
+  }
+  EXPECT_EQ(ActiveSimdLevel(), supported);
+  EXPECT_EQ(testing::SimdLevelsToTest().size(), supported == SimdLevel::kAvx512 ? 2u : 1u);
+}
+
 }  // namespace
 }  // namespace sdhcal
