@@ -45,9 +45,9 @@ struct HoughAccumulator {
   static constexpr int kMaxStoredPoints = 512;
 
   // Scratch of the fill, FindPeaks and CollectPeakPoints, not part of the value.
-  mutable std::vector<int16_t> row_bins;        ///< ρ bins of the points at one θ
-  mutable std::vector<int> vote_counts;         ///< FindPeaks: peaks per vote count
-  mutable std::vector<HoughPeak> sorted_peaks;  ///< FindPeaks: the sort's output
+  mutable std::vector<int16_t> row_bins;       ///< ρ bins of the points at one θ
+  mutable std::vector<int> vote_counts;        ///< FindPeaks: peaks per vote count
+  mutable std::vector<HoughPeak> found_peaks;  ///< FindPeaks: the peaks before the sort
 
   /// Entries of bin (i, b); 0 outside the grid.
   int Count(int i, int b) const {

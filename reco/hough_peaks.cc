@@ -26,9 +26,10 @@ bool IsPeakAt(const uint16_t* up, const uint16_t* row, const uint16_t* down, int
          c >= at(row, b + 1) && c >= at(down, b - 1) && c >= at(down, b) && c >= at(down, b + 1);
 }
 
-// Appends the peaks of row i among bins [lo, hi] (which hold its candidates) to *peaks, in
-// increasing ρ bin.
-void RowPeaks(const HoughAccumulator& acc, int i, int lo, int hi, std::vector<HoughPeak>* peaks) {
+// Writes the peaks of row i among bins [lo, hi] (which hold its candidates) to out, in
+// increasing ρ bin, and returns how many (at most one per candidate).
+int RowPeaks(const HoughAccumulator& acc, int i, int lo, int hi, HoughPeak* out) {
+  int found = 0;
   const int nr = acc.n_rho;
   const uint16_t* row = acc.counts.data() + static_cast<size_t>(i) * nr;
   const uint16_t* up = i > 0 ? row - nr : kZeroRow;
@@ -36,7 +37,7 @@ void RowPeaks(const HoughAccumulator& acc, int i, int lo, int hi, std::vector<Ho
   const int threshold = std::max(1, acc.min_votes);
   int b = lo;
   const auto scalar = [&](int k) {
-    if (row[k] >= threshold && IsPeakAt(up, row, down, k, nr)) peaks->push_back({i, k, row[k]});
+    if (row[k] >= threshold && IsPeakAt(up, row, down, k, nr)) out[found++] = {i, k, row[k]};
   };
   if (b == 0 && b <= hi) scalar(b++);
 #if SDHCAL_HAVE_AVX512
@@ -47,10 +48,10 @@ void RowPeaks(const HoughAccumulator& acc, int i, int lo, int hi, std::vector<Ho
       const uint32_t lanes = count >= 32 ? 0xFFFFFFFFu : (1u << count) - 1u;
       for (uint32_t m = avx512::PeakLanes(up, row, down, b, lanes, nr, threshold); m; m &= m - 1) {
         const int k = b + std::countr_zero(m);
-        peaks->push_back({i, k, row[k]});
+        out[found++] = {i, k, row[k]};
       }
     }
-    return;
+    return found;
   }
 #endif
 #if defined(__SSE2__)
@@ -79,21 +80,26 @@ void RowPeaks(const HoughAccumulator& acc, int i, int lo, int hi, std::vector<Ho
     for (unsigned mask = ~static_cast<unsigned>(_mm_movemask_epi8(fail)) & 0x5555u; mask;
          mask &= mask - 1) {
       const int k = b + std::countr_zero(mask) / 2;
-      peaks->push_back({i, k, row[k]});
+      out[found++] = {i, k, row[k]};
     }
   }
 #endif
   for (; b <= hi; ++b) scalar(b);
+  return found;
 }
 
 }  // namespace
 
 void FindPeaks(const HoughAccumulator& acc, std::vector<HoughPeak>* peaks) {
-  peaks->clear();
   const int nr = acc.n_rho;
   // Row by row over the span of each row's candidates (hot_bins ascend): the peaks come out
   // in increasing flat index.
   const std::vector<int>& hot = acc.hot_bins;
+  // Found into the accumulator's scratch (at most one peak per candidate), then sorted into
+  // *peaks.
+  std::vector<HoughPeak>& found = acc.found_peaks;
+  if (found.size() < hot.size()) found.resize(hot.size());
+  size_t n = 0;
   int max_votes = 0, min_votes = 1 << 30;
   for (size_t h = 0; h < hot.size();) {
     const int i = hot[h] / nr;
@@ -109,29 +115,42 @@ void FindPeaks(const HoughAccumulator& acc, std::vector<HoughPeak>* peaks) {
                          hot.begin() + static_cast<std::ptrdiff_t>(std::min(e + step, hot.size())),
                          row_end) -
         hot.begin());
-    const size_t before = peaks->size();
-    RowPeaks(acc, i, hot[h] - i * nr, hot[e - 1] - i * nr, peaks);
-    for (size_t k = before; k < peaks->size(); ++k) {
-      max_votes = std::max(max_votes, (*peaks)[k].votes);
-      min_votes = std::min(min_votes, (*peaks)[k].votes);
+    const size_t before = n;
+    n += RowPeaks(acc, i, hot[h] - i * nr, hot[e - 1] - i * nr, found.data() + n);
+    for (size_t k = before; k < n; ++k) {
+      max_votes = std::max(max_votes, found[k].votes);
+      min_votes = std::min(min_votes, found[k].votes);
     }
     h = e;
   }
-  const size_t n = peaks->size();
-  if (n < 2) return;
+  peaks->resize(n);  // constructs only what the last calls' peaks did not reach
+  if (n < 2) {
+    std::copy(found.begin(), found.begin() + static_cast<std::ptrdiff_t>(n), peaks->begin());
+    return;
+  }
   // Decreasing votes, then increasing flat index: a stable counting sort of the flat-ordered
-  // peaks by votes (vote counts span a few dozen values), into the accumulator's scratch.
+  // peaks by votes (vote counts span a few dozen values).
+  // The histogram in four interleaved parts: peaks of equal votes are common, and increments
+  // of one counter one after the other would each wait for the last (measured: 11 % of the
+  // peak finding at 1000 points).
+  const size_t span = static_cast<size_t>(max_votes - min_votes + 2);
   std::vector<int>& start = acc.vote_counts;
-  start.assign(max_votes - min_votes + 2, 0);
-  for (size_t k = 0; k < n; ++k) ++start[max_votes - (*peaks)[k].votes + 1];
-  for (size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
-  std::vector<HoughPeak>& sorted = acc.sorted_peaks;
-  sorted.resize(n);
-  for (size_t k = 0; k < n; ++k) {
-    const HoughPeak p = (*peaks)[k];
+  start.assign(5 * span, 0);
+  int* part = start.data() + span;
+  size_t k = 0;
+  for (; k + 4 <= n; k += 4) {
+    for (size_t j = 0; j < 4; ++j) ++part[j * span + max_votes - found[k + j].votes + 1];
+  }
+  for (; k < n; ++k) ++part[max_votes - found[k].votes + 1];
+  for (size_t v = 0; v < span; ++v) {
+    start[v] = part[v] + part[span + v] + part[2 * span + v] + part[3 * span + v];
+  }
+  for (size_t v = 1; v < span; ++v) start[v] += start[v - 1];
+  HoughPeak* sorted = peaks->data();
+  for (k = 0; k < n; ++k) {
+    const HoughPeak p = found[k];
     sorted[start[max_votes - p.votes]++] = p;
   }
-  peaks->swap(sorted);  // both keep their capacity for the next calls
 }
 
 bool FindBestBin(const HoughAccumulator& acc, HoughPeak* best) {
