@@ -22,6 +22,10 @@ void Clusters::Clear() {
   clusters.clear();
   hit_index.clear();
   layer_begin.clear();
+  x_cm.clear();
+  y_cm.clear();
+  z_cm.clear();
+  n_hits.clear();
 }
 
 namespace {
@@ -342,6 +346,18 @@ void BuildClusters(const Event& event, const Geometry& geometry, ClusterScratch*
     }
   }
   out->layer_begin[n_layers] = out->size();
+  const size_t n = out->clusters.size();
+  out->x_cm.resize(n);
+  out->y_cm.resize(n);
+  out->z_cm.resize(n);
+  out->n_hits.resize(n);
+  for (size_t c = 0; c < n; ++c) {
+    const Cluster& cl = out->clusters[c];
+    out->x_cm[c] = cl.x_cm;
+    out->y_cm[c] = cl.y_cm;
+    out->z_cm[c] = cl.z_cm;
+    out->n_hits[c] = cl.n_hits;
+  }
 }
 
 }  // namespace sdhcal

@@ -30,6 +30,11 @@ struct Clusters {
   std::vector<Cluster> clusters;
   std::vector<int> hit_index;    ///< indices into Event::hits, grouped by cluster
   std::vector<int> layer_begin;  ///< clusters of layer k: [layer_begin[k], layer_begin[k + 1])
+  /// The same barycentres (cm) and hit counts as columns, x_cm[c] = clusters[c].x_cm …, for
+  /// loops over many clusters (the growth tests 8 at a time). Filled by BuildClusters; empty
+  /// (size() ≠ clusters' size) when the clusters were made otherwise.
+  std::vector<double> x_cm, y_cm, z_cm;
+  std::vector<int32_t> n_hits;
 
   int size() const { return static_cast<int>(clusters.size()); }
   const Cluster& operator[](int c) const { return clusters[c]; }

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "tests/reco/synthetic_events.h"
+#include "tests/simd_levels.h"
 
 namespace sdhcal {
 namespace {
@@ -61,15 +62,19 @@ TEST(Growth, SkipsAssignedAndBigClustersAndCanBeSwitchedOff) {
   std::vector<int> track = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9};  // layers 0 … 9
   TrackFit fit = FitTrack(f.c, track, f.g.pad_pitch_cm);
   std::vector<int> owner(f.c.size(), -1);
-  owner[11] = 3;  // layer 11 belongs to another track
+  owner[11] = 0;  // layer 11 belongs to another track (the first: index 0)
   GrowthConfig off;
   off.enabled = false;
   std::vector<int> copy = track;
   EXPECT_EQ(GrowTrack(f.c, off, f.g.pad_pitch_cm, owner, &copy, &fit), 0);
-  EXPECT_EQ(GrowTrack(f.c, GrowthConfig(), f.g.pad_pitch_cm, owner, &track, &fit), 2);
-  // Layer 10, then layer 12 (within two layers of 10); 11 is owned, 13 is too big.
-  EXPECT_EQ(track.back(), 12);
-  EXPECT_EQ(track[10], 10);
+  testing::ForEachSimdLevel([&] {
+    std::vector<int> grown = track;
+    TrackFit grown_fit = fit;
+    EXPECT_EQ(GrowTrack(f.c, GrowthConfig(), f.g.pad_pitch_cm, owner, &grown, &grown_fit), 2);
+    // Layer 10, then layer 12 (within two layers of 10); 11 is owned, 13 is too big.
+    EXPECT_EQ(grown.back(), 12);
+    EXPECT_EQ(grown[10], 10);
+  });
 }
 
 // Growth's first pass takes exactly the clusters that DistanceToLine puts within the limit,
@@ -131,15 +136,30 @@ TEST(Growth, TakesExactlyTheClustersWithinTheDistanceOfSteepLines) {
         want.push_back(c);
       }
     }
-    const std::vector<int> owner(clusters.size(), -1);
-    std::vector<int> grown = track;
-    TrackFit grown_fit = fit;
-    GrowTrack(clusters, config, g.pad_pitch_cm, owner, &grown, &grown_fit);
-    std::vector<int> added;
-    for (const int c : grown) {
-      if (c != track[0] && c != track[1]) added.push_back(c);
+    // Without and with the column copies (as BuildClusters makes them, which the AVX-512
+    // path reads), at every vector path.
+    for (const bool columns : {false, true}) {
+      if (columns) {
+        for (const Cluster& cl : clusters.clusters) {
+          clusters.x_cm.push_back(cl.x_cm);
+          clusters.y_cm.push_back(cl.y_cm);
+          clusters.z_cm.push_back(cl.z_cm);
+          clusters.n_hits.push_back(cl.n_hits);
+        }
+      }
+      testing::ForEachSimdLevel([&] {
+        const std::vector<int> owner(clusters.size(), -1);
+        std::vector<int> grown = track;
+        TrackFit grown_fit = fit;
+        GrowTrack(clusters, config, g.pad_pitch_cm, owner, &grown, &grown_fit);
+        std::vector<int> added;
+        for (const int c : grown) {
+          if (c != track[0] && c != track[1]) added.push_back(c);
+        }
+        ASSERT_EQ(added, want) << "trial " << trial << " columns " << columns;
+      });
+      if (HasFatalFailure()) return;
     }
-    ASSERT_EQ(added, want) << "trial " << trial;
     ASSERT_GT(want.size(), 100u);  // the boundary cases are really there
   }
 }
