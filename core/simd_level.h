@@ -26,6 +26,10 @@ SimdLevel SupportedSimdLevel();
 /// The level in use: SupportedSimdLevel() unless a ScopedSimdLevel lowers it.
 SimdLevel ActiveSimdLevel();
 
+/// A mask of lanes [0, count) for 8, 16 or 32 lanes (count ≥ 32: all 32; count ≥ 0): the
+/// lanes of a vector loop's last, partial step.
+inline unsigned FirstLanes(int count) { return count >= 32 ? 0xFFFFFFFFu : (1u << count) - 1u; }
+
 /// True when the AVX-512 paths are in use.
 inline bool UseAvx512() { return ActiveSimdLevel() == SimdLevel::kAvx512; }
 

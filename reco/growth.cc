@@ -85,8 +85,7 @@ int GrowTrack(const Clusters& clusters, const GrowthConfig& config, double pad_p
         owner.size() >= clusters.clusters.size()) {
       // Eight clusters a test; the few that pass take the exact tests below, in order.
       for (; c < c_end; c += 8) {
-        const int left = c_end - c;
-        const __mmask8 valid = static_cast<__mmask8>(left >= 8 ? 0xFF : (1u << left) - 1u);
+        const __mmask8 valid = static_cast<__mmask8>(FirstLanes(c_end - c));
         for (uint32_t m =
                  MaybeNear(clusters, owner.data(), c, valid, *fit, config.max_cluster_hits, limit);
              m; m &= m - 1) {

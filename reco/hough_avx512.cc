@@ -14,9 +14,6 @@
 namespace sdhcal::avx512 {
 namespace {
 
-// Lanes [0, count) of a mask of 8, 16 or 32 lanes (count ≤ 32).
-inline uint32_t FirstLanes(int count) { return count >= 32 ? 0xFFFFFFFFu : (1u << count) - 1u; }
-
 // HoughBinning::FloorToBin((z·c + u·s − ρ_min)·inv) + 16384 for the points of lanes m, in the
 // same order of operations. (Helpers, not lambdas: a lambda does not take the target.)
 // With kUnitBin (1 cm bins, the paper's: inv = 1) the multiply by inv is left out, which

@@ -44,9 +44,8 @@ int RowPeaks(const HoughAccumulator& acc, int i, int lo, int hi, HoughPeak* out)
   if (UseAvx512()) {
     // 32 bins at a time; masked loads keep the neighbours off the axis at 0.
     for (; b <= hi; b += 32) {
-      const int count = hi + 1 - b;
-      const uint32_t lanes = count >= 32 ? 0xFFFFFFFFu : (1u << count) - 1u;
-      for (uint32_t m = avx512::PeakLanes(up, row, down, b, lanes, nr, threshold); m; m &= m - 1) {
+      for (uint32_t m = avx512::PeakLanes(up, row, down, b, FirstLanes(hi + 1 - b), nr, threshold);
+           m; m &= m - 1) {
         const int k = b + std::countr_zero(m);
         out[found++] = {i, k, row[k]};
       }
