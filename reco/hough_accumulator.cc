@@ -58,38 +58,25 @@ void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
     AppendAtLeast(acc->counts.data() + static_cast<size_t>(i) * nr, r.lo, r.hi, min_votes, i * nr,
                   &acc->hot_bins);
   };
-  RowBins next;
-  bool have_next = false;  // next holds row i's bins, computed with row i − 1's
-  for (int i = first; i < end; ++i) {
-    // The row's bins and their range (one vectorised pass), its votes, its candidates.
-    int16_t* bins = bins_of(i);
-    uint16_t* row = acc->counts.data() + static_cast<size_t>(i) * nr;
-    const RowBins r = have_next ? next : RhoBinsAtTheta(binning, i, z, u, bins, &box);
-    have_next = false;
-    if (r.lo > r.hi) continue;
-    if (lists(r)) {
-      acc->row_lo[i] = static_cast<int16_t>(r.lo);
-      acc->row_hi[i] = static_cast<int16_t>(r.hi);
-      CountRowListing(bins, n, r.outside > 0, row, min_votes, i * nr, &acc->hot_bins);
-      continue;
-    }
-    if (r.outside == 0 && i + 1 < end) {
-      // Two rows' votes interleaved: 14 % faster than one after the other (measured), the
-      // increments of one row not waiting on the other's.
-      next = RhoBinsAtTheta(binning, i + 1, z, u, bins_of(i + 1), &box);
-      have_next = true;
-      if (next.outside == 0 && next.lo <= next.hi && !lists(next)) {
-        CountTwoRows(bins, bins_of(i + 1), n, row, row + nr);
+  ForEachRow(
+      binning, first, end, z, u, box, bins_of, [&](const RowBins& r) { return !lists(r); },
+      [&](int i, const RowBins& r) {
+        uint16_t* row = acc->counts.data() + static_cast<size_t>(i) * nr;
+        if (lists(r)) {
+          acc->row_lo[i] = static_cast<int16_t>(r.lo);
+          acc->row_hi[i] = static_cast<int16_t>(r.hi);
+          CountRowListing(bins_of(i), n, r.outside > 0, row, min_votes, i * nr, &acc->hot_bins);
+          return;
+        }
+        CountRow(bins_of(i), n, r.outside > 0, row);
+        finish(i, r);
+      },
+      [&](int i, const RowBins& r, const RowBins& next) {
+        uint16_t* row = acc->counts.data() + static_cast<size_t>(i) * nr;
+        CountTwoRows(bins_of(i), bins_of(i + 1), n, row, row + nr);
         finish(i, r);
         finish(i + 1, next);
-        have_next = false;
-        ++i;
-        continue;
-      }
-    }
-    CountRow(bins, n, r.outside > 0, row);
-    finish(i, r);
-  }
+      });
 }
 
 }  // namespace sdhcal

@@ -48,6 +48,36 @@ void CountRow(const int16_t* bins, int n, bool any_outside, uint16_t* row);
 void CountTwoRows(const int16_t* bins_a, const int16_t* bins_b, int n, uint16_t* row_a,
                   uint16_t* row_b);
 
+/// The row loop of both transforms (FillAccumulator, BuildZyIndex): for each θ row i of
+/// [first, end), its points' ρ bins into bins_of(i) (RhoBinsAtTheta with `box`), then
+/// vote_two(i, r_i, r_next) for rows i and i + 1 when every point of both is on the axis and
+/// pairs(r) holds for both (their votes interleaved with CountTwoRows: 14 % faster than one
+/// after the other, measured), else vote_one(i, r_i). Rows without a point on the axis are
+/// skipped.
+template <typename BinsOf, typename Pairs, typename VoteOne, typename VoteTwo>
+void ForEachRow(const HoughBinning& binning, int first, int end, std::span<const double> z,
+                std::span<const double> u, const PointBox& box, BinsOf bins_of, Pairs pairs,
+                VoteOne vote_one, VoteTwo vote_two) {
+  RowBins next;
+  bool have_next = false;  // next holds row i's bins, computed with row i − 1's
+  for (int i = first; i < end; ++i) {
+    const RowBins r = have_next ? next : RhoBinsAtTheta(binning, i, z, u, bins_of(i), &box);
+    have_next = false;
+    if (r.lo > r.hi) continue;
+    if (r.outside == 0 && i + 1 < end && pairs(r)) {
+      next = RhoBinsAtTheta(binning, i + 1, z, u, bins_of(i + 1), &box);
+      have_next = true;
+      if (next.outside == 0 && next.lo <= next.hi && pairs(next)) {
+        vote_two(i, r, next);
+        have_next = false;
+        ++i;
+        continue;
+      }
+    }
+    vote_one(i, r);
+  }
+}
+
 /// CountRow and AppendAtLeast in one pass, for rows with fewer votes than bins in their range
 /// (where candidates are rare and a scan of the whole range would cost more than a compare on
 /// every vote): appends base + b for every bin that reaches `threshold`, in increasing b.

@@ -63,46 +63,38 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
   const int votes = std::max(1, min_votes);
   const bool may_list = !UseAvx512();  // as FillAccumulator
   const PointBox box(z, y);
-  const auto bins_of = [&](int r) { return x.bins.data() + static_cast<size_t>(r) * n; };
-  // After row r's votes in `count`: its hot points, then the count row zeroed again.
-  const auto finish = [&](int r, const RowBins& range, uint16_t* count) {
-    x.hot_list.clear();
-    if (AppendAtLeast(count, range.lo, range.hi, votes, 0, &x.hot_list) > 0) {
-      MarkHotPoints(bins_of(r), n, r, &x);
+  // Rows r = i − first_theta of the θ′ axis; bins data(): n may be 0.
+  const auto bins_of = [&](int i) {
+    return x.bins.data() + static_cast<size_t>(i - x.first_theta) * n;
+  };
+  const auto lists = [&](const RowBins& range) { return may_list && n < range.hi - range.lo + 1; };
+  // After row i's votes in `count`: its hot points, then the count row zeroed again.
+  const auto finish = [&](int i, const RowBins& range, uint16_t* count, bool listed) {
+    if (!listed) {
+      x.hot_list.clear();
+      AppendAtLeast(count, range.lo, range.hi, votes, 0, &x.hot_list);
     }
+    if (!x.hot_list.empty()) MarkHotPoints(bins_of(i), n, i - x.first_theta, &x);
     std::fill(count + range.lo, count + range.hi + 1, 0);
   };
-  RowBins next;
-  bool have_next = false;  // next holds row r's bins, computed with row r − 1's
-  for (int r = 0; r < rows; ++r) {
-    int16_t* bins = bins_of(r);  // data(): n may be 0
-    const RowBins range =
-        have_next ? next : RhoBinsAtTheta(binning_zy, x.first_theta + r, z, y, bins, &box);
-    have_next = false;
-    if (range.lo > range.hi) continue;
-    if (may_list && n < range.hi - range.lo + 1) {
-      x.hot_list.clear();
-      if (CountRowListing(bins, n, range.outside > 0, counts[0], votes, 0, &x.hot_list) > 0) {
-        MarkHotPoints(bins, n, r, &x);
-      }
-      std::fill(counts[0] + range.lo, counts[0] + range.hi + 1, 0);
-      continue;
-    }
-    if (range.outside == 0 && r + 1 < rows) {
-      next = RhoBinsAtTheta(binning_zy, x.first_theta + r + 1, z, y, bins_of(r + 1), &box);
-      have_next = true;
-      if (next.outside == 0 && next.lo <= next.hi && !(may_list && n < next.hi - next.lo + 1)) {
-        CountTwoRows(bins, bins_of(r + 1), n, counts[0], counts[1]);
-        finish(r, range, counts[0]);
-        finish(r + 1, next, counts[1]);
-        have_next = false;
-        ++r;
-        continue;
-      }
-    }
-    CountRow(bins, n, range.outside > 0, counts[0]);
-    finish(r, range, counts[0]);
-  }
+  ForEachRow(
+      binning_zy, x.first_theta, x.end_theta, z, y, box, bins_of,
+      [&](const RowBins& range) { return !lists(range); },
+      [&](int i, const RowBins& range) {
+        if (lists(range)) {
+          x.hot_list.clear();
+          CountRowListing(bins_of(i), n, range.outside > 0, counts[0], votes, 0, &x.hot_list);
+          finish(i, range, counts[0], true);
+          return;
+        }
+        CountRow(bins_of(i), n, range.outside > 0, counts[0]);
+        finish(i, range, counts[0], false);
+      },
+      [&](int i, const RowBins& range, const RowBins& next) {
+        CountTwoRows(bins_of(i), bins_of(i + 1), n, counts[0], counts[1]);
+        finish(i, range, counts[0], false);
+        finish(i + 1, next, counts[1], false);
+      });
 }
 
 }  // namespace sdhcal
