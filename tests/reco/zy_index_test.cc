@@ -178,17 +178,21 @@ TEST(ConfirmInZYIndexed, SameAsConfirmInZYWithThePaperBinning) {
 }
 
 TEST(ConfirmInZYIndexed, SameAsConfirmInZYWithOtherVotesAndBinnings) {
-  HoughConfig c;
-  c.min_votes = 5;  // three count planes, the 2-word fast path
-  CheckAgainstReference(c, 4, 20);
-  c.min_votes = 12;  // four planes (generic path)
-  CheckAgainstReference(c, 4, 5);
-  c = HoughConfig();
-  c.n_theta = 60;  // one word of θ′ samples
-  CheckAgainstReference(c, 4, 5);
-  c.n_theta = 300;  // five words
-  c.collect_rho_bins = 2;
-  CheckAgainstReference(c, 4, 5);
+  testing::ForEachSimdLevel([] {
+    HoughConfig c;
+    c.min_votes = 5;  // three count planes, the 2-word fast paths
+    CheckAgainstReference(c, 4, 20);
+    c.min_votes = 3;  // two planes in the plain path, three in the AVX-512 one
+    CheckAgainstReference(c, 3, 20);
+    c.min_votes = 12;  // four planes (generic path)
+    CheckAgainstReference(c, 4, 5);
+    c = HoughConfig();
+    c.n_theta = 60;  // one word of θ′ samples
+    CheckAgainstReference(c, 4, 5);
+    c.n_theta = 300;  // five words
+    c.collect_rho_bins = 2;
+    CheckAgainstReference(c, 4, 5);
+  });
 }
 
 TEST(ConfirmInZYIndexed, RejectsAnIndexBuiltForMoreVotes) {

@@ -1,0 +1,73 @@
+#include "reco/zy_confirm_avx512.h"
+
+#include "core/simd_level.h"
+
+#if SDHCAL_HAVE_AVX512
+#include <immintrin.h>
+
+#include <bit>
+
+// GCC 12's AVX-512 intrinsics start some conversions from _mm*_undefined_*(), which it then
+// reports as maybe uninitialised; the lanes are all written.
+#if !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
+namespace sdhcal::avx512 {
+
+SDHCAL_AVX512 void CountAtLeast8(const uint64_t* masks, const int* index, int m, int threshold,
+                                 uint64_t* out) {
+  // Bit-sliced counters of 0 … 7 (planes p0, p1, p2) and a plane of counts that passed 7, as
+  // in CountAtLeastThreePlanes: adding a mask is a ripple-carry add of one bit per lane.
+  __m512i p0 = _mm512_setzero_si512(), p1 = p0, p2 = p0, overflow = p0;
+  for (int q = 0; q < m; ++q) {
+    const __m512i c = _mm512_loadu_si512(masks + static_cast<size_t>(index[q]) * kZyLanes);
+    const __m512i carry0 = _mm512_and_si512(p0, c);
+    const __m512i carry1 = _mm512_and_si512(p1, carry0);
+    overflow = _mm512_ternarylogic_epi64(overflow, p2, carry1, 0xF8);  // A | (B & C)
+    p2 = _mm512_xor_si512(p2, carry1);
+    p1 = _mm512_xor_si512(p1, carry0);
+    p0 = _mm512_xor_si512(p0, c);
+  }
+  // count ≥ threshold, compared bitwise from the most significant plane down.
+  const __m512i planes[3] = {p0, p1, p2};
+  __m512i greater = _mm512_setzero_si512(), equal = _mm512_set1_epi64(-1);
+  for (int j = 2; j >= 0; --j) {
+    if ((threshold >> j) & 1) {
+      equal = _mm512_and_si512(equal, planes[j]);
+    } else {
+      greater = _mm512_or_si512(greater, _mm512_and_si512(equal, planes[j]));
+    }
+  }
+  _mm512_storeu_si512(out, _mm512_or_si512(overflow, _mm512_or_si512(greater, equal)));
+}
+
+SDHCAL_AVX512 void HotPointsOfRows(const uint64_t* masks, const int* index, int m,
+                                   const uint64_t* at_least, int w, uint64_t rows,
+                                   uint64_t* row_points) {
+  // The labels' masks of word w that reached the threshold; the other word's lanes are 0.
+  const __mmask8 word_lanes = w == 0 ? 0x55 : 0xAA;
+  const __m512i keep = _mm512_maskz_loadu_epi64(word_lanes, at_least);
+  // Per point, its hot samples of word w over the labels that reached the threshold.
+  alignas(64) uint64_t hot[64];
+  for (int q = 0; q < m; ++q) {
+    const __m512i h = _mm512_loadu_si512(masks + static_cast<size_t>(index[q]) * kZyLanes);
+    hot[q] = static_cast<uint64_t>(_mm512_reduce_or_epi64(_mm512_and_si512(h, keep)));
+  }
+  // Per surviving sample r, the points with bit r: 8 points a test.
+  for (uint64_t left = rows; left; left &= left - 1) {
+    const int r = std::countr_zero(left);
+    const __m512i bit = _mm512_set1_epi64(static_cast<long long>(uint64_t{1} << r));
+    uint64_t members = 0;
+    for (int q = 0; q < m; q += 8) {
+      const __mmask8 valid = static_cast<__mmask8>(FirstLanes(m - q));
+      const __m512i v = _mm512_maskz_loadu_epi64(valid, hot + q);
+      members |= static_cast<uint64_t>(_mm512_test_epi64_mask(v, bit)) << q;
+    }
+    row_points[r] = members;
+  }
+}
+
+}  // namespace sdhcal::avx512
+
+#endif  // SDHCAL_HAVE_AVX512
