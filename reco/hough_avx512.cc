@@ -1,5 +1,7 @@
 #include "reco/hough_avx512.h"
 
+#include <algorithm>
+
 #include "core/simd_level.h"
 
 #if SDHCAL_HAVE_AVX512
@@ -109,39 +111,67 @@ RowBins RhoBins(double c, double s, double rho_min, double inv_rho_bin, int n_rh
                  : RhoBinsImpl<false, false>(c, s, rho_min, inv_rho_bin, n_rho, z, u, n, out);
 }
 
-SDHCAL_AVX512
-int CompactBinsInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t* skip, int* out) {
+namespace {
+
+// CompactBinsInRange for bins p … p + 31 (lanes of `lanes`; all 32 when kFull): bins in
+// [lo, hi] as one unsigned compare, (b − lo) mod 2^16 ≤ hi − lo (bins lie in
+// [−kMaxRhoBins, kMaxRhoBins) and 0 ≤ lo ≤ hi ≤ kMaxRhoBins, so a bin below lo wraps above
+// the span). Each
+// half is compacted in a register and stored whole (16 entries from kept ≤ p lie below
+// p + 16 ≤ n when the half is full); a partial half is stored with a mask.
+template <bool kFull, bool kSkip>
+SDHCAL_AVX512 inline int CompactStep(const int16_t* bins, int p, __mmask32 lanes, __m512i vlo,
+                                     __m512i span, __m512i iota, const uint8_t* skip, int* out,
+                                     int kept) {
+  const __m512i b =
+      kFull ? _mm512_loadu_si512(bins + p) : _mm512_maskz_loadu_epi16(lanes, bins + p);
+  __mmask32 keep = _mm512_mask_cmple_epu16_mask(lanes, _mm512_sub_epi16(b, vlo), span);
+  if (kSkip) {
+    const __m256i sk = kFull ? _mm256_loadu_si256(reinterpret_cast<const __m256i*>(skip + p))
+                             : _mm256_maskz_loadu_epi8(lanes, skip + p);
+    keep = _mm256_mask_testn_epi8_mask(keep, sk, sk);
+  }
+  const __m512i first = _mm512_add_epi32(iota, _mm512_set1_epi32(p));
+  const __mmask16 k0 = static_cast<__mmask16>(keep), k1 = static_cast<__mmask16>(keep >> 16);
+  const int c0 = __builtin_popcount(k0), c1 = __builtin_popcount(k1);
+  const __m512i i0 = _mm512_maskz_compress_epi32(k0, first);
+  const __m512i i1 =
+      _mm512_maskz_compress_epi32(k1, _mm512_add_epi32(first, _mm512_set1_epi32(16)));
+  if (kFull) {
+    _mm512_storeu_si512(out + kept, i0);
+    _mm512_storeu_si512(out + kept + c0, i1);
+  } else {
+    _mm512_mask_storeu_epi32(out + kept, static_cast<__mmask16>(FirstLanes(c0)), i0);
+    _mm512_mask_storeu_epi32(out + kept + c0, static_cast<__mmask16>(FirstLanes(c1)), i1);
+  }
+  return kept + c0 + c1;
+}
+
+template <bool kSkip>
+SDHCAL_AVX512 int CompactImpl(const int16_t* bins, int n, int lo, int hi, const uint8_t* skip,
+                              int* out) {
   const __m512i vlo = _mm512_set1_epi16(static_cast<int16_t>(lo));
-  const __m512i vhi = _mm512_set1_epi16(static_cast<int16_t>(hi));
+  const __m512i span = _mm512_set1_epi16(static_cast<int16_t>(hi - lo));
   const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  int kept = 0;
-  for (int p = 0; p < n; p += 32) {
-    const __mmask32 lanes = FirstLanes(n - p);
-    // Signed compares: kRhoOutside is below any lo ≥ 0.
-    const __m512i b = _mm512_maskz_loadu_epi16(lanes, bins + p);
-    __mmask32 keep = _mm512_mask_cmpge_epi16_mask(lanes, b, vlo) & _mm512_cmple_epi16_mask(b, vhi);
-    if (skip) {
-      const __m256i s = _mm256_maskz_loadu_epi8(lanes, skip + p);
-      keep &= _mm256_testn_epi8_mask(s, s);
-    }
-    // Each half compacted in a register and stored whole (16 entries from `kept` ≤ p lie
-    // below p + 16 ≤ n when the half is full); a partial half is stored with a mask.
-    for (int half = 0; half < 2; ++half) {
-      const int first = p + 16 * half;
-      if (first >= n) break;
-      const __mmask16 k = static_cast<__mmask16>(keep >> (16 * half));
-      const __m512i idx =
-          _mm512_maskz_compress_epi32(k, _mm512_add_epi32(iota, _mm512_set1_epi32(first)));
-      const int count = __builtin_popcount(k);
-      if (first + 16 <= n) {
-        _mm512_storeu_si512(out + kept, idx);
-      } else {
-        _mm512_mask_storeu_epi32(out + kept, static_cast<__mmask16>(FirstLanes(count)), idx);
-      }
-      kept += count;
-    }
+  int kept = 0, p = 0;
+  for (; p + 32 <= n; p += 32) {
+    kept = CompactStep<true, kSkip>(bins, p, ~__mmask32{0}, vlo, span, iota, skip, out, kept);
+  }
+  if (p < n) {
+    kept = CompactStep<false, kSkip>(bins, p, FirstLanes(n - p), vlo, span, iota, skip, out, kept);
   }
   return kept;
+}
+
+}  // namespace
+
+SDHCAL_AVX512
+int CompactBinsInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t* skip, int* out) {
+  // Every bin is below kMaxRhoBins: a higher hi changes nothing, and keeps the span < 2^15.
+  hi = std::min(hi, HoughBinning::kMaxRhoBins);
+  if (lo > hi) return 0;
+  return skip ? CompactImpl<true>(bins, n, lo, hi, skip, out)
+              : CompactImpl<false>(bins, n, lo, hi, skip, out);
 }
 
 SDHCAL_AVX512

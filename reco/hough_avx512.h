@@ -18,7 +18,7 @@ namespace sdhcal::avx512 {
 RowBins RhoBins(double c, double s, double rho_min, double inv_rho_bin, int n_rho, const double* z,
                 const double* u, int n, bool on_axis, int16_t* out);
 
-/// CompactBinsInRange; writes up to 16 entries past the count (within out[0, n)).
+/// CompactBinsInRange for lo ≥ 0; writes up to 16 entries past the count (within out[0, n)).
 int CompactBinsInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t* skip, int* out);
 
 /// AppendAtLeast.

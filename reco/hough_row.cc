@@ -225,7 +225,7 @@ int CompactLanes(__m128i keep, int base, int* out, int kept) {
 
 int CompactBinsInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t* skip, int* out) {
 #if SDHCAL_HAVE_AVX512
-  if (UseAvx512()) return avx512::CompactBinsInRange(bins, n, lo, hi, skip, out);
+  if (UseAvx512() && lo >= 0) return avx512::CompactBinsInRange(bins, n, lo, hi, skip, out);
 #endif
   int kept = 0;
   int p = 0;
