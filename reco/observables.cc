@@ -9,12 +9,31 @@ void BuildLayerProfile(const Event& event, const Geometry& geometry, LayerProfil
   p->hits.assign(geometry.n_layers, 0);
   p->sum_x_cm.assign(geometry.n_layers, 0.0);
   p->sum_y_cm.assign(geometry.n_layers, 0.0);
+  // The sums of the current layer stay in registers while the hits stay in it (they come
+  // layer by layer): the same additions in the same order, without a store and a reload of
+  // each sum per hit.
+  int layer = -1, hits = 0;
+  double sum_x = 0, sum_y = 0;
+  const auto flush = [&] {
+    if (layer < 0) return;
+    p->hits[layer] = hits;
+    p->sum_x_cm[layer] = sum_x;
+    p->sum_y_cm[layer] = sum_y;
+  };
   for (const Hit& h : event.hits) {
     if (h.k >= geometry.n_layers) continue;
-    ++p->hits[h.k];
-    p->sum_x_cm[h.k] += geometry.X(h.i);
-    p->sum_y_cm[h.k] += geometry.Y(h.j);
+    if (h.k != layer) {
+      flush();
+      layer = h.k;
+      hits = p->hits[layer];
+      sum_x = p->sum_x_cm[layer];
+      sum_y = p->sum_y_cm[layer];
+    }
+    ++hits;
+    sum_x += geometry.X(h.i);
+    sum_y += geometry.Y(h.j);
   }
+  flush();
 }
 
 IncomingDirection FitIncomingDirection(const LayerProfile& p, const Geometry& geometry,
@@ -87,8 +106,7 @@ void ComputeTrackObservables(const Clusters& clusters, std::span<const int> ids,
   t->length_cm = std::sqrt(len2);
   t->length_lambda =
       t->length_cm * (geometry.absorber_cm / geometry.layer_pitch_cm) / geometry.lambda_i_cm;
-  t->angle_rad =
-      AngleBetweenSlopes(t->fit.x.slope, t->fit.y.slope, incoming.dx_dz, incoming.dy_dz);
+  t->angle_rad = AngleBetweenSlopes(t->fit.x.slope, t->fit.y.slope, incoming.dx_dz, incoming.dy_dz);
   t->incoming = t->first_layer <= config.incoming_max_first_layer &&
                 t->angle_rad <= config.incoming_max_angle_rad;
 }

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <vector>
 
 #include "tests/reco/synthetic_events.h"
 
@@ -30,6 +33,41 @@ TEST(Observables, IncomingDirectionFitsTheFirstTenFiredLayers) {
   AddHit(g, &one, 1, 1, 0);
   BuildLayerProfile(one, g, &p);
   EXPECT_FALSE(FitIncomingDirection(p, g, 10).ok);
+}
+
+// The per-layer sums are the plain per-hit additions in input order, bit for bit, whether the
+// hits come layer by layer or go back and forth between layers; hits beyond the last layer
+// are left out.
+TEST(Observables, LayerProfileIsThePlainSumInInputOrder) {
+  Geometry g;
+  uint32_t state = 99;
+  const auto next = [&state] { return state = state * 1664525u + 1013904223u; };
+  for (int trial = 0; trial < 50; ++trial) {
+    Event e;
+    const int n = static_cast<int>(next() % 300);
+    for (int h = 0; h < n; ++h) {
+      Hit hit;
+      hit.i = static_cast<uint8_t>(next() % g.n_pads_x);
+      hit.j = static_cast<uint8_t>(next() % g.n_pads_y);
+      // Runs of one layer (as the readers give them) in the first trials, any order later.
+      hit.k = static_cast<uint8_t>(trial < 25 ? h * g.n_layers / std::max(1, n)
+                                              : next() % (g.n_layers + 2));
+      e.hits.push_back(hit);
+    }
+    std::vector<int> hits(g.n_layers, 0);
+    std::vector<double> sx(g.n_layers, 0.0), sy(g.n_layers, 0.0);
+    for (const Hit& h : e.hits) {
+      if (h.k >= g.n_layers) continue;
+      ++hits[h.k];
+      sx[h.k] += g.X(h.i);
+      sy[h.k] += g.Y(h.j);
+    }
+    LayerProfile p;
+    BuildLayerProfile(e, g, &p);
+    ASSERT_EQ(p.hits, hits) << "trial " << trial;
+    ASSERT_EQ(p.sum_x_cm, sx) << "trial " << trial;
+    ASSERT_EQ(p.sum_y_cm, sy) << "trial " << trial;
+  }
 }
 
 TEST(Observables, ShowerStartIsTheFirstOfThreeBusyLayers) {
