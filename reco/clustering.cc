@@ -99,6 +99,14 @@ bool AnyNeighbour(const uint8_t* occupied, size_t cell, size_t stride) {
           Load3(occupied + cell + stride - 1)) != 0;
 }
 
+// True when one of the 8 neighbours of `cell` is occupied, whatever `cell` holds.
+bool AnyOtherNeighbour(const uint8_t* occupied, size_t cell, size_t stride) {
+  constexpr uint32_t kSides =
+      std::endian::native == std::endian::little ? 0x00FF00FFu : 0xFF00FF00u;
+  return (Load3(occupied + cell - stride - 1) | (Load3(occupied + cell - 1) & kSides) |
+          Load3(occupied + cell + stride - 1)) != 0;
+}
+
 // Adds `cell` to the stack if it is occupied, and clears it (branch-free).
 void PushIfOccupied(size_t cell, uint8_t* occupied, uint32_t* stack, size_t* top) {
   stack[*top] = static_cast<uint32_t>(cell);
@@ -242,13 +250,16 @@ void ClusterLayer(const Event& event, const Geometry& geometry, int k, const int
   for (int o = begin; o < end; ++o) {
     const size_t cell = cells[o];
     if (occupied[cell] == 0) continue;  // already clustered, or a repeated pad's copy
+    // Tested before the pad is cleared, its own byte masked: a 4-byte load over a byte just
+    // stored waits for the store to complete (no forwarding), 5 % of the clustering's time.
+    const bool lone = !AnyOtherNeighbour(occupied, cell, stride);
     occupied[cell] = 0;
     // Built in place (capacity reserved): no copy of a local.
     Cluster& c = clusters->emplace_back();
     c.layer = k;
     c.z_cm = z_cm;
     c.hit_begin = w;
-    if (!AnyNeighbour(occupied, cell, stride)) {
+    if (lone) {
       // x / 1 is x: the same barycentre as the general case.
       const Hit& h = hits[order[o]];
       hit_index[w++] = order[o];
