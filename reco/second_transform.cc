@@ -8,7 +8,7 @@
 #include "core/simd_level.h"
 #include "reco/bit_counters.h"
 #include "reco/hough_accumulator.h"
-#include "reco/zy_confirm_avx512.h"
+#include "reco/zy_avx512.h"
 
 namespace sdhcal {
 

@@ -3,9 +3,14 @@
 #include <algorithm>
 
 #include "core/simd_level.h"
+#include "reco/zy_avx512.h"
 
 namespace sdhcal {
 namespace {
+
+// Rows with at most this many hot bins take the AVX-512 path of MarkHotPoints, whose cost
+// grows with them; past it the tag look-up per point is cheaper (by a count of operations).
+constexpr int kMaxHotBinsCompared = 24;
 
 // Tag of a hot bin: kTagHot | label.
 constexpr uint8_t kTagHot = 0x80;
@@ -17,6 +22,21 @@ static_assert((ZyIndex::kClasses & (ZyIndex::kClasses - 1)) == 0, "labels are ta
 // without branches: which points are hot is data-dependent and would mispredict.
 void MarkHotPoints(const int16_t* bins, int n, int r, ZyIndex* x) {
   const std::vector<int>& hot_list = x->hot_list;
+  uint64_t* hot = x->hot.data() + (r >> 6);
+  const uint64_t bit = uint64_t{1} << (r & 63);
+#if SDHCAL_HAVE_AVX512
+  // A few hot bins (the common case): one compare per hot bin and 32 points, and writes for the
+  // hot points only.
+  const int n_hot = static_cast<int>(hot_list.size());
+  if (n_hot <= kMaxHotBinsCompared && UseAvx512()) {
+    if (x->hot_points.size() < static_cast<size_t>(n) + 16) x->hot_points.resize(n + 16);
+    int* codes = x->hot_points.data();
+    const int m = avx512::HotPointCodes(bins, n, hot_list.data(), n_hot, ZyIndex::kClasses, codes);
+    // codes[q] = p · kClasses + label: the mask word of point p and that label.
+    for (int q = 0; q < m; ++q) hot[static_cast<size_t>(codes[q]) * x->words] |= bit;
+    return;
+  }
+#endif
   for (size_t h = 0; h < hot_list.size(); ++h) {
     x->tag[hot_list[h]] = static_cast<uint8_t>(kTagHot | (h & (ZyIndex::kClasses - 1)));
   }
@@ -24,8 +44,6 @@ void MarkHotPoints(const int16_t* bins, int n, int r, ZyIndex* x) {
   const int m =
       CompactBinsInRange(bins, n, hot_list.front(), hot_list.back(), nullptr, x->hot_points.data());
   const size_t point_stride = static_cast<size_t>(ZyIndex::kClasses) * x->words;
-  uint64_t* hot = x->hot.data() + (r >> 6);
-  const uint64_t bit = uint64_t{1} << (r & 63);
   for (int q = 0; q < m; ++q) {
     const int p = x->hot_points[q];
     const unsigned t = x->tag[bins[p]];

@@ -52,51 +52,73 @@ std::vector<Sample> SimulatedSamples(const char* particle, double energy_gev, in
   return out;
 }
 
-TEST(ZyIndex, BinsHotFlagsAndLabelsMatchBruteForce) {
+// Checks the index of each sample against a brute-force count of every row; counts the hot
+// points, the rows with more than 24 hot bins and the hot points in bin 0.
+void ExpectIndexMatchesBruteForce(const HoughConfig& config, int votes,
+                                  const std::vector<Sample>& samples, int* hot_seen,
+                                  int* crowded_rows, int* hot_in_bin_0) {
   const Geometry g;
-  const HoughBinning zy(HoughConfig(), g.WidthY(), g.layer_pitch_cm);
+  const HoughBinning zy(config, g.WidthY(), g.layer_pitch_cm);
   ZyIndex index;
-  int hot_seen = 0;
-  const std::vector<Sample> samples = SimulatedSamples("pi-", 50, 4);
-  testing::ForEachSimdLevel([&] {
-    for (const Sample& s : samples) {
-      BuildZyIndex(zy, s.z, s.y, 7, &index);
-      const int n = static_cast<int>(s.z.size());
-      ASSERT_EQ(index.n_points, n);
-      for (int i = zy.first_theta(); i < zy.end_theta(); ++i) {
-        std::map<int, int> count;
-        for (int p = 0; p < n; ++p) {
-          ASSERT_EQ(index.Bin(p, i), zy.RhoBin(i, s.z[p], s.y[p]));
-          ++count[index.Bin(p, i)];
-        }
-        // Label of each hot bin: its rank among the row's hot bins in increasing ρ′, mod kClasses
-        // (std::map iterates in increasing bin).
-        std::map<int, int> expected_label;
-        for (const auto& [bin, entries] : count) {
-          if (entries < 7) continue;
-          const int rank = static_cast<int>(expected_label.size());
-          expected_label[bin] = rank % ZyIndex::kClasses;
-        }
-        for (int p = 0; p < n; ++p) {
-          const bool hot = count[index.Bin(p, i)] >= 7;
-          ASSERT_EQ(index.Hot(p, i), hot) << "theta " << i << " point " << p;
-          if (!hot) continue;
-          ++hot_seen;
-          const int r = i - index.first_theta;
-          int labels = 0, l = -1;
-          for (int k = 0; k < ZyIndex::kClasses; ++k) {
-            if ((index.Masks(p)[k * index.words + r / 64] >> (r % 64)) & 1) {
-              ++labels;
-              l = k;
-            }
+  for (const Sample& s : samples) {
+    BuildZyIndex(zy, s.z, s.y, votes, &index);
+    const int n = static_cast<int>(s.z.size());
+    ASSERT_EQ(index.n_points, n);
+    for (int i = zy.first_theta(); i < zy.end_theta(); ++i) {
+      std::map<int, int> count;
+      for (int p = 0; p < n; ++p) {
+        const int bin = zy.RhoBin(i, s.z[p], s.y[p]);
+        ASSERT_EQ(index.Bin(p, i), bin >= 0 && bin < zy.n_rho() ? bin : kRhoOutside);
+        ++count[index.Bin(p, i)];
+      }
+      // Label of each hot bin: its rank among the row's hot bins in increasing ρ′, mod kClasses
+      // (std::map iterates in increasing bin).
+      std::map<int, int> expected_label;
+      for (const auto& [bin, entries] : count) {
+        if (entries < votes || bin == kRhoOutside) continue;
+        const int rank = static_cast<int>(expected_label.size());
+        expected_label[bin] = rank % ZyIndex::kClasses;
+      }
+      *crowded_rows += expected_label.size() > 24;
+      for (int p = 0; p < n; ++p) {
+        const bool hot = expected_label.count(index.Bin(p, i)) > 0;
+        ASSERT_EQ(index.Hot(p, i), hot) << "theta " << i << " point " << p;
+        if (!hot) continue;
+        ++*hot_seen;
+        *hot_in_bin_0 += index.Bin(p, i) == 0;
+        const int r = i - index.first_theta;
+        int labels = 0, l = -1;
+        for (int k = 0; k < ZyIndex::kClasses; ++k) {
+          if ((index.Masks(p)[k * index.words + r / 64] >> (r % 64)) & 1) {
+            ++labels;
+            l = k;
           }
-          ASSERT_EQ(labels, 1);
-          EXPECT_EQ(l, expected_label.at(index.Bin(p, i)));
         }
+        ASSERT_EQ(labels, 1);
+        EXPECT_EQ(l, expected_label.at(index.Bin(p, i)));
       }
     }
+  }
+}
+
+TEST(ZyIndex, BinsHotFlagsAndLabelsMatchBruteForce) {
+  const std::vector<Sample> samples = SimulatedSamples("pi-", 50, 4);
+  testing::ForEachSimdLevel([&] {
+    int hot_seen = 0, crowded = 0, in_bin_0 = 0;
+    ExpectIndexMatchesBruteForce(HoughConfig(), 7, samples, &hot_seen, &crowded, &in_bin_0);
+    EXPECT_GT(hot_seen, 100);  // the showers do have hot (z, y) bins
+    // Two votes: rows with many hot bins (the AVX-512 path compares each hot bin, and leaves
+    // crowded rows to the tag look-up).
+    hot_seen = 0;
+    ExpectIndexMatchesBruteForce(HoughConfig(), 2, samples, &hot_seen, &crowded, &in_bin_0);
+    EXPECT_GT(crowded, 0);
+    // An axis that starts at −60 cm: hot points in bin 0 (not to be confused with the zeros of
+    // a partial vector step).
+    HoughConfig low;
+    low.rho_min_cm = -60;
+    ExpectIndexMatchesBruteForce(low, 2, samples, &hot_seen, &crowded, &in_bin_0);
+    EXPECT_GT(in_bin_0, 0);
   });
-  EXPECT_GT(hot_seen, 100);  // the showers do have hot (z, y) bins
 }
 
 TEST(ZyIndex, PointsOffTheAxisAreNeverHot) {

@@ -1,4 +1,4 @@
-#include "reco/zy_confirm_avx512.h"
+#include "reco/zy_avx512.h"
 
 #include "core/simd_level.h"
 
@@ -14,6 +14,38 @@
 #endif
 
 namespace sdhcal::avx512 {
+
+SDHCAL_AVX512 int HotPointCodes(const int16_t* bins, int n, const int* hot_bins, int n_hot,
+                                int classes, int* codes) {
+  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  const int shift = std::countr_zero(static_cast<unsigned>(classes));
+  int kept = 0;
+  for (int p = 0; p < n; p += 32) {
+    const __mmask32 valid = FirstLanes(n - p);
+    const __m512i b = _mm512_maskz_loadu_epi16(valid, bins + p);
+    // Per lane, whether its bin is hot and the label of that bin.
+    __mmask32 hot = 0;
+    __m512i label = _mm512_setzero_si512();
+    for (int h = 0; h < n_hot; ++h) {
+      const __mmask32 in = _mm512_mask_cmpeq_epi16_mask(
+          valid, b, _mm512_set1_epi16(static_cast<int16_t>(hot_bins[h])));
+      hot |= in;
+      label = _mm512_mask_mov_epi16(label, in,
+                                    _mm512_set1_epi16(static_cast<int16_t>(h & (classes - 1))));
+    }
+    // Codes (p << shift) + label of each half, compacted and stored whole (room for 16 more).
+    for (int half = 0; half < 2; ++half) {
+      const __mmask16 k = static_cast<__mmask16>(hot >> (16 * half));
+      const __m512i index = _mm512_add_epi32(iota, _mm512_set1_epi32(p + 16 * half));
+      const __m512i lab = _mm512_cvtepi16_epi32(half ? _mm512_extracti64x4_epi64(label, 1)
+                                                     : _mm512_castsi512_si256(label));
+      const __m512i code = _mm512_add_epi32(_mm512_sll_epi32(index, _mm_cvtsi32_si128(shift)), lab);
+      _mm512_storeu_si512(codes + kept, _mm512_maskz_compress_epi32(k, code));
+      kept += __builtin_popcount(k);
+    }
+  }
+  return kept;
+}
 
 SDHCAL_AVX512 void CountAtLeast8(const uint64_t* masks, const int* index, int m, int threshold,
                                  uint64_t* out) {

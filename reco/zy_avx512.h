@@ -1,12 +1,20 @@
-// AVX-512 kernels of ConfirmInZYIndexed (second_transform.cc, issue 18) for an index of two
-// 64-bit words of θ′ samples per label (the paper's 100 samples): a point's 4 labels × 2 words
-// of hot masks are one 512-bit register. Each gives exactly what the plain code gives.
-// Internal to reco, chosen there when UseAvx512() (core/simd_level.h).
+// AVX-512 kernels of the (z, y) index (zy_index.cc) and of ConfirmInZYIndexed
+// (second_transform.cc), issue 18. The confirmation's kernels are for an index of two 64-bit
+// words of θ′ samples per label (the paper's 100 samples): a point's 4 labels × 2 words of hot
+// masks are one 512-bit register. Each gives exactly what the plain code gives. Internal to
+// reco, chosen there when UseAvx512() (core/simd_level.h).
 #pragma once
 
 #include <cstdint>
 
 namespace sdhcal::avx512 {
+
+/// The hot points of one θ′ row for MarkHotPoints: for each p < n whose bin bins[p] is
+/// hot_bins[h] for some h < n_hot, appends p · kClasses + (h mod kClasses) to codes, in
+/// increasing p (codes needs room for n + 16 entries). Returns how many. Bins of hot_bins are
+/// ≥ 0 and distinct; kClasses is a power of 2.
+int HotPointCodes(const int16_t* bins, int n, const int* hot_bins, int n_hot, int classes,
+                  int* codes);
 
 /// Lanes of one point's masks in the index: label k, word w at lane k · 2 + w.
 inline constexpr int kZyLanes = 8;
