@@ -4,8 +4,15 @@
 #include <cstdint>
 #include <limits>
 
+#include "core/simd_level.h"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
+#if SDHCAL_HAVE_AVX512
+#include <immintrin.h>
+
+#include <bit>
 #endif
 
 namespace sdhcal {
@@ -103,15 +110,71 @@ void SelectIsolatedSse2(const Clusters& clusters, const IsolationConfig& config,
 }
 #endif
 
+#if SDHCAL_HAVE_AVX512
+// Layers of up to this many clusters take the AVX-512 loop (a bit per cluster in one word).
+constexpr int kMaxVectorClusters = 64;
+
+// The plain loop for a layer's clusters [begin, end) (at most kMaxVectorClusters) from the
+// column copies: each small cluster's window test against 8 clusters a compare, the same
+// double operations (|x_d − x_c| < half window, false for NaN), its neighbours and the dense
+// ones as bits.
+SDHCAL_AVX512 void SelectIsolatedAvx512(const Clusters& clusters, const IsolationConfig& config,
+                                        int begin, int end, std::vector<int>* candidates) {
+  const int m = end - begin;
+  const double* x = clusters.x_cm.data() + begin;
+  const double* y = clusters.y_cm.data() + begin;
+  const int32_t* hits = clusters.n_hits.data() + begin;
+  uint64_t small = 0, dense = 0;
+  for (int d = 0; d < m; d += 16) {
+    const __mmask16 valid = static_cast<__mmask16>(FirstLanes(m - d));
+    const __m512i n = _mm512_maskz_loadu_epi32(valid, hits + d);
+    small |= uint64_t{_mm512_mask_cmple_epi32_mask(valid, n, _mm512_set1_epi32(config.max_hits))}
+             << d;
+    dense |= uint64_t{_mm512_mask_cmpgt_epi32_mask(valid, n,
+                                                   _mm512_set1_epi32(config.dense_neighbour_hits))}
+             << d;
+  }
+  const __m512d hw = _mm512_set1_pd(config.half_window_cm);
+  for (uint64_t left = small; left; left &= left - 1) {
+    const int c = std::countr_zero(left);
+    const __m512d ax = _mm512_set1_pd(x[c]), ay = _mm512_set1_pd(y[c]);
+    uint64_t in = 0;
+    for (int d = 0; d < m; d += 8) {
+      const __mmask8 valid = static_cast<__mmask8>(FirstLanes(m - d));
+      const __m512d dx = _mm512_abs_pd(_mm512_sub_pd(_mm512_maskz_loadu_pd(valid, x + d), ax));
+      const __m512d dy = _mm512_abs_pd(_mm512_sub_pd(_mm512_maskz_loadu_pd(valid, y + d), ay));
+      const __mmask8 k = _mm512_mask_cmp_pd_mask(_mm512_mask_cmp_pd_mask(valid, dx, hw, _CMP_LT_OQ),
+                                                 dy, hw, _CMP_LT_OQ);
+      in |= uint64_t{k} << d;
+    }
+    in &= ~(uint64_t{1} << c);
+    if (std::popcount(in) <= config.max_neighbours && (in & dense) == 0) {
+      candidates->push_back(begin + c);
+    }
+  }
+}
+#endif
+
 }  // namespace
 
 void SelectIsolated(const Clusters& clusters, const IsolationConfig& config,
                     std::vector<int>* candidates) {
   candidates->clear();
   const int n_layers = static_cast<int>(clusters.layer_begin.size()) - 1;
+#if SDHCAL_HAVE_AVX512
+  const size_t n = clusters.clusters.size();
+  const bool vector = UseAvx512() && clusters.x_cm.size() == n && clusters.y_cm.size() == n &&
+                      clusters.n_hits.size() == n;
+#endif
   for (int k = 0; k < n_layers; ++k) {
     const int begin = clusters.layer_begin[k], end = clusters.layer_begin[k + 1];
     if (begin == end) continue;
+#if SDHCAL_HAVE_AVX512
+    if (vector && end - begin <= kMaxVectorClusters) {
+      SelectIsolatedAvx512(clusters, config, begin, end, candidates);
+      continue;
+    }
+#endif
 #if defined(__SSE2__)
     if (end - begin > kMaxPlainClusters && end - begin <= kMaxLayerClusters) {
       SelectIsolatedSse2(clusters, config, begin, end, candidates);

@@ -10,6 +10,7 @@
 #include "tests/reco/clustering_reference.h"
 #include "tests/reco/simulated_samples.h"
 #include "tests/reco/synthetic_events.h"
+#include "tests/simd_levels.h"
 
 namespace sdhcal {
 namespace {
@@ -115,13 +116,16 @@ std::vector<IsolationConfig> OracleConfigs() {
   return configs;
 }
 
+// At each SIMD level (the AVX-512 loop reads the column copies when they are there).
 void ExpectSameAsReference(const Clusters& clusters, const std::string& what) {
   std::vector<int> fast, ref;
   for (const IsolationConfig& config : OracleConfigs()) {
-    SelectIsolated(clusters, config, &fast);
     reference::SelectIsolated(clusters, config, &ref);
-    ASSERT_EQ(fast, ref) << what << ", window " << config.half_window_cm << ", max "
-                         << config.max_neighbours;
+    testing::ForEachSimdLevel([&] {
+      SelectIsolated(clusters, config, &fast);
+      ASSERT_EQ(fast, ref) << what << ", window " << config.half_window_cm << ", max "
+                           << config.max_neighbours;
+    });
   }
 }
 
@@ -186,6 +190,14 @@ TEST(IsolationOracle, RandomClusterSetsMatchTheReference) {
       }
     }
     c.layer_begin.push_back(c.size());
+    if (trial % 2 == 1) {  // the column copies BuildClusters fills
+      for (const Cluster& cl : c.clusters) {
+        c.x_cm.push_back(cl.x_cm);
+        c.y_cm.push_back(cl.y_cm);
+        c.z_cm.push_back(cl.z_cm);
+        c.n_hits.push_back(cl.n_hits);
+      }
+    }
     ExpectSameAsReference(c, "trial " + std::to_string(trial));
     if (HasFatalFailure()) return;
   }
