@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <numeric>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,7 @@
 #include "tests/reco/clustering_reference.h"
 #include "tests/reco/simulated_samples.h"
 #include "tests/reco/synthetic_events.h"
+#include "tests/simd_levels.h"
 
 namespace sdhcal {
 namespace {
@@ -126,6 +128,78 @@ void ExpectSameAsReference(const Event& e, const Geometry& g, ClusterScratch* s,
     for (int t = 0; t < 3; ++t) ASSERT_EQ(a.n_threshold[t], b.n_threshold[t]) << what << c;
     ASSERT_EQ(a.hit_begin, b.hit_begin) << what << ", cluster " << c;
     ASSERT_EQ(a.hit_end, b.hit_end) << what << ", cluster " << c;
+  }
+}
+
+// The layer order at each SIMD level against a stable sort by layer: events of 0 … 70 hits
+// (every partial step of 8), in layer order, with one pair of neighbours swapped, shuffled,
+// with empty layers, all in one layer; a hit outside throws the same message.
+TEST(HitsByLayer, OrderAndStartsAreAStableSortByLayer) {
+  const Geometry g;
+  std::mt19937_64 rng(4242);
+  for (int n = 0; n <= 70; ++n) {
+    for (int variant = 0; variant < 5; ++variant) {
+      Event e;
+      for (int h = 0; h < n; ++h) {
+        Hit hit;
+        hit.i = static_cast<uint8_t>(rng() % g.n_pads_x);
+        hit.j = static_cast<uint8_t>(rng() % g.n_pads_y);
+        hit.k = static_cast<uint8_t>(variant == 4 ? 7 : rng() % (variant == 3 ? 5 : g.n_layers));
+        e.hits.push_back(hit);
+      }
+      const auto by_layer = [](const Hit& a, const Hit& b) { return a.k < b.k; };
+      if (variant != 2) std::stable_sort(e.hits.begin(), e.hits.end(), by_layer);
+      if (variant == 3) {  // layers 0 … 4 spread to 0, 11, 22 …: empty layers between
+        for (Hit& h : e.hits) h.k = static_cast<uint8_t>(h.k * 11);
+      }
+      if (variant == 1 && n >= 2) {
+        const size_t at = rng() % (n - 1);
+        std::swap(e.hits[at], e.hits[at + 1]);
+      }
+      std::vector<int> want(n);
+      std::iota(want.begin(), want.end(), 0);
+      std::stable_sort(want.begin(), want.end(),
+                       [&](int a, int b) { return e.hits[a].k < e.hits[b].k; });
+      std::vector<int> want_start(g.n_layers + 1, 0);
+      for (int k = 0; k <= g.n_layers; ++k) {
+        want_start[k] = static_cast<int>(
+            std::count_if(e.hits.begin(), e.hits.end(), [k](const Hit& h) { return h.k < k; }));
+      }
+      testing::ForEachSimdLevel([&] {
+        HitsByLayer s;
+        const int* order = OrderHitsByLayer(e, g, &s);
+        ASSERT_EQ(std::vector<int>(order, order + n), want) << "n " << n << " variant " << variant;
+        ASSERT_EQ(std::vector<int>(s.start.begin(), s.start.begin() + g.n_layers + 1), want_start)
+            << "n " << n << " variant " << variant;
+      });
+      if (n == 0) continue;
+      // One hit outside, in each coordinate in turn.
+      Event bad = e;
+      const size_t at = rng() % n;
+      const int coordinate = static_cast<int>(rng() % 3);
+      (coordinate == 0   ? bad.hits[at].i
+       : coordinate == 1 ? bad.hits[at].j
+                         : bad.hits[at].k) = static_cast<uint8_t>(coordinate == 0   ? g.n_pads_x
+                                                                  : coordinate == 1 ? g.n_pads_y
+                                                                                    : g.n_layers);
+      std::string message;
+      try {
+        HitsByLayer s;
+        OrderHitsByLayer(bad, g, &s);
+      } catch (const std::invalid_argument& error) {
+        message = error.what();
+      }
+      ASSERT_NE(message.find("outside the geometry"), std::string::npos) << n;
+      testing::ForEachSimdLevel([&] {
+        HitsByLayer s;
+        try {
+          OrderHitsByLayer(bad, g, &s);
+          ADD_FAILURE() << "no error, n " << n;
+        } catch (const std::invalid_argument& error) {
+          EXPECT_EQ(error.what(), message);
+        }
+      });
+    }
   }
 }
 
