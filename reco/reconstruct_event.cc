@@ -64,9 +64,14 @@ void AcceptTrack(const HoughPeak& peak, const HoughPeak& peak_zy, const TrackFit
   const int index = static_cast<int>(out->tracks.size());
   for (const int c : s->track) out->owner[c] = index;
   out->tracks.push_back(t);
-  for (size_t p = 0; p < out->candidates.size(); ++p) {
-    if (out->owner[out->candidates[p]] >= 0) s->used[p] = 1;
-  }
+  // Without a branch (which candidates the track took is data-dependent and mispredicts),
+  // through local pointers (byte stores could alias the vectors' bounds, which would be
+  // reloaded after each).
+  const int* candidates = out->candidates.data();
+  const int* owner = out->owner.data();
+  uint8_t* used = s->used.data();
+  const size_t n = out->candidates.size();
+  for (size_t p = 0; p < n; ++p) used[p] |= static_cast<uint8_t>(owner[candidates[p]] >= 0);
 }
 
 }  // namespace
