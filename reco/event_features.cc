@@ -10,12 +10,17 @@ EventFeatures ComputeEventFeatures(const Event& event, const Clusters& clusters,
   EventFeatures f;
   f.run = event.run;
   f.event = event.event;
-  int by_threshold[3] = {0, 0, 0};
-  for (const Hit& h : event.hits) ++by_threshold[std::clamp<int>(h.threshold, 1, 3) - 1];
-  f.n1 = by_threshold[0];
-  f.n2 = by_threshold[1];
-  f.n3 = by_threshold[2];
+  // Thresholds count as clamp(t, 1, 3). Counted in registers, not by incrementing a table
+  // entry per hit (most hits share one threshold: each increment would wait for the last).
+  int n2 = 0, n3 = 0;
+  for (const Hit& h : event.hits) {
+    n2 += h.threshold == 2;
+    n3 += h.threshold >= 3;
+  }
   f.nhit = static_cast<int>(event.hits.size());
+  f.n1 = f.nhit - n2 - n3;
+  f.n2 = n2;
+  f.n3 = n3;
   for (const int c : track_clusters) {
     f.nht1 += clusters[c].n_threshold[0];
     f.nht2 += clusters[c].n_threshold[1];

@@ -41,5 +41,28 @@ TEST(EventFeatures, CountsByThresholdAndTrackHits) {
   EXPECT_EQ(f.shower_start, 3);
 }
 
+// A threshold outside 1 … 3 counts as the nearest of them, as in the clusters' counts.
+TEST(EventFeatures, ThresholdsOutsideOneToThreeAreClamped) {
+  Geometry g;
+  Event e;
+  const int thresholds[] = {0, 1, 2, 3, 4, 255, 2, 0};
+  for (int h = 0; h < 8; ++h) AddHit(g, &e, 3 * h, 5, h % 3, thresholds[h]);
+  ClusterScratch s;
+  Clusters c;
+  BuildClusters(e, g, &s, &c);
+  const EventFeatures f = ComputeEventFeatures(e, c, {}, 0, -1);
+  EXPECT_EQ(f.nhit, 8);
+  EXPECT_EQ(f.n1, 3);  // 0, 1, 0
+  EXPECT_EQ(f.n2, 2);
+  EXPECT_EQ(f.n3, 3);  // 3, 4, 255
+  int clustered[3] = {0, 0, 0};
+  for (const Cluster& cl : c.clusters) {
+    for (int t = 0; t < 3; ++t) clustered[t] += cl.n_threshold[t];
+  }
+  EXPECT_EQ(clustered[0], f.n1);
+  EXPECT_EQ(clustered[1], f.n2);
+  EXPECT_EQ(clustered[2], f.n3);
+}
+
 }  // namespace
 }  // namespace sdhcal
