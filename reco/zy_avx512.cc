@@ -15,11 +15,56 @@
 
 namespace sdhcal::avx512 {
 
+namespace {
+
+// The codes (p << shift) + label of the hot lanes of points p … p + 31, each half compacted
+// and stored whole at codes + kept (room for 16 more); returns the new count.
+SDHCAL_AVX512 inline int StoreCodes(__mmask32 hot, __m512i label, int p, int shift, int* codes,
+                                    int kept) {
+  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  for (int half = 0; half < 2; ++half) {
+    const __mmask16 k = static_cast<__mmask16>(hot >> (16 * half));
+    const __m512i index = _mm512_add_epi32(iota, _mm512_set1_epi32(p + 16 * half));
+    const __m512i lab = _mm512_cvtepi16_epi32(half ? _mm512_extracti64x4_epi64(label, 1)
+                                                   : _mm512_castsi512_si256(label));
+    const __m512i code = _mm512_add_epi32(_mm512_sll_epi32(index, _mm_cvtsi32_si128(shift)), lab);
+    _mm512_storeu_si512(codes + kept, _mm512_maskz_compress_epi32(k, code));
+    kept += __builtin_popcount(k);
+  }
+  return kept;
+}
+
+}  // namespace
+
 SDHCAL_AVX512 int HotPointCodes(const int16_t* bins, int n, const int* hot_bins, int n_hot,
                                 int classes, int* codes) {
-  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   const int shift = std::countr_zero(static_cast<unsigned>(classes));
+  const int label_mask = classes - 1;
   int kept = 0;
+  const int front = hot_bins[0], span = hot_bins[n_hot - 1] - front;
+  if (span < 64) {
+    // The hot bins lie in 64 bins from the first: a table of their labels (bit 8: hot) looked
+    // up 32 lanes at a time (bins outside the 64 are not hot).
+    alignas(64) int16_t table[64] = {};
+    for (int h = 0; h < n_hot; ++h) {
+      table[hot_bins[h] - front] = static_cast<int16_t>(0x100 | (h & label_mask));
+    }
+    const __m512i low = _mm512_load_si512(table), high = _mm512_load_si512(table + 32);
+    const __m512i first = _mm512_set1_epi16(static_cast<int16_t>(front));
+    const __m512i last = _mm512_set1_epi16(static_cast<int16_t>(span));
+    for (int p = 0; p < n; p += 32) {
+      const __mmask32 valid = FirstLanes(n - p);
+      // (bin − front) mod 2^16 ≤ span: bins lie in [−kMaxRhoBins, kMaxRhoBins), front ≥ 0.
+      const __m512i offset = _mm512_sub_epi16(_mm512_maskz_loadu_epi16(valid, bins + p), first);
+      const __mmask32 near = _mm512_mask_cmple_epu16_mask(valid, offset, last);
+      const __m512i tag = _mm512_permutex2var_epi16(low, offset, high);
+      const __mmask32 hot = _mm512_mask_test_epi16_mask(near, tag, _mm512_set1_epi16(0x100));
+      const __m512i label =
+          _mm512_and_si512(tag, _mm512_set1_epi16(static_cast<int16_t>(label_mask)));
+      kept = StoreCodes(hot, label, p, shift, codes, kept);
+    }
+    return kept;
+  }
   for (int p = 0; p < n; p += 32) {
     const __mmask32 valid = FirstLanes(n - p);
     const __m512i b = _mm512_maskz_loadu_epi16(valid, bins + p);
@@ -30,19 +75,10 @@ SDHCAL_AVX512 int HotPointCodes(const int16_t* bins, int n, const int* hot_bins,
       const __mmask32 in = _mm512_mask_cmpeq_epi16_mask(
           valid, b, _mm512_set1_epi16(static_cast<int16_t>(hot_bins[h])));
       hot |= in;
-      label = _mm512_mask_mov_epi16(label, in,
-                                    _mm512_set1_epi16(static_cast<int16_t>(h & (classes - 1))));
+      label =
+          _mm512_mask_mov_epi16(label, in, _mm512_set1_epi16(static_cast<int16_t>(h & label_mask)));
     }
-    // Codes (p << shift) + label of each half, compacted and stored whole (room for 16 more).
-    for (int half = 0; half < 2; ++half) {
-      const __mmask16 k = static_cast<__mmask16>(hot >> (16 * half));
-      const __m512i index = _mm512_add_epi32(iota, _mm512_set1_epi32(p + 16 * half));
-      const __m512i lab = _mm512_cvtepi16_epi32(half ? _mm512_extracti64x4_epi64(label, 1)
-                                                     : _mm512_castsi512_si256(label));
-      const __m512i code = _mm512_add_epi32(_mm512_sll_epi32(index, _mm_cvtsi32_si128(shift)), lab);
-      _mm512_storeu_si512(codes + kept, _mm512_maskz_compress_epi32(k, code));
-      kept += __builtin_popcount(k);
-    }
+    kept = StoreCodes(hot, label, p, shift, codes, kept);
   }
   return kept;
 }

@@ -11,8 +11,8 @@ namespace sdhcal::avx512 {
 
 /// The hot points of one θ′ row for MarkHotPoints: for each p < n whose bin bins[p] is
 /// hot_bins[h] for some h < n_hot, appends p · kClasses + (h mod kClasses) to codes, in
-/// increasing p (codes needs room for n + 16 entries). Returns how many. Bins of hot_bins are
-/// ≥ 0 and distinct; kClasses is a power of 2.
+/// increasing p (codes needs room for n + 16 entries). Returns how many. hot_bins (n_hot ≥ 1)
+/// are increasing, ≥ 0 and below kMaxRhoBins; `classes` is a power of 2.
 int HotPointCodes(const int16_t* bins, int n, const int* hot_bins, int n_hot, int classes,
                   int* codes);
 

@@ -59,8 +59,10 @@ void ExpectIndexMatchesBruteForce(const HoughConfig& config, int votes,
                                   int* crowded_rows, int* hot_in_bin_0) {
   const Geometry g;
   const HoughBinning zy(config, g.WidthY(), g.layer_pitch_cm);
-  ZyIndex index;
   for (const Sample& s : samples) {
+    // A fresh index each time: its masks exactly fill their buffer, so that a write past the
+    // points' masks is one past the buffer (which the sanitizer build reports).
+    ZyIndex index;
     BuildZyIndex(zy, s.z, s.y, votes, &index);
     const int n = static_cast<int>(s.z.size());
     ASSERT_EQ(index.n_points, n);
