@@ -36,6 +36,26 @@ SDHCAL_AVX512 inline int StoreCodes(__mmask32 hot, __m512i label, int p, int shi
 
 }  // namespace
 
+SDHCAL_AVX512 int TakeAtLeastAndClear(uint16_t* row, int lo, int hi, int threshold, int* out) {
+  const __m512i at = _mm512_set1_epi16(static_cast<int16_t>(threshold));
+  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  int kept = 0;
+  for (int b = lo; b <= hi; b += 32) {
+    const __mmask32 lanes = FirstLanes(hi + 1 - b);
+    const __mmask32 keep =
+        _mm512_mask_cmpge_epu16_mask(lanes, _mm512_maskz_loadu_epi16(lanes, row + b), at);
+    _mm512_mask_storeu_epi16(row + b, lanes, _mm512_setzero_si512());
+    // Each half compacted and stored whole (out has 16 entries of room past the bins).
+    for (int half = 0; half < 2; ++half) {
+      const __mmask16 k = static_cast<__mmask16>(keep >> (16 * half));
+      const __m512i bins = _mm512_add_epi32(iota, _mm512_set1_epi32(b + 16 * half));
+      _mm512_storeu_si512(out + kept, _mm512_maskz_compress_epi32(k, bins));
+      kept += __builtin_popcount(k);
+    }
+  }
+  return kept;
+}
+
 SDHCAL_AVX512 int HotPointCodes(const int16_t* bins, int n, const int* hot_bins, int n_hot,
                                 int classes, int* codes) {
   const int shift = std::countr_zero(static_cast<unsigned>(classes));

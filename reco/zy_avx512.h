@@ -9,6 +9,10 @@
 
 namespace sdhcal::avx512 {
 
+/// The bins b of row[lo, hi] (0 ≤ lo ≤ hi) with row[b] ≥ threshold, in increasing b, to out
+/// (room for hi − lo + 17 entries); the row's counts there are zeroed. Returns how many.
+int TakeAtLeastAndClear(uint16_t* row, int lo, int hi, int threshold, int* out);
+
 /// The hot points of one θ′ row for MarkHotPoints: for each p < n whose bin bins[p] is
 /// hot_bins[h] for some h < n_hot, appends p · kClasses + (h mod kClasses) to codes, in
 /// increasing p (codes needs room for n + 16 entries). Returns how many. hot_bins (n_hot ≥ 1)

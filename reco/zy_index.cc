@@ -16,33 +16,31 @@ constexpr int kMaxHotBinsCompared = 24;
 constexpr uint8_t kTagHot = 0x80;
 static_assert((ZyIndex::kClasses & (ZyIndex::kClasses - 1)) == 0, "labels are taken mod 2^k");
 
-// Sets row r's bits of the points in the row's hot bins (x->hot_list, n_hot ≥ 1): hot bin
-// number h gets label h mod kClasses. The points between the first and the last hot bin are
+// Sets row r's bits of the points in the row's hot bins (hot_list[0, n_hot), n_hot ≥ 1): hot
+// bin number h gets label h mod kClasses. The points between the first and the last hot bin are
 // listed without branches (CompactBinsInRange), then marked by a tag look-up per point, also
 // without branches: which points are hot is data-dependent and would mispredict.
-void MarkHotPoints(const int16_t* bins, int n, int r, ZyIndex* x) {
-  const std::vector<int>& hot_list = x->hot_list;
+void MarkHotPoints(const int16_t* bins, int n, int r, const int* hot_list, int n_hot, ZyIndex* x) {
   uint64_t* hot = x->hot.data() + (r >> 6);
   const uint64_t bit = uint64_t{1} << (r & 63);
 #if SDHCAL_HAVE_AVX512
   // A few hot bins (the common case): one compare per hot bin and 32 points, and writes for the
   // hot points only.
-  const int n_hot = static_cast<int>(hot_list.size());
   if (n_hot <= kMaxHotBinsCompared && UseAvx512()) {
     if (x->hot_points.size() < static_cast<size_t>(n) + 16) x->hot_points.resize(n + 16);
     int* codes = x->hot_points.data();
-    const int m = avx512::HotPointCodes(bins, n, hot_list.data(), n_hot, ZyIndex::kClasses, codes);
+    const int m = avx512::HotPointCodes(bins, n, hot_list, n_hot, ZyIndex::kClasses, codes);
     // codes[q] = p · kClasses + label: the mask word of point p and that label.
     for (int q = 0; q < m; ++q) hot[static_cast<size_t>(codes[q]) * x->words] |= bit;
     return;
   }
 #endif
-  for (size_t h = 0; h < hot_list.size(); ++h) {
+  for (int h = 0; h < n_hot; ++h) {
     x->tag[hot_list[h]] = static_cast<uint8_t>(kTagHot | (h & (ZyIndex::kClasses - 1)));
   }
   if (x->hot_points.size() < static_cast<size_t>(n)) x->hot_points.resize(n);
   const int m =
-      CompactBinsInRange(bins, n, hot_list.front(), hot_list.back(), nullptr, x->hot_points.data());
+      CompactBinsInRange(bins, n, hot_list[0], hot_list[n_hot - 1], nullptr, x->hot_points.data());
   const size_t point_stride = static_cast<size_t>(ZyIndex::kClasses) * x->words;
   for (int q = 0; q < m; ++q) {
     const int p = x->hot_points[q];
@@ -51,7 +49,7 @@ void MarkHotPoints(const int16_t* bins, int n, int r, ZyIndex* x) {
     hot[p * point_stride + (t & (ZyIndex::kClasses - 1)) * static_cast<size_t>(x->words)] |=
         bit & is_hot;
   }
-  for (const int b : hot_list) x->tag[b] = 0;
+  for (int h = 0; h < n_hot; ++h) x->tag[hot_list[h]] = 0;
 }
 
 }  // namespace
@@ -73,6 +71,7 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
   if (x.row.size() != 2 * static_cast<size_t>(x.n_rho)) {
     x.row.assign(2 * static_cast<size_t>(x.n_rho), 0);
     x.tag.assign(x.n_rho, 0);
+    x.hot_buffer.assign(x.n_rho + 16, 0);
   }
   // Row by row: a row's counts are final once its points have voted, so one zeroed row of
   // counts suffices (it stays in L1); two, so that rows r and r + 1 can be counted together
@@ -88,11 +87,23 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
   const auto lists = [&](const RowBins& range) { return may_list && n < range.hi - range.lo + 1; };
   // After row i's votes in `count`: its hot points, then the count row zeroed again.
   const auto finish = [&](int i, const RowBins& range, uint16_t* count, bool listed) {
+#if SDHCAL_HAVE_AVX512
+    if (!listed && UseAvx512()) {
+      // The hot bins listed and the counts zeroed in one pass.
+      int* hot = x.hot_buffer.data();
+      const int n_hot = avx512::TakeAtLeastAndClear(count, range.lo, range.hi, votes, hot);
+      if (n_hot > 0) MarkHotPoints(bins_of(i), n, i - x.first_theta, hot, n_hot, &x);
+      return;
+    }
+#endif
     if (!listed) {
       x.hot_list.clear();
       AppendAtLeast(count, range.lo, range.hi, votes, 0, &x.hot_list);
     }
-    if (!x.hot_list.empty()) MarkHotPoints(bins_of(i), n, i - x.first_theta, &x);
+    if (!x.hot_list.empty()) {
+      MarkHotPoints(bins_of(i), n, i - x.first_theta, x.hot_list.data(),
+                    static_cast<int>(x.hot_list.size()), &x);
+    }
     std::fill(count + range.lo, count + range.hi + 1, 0);
   };
   ForEachRow(

@@ -33,10 +33,11 @@ struct ZyIndex {
   /// hot[(p · kClasses + k) · words + w], bit r: the bin of point p at θ′ sample
   /// first_theta + 64w + r holds ≥ min_votes candidates and has label k.
   std::vector<uint64_t> hot;
-  std::vector<uint16_t> row;  ///< scratch: two θ′ rows of counts, kept zeroed
-  std::vector<uint8_t> tag;      ///< scratch: per bin of the row, hot flag and label (kept 0)
-  std::vector<int> hot_list;     ///< scratch: the row's hot bins in increasing ρ′
-  std::vector<int> hot_points;   ///< scratch: the points between the row's first and last hot bin
+  std::vector<uint16_t> row;    ///< scratch: two θ′ rows of counts, kept zeroed
+  std::vector<uint8_t> tag;     ///< scratch: per bin of the row, hot flag and label (kept 0)
+  std::vector<int> hot_list;    ///< scratch: the row's hot bins in increasing ρ′
+  std::vector<int> hot_buffer;  ///< scratch: the same with AVX-512, n_rho + 16 entries
+  std::vector<int> hot_points;  ///< scratch: the points between the row's first and last hot bin
 
   /// ρ′ bin of point p at the θ′ sample i (first_theta ≤ i < end_theta).
   int Bin(int p, int i) const { return bins[static_cast<size_t>(i - first_theta) * n_points + p]; }
