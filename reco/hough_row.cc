@@ -143,10 +143,14 @@ void CountRow(const int16_t* __restrict bins, int n, bool any_outside, uint16_t*
 
 void CountTwoRows(const int16_t* __restrict bins_a, const int16_t* __restrict bins_b, int n,
                   uint16_t* __restrict row_a, uint16_t* __restrict row_b) {
+  // The two halves of the points interleaved too: points of one track are neighbours in the
+  // list and share a bin, and increments of one counter in a row wait for each other.
+  const int h = n / 2;
   int p = 0;
-  for (; p + 4 <= n; p += 4) {
-    const int a0 = bins_a[p], b0 = bins_b[p], a1 = bins_a[p + 1], b1 = bins_b[p + 1];
-    const int a2 = bins_a[p + 2], b2 = bins_b[p + 2], a3 = bins_a[p + 3], b3 = bins_b[p + 3];
+  for (; p + 2 <= h; p += 2) {
+    const int a0 = bins_a[p], b0 = bins_b[p], a1 = bins_a[h + p], b1 = bins_b[h + p];
+    const int a2 = bins_a[p + 1], b2 = bins_b[p + 1], a3 = bins_a[h + p + 1],
+              b3 = bins_b[h + p + 1];
     ++row_a[a0];
     ++row_b[b0];
     ++row_a[a1];
@@ -156,7 +160,13 @@ void CountTwoRows(const int16_t* __restrict bins_a, const int16_t* __restrict bi
     ++row_a[a3];
     ++row_b[b3];
   }
-  for (; p < n; ++p) {
+  for (; p < h; ++p) {
+    ++row_a[bins_a[p]];
+    ++row_b[bins_b[p]];
+    ++row_a[bins_a[h + p]];
+    ++row_b[bins_b[h + p]];
+  }
+  for (p = 2 * h; p < n; ++p) {
     ++row_a[bins_a[p]];
     ++row_b[bins_b[p]];
   }
