@@ -180,6 +180,30 @@ TEST(HoughPeaks, CollectionTakesPlusMinusOneBinAndSkipsUsedPoints) {
   EXPECT_EQ(points, std::vector<int>({0}));
 }
 
+// CountTwoRows adds exactly one vote per point to each row, whatever the number of points
+// (both halves, the odd one out) and however often a bin repeats.
+TEST(HoughRow, TwoRowsCountEveryVoteOnce) {
+  uint32_t state = 777;
+  const auto next = [&state] { return state = state * 1664525u + 1013904223u; };
+  for (int n = 0; n <= 70; ++n) {
+    for (int spread : {1, 3, 40}) {
+      std::vector<int16_t> a(n), b(n);
+      for (int p = 0; p < n; ++p) {
+        a[p] = static_cast<int16_t>(next() % spread);
+        b[p] = static_cast<int16_t>(next() % spread);
+      }
+      std::vector<uint16_t> want_a(40, 0), want_b(40, 0), got_a(40, 0), got_b(40, 0);
+      for (int p = 0; p < n; ++p) {
+        ++want_a[a[p]];
+        ++want_b[b[p]];
+      }
+      CountTwoRows(a.data(), b.data(), n, got_a.data(), got_b.data());
+      ASSERT_EQ(got_a, want_a) << "n " << n << " spread " << spread;
+      ASSERT_EQ(got_b, want_b) << "n " << n << " spread " << spread;
+    }
+  }
+}
+
 // The branch-free compaction against a plain loop, at every vector path: every length 0 … 70
 // (whole groups of 8 and 32, and tails), every skip pattern of a seeded generator, bins off the
 // axis, and ranges at 0.
