@@ -141,12 +141,35 @@ void CountRow(const int16_t* __restrict bins, int n, bool any_outside, uint16_t*
   }
 }
 
+// CountTwoRows interleaves the halves of the point list from this many points. In A/B runs:
+// 1 % faster at 80 GeV (206 candidates), and 5 % slower for 40 GeV muons if used for all.
+constexpr int kHalvesFrom = 64;
+
 void CountTwoRows(const int16_t* __restrict bins_a, const int16_t* __restrict bins_b, int n,
                   uint16_t* __restrict row_a, uint16_t* __restrict row_b) {
+  int p = 0;
+  if (n < kHalvesFrom) {
+    for (; p + 4 <= n; p += 4) {
+      const int a0 = bins_a[p], b0 = bins_b[p], a1 = bins_a[p + 1], b1 = bins_b[p + 1];
+      const int a2 = bins_a[p + 2], b2 = bins_b[p + 2], a3 = bins_a[p + 3], b3 = bins_b[p + 3];
+      ++row_a[a0];
+      ++row_b[b0];
+      ++row_a[a1];
+      ++row_b[b1];
+      ++row_a[a2];
+      ++row_b[b2];
+      ++row_a[a3];
+      ++row_b[b3];
+    }
+    for (; p < n; ++p) {
+      ++row_a[bins_a[p]];
+      ++row_b[bins_b[p]];
+    }
+    return;
+  }
   // The two halves of the points interleaved too: points of one track are neighbours in the
   // list and share a bin, and increments of one counter in a row wait for each other.
   const int h = n / 2;
-  int p = 0;
   for (; p + 2 <= h; p += 2) {
     const int a0 = bins_a[p], b0 = bins_b[p], a1 = bins_a[h + p], b1 = bins_b[h + p];
     const int a2 = bins_a[p + 1], b2 = bins_b[p + 1], a3 = bins_a[h + p + 1],

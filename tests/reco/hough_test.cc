@@ -181,11 +181,11 @@ TEST(HoughPeaks, CollectionTakesPlusMinusOneBinAndSkipsUsedPoints) {
 }
 
 // CountTwoRows adds exactly one vote per point to each row, whatever the number of points
-// (both halves, the odd one out) and however often a bin repeats.
+// (below and from 64, both halves, the odd one out) and however often a bin repeats.
 TEST(HoughRow, TwoRowsCountEveryVoteOnce) {
   uint32_t state = 777;
   const auto next = [&state] { return state = state * 1664525u + 1013904223u; };
-  for (int n = 0; n <= 70; ++n) {
+  for (int n = 0; n <= 300; n += n < 70 || (n > 56 && n < 76) ? 1 : 17) {  // both loops
     for (int spread : {1, 3, 40}) {
       std::vector<int16_t> a(n), b(n);
       for (int p = 0; p < n; ++p) {
