@@ -2,16 +2,9 @@
 
 #include <algorithm>
 
-#include "core/simd_level.h"
+#include "core/avx512_intrinsics.h"
 
 #if SDHCAL_HAVE_AVX512
-#include <immintrin.h>
-
-// GCC 12's AVX-512 intrinsics start some conversions from _mm*_undefined_*(), which it then
-// reports as maybe uninitialised; the lanes are all written.
-#if !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
 
 namespace sdhcal::avx512 {
 namespace {

@@ -147,33 +147,10 @@ constexpr int kHalvesFrom = 64;
 
 void CountTwoRows(const int16_t* __restrict bins_a, const int16_t* __restrict bins_b, int n,
                   uint16_t* __restrict row_a, uint16_t* __restrict row_b) {
-  int p = 0;
-  if (n < kHalvesFrom) {
-    for (; p + 4 <= n; p += 4) {
-      const int a0 = bins_a[p], b0 = bins_b[p], a1 = bins_a[p + 1], b1 = bins_b[p + 1];
-      const int a2 = bins_a[p + 2], b2 = bins_b[p + 2], a3 = bins_a[p + 3], b3 = bins_b[p + 3];
-      ++row_a[a0];
-      ++row_b[b0];
-      ++row_a[a1];
-      ++row_b[b1];
-      ++row_a[a2];
-      ++row_b[b2];
-      ++row_a[a3];
-      ++row_b[b3];
-    }
-    for (; p < n; ++p) {
-      ++row_a[bins_a[p]];
-      ++row_b[bins_b[p]];
-    }
-    return;
-  }
-  // The two halves of the points interleaved too: points of one track are neighbours in the
-  // list and share a bin, and increments of one counter in a row wait for each other.
-  const int h = n / 2;
-  for (; p + 2 <= h; p += 2) {
-    const int a0 = bins_a[p], b0 = bins_b[p], a1 = bins_a[h + p], b1 = bins_b[h + p];
-    const int a2 = bins_a[p + 1], b2 = bins_b[p + 1], a3 = bins_a[h + p + 1],
-              b3 = bins_b[h + p + 1];
+  // The votes of four points in both rows, the eight bins read before any increment.
+  const auto four = [&](int p0, int p1, int p2, int p3) {
+    const int a0 = bins_a[p0], b0 = bins_b[p0], a1 = bins_a[p1], b1 = bins_b[p1];
+    const int a2 = bins_a[p2], b2 = bins_b[p2], a3 = bins_a[p3], b3 = bins_b[p3];
     ++row_a[a0];
     ++row_b[b0];
     ++row_a[a1];
@@ -182,17 +159,26 @@ void CountTwoRows(const int16_t* __restrict bins_a, const int16_t* __restrict bi
     ++row_b[b2];
     ++row_a[a3];
     ++row_b[b3];
-  }
-  for (; p < h; ++p) {
+  };
+  const auto one = [&](int p) {
     ++row_a[bins_a[p]];
     ++row_b[bins_b[p]];
-    ++row_a[bins_a[h + p]];
-    ++row_b[bins_b[h + p]];
+  };
+  int p = 0;
+  if (n < kHalvesFrom) {
+    for (; p + 4 <= n; p += 4) four(p, p + 1, p + 2, p + 3);
+  } else {
+    // The two halves of the points interleaved too: points of one track are neighbours in
+    // the list and share a bin, and increments of one counter in a row wait for each other.
+    const int h = n / 2;
+    for (; p + 2 <= h; p += 2) four(p, h + p, p + 1, h + p + 1);
+    if (p < h) {
+      one(p);
+      one(h + p);
+    }
+    p = 2 * h;
   }
-  for (p = 2 * h; p < n; ++p) {
-    ++row_a[bins_a[p]];
-    ++row_b[bins_b[p]];
-  }
+  for (; p < n; ++p) one(p);
 }
 
 int CountRowListing(const int16_t* bins, int n, bool any_outside, uint16_t* row, int threshold,

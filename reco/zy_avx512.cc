@@ -1,17 +1,10 @@
 #include "reco/zy_avx512.h"
 
-#include "core/simd_level.h"
-
-#if SDHCAL_HAVE_AVX512
-#include <immintrin.h>
-
 #include <bit>
 
-// GCC 12's AVX-512 intrinsics start some conversions from _mm*_undefined_*(), which it then
-// reports as maybe uninitialised; the lanes are all written.
-#if !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
+#include "core/avx512_intrinsics.h"
+
+#if SDHCAL_HAVE_AVX512
 
 namespace sdhcal::avx512 {
 
