@@ -4,11 +4,7 @@
 #include <bit>
 #include <cmath>
 
-#include "core/simd_level.h"
-
-#if SDHCAL_HAVE_AVX512
-#include <immintrin.h>
-#endif
+#include "core/avx512_intrinsics.h"
 
 namespace sdhcal {
 

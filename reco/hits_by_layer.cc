@@ -1,19 +1,15 @@
 #include "reco/hits_by_layer.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
 
-#include "core/simd_level.h"
+#include "core/avx512_intrinsics.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
-#endif
-#if SDHCAL_HAVE_AVX512
-#include <immintrin.h>
-
-#include <bit>
 #endif
 
 namespace sdhcal {

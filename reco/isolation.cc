@@ -1,18 +1,14 @@
 #include "reco/isolation.h"
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
-#include "core/simd_level.h"
+#include "core/avx512_intrinsics.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
-#endif
-#if SDHCAL_HAVE_AVX512
-#include <immintrin.h>
-
-#include <bit>
 #endif
 
 namespace sdhcal {
