@@ -109,9 +109,8 @@ namespace {
 // CompactBinsInRange for bins p … p + 31 (lanes of `lanes`; all 32 when kFull): bins in
 // [lo, hi] as one unsigned compare, (b − lo) mod 2^16 ≤ hi − lo (bins lie in
 // [−kMaxRhoBins, kMaxRhoBins) and 0 ≤ lo ≤ hi ≤ kMaxRhoBins, so a bin below lo wraps above
-// the span). Each
-// half is compacted in a register and stored whole (16 entries from kept ≤ p lie below
-// p + 16 ≤ n when the half is full); a partial half is stored with a mask.
+// the span). Each half is compacted in a register and stored whole (16 entries from kept ≤ p
+// lie below p + 16 ≤ n when the half is full); a partial half is stored with a mask.
 template <bool kFull, bool kSkip>
 SDHCAL_AVX512 inline int CompactStep(const int16_t* bins, int p, __mmask32 lanes, __m512i vlo,
                                      __m512i span, __m512i iota, const uint8_t* skip, int* out,

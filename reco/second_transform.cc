@@ -149,11 +149,13 @@ bool ConfirmInZYIndexed(const ZyIndex& x, const HoughConfig& config, std::vector
       // 3. Transpose: for each surviving sample, its hot points of the labels that reached
       // votes there (a bin of another label holds fewer than votes of the points).
 #if SDHCAL_HAVE_AVX512
-    if (vector)
+    if (vector) {
       avx512::HotPointsOfRows(x.hot.data(), pts, m, s->at_least.data(), w, rows, row_points);
+    }
 #endif
-    if (!vector)
+    if (!vector) {
       TransposeHotPoints(x, pts, m, s->at_least.data(), w, rows, point_words, row_points);
+    }
     // 4. Exact counts of those bins of each surviving sample (all their points are among
     // the ones taken), in increasing θ′ so that the lowest θ′ wins ties as in ConfirmInZY.
     for (uint64_t left = rows; left; left &= left - 1) {
