@@ -77,7 +77,11 @@ void AcceptTrack(const HoughPeak& peak, const HoughPeak& peak_zy, const TrackFit
 }  // namespace
 
 void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoConfig& config,
-                      RecoScratch* s, EventReco* out, RecoDiagnostics* diagnostics) {
+                      RecoScratch* s, EventReco* out, RecoDiagnostics* diagnostics,
+                      RecoStageTimes* times) {
+  using Stage = RecoStageTimes;
+  StageClock clock(times);
+  clock.Enter(Stage::kClustering);
   out->Clear();
   PrepareBinnings(geometry, config.hough, s);
   const HoughConfig& hough = config.hough;
@@ -85,16 +89,19 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
   // 1. Clusters; 2. isolated MIP candidates.
   BuildClusters(event, geometry, &s->cluster, &out->clusters);
   const Clusters& clusters = out->clusters;
+  clock.Enter(Stage::kIsolation);
   SelectIsolated(clusters, config.isolation, &out->candidates);
   out->owner.assign(clusters.size(), -1);
 
   // Incoming direction and shower start (needed by the track observables).
+  clock.Enter(Stage::kProfile);
   BuildLayerProfile(event, geometry, &s->profile);
   out->incoming =
       FitIncomingDirection(s->profile, geometry, config.observables.incoming_fit_layers);
   out->shower_start = ShowerStart(s->profile, config.observables);
 
   // 3. (z, x) Hough transform of the candidates; 4. its peaks.
+  clock.Enter(Stage::kZxFill);
   s->z.clear();
   s->x.clear();
   s->y.clear();
@@ -104,6 +111,7 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
     s->y.push_back(clusters[c].y_cm);
   }
   FillAccumulator(*s->zx_binning, s->z, s->x, hough.min_votes, &s->first);
+  clock.Enter(Stage::kZxPeaks);
   FindPeaks(s->first, &s->peaks);
   if (diagnostics) {
     diagnostics->zx_accumulator = s->first;
@@ -111,24 +119,29 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
     diagnostics->zx_peaks = s->peaks;
   }
   // The (z, y) transform of all candidates, which step 5 uses to skip most of its work.
+  clock.Enter(Stage::kZyIndex);
   BuildZyIndex(*s->zy_binning, s->z, s->y, hough.min_votes, &s->zy_index);
   s->used.assign(out->candidates.size(), 0);
 
   for (const HoughPeak& peak : s->peaks) {
     // Unused candidates within ±1 ρ bin of the peak.
+    clock.Enter(Stage::kPeakPoints);
     CollectPeakPoints(s->first, *s->zx_binning, s->z, s->x, peak, hough.collect_rho_bins,
                       s->used.data(), &s->points);
     if (static_cast<int>(s->points.size()) < hough.min_votes) continue;
     // 5. (z, y) transform of the peak's clusters (ConfirmInZY's result, via the index).
+    clock.Enter(Stage::kConfirm);
     HoughPeak peak_zy;
     if (!ConfirmInZYIndexed(s->zy_index, hough, &s->points, &s->second, &peak_zy)) continue;
     s->track.clear();
     for (const int p : s->points) s->track.push_back(out->candidates[p]);
     // 6. Topological cleaning.
+    clock.Enter(Stage::kCleanAndFit);
     if (!CleanTrack(clusters, config.cleaning, &s->track)) continue;
     // 7. Fit; 6b. growth (refits as it adds clusters).
     TrackFit fit = FitTrack(clusters, s->track, geometry.pad_pitch_cm);
     if (!fit.ok()) continue;
+    clock.Enter(Stage::kGrowth);
     GrowTrack(clusters, config.growth, geometry.pad_pitch_cm, out->owner, &s->track, &fit);
     // 6c. Optional outlier trimming (off by default); the track must stay a track.
     if (TrimTrack(clusters, config.trim, geometry.pad_pitch_cm, &s->track, &fit) > 0 &&
@@ -138,10 +151,12 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
 
     // Accept: record the track (8. with its observables) and take its clusters out of
     // later peaks.
+    clock.Enter(Stage::kAccept);
     AcceptTrack(peak, peak_zy, fit, geometry, config, s, out);
   }
 
   // 9. Per-event features.
+  clock.Enter(Stage::kFeatures);
   out->features = ComputeEventFeatures(event, clusters, out->track_clusters,
                                        static_cast<int>(out->tracks.size()), out->shower_start);
 }

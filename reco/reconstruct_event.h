@@ -9,16 +9,17 @@
 #include <span>
 #include <vector>
 
-#include "reco/clustering.h"
 #include "core/event.h"
 #include "core/features.h"
 #include "core/geometry.h"
+#include "reco/clustering.h"
 #include "reco/hough_accumulator.h"
 #include "reco/hough_binning.h"
 #include "reco/hough_peaks.h"
 #include "reco/observables.h"
 #include "reco/reco_config.h"
 #include "reco/second_transform.h"
+#include "reco/stage_times.h"
 #include "reco/track.h"
 #include "reco/zy_index.h"
 
@@ -27,14 +28,14 @@ namespace sdhcal {
 /// Everything reconstructed in one event. Reuse one per thread: Clear keeps the capacity,
 /// so a warm EventReco allocates nothing.
 struct EventReco {
-  Clusters clusters;               ///< all clusters, by layer
-  std::vector<int> candidates;     ///< isolated clusters (MIP candidates), ascending
-  std::vector<int> owner;          ///< per cluster: index of the track holding it, or −1
-  std::vector<int> track_clusters; ///< cluster indices of all tracks, track after track
-  std::vector<Track> tracks;       ///< in acceptance order (decreasing (z, x) peak votes)
-  IncomingDirection incoming;      ///< direction of the incoming hadron (first 10 layers)
-  int shower_start = -1;           ///< 0-based layer, −1 if none
-  EventFeatures features;          ///< SPEC §3.9 (particle and energy left empty)
+  Clusters clusters;                ///< all clusters, by layer
+  std::vector<int> candidates;      ///< isolated clusters (MIP candidates), ascending
+  std::vector<int> owner;           ///< per cluster: index of the track holding it, or −1
+  std::vector<int> track_clusters;  ///< cluster indices of all tracks, track after track
+  std::vector<Track> tracks;        ///< in acceptance order (decreasing (z, x) peak votes)
+  IncomingDirection incoming;       ///< direction of the incoming hadron (first 10 layers)
+  int shower_start = -1;            ///< 0-based layer, −1 if none
+  EventFeatures features;           ///< SPEC §3.9 (particle and energy left empty)
 
   /// The clusters of track t, ascending.
   std::span<const int> TrackClusters(int t) const {
@@ -78,12 +79,13 @@ struct RecoScratch {
 /// topological cleaning, fit, growth, observables → features. The config must have passed
 /// ValidateRecoConfig for this geometry. Throws std::invalid_argument for a hit outside the
 /// geometry. With a non-null `diagnostics`, the (z, x) accumulator, its binning and its peaks
-/// are copied there.
+/// are copied there. With a non-null `times`, each stage's time is added there.
 void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoConfig& config,
-                      RecoScratch* scratch, EventReco* out, RecoDiagnostics* diagnostics = nullptr);
+                      RecoScratch* scratch, EventReco* out, RecoDiagnostics* diagnostics = nullptr,
+                      RecoStageTimes* times = nullptr);
 
 /// Convenience form returning a fresh EventReco.
-EventReco ReconstructEvent(const Event& event, const Geometry& geometry,
-                           const RecoConfig& config, RecoScratch* scratch);
+EventReco ReconstructEvent(const Event& event, const Geometry& geometry, const RecoConfig& config,
+                           RecoScratch* scratch);
 
 }  // namespace sdhcal

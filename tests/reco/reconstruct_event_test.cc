@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
+#include <thread>
 
+#include "core/cycle_clock.h"
 #include "tests/reco/synthetic_events.h"
 
 namespace sdhcal {
@@ -233,6 +236,48 @@ TEST_F(ReconstructEventTest, ReusedBuffersGiveIdenticalResults) {
   for (size_t t = 0; t < first.tracks.size(); ++t) {
     EXPECT_EQ(first.tracks[t].fit.x.chi2, reused.tracks[t].fit.x.chi2);
   }
+}
+
+TEST_F(ReconstructEventTest, StageTimesChargeEveryStageAndChangeNothing) {
+  Event e;
+  AddTrack(g_, &e, 20, 30, 0.4, 0.3);
+  AddTrack(g_, &e, 70, 30, -0.4, 0.3);
+  const EventReco plain = Run(e);
+  ASSERT_EQ(plain.tracks.size(), 2u);
+  RecoStageTimes times;
+  EventReco timed;
+  for (int k = 0; k < 3; ++k) {
+    ReconstructEvent(e, g_, RecoConfig(), &scratch_, &timed, nullptr, &times);
+    EXPECT_EQ(timed.track_clusters, plain.track_clusters);
+    ASSERT_EQ(timed.tracks.size(), plain.tracks.size());
+    for (size_t t = 0; t < plain.tracks.size(); ++t) {
+      EXPECT_EQ(timed.tracks[t].fit.x.chi2, plain.tracks[t].fit.x.chi2);
+    }
+  }
+  EXPECT_EQ(times.events, 3);
+  // This event passes through every stage (two tracks found, grown and accepted).
+  for (int stage = 0; stage < RecoStageTimes::kStages; ++stage) {
+    EXPECT_GT(times.ticks[stage], 0u) << RecoStageTimes::Name(stage);
+    EXPECT_GT(times.MicrosecondsPerEvent(stage), 0) << RecoStageTimes::Name(stage);
+  }
+  EXPECT_STREQ(RecoStageTimes::Name(RecoStageTimes::kClustering), "clustering");
+  EXPECT_STREQ(RecoStageTimes::Name(RecoStageTimes::kFeatures), "features");
+  EXPECT_STREQ(RecoStageTimes::Name(RecoStageTimes::kStages), "?");
+  EXPECT_EQ(RecoStageTimes().MicrosecondsPerEvent(0), 0);
+}
+
+TEST(CycleClock, TicksConvertToSecondsOfTheSteadyClock) {
+  // Only lower bounds on the sleep (a busy machine may oversleep, never undersleep).
+  const uint64_t c0 = CycleClockNow();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  const uint64_t c1 = CycleClockNow();
+  const double steady =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = static_cast<double>(c1 - c0) / CycleClockTicksPerSecond();
+  EXPECT_GE(seconds, 0.029);
+  // The two clocks agree to 1 % (the calibration is over 20 ms) plus the reads' costs.
+  EXPECT_NEAR(seconds, steady, 0.01 * steady + 1e-4);
 }
 
 TEST_F(ReconstructEventTest, EmptyEvent) {
