@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cstring>
 
-#include "core/simd_level.h"
-
 namespace sdhcal {
 
 void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
@@ -32,7 +30,6 @@ void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
   acc->first_theta = first;
   acc->end_theta = end;
   acc->min_votes = min_votes;
-  acc->hot_bins.clear();
   const int n = static_cast<int>(z.size());
   acc->n_points = n;
   acc->has_point_bins = n <= HoughAccumulator::kMaxStoredPoints;
@@ -47,28 +44,16 @@ void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
     return acc->has_point_bins ? acc->point_bins.data() + static_cast<size_t>(i - first) * n
                                : acc->row_bins.data() + static_cast<size_t>((i - first) & 1) * n;
   };
-  // Rows with fewer votes than bins in their range list their candidates vote by vote; with
-  // AVX-512, a scan of the row 32 bins at a time costs less even there (measured).
-  const bool may_list = !UseAvx512();
-  const auto lists = [&](const RowBins& r) { return may_list && n < r.hi - r.lo + 1; };
-  // After a row's votes: its range and its candidates.
+  // A row's range is what the next fill clears and what FindPeaks scans (with AVX-512 a scan
+  // of the range costs less than listing the bins that reach min_votes, measured).
   const auto finish = [&](int i, const RowBins& r) {
     acc->row_lo[i] = static_cast<int16_t>(r.lo);
     acc->row_hi[i] = static_cast<int16_t>(r.hi);
-    AppendAtLeast(acc->counts.data() + static_cast<size_t>(i) * nr, r.lo, r.hi, min_votes, i * nr,
-                  &acc->hot_bins);
   };
   ForEachRow(
-      binning, first, end, z, u, box, bins_of, [&](const RowBins& r) { return !lists(r); },
+      binning, first, end, z, u, box, bins_of, [](const RowBins&) { return true; },
       [&](int i, const RowBins& r) {
-        uint16_t* row = acc->counts.data() + static_cast<size_t>(i) * nr;
-        if (lists(r)) {
-          acc->row_lo[i] = static_cast<int16_t>(r.lo);
-          acc->row_hi[i] = static_cast<int16_t>(r.hi);
-          CountRowListing(bins_of(i), n, r.outside > 0, row, min_votes, i * nr, &acc->hot_bins);
-          return;
-        }
-        CountRow(bins_of(i), n, r.outside > 0, row);
+        CountRow(bins_of(i), n, r.outside > 0, acc->counts.data() + static_cast<size_t>(i) * nr);
         finish(i, r);
       },
       [&](int i, const RowBins& r, const RowBins& next) {

@@ -30,10 +30,9 @@ struct HoughAccumulator {
   int n_points = 0;
   int min_votes = 0;             ///< the candidate threshold of the last fill
   std::vector<uint16_t> counts;  ///< entries of bin (i, b) at counts[i * n_rho + b]
-  /// Flat bins i*n_rho+b that reached min_votes, in increasing flat index.
-  std::vector<int> hot_bins;
-  /// Per θ row, the ρ bins the last fill may have touched: [row_lo[i], row_hi[i]], empty
-  /// when row_lo[i] > row_hi[i] (vetoed rows, no points).
+  /// Per θ row (n_theta of each), the ρ bins the last fill may have touched: [row_lo[i],
+  /// row_hi[i]], empty when row_lo[i] > row_hi[i] (vetoed rows, no points). Every entry lies
+  /// in these ranges; the peak finding scans them.
   std::vector<int16_t> row_lo, row_hi;
 
   /// With at most kMaxStoredPoints points, the ρ bin of point p at every filled θ_i, row by
@@ -57,8 +56,8 @@ struct HoughAccumulator {
 };
 
 /// Fills *acc with the points (z[p], u[p]) (cm): for each non-vetoed θ_i, one entry in the ρ
-/// bin of ρ = z cos θ_i + u sin θ_i. Points outside the ρ axis do not vote. Bins whose
-/// count reaches `min_votes` (≥ 1) are listed in hot_bins. z and u must have the same size.
+/// bin of ρ = z cos θ_i + u sin θ_i. Points outside the ρ axis do not vote. `min_votes` (≥ 1)
+/// is kept for the peak finding. z and u must have the same size.
 void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
                      std::span<const double> u, int min_votes, HoughAccumulator* acc);
 

@@ -203,6 +203,7 @@ uint32_t PeakLanes(const uint16_t* up, const uint16_t* row, const uint16_t* down
   const __m512i c = Load32(lanes, row + b);
   __mmask32 peak =
       _mm512_mask_cmpge_epu16_mask(lanes, c, _mm512_set1_epi16(static_cast<int16_t>(threshold)));
+  if (peak == 0) return 0;  // most of a row's range is below the threshold
   peak = _mm512_mask_cmpgt_epu16_mask(peak, c, Load32(lanes, up + b - 1));
   peak = _mm512_mask_cmpgt_epu16_mask(peak, c, Load32(lanes, up + b));
   peak = _mm512_mask_cmpgt_epu16_mask(peak, c, Load32(lanes & right, up + b + 1));

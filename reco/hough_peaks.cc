@@ -26,8 +26,8 @@ bool IsPeakAt(const uint16_t* up, const uint16_t* row, const uint16_t* down, int
          c >= at(row, b + 1) && c >= at(down, b - 1) && c >= at(down, b) && c >= at(down, b + 1);
 }
 
-// Writes the peaks of row i among bins [lo, hi] (which hold its candidates) to out, in
-// increasing ρ bin, and returns how many (at most one per candidate).
+// Writes the peaks of row i among bins [lo, hi] to out, in increasing ρ bin, and returns how
+// many (at most one per bin).
 int RowPeaks(const HoughAccumulator& acc, int i, int lo, int hi, HoughPeak* out) {
   int found = 0;
   const int nr = acc.n_rho;
@@ -66,6 +66,7 @@ int RowPeaks(const HoughAccumulator& acc, int i, int lo, int hi, HoughPeak* out)
     // Lanes that fail: below the threshold, or not above a lower-index neighbour ...
     __m128i fail = _mm_subs_epu16(c, below);
     fail = _mm_cmpeq_epi16(fail, zero);
+    if (_mm_movemask_epi8(fail) == 0xFFFF) continue;  // most of a row's range is below it
     fail = _mm_or_si128(fail, _mm_cmpeq_epi16(_mm_subs_epu16(c, load(up, b - 1)), zero));
     fail = _mm_or_si128(fail, _mm_cmpeq_epi16(_mm_subs_epu16(c, load(up, b)), zero));
     fail = _mm_or_si128(fail, _mm_cmpeq_epi16(_mm_subs_epu16(c, load(up, b + 1)), zero));
@@ -87,40 +88,32 @@ int RowPeaks(const HoughAccumulator& acc, int i, int lo, int hi, HoughPeak* out)
   return found;
 }
 
+// The rows of `acc` with a range, [row_lo[i], row_hi[i]] (a hand-made accumulator may have
+// fewer range entries than rows).
+int RangedRows(const HoughAccumulator& acc) {
+  return static_cast<int>(std::min(
+      {static_cast<size_t>(std::max(0, acc.n_theta)), acc.row_lo.size(), acc.row_hi.size()}));
+}
+
 }  // namespace
 
 void FindPeaks(const HoughAccumulator& acc, std::vector<HoughPeak>* peaks) {
-  const int nr = acc.n_rho;
-  // Row by row over the span of each row's candidates (hot_bins ascend): the peaks come out
-  // in increasing flat index.
-  const std::vector<int>& hot = acc.hot_bins;
-  // Found into the accumulator's scratch (at most one peak per candidate), then sorted into
-  // *peaks.
+  // Row by row over each row's range: the peaks come out in increasing flat index. Found into
+  // the accumulator's scratch (at most one peak per bin scanned), then sorted into *peaks.
   std::vector<HoughPeak>& found = acc.found_peaks;
-  if (found.size() < hot.size()) found.resize(hot.size());
   size_t n = 0;
   int max_votes = 0, min_votes = 1 << 30;
-  for (size_t h = 0; h < hot.size();) {
-    const int i = hot[h] / nr;
-    const int row_end = (i + 1) * nr;  // no division per bin: there are thousands
-    // The row's end by a galloping search (a row holds from one to hundreds of them).
-    size_t e = h + 1, step = 1;
-    while (e + step <= hot.size() && hot[e + step - 1] < row_end) {
-      e += step;
-      step *= 2;
-    }
-    e = static_cast<size_t>(
-        std::lower_bound(hot.begin() + static_cast<std::ptrdiff_t>(e),
-                         hot.begin() + static_cast<std::ptrdiff_t>(std::min(e + step, hot.size())),
-                         row_end) -
-        hot.begin());
+  const int rows = RangedRows(acc);
+  for (int i = 0; i < rows; ++i) {
+    const int lo = acc.row_lo[i], hi = acc.row_hi[i];
+    if (lo > hi) continue;
+    if (found.size() < n + (hi - lo + 1)) found.resize(n + (hi - lo + 1));
     const size_t before = n;
-    n += RowPeaks(acc, i, hot[h] - i * nr, hot[e - 1] - i * nr, found.data() + n);
+    n += RowPeaks(acc, i, lo, hi, found.data() + n);
     for (size_t k = before; k < n; ++k) {
       max_votes = std::max(max_votes, found[k].votes);
       min_votes = std::min(min_votes, found[k].votes);
     }
-    h = e;
   }
   peaks->resize(n);  // constructs only what the last calls' peaks did not reach
   if (n < 2) {
@@ -153,16 +146,21 @@ void FindPeaks(const HoughAccumulator& acc, std::vector<HoughPeak>* peaks) {
 }
 
 bool FindBestBin(const HoughAccumulator& acc, HoughPeak* best) {
-  int best_flat = -1, best_count = 0;
-  for (const int flat : acc.hot_bins) {
-    const int count = acc.counts[flat];
-    if (count > best_count || (count == best_count && flat < best_flat)) {
-      best_count = count;
-      best_flat = flat;
+  // Strictly more than the best so far, in increasing flat index: ties keep the lowest.
+  int best_i = -1, best_b = 0, best_count = std::max(1, acc.min_votes) - 1;
+  const int rows = RangedRows(acc);
+  for (int i = 0; i < rows; ++i) {
+    const uint16_t* row = acc.counts.data() + static_cast<size_t>(i) * acc.n_rho;
+    for (int b = acc.row_lo[i]; b <= acc.row_hi[i]; ++b) {
+      if (row[b] > best_count) {
+        best_count = row[b];
+        best_i = i;
+        best_b = b;
+      }
     }
   }
-  if (best_flat < 0) return false;
-  *best = {best_flat / acc.n_rho, best_flat % acc.n_rho, best_count};
+  if (best_i < 0) return false;
+  *best = {best_i, best_b, best_count};
   return true;
 }
 

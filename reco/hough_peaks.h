@@ -10,8 +10,8 @@
 
 namespace sdhcal {
 
-/// Fills *peaks (cleared first) with the candidate bins (count ≥ min_votes, i.e. the
-/// accumulator's hot_bins, which must ascend) that are local maxima: no candidate among the 8
+/// Fills *peaks (cleared first) with the candidate bins (count ≥ the accumulator's min_votes,
+/// within its rows' ranges row_lo … row_hi) that are local maxima: no candidate among the 8
 /// adjacent bins has more entries, and of equal neighbours only the one with the lowest flat index
 /// (θ first, then ρ) is kept. Sorted by decreasing votes, then by increasing flat index.
 void FindPeaks(const HoughAccumulator& acc, std::vector<HoughPeak>* peaks);

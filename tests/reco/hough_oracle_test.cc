@@ -32,7 +32,21 @@ void ExpectSameAsReferenceNow(const HoughBinning& b, const Points& p, int min_vo
   for (size_t f = 0; f < ref.counts.size(); ++f) {
     ASSERT_EQ(acc->counts[f], ref.counts[f]) << "bin " << f << " of " << p.z.size() << " points";
   }
-  ASSERT_EQ(acc->hot_bins, ref.hot);
+  // Every entry lies in its row's range (what the next fill clears and the peak finding scans).
+  for (int i = 0; i < acc->n_theta; ++i) {
+    for (int r = 0; r < acc->n_rho; ++r) {
+      if (r >= acc->row_lo[i] && r <= acc->row_hi[i]) continue;
+      ASSERT_EQ(acc->Count(i, r), 0) << "row " << i << " bin " << r << " outside its range";
+    }
+  }
+  HoughPeak best, ref_best;
+  const bool any = FindBestBin(*acc, &best);
+  ASSERT_EQ(any, reference::BestBin(ref, &ref_best));
+  if (any) {
+    ASSERT_EQ(best.theta_index, ref_best.theta_index);
+    ASSERT_EQ(best.rho_bin, ref_best.rho_bin);
+    ASSERT_EQ(best.votes, ref_best.votes);
+  }
   std::vector<HoughPeak> peaks;
   FindPeaks(*acc, &peaks);
   const std::vector<HoughPeak> ref_peaks = reference::Peaks(ref);

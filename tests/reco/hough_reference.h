@@ -66,6 +66,17 @@ inline std::vector<HoughPeak> Peaks(const Accumulator& a) {
   return peaks;
 }
 
+/// The fullest hot bin, the lowest flat index among ties; false when none is hot.
+inline bool BestBin(const Accumulator& a, HoughPeak* best) {
+  int best_flat = -1;
+  for (const int flat : a.hot) {
+    if (best_flat < 0 || a.counts[flat] > a.counts[best_flat]) best_flat = flat;
+  }
+  if (best_flat < 0) return false;
+  *best = {best_flat / a.n_rho, best_flat % a.n_rho, a.counts[best_flat]};
+  return true;
+}
+
 inline std::vector<int> Collect(const HoughBinning& binning, std::span<const double> z,
                                 std::span<const double> u, const HoughPeak& peak,
                                 int collect_rho_bins, const uint8_t* skip) {

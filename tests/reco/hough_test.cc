@@ -89,13 +89,18 @@ TEST(HoughAccumulator, RefillClearsThePreviousEvent) {
   HoughAccumulator acc;
   std::vector<double> z(20, 10.0), u(20, 30.0);
   FillAccumulator(b, z, u, 7, &acc);
-  EXPECT_FALSE(acc.hot_bins.empty());
+  std::vector<HoughPeak> peaks;
+  FindPeaks(acc, &peaks);
+  EXPECT_FALSE(peaks.empty());
   std::vector<double> z2 = {1.0}, u2 = {1.0};
   FillAccumulator(b, z2, u2, 7, &acc);
   long total = 0;
   for (const uint16_t c : acc.counts) total += c;
   EXPECT_EQ(total, b.end_theta() - b.first_theta());
-  EXPECT_TRUE(acc.hot_bins.empty());
+  FindPeaks(acc, &peaks);
+  EXPECT_TRUE(peaks.empty());
+  HoughPeak best;
+  EXPECT_FALSE(FindBestBin(acc, &best));
 }
 
 TEST(HoughAccumulator, PointsOffTheAxisDoNotVote) {
@@ -126,11 +131,9 @@ HoughAccumulator HandMade(const std::vector<std::pair<int, int>>& bins_and_count
   acc.end_theta = 10;
   acc.min_votes = 7;
   acc.counts.assign(100, 0);
-  for (auto [flat, count] : bins_and_counts) {
-    acc.counts[flat] = static_cast<uint16_t>(count);
-    if (count >= 7) acc.hot_bins.push_back(flat);
-  }
-  std::sort(acc.hot_bins.begin(), acc.hot_bins.end());  // as a fill lists them
+  acc.row_lo.assign(10, 0);  // every bin of every row may hold entries
+  acc.row_hi.assign(10, 9);
+  for (auto [flat, count] : bins_and_counts) acc.counts[flat] = static_cast<uint16_t>(count);
   return acc;
 }
 
