@@ -79,11 +79,20 @@ int GrowTrack(const Clusters& clusters, const GrowthConfig& config, double pad_p
 #if SDHCAL_HAVE_AVX512
     if (UseAvx512() && clusters.x_cm.size() == clusters.clusters.size() &&
         owner.size() >= clusters.clusters.size()) {
-      // Eight clusters a test; the few that pass take the exact tests below, in order.
+      // Eight clusters a test; the few that pass take the exact tests below, in order. The
+      // track's own clusters pass the first test and are most of those: they are left out
+      // here, found by walking the sorted members alongside (a binary search each cost more).
+      size_t member = static_cast<size_t>(
+          std::lower_bound(track->begin(), track->begin() + before, c) - track->begin());
       for (; c < c_end; c += 8) {
         const __mmask8 valid = static_cast<__mmask8>(FirstLanes(c_end - c));
+        uint32_t members = 0;
+        for (; member < before && (*track)[member] < c + 8; ++member) {
+          members |= 1u << ((*track)[member] - c);
+        }
         for (uint32_t m =
-                 MaybeNear(clusters, owner.data(), c, valid, *fit, config.max_cluster_hits, limit);
+                 MaybeNear(clusters, owner.data(), c, valid, *fit, config.max_cluster_hits, limit) &
+                 ~members;
              m; m &= m - 1) {
           consider(c + std::countr_zero(m));
         }

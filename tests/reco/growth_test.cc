@@ -126,13 +126,20 @@ TEST(Growth, TakesExactlyTheClustersWithinTheDistanceOfSteepLines) {
       }
     }
     clusters.layer_begin.push_back(clusters.size());
-    // The track: one cluster of layer 2 and one of layer 45, so that every layer is searched.
-    std::vector<int> track = {clusters.layer_begin[2], clusters.layer_begin[45]};
+    // The track: one cluster of layer 2 and one of layer 45, so that every layer is searched,
+    // and every third cluster of layers 10–19 (members in every lane of the 8-cluster tests,
+    // several in one test, near the line or not), which growth must leave out.
+    std::vector<int> track = {clusters.layer_begin[2]};
+    for (int c = clusters.layer_begin[10]; c < clusters.layer_begin[20]; ++c) {
+      if (c % 3 == trial % 3) track.push_back(c);
+    }
+    track.push_back(clusters.layer_begin[45]);
+    std::vector<bool> member(clusters.size(), false);
+    for (const int c : track) member[c] = true;
     std::vector<int> want;
     for (int c = 0; c < clusters.size(); ++c) {
       const Cluster& cl = clusters[c];
-      if (c != track[0] && c != track[1] &&
-          DistanceToLine(fit, cl.x_cm, cl.y_cm, cl.z_cm) <= config.max_distance_cm) {
+      if (!member[c] && DistanceToLine(fit, cl.x_cm, cl.y_cm, cl.z_cm) <= config.max_distance_cm) {
         want.push_back(c);
       }
     }
@@ -154,8 +161,9 @@ TEST(Growth, TakesExactlyTheClustersWithinTheDistanceOfSteepLines) {
         GrowTrack(clusters, config, g.pad_pitch_cm, owner, &grown, &grown_fit);
         std::vector<int> added;
         for (const int c : grown) {
-          if (c != track[0] && c != track[1]) added.push_back(c);
+          if (!member[c]) added.push_back(c);
         }
+        ASSERT_EQ(grown.size(), track.size() + added.size()) << "a member lost or repeated";
         ASSERT_EQ(added, want) << "trial " << trial << " columns " << columns;
       });
       if (HasFatalFailure()) return;
