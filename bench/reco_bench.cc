@@ -62,7 +62,8 @@ void BM_Reconstruct(benchmark::State& state, const std::string& particle, double
 // The same loop with each stage timed (RecoStageTimes): µs per event of every stage as
 // counters "s01 clustering" … "s12 features" (numbered, since counters print sorted by name),
 // and their sum. The timing itself costs less than the noise between runs (compared with
-// BM_Reconstruct).
+// BM_Reconstruct). Named "…_by_stage" so that a filter such as pi_minus_80GeV$ still selects
+// the plain loop alone.
 void BM_ReconstructStages(benchmark::State& state, const std::string& particle, double energy_gev) {
   const std::vector<Event>& events = Sample(particle, energy_gev);
   const Geometry geometry;
@@ -95,8 +96,8 @@ BENCHMARK_CAPTURE(BM_Reconstruct, pi_minus_40GeV, std::string("pi-"), 40.0, true
 BENCHMARK_CAPTURE(BM_Reconstruct, pi_minus_80GeV, std::string("pi-"), 80.0, true);
 BENCHMARK_CAPTURE(BM_Reconstruct, pi_minus_80GeV_no_growth, std::string("pi-"), 80.0, false);
 BENCHMARK_CAPTURE(BM_Reconstruct, e_minus_50GeV, std::string("e-"), 50.0, true);
-BENCHMARK_CAPTURE(BM_ReconstructStages, pi_minus_80GeV, std::string("pi-"), 80.0);
-BENCHMARK_CAPTURE(BM_ReconstructStages, mu_minus_40GeV, std::string("mu-"), 40.0);
+BENCHMARK_CAPTURE(BM_ReconstructStages, pi_minus_80GeV_by_stage, std::string("pi-"), 80.0);
+BENCHMARK_CAPTURE(BM_ReconstructStages, mu_minus_40GeV_by_stage, std::string("mu-"), 40.0);
 
 }  // namespace
 }  // namespace sdhcal
