@@ -167,35 +167,6 @@ int CompactBinsInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t
 }
 
 SDHCAL_AVX512
-int AppendAtLeast(const uint16_t* row, int lo, int hi, int threshold, int base,
-                  std::vector<int>* out) {
-  const size_t start = out->size();
-  const __m512i at = _mm512_set1_epi16(static_cast<int16_t>(threshold));
-  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  // Compacted into a local buffer a chunk of bins at a time, then appended at once.
-  constexpr int kChunk = 256;
-  alignas(64) int chunk[kChunk + 16];
-  for (int from = lo; from <= hi; from += kChunk) {
-    const int to = from + kChunk - 1 < hi ? from + kChunk - 1 : hi;
-    int kept = 0;
-    for (int b = from; b <= to; b += 32) {
-      const __mmask32 lanes = FirstLanes(to + 1 - b);
-      const __m512i v = _mm512_maskz_loadu_epi16(lanes, row + b);
-      const __mmask32 keep = _mm512_mask_cmpge_epu16_mask(lanes, v, at);
-      if (keep == 0) continue;
-      for (int half = 0; half < 2; ++half) {
-        const __mmask16 k = static_cast<__mmask16>(keep >> (16 * half));
-        const __m512i idx = _mm512_add_epi32(iota, _mm512_set1_epi32(base + b + 16 * half));
-        _mm512_storeu_si512(chunk + kept, _mm512_maskz_compress_epi32(k, idx));
-        kept += __builtin_popcount(k);
-      }
-    }
-    out->insert(out->end(), chunk, chunk + kept);
-  }
-  return static_cast<int>(out->size() - start);
-}
-
-SDHCAL_AVX512
 uint32_t PeakLanes(const uint16_t* up, const uint16_t* row, const uint16_t* down, int b,
                    uint32_t lanes, int n_rho, int threshold) {
   // Neighbour lanes off the ρ axis read as 0: bins from n_rho on (b ≥ 1, so b − 1 is on it).

@@ -8,7 +8,6 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
 
 #include "reco/hough_row.h"
 
@@ -20,10 +19,6 @@ RowBins RhoBins(double c, double s, double rho_min, double inv_rho_bin, int n_rh
 
 /// CompactBinsInRange for lo ≥ 0; writes up to 16 entries past the count (within out[0, n)).
 int CompactBinsInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t* skip, int* out);
-
-/// AppendAtLeast.
-int AppendAtLeast(const uint16_t* row, int lo, int hi, int threshold, int base,
-                  std::vector<int>* out);
 
 /// For bins b, b + 1 … b + 31 of `row` (those with bit k of `lanes` set; all lie in
 /// [1, n_rho): the caller takes bin 0 alone), the bits of the ones that are peaks as IsPeakAt in

@@ -182,16 +182,16 @@ void CountTwoRows(const int16_t* __restrict bins_a, const int16_t* __restrict bi
 }
 
 int CountRowListing(const int16_t* bins, int n, bool any_outside, uint16_t* row, int threshold,
-                    int base, std::vector<int>* out) {
+                    std::vector<int>* out) {
   const size_t start = out->size();
   const uint16_t at = static_cast<uint16_t>(threshold);
   if (!any_outside) {
     for (int p = 0; p < n; ++p) {
-      if (++row[bins[p]] == at) out->push_back(base + bins[p]);
+      if (++row[bins[p]] == at) out->push_back(bins[p]);
     }
   } else {
     for (int p = 0; p < n; ++p) {
-      if (bins[p] != kRhoOutside && ++row[bins[p]] == at) out->push_back(base + bins[p]);
+      if (bins[p] != kRhoOutside && ++row[bins[p]] == at) out->push_back(bins[p]);
     }
   }
   // In the order the bins reached the threshold: sort them (rarely more than one).
@@ -272,11 +272,7 @@ int CompactBinsInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t
   return kept;
 }
 
-int AppendAtLeast(const uint16_t* row, int lo, int hi, int threshold, int base,
-                  std::vector<int>* out) {
-#if SDHCAL_HAVE_AVX512
-  if (UseAvx512()) return avx512::AppendAtLeast(row, lo, hi, threshold, base, out);
-#endif
+int AppendAtLeast(const uint16_t* row, int lo, int hi, int threshold, std::vector<int>* out) {
   const size_t start = out->size();
   // Compacted into a local buffer a chunk of bins at a time (a compaction step writes 8
   // entries past its count), then appended at once.
@@ -295,11 +291,11 @@ int AppendAtLeast(const uint16_t* row, int lo, int hi, int threshold, int base,
     for (; b + 8 <= to + 1; b += 8) {
       const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + b));
       const __m128i keep = _mm_xor_si128(_mm_cmpeq_epi16(_mm_subs_epu16(v, below), zero), ones);
-      kept = CompactLanes(keep, base + b, chunk, kept);
+      kept = CompactLanes(keep, b, chunk, kept);
     }
 #endif
     for (; b <= to; ++b) {
-      chunk[kept] = base + b;
+      chunk[kept] = b;
       kept += row[b] >= threshold;
     }
     out->insert(out->end(), chunk, chunk + kept);

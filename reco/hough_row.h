@@ -80,10 +80,10 @@ void ForEachRow(const HoughBinning& binning, int first, int end, std::span<const
 
 /// CountRow and AppendAtLeast in one pass, for rows with fewer votes than bins in their range
 /// (where candidates are rare and a scan of the whole range would cost more than a compare on
-/// every vote): appends base + b for every bin that reaches `threshold`, in increasing b.
-/// Returns how many were appended.
+/// every vote): appends every bin b that reaches `threshold`, in increasing b. Returns how
+/// many were appended.
 int CountRowListing(const int16_t* bins, int n, bool any_outside, uint16_t* row, int threshold,
-                    int base, std::vector<int>* out);
+                    std::vector<int>* out);
 
 /// Writes to out, in increasing p, every p < n with lo ≤ bins[p] ≤ hi and !(skip && skip[p])
 /// (skip may be null), and returns how many. Branch-free (a table of lane permutations per 4
@@ -91,9 +91,9 @@ int CountRowListing(const int16_t* bins, int n, bool any_outside, uint16_t* row,
 /// which those beyond the count may be overwritten.
 int CompactBinsInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t* skip, int* out);
 
-/// Appends base + b to *out for every b in [lo, hi] with row[b] ≥ threshold (≥ 1), in
-/// increasing b. Returns how many were appended.
-int AppendAtLeast(const uint16_t* row, int lo, int hi, int threshold, int base,
-                  std::vector<int>* out);
+/// Appends to *out every b in [lo, hi] with row[b] ≥ threshold (≥ 1), in increasing b (the
+/// plain path of the (z, y) index; with AVX-512 it lists and zeroes in one pass). Returns how
+/// many were appended.
+int AppendAtLeast(const uint16_t* row, int lo, int hi, int threshold, std::vector<int>* out);
 
 }  // namespace sdhcal

@@ -98,7 +98,7 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
 #endif
     if (!listed) {
       x.hot_list.clear();
-      AppendAtLeast(count, range.lo, range.hi, votes, 0, &x.hot_list);
+      AppendAtLeast(count, range.lo, range.hi, votes, &x.hot_list);
     }
     if (!x.hot_list.empty()) {
       MarkHotPoints(bins_of(i), n, i - x.first_theta, x.hot_list.data(),
@@ -112,7 +112,7 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
       [&](int i, const RowBins& range) {
         if (lists(range)) {
           x.hot_list.clear();
-          CountRowListing(bins_of(i), n, range.outside > 0, counts[0], votes, 0, &x.hot_list);
+          CountRowListing(bins_of(i), n, range.outside > 0, counts[0], votes, &x.hot_list);
           finish(i, range, counts[0], true);
           return;
         }

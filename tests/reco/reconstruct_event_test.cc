@@ -276,8 +276,9 @@ TEST(CycleClock, TicksConvertToSecondsOfTheSteadyClock) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double seconds = static_cast<double>(c1 - c0) / CycleClockTicksPerSecond();
   EXPECT_GE(seconds, 0.029);
-  // The two clocks agree to 1 % (the calibration is over 20 ms) plus the reads' costs.
-  EXPECT_NEAR(seconds, steady, 0.01 * steady + 1e-4);
+  // The two clocks agree: the calibration is over 20 ms, and a wrong rate would be off by far
+  // more than 2 %; the 1 ms allows for a preemption between the paired reads on a busy machine.
+  EXPECT_NEAR(seconds, steady, 0.02 * steady + 1e-3);
 }
 
 TEST_F(ReconstructEventTest, EmptyEvent) {
