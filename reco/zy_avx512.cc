@@ -1,33 +1,14 @@
 #include "reco/zy_avx512.h"
 
+#include <algorithm>
 #include <bit>
+#include <cstring>
 
 #include "core/avx512_intrinsics.h"
 
 #if SDHCAL_HAVE_AVX512
 
 namespace sdhcal::avx512 {
-
-namespace {
-
-// The codes (p << shift) + label of the hot lanes of points p … p + 31, each half compacted
-// and stored whole at codes + kept (room for 16 more); returns the new count.
-SDHCAL_AVX512 inline int StoreCodes(__mmask32 hot, __m512i label, int p, int shift, int* codes,
-                                    int kept) {
-  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  for (int half = 0; half < 2; ++half) {
-    const __mmask16 k = static_cast<__mmask16>(hot >> (16 * half));
-    const __m512i index = _mm512_add_epi32(iota, _mm512_set1_epi32(p + 16 * half));
-    const __m512i lab = _mm512_cvtepi16_epi32(half ? _mm512_extracti64x4_epi64(label, 1)
-                                                   : _mm512_castsi512_si256(label));
-    const __m512i code = _mm512_add_epi32(_mm512_sll_epi32(index, _mm_cvtsi32_si128(shift)), lab);
-    _mm512_storeu_si512(codes + kept, _mm512_maskz_compress_epi32(k, code));
-    kept += __builtin_popcount(k);
-  }
-  return kept;
-}
-
-}  // namespace
 
 SDHCAL_AVX512 int TakeAtLeastAndClear(uint16_t* row, int lo, int hi, int threshold, int* out) {
   const __m512i at = _mm512_set1_epi16(static_cast<int16_t>(threshold));
@@ -49,11 +30,105 @@ SDHCAL_AVX512 int TakeAtLeastAndClear(uint16_t* row, int lo, int hi, int thresho
   return kept;
 }
 
-SDHCAL_AVX512 int HotPointCodes(const int16_t* bins, int n, const int* hot_bins, int n_hot,
-                                int classes, int* codes) {
-  const int shift = std::countr_zero(static_cast<unsigned>(classes));
-  const int label_mask = classes - 1;
-  int kept = 0;
+namespace {
+
+// Stores the masks of points p … p + 31 for HotLabelMasks: `hot` has lane q set when point
+// p + q is hot, and bits 0 and 1 of the 16-bit lanes of `label` hold its label.
+SDHCAL_AVX512 inline void StoreLabelMasks(__mmask32 hot, __m512i label, int p, int labels,
+                                          size_t label_stride, size_t word_stride, uint64_t* rows) {
+  // The label's two bits as masks; each label's mask from them in scalar logic.
+  const uint32_t b0 = _mm512_mask_test_epi16_mask(hot, label, _mm512_set1_epi16(1));
+  const uint32_t b1 = _mm512_mask_test_epi16_mask(hot, label, _mm512_set1_epi16(2));
+  const uint32_t h = hot;
+  const uint32_t in[4] = {h & ~(b0 | b1), b0 & ~b1, b1 & ~b0, b0 & b1};
+  // Points p … p + 31 are the low or high half of word p / 64 (little-endian x86).
+  auto* out = reinterpret_cast<unsigned char*>(rows + static_cast<size_t>(p >> 6) * word_stride) +
+              4 * ((p >> 5) & 1);
+  for (int k = 0; k < labels; ++k) {
+    std::memcpy(out + k * label_stride * sizeof(uint64_t), &in[k], sizeof in[k]);
+  }
+}
+
+// One stage of the 64 × 64 transpose (TransposeMasks) between rows r and r + d of the rows
+// in lanes: t = ((M[r] >> d) ^ M[r + d]) & m; M[r + d] ^= t; M[r] ^= t << d.
+template <int d>
+SDHCAL_AVX512 inline void SwapAcross(__m512i* lo, __m512i* hi, __m512i m) {
+  const __m512i t = _mm512_and_si512(_mm512_xor_si512(_mm512_srli_epi64(*lo, d), *hi), m);
+  *hi = _mm512_xor_si512(*hi, t);
+  *lo = _mm512_xor_si512(*lo, _mm512_slli_epi64(t, d));
+}
+
+// The same stage for rows d = 4, 2 or 1 lanes apart in one register (`low`: the lanes of
+// rows r; `partner`: each lane's pair swapped in).
+template <int d>
+SDHCAL_AVX512 inline __m512i SwapWithin(__m512i a, __m512i partner, __mmask8 low, __m512i m) {
+  const __m512i lo = _mm512_mask_blend_epi64(low, partner, a);
+  const __m512i hi = _mm512_mask_blend_epi64(low, a, partner);
+  const __m512i t = _mm512_and_si512(_mm512_xor_si512(_mm512_srli_epi64(lo, d), hi), m);
+  return _mm512_xor_si512(a, _mm512_mask_blend_epi64(low, t, _mm512_slli_epi64(t, d)));
+}
+
+// Transposes the 64 × 64 bit matrix in a[0 … 7] (lane l of a[i]: row 8i + l, bit c: column
+// c): afterwards row c holds bit r = the old row r's bit c. Swaps blocks of halving size.
+SDHCAL_AVX512 inline void Transpose64(__m512i* a) {
+  const __m512i m32 = _mm512_set1_epi64(0x00000000FFFFFFFFll);
+  const __m512i m16 = _mm512_set1_epi64(0x0000FFFF0000FFFFll);
+  const __m512i m8 = _mm512_set1_epi64(0x00FF00FF00FF00FFll);
+  for (int i = 0; i < 4; ++i) SwapAcross<32>(&a[i], &a[i + 4], m32);
+  for (int i : {0, 1, 4, 5}) SwapAcross<16>(&a[i], &a[i + 2], m16);
+  for (int i : {0, 2, 4, 6}) SwapAcross<8>(&a[i], &a[i + 1], m8);
+  const __m512i m4 = _mm512_set1_epi64(0x0F0F0F0F0F0F0F0Fll);
+  const __m512i m2 = _mm512_set1_epi64(0x3333333333333333ll);
+  const __m512i m1 = _mm512_set1_epi64(0x5555555555555555ll);
+  for (int i = 0; i < 8; ++i) {
+    __m512i v = a[i];
+    v = SwapWithin<4>(v, _mm512_shuffle_i64x2(v, v, _MM_SHUFFLE(1, 0, 3, 2)), 0x0F, m4);
+    v = SwapWithin<2>(v, _mm512_permutex_epi64(v, _MM_SHUFFLE(1, 0, 3, 2)), 0x33, m2);
+    v = SwapWithin<1>(v, _mm512_permutex_epi64(v, _MM_SHUFFLE(2, 3, 0, 1)), 0x55, m1);
+    a[i] = v;
+  }
+}
+
+// Transposes 8 × 8 64-bit words: afterwards lane i of v[j] is the old lane j of v[i].
+SDHCAL_AVX512 inline void Transpose8x8(__m512i* v) {
+  __m512i u[8];
+  for (int a = 0; a < 8; a += 2) {
+    u[a] = _mm512_unpacklo_epi64(v[a], v[a + 1]);
+    u[a + 1] = _mm512_unpackhi_epi64(v[a], v[a + 1]);
+  }
+  const __m512i even = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
+  const __m512i odd = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  __m512i w[8];
+  for (int a : {0, 1, 4, 5}) {
+    w[a] = _mm512_permutex2var_epi64(u[a], even, u[a + 2]);
+    w[a + 2] = _mm512_permutex2var_epi64(u[a], odd, u[a + 2]);
+  }
+  for (int a = 0; a < 4; ++a) {
+    v[a] = _mm512_shuffle_i64x2(w[a], w[a + 4], _MM_SHUFFLE(1, 0, 1, 0));
+    v[a + 4] = _mm512_shuffle_i64x2(w[a], w[a + 4], _MM_SHUFFLE(3, 2, 3, 2));
+  }
+}
+
+}  // namespace
+
+SDHCAL_AVX512 void HotLabelMasks(const int16_t* bins, int n, const int* hot_bins, int n_hot,
+                                 size_t label_stride, size_t word_stride, uint64_t* rows) {
+  if (n_hot == 1) {
+    // One hot bin (the commonest row): its points are label 0's, one compare per 32.
+    const __m512i bin = _mm512_set1_epi16(static_cast<int16_t>(hot_bins[0]));
+    auto* out = reinterpret_cast<unsigned char*>(rows);
+    for (int p = 0; p < n; p += 32) {
+      const __mmask32 valid = FirstLanes(n - p);
+      const uint32_t in =
+          _mm512_mask_cmpeq_epi16_mask(valid, _mm512_maskz_loadu_epi16(valid, bins + p), bin);
+      std::memcpy(out + ((p >> 6) * word_stride) * sizeof(uint64_t) + 4 * ((p >> 5) & 1), &in,
+                  sizeof in);
+    }
+    return;
+  }
+  // Labels that occur: the others' masks are left as they are (zero).
+  const int labels = std::min(n_hot, kHotLabels);
+  const int label_mask = kHotLabels - 1;
   const int front = hot_bins[0], span = hot_bins[n_hot - 1] - front;
   if (span < 64) {
     // The hot bins lie in 64 bins from the first: a table of their labels (bit 8: hot) looked
@@ -74,9 +149,9 @@ SDHCAL_AVX512 int HotPointCodes(const int16_t* bins, int n, const int* hot_bins,
       const __mmask32 hot = _mm512_mask_test_epi16_mask(near, tag, _mm512_set1_epi16(0x100));
       const __m512i label =
           _mm512_and_si512(tag, _mm512_set1_epi16(static_cast<int16_t>(label_mask)));
-      kept = StoreCodes(hot, label, p, shift, codes, kept);
+      StoreLabelMasks(hot, label, p, labels, label_stride, word_stride, rows);
     }
-    return kept;
+    return;
   }
   for (int p = 0; p < n; p += 32) {
     const __mmask32 valid = FirstLanes(n - p);
@@ -91,9 +166,41 @@ SDHCAL_AVX512 int HotPointCodes(const int16_t* bins, int n, const int* hot_bins,
       label =
           _mm512_mask_mov_epi16(label, in, _mm512_set1_epi16(static_cast<int16_t>(h & label_mask)));
     }
-    kept = StoreCodes(hot, label, p, shift, codes, kept);
+    StoreLabelMasks(hot, label, p, labels, label_stride, word_stride, rows);
   }
-  return kept;
+}
+
+SDHCAL_AVX512 void TransposeMasks(const uint64_t* blocks, int n_q, int n, uint64_t* out) {
+  alignas(64) uint64_t t[8 * 64];  // the transposed blocks of one group of 64 points
+  for (int P = 0; P * 64 < n; ++P) {
+    const int rows = std::min(64, n - 64 * P);
+    uint64_t* o = out + static_cast<size_t>(64) * P * n_q;
+    for (int q0 = 0; q0 < n_q; q0 += 8) {
+      const int nq = std::min(8, n_q - q0);
+      for (int q = 0; q < nq; ++q) {
+        const uint64_t* b = blocks + (static_cast<size_t>(P) * n_q + q0 + q) * 64;
+        __m512i a[8];
+        for (int i = 0; i < 8; ++i) a[i] = _mm512_loadu_si512(b + 8 * i);
+        Transpose64(a);
+        for (int i = 0; i < 8; ++i) _mm512_store_si512(t + 64 * q + 8 * i, a[i]);
+      }
+      if (nq == 8 && n_q == 8) {
+        // A point's 8 words are one register: 8 points at a time, an 8 × 8 transpose of words.
+        for (int g = 0; g < rows; g += 8) {
+          __m512i v[8];
+          for (int q = 0; q < 8; ++q) v[q] = _mm512_load_si512(t + 64 * q + g);
+          Transpose8x8(v);
+          for (int i = 0; i < std::min(8, rows - g); ++i) {
+            _mm512_storeu_si512(o + static_cast<size_t>(g + i) * 8, v[i]);
+          }
+        }
+        continue;
+      }
+      for (int r = 0; r < rows; ++r) {
+        for (int q = 0; q < nq; ++q) o[static_cast<size_t>(r) * n_q + q0 + q] = t[64 * q + r];
+      }
+    }
+  }
 }
 
 SDHCAL_AVX512 void CountAtLeast8(const uint64_t* masks, const int* index, int m, int threshold,

@@ -5,6 +5,7 @@
 // reco, chosen there when UseAvx512() (core/simd_level.h).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace sdhcal::avx512 {
@@ -13,12 +14,22 @@ namespace sdhcal::avx512 {
 /// (room for hi − lo + 17 entries); the row's counts there are zeroed. Returns how many.
 int TakeAtLeastAndClear(uint16_t* row, int lo, int hi, int threshold, int* out);
 
-/// The hot points of one θ′ row for MarkHotPoints: for each p < n whose bin bins[p] is
-/// hot_bins[h] for some h < n_hot, appends p · kClasses + (h mod kClasses) to codes, in
-/// increasing p (codes needs room for n + 16 entries). Returns how many. hot_bins (n_hot ≥ 1)
-/// are increasing, ≥ 0 and below kMaxRhoBins; `classes` is a power of 2.
-int HotPointCodes(const int16_t* bins, int n, const int* hot_bins, int n_hot, int classes,
-                  int* codes);
+/// Labels of the hot bins of a θ′ row (ZyIndex::kClasses).
+inline constexpr int kHotLabels = 4;
+
+/// The hot points of one θ′ row as masks, for BuildZyIndex: for each label k < kHotLabels,
+/// bit p % 64 of rows[k · label_stride + (p / 64) · word_stride] is set when bins[p] is
+/// hot_bins[h] for some h < n_hot with h mod kHotLabels = k (p < n). The masks of labels
+/// k < min(n_hot, kHotLabels) are stored whole, with the bits from n to the next multiple of 32
+/// cleared; the others are left alone (they have no hot point). hot_bins (n_hot ≥ 1) are
+/// increasing, ≥ 0 and below kMaxRhoBins.
+void HotLabelMasks(const int16_t* bins, int n, const int* hot_bins, int n_hot, size_t label_stride,
+                   size_t word_stride, uint64_t* rows);
+
+/// Transposes bit matrices: bit b of out[p · n_q + q] = bit p % 64 of
+/// blocks[((p / 64) · n_q + q) · 64 + b], for p < n, q < n_q, b < 64 (blocks of 64 rows of
+/// 64 points; the bits of points ≥ n are ignored).
+void TransposeMasks(const uint64_t* blocks, int n_q, int n, uint64_t* out);
 
 /// Lanes of one point's masks in the index: label k, word w at lane k · 2 + w.
 inline constexpr int kZyLanes = 8;

@@ -15,41 +15,68 @@ constexpr int kMaxHotBinsCompared = 24;
 // Tag of a hot bin: kTagHot | label.
 constexpr uint8_t kTagHot = 0x80;
 static_assert((ZyIndex::kClasses & (ZyIndex::kClasses - 1)) == 0, "labels are taken mod 2^k");
-
-// Sets row r's bits of the points in the row's hot bins (hot_list[0, n_hot), n_hot ≥ 1): hot
-// bin number h gets label h mod kClasses. The points between the first and the last hot bin are
-// listed without branches (CompactBinsInRange), then marked by a tag look-up per point, also
-// without branches: which points are hot is data-dependent and would mispredict.
-void MarkHotPoints(const int16_t* bins, int n, int r, const int* hot_list, int n_hot, ZyIndex* x) {
-  uint64_t* hot = x->hot.data() + (r >> 6);
-  const uint64_t bit = uint64_t{1} << (r & 63);
 #if SDHCAL_HAVE_AVX512
-  // A few hot bins (the common case): one compare per hot bin and 32 points, and writes for the
-  // hot points only.
-  if (n_hot <= kMaxHotBinsCompared && UseAvx512()) {
-    if (x->hot_points.size() < static_cast<size_t>(n) + 16) x->hot_points.resize(n + 16);
-    int* codes = x->hot_points.data();
-    const int m = avx512::HotPointCodes(bins, n, hot_list, n_hot, ZyIndex::kClasses, codes);
-    // codes[q] = p · kClasses + label: the mask word of point p and that label.
-    for (int q = 0; q < m; ++q) hot[static_cast<size_t>(codes[q]) * x->words] |= bit;
-    return;
-  }
+static_assert(avx512::kHotLabels == ZyIndex::kClasses);
 #endif
+
+// Calls mark(p, tag) for the points p whose bins lie between the row's first and last hot
+// bin (hot_list[0, n_hot), n_hot ≥ 1): tag = kTagHot | label when the bin is hot number h
+// (label h mod kClasses), else 0. The points are listed without branches
+// (CompactBinsInRange) and `mark` should be branch-free too: which points are hot is
+// data-dependent and would mispredict.
+template <typename Mark>
+void ForEachTaggedPoint(const int16_t* bins, int n, const int* hot_list, int n_hot, ZyIndex* x,
+                        Mark mark) {
   for (int h = 0; h < n_hot; ++h) {
     x->tag[hot_list[h]] = static_cast<uint8_t>(kTagHot | (h & (ZyIndex::kClasses - 1)));
   }
   if (x->hot_points.size() < static_cast<size_t>(n)) x->hot_points.resize(n);
   const int m =
       CompactBinsInRange(bins, n, hot_list[0], hot_list[n_hot - 1], nullptr, x->hot_points.data());
-  const size_t point_stride = static_cast<size_t>(ZyIndex::kClasses) * x->words;
   for (int q = 0; q < m; ++q) {
     const int p = x->hot_points[q];
-    const unsigned t = x->tag[bins[p]];
+    mark(p, x->tag[bins[p]]);
+  }
+  for (int h = 0; h < n_hot; ++h) x->tag[hot_list[h]] = 0;
+}
+
+#if SDHCAL_HAVE_AVX512
+// Row r's hot points as masks over the points, one per label, into x->blocks (see
+// BuildZyIndex), which TransposeMasks turns into the points' masks: stores of a mask per 32
+// points instead of a write per hot point.
+void MarkHotRow(const int16_t* bins, int n, int r, const int* hot_list, int n_hot, ZyIndex* x) {
+  const size_t label_stride = static_cast<size_t>(x->words) * 64;
+  const size_t word_stride = label_stride * ZyIndex::kClasses;
+  uint64_t* row = x->blocks.data() + static_cast<size_t>(r >> 6) * 64 + (r & 63);
+  // The compares' cost grows with the hot bins when they span more than the 64-bin table.
+  if (n_hot <= kMaxHotBinsCompared || hot_list[n_hot - 1] - hot_list[0] < 64) {
+    avx512::HotLabelMasks(bins, n, hot_list, n_hot, label_stride, word_stride, row);
+    return;
+  }
+  ForEachTaggedPoint(bins, n, hot_list, n_hot, x, [&](int p, unsigned t) {
+    row[(t & (ZyIndex::kClasses - 1)) * label_stride + (p >> 6) * word_stride] |=
+        static_cast<uint64_t>(t >> 7) << (p & 63);
+  });
+}
+#endif
+
+// Sets row r's bits of the points in the row's hot bins (hot_list[0, n_hot), n_hot ≥ 1): hot
+// bin number h gets label h mod kClasses.
+void MarkHotPoints(const int16_t* bins, int n, int r, const int* hot_list, int n_hot, ZyIndex* x) {
+#if SDHCAL_HAVE_AVX512
+  if (UseAvx512()) {
+    MarkHotRow(bins, n, r, hot_list, n_hot, x);
+    return;
+  }
+#endif
+  uint64_t* hot = x->hot.data() + (r >> 6);
+  const uint64_t bit = uint64_t{1} << (r & 63);
+  const size_t point_stride = static_cast<size_t>(ZyIndex::kClasses) * x->words;
+  ForEachTaggedPoint(bins, n, hot_list, n_hot, x, [&](int p, unsigned t) {
     const uint64_t is_hot = uint64_t{0} - (t >> 7);
     hot[p * point_stride + (t & (ZyIndex::kClasses - 1)) * static_cast<size_t>(x->words)] |=
         bit & is_hot;
-  }
-  for (int h = 0; h < n_hot; ++h) x->tag[hot_list[h]] = 0;
+  });
 }
 
 }  // namespace
@@ -67,7 +94,15 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
   x.words = (rows + 63) / 64;
   const size_t cells = static_cast<size_t>(rows) * n;
   if (x.bins.size() < cells) x.bins.resize(cells);
-  x.hot.assign(static_cast<size_t>(n) * ZyIndex::kClasses * x.words, 0);
+  const int n_q = ZyIndex::kClasses * x.words;  // mask words per point
+  const size_t masks = static_cast<size_t>(n) * n_q;
+  const bool by_rows = UseAvx512();  // MarkHotRow, then TransposeMasks
+  if (by_rows) {
+    x.hot.resize(masks);  // every word is written by TransposeMasks
+    x.blocks.assign(static_cast<size_t>((n + 63) / 64) * n_q * 64, 0);
+  } else {
+    x.hot.assign(masks, 0);
+  }
   if (x.row.size() != 2 * static_cast<size_t>(x.n_rho)) {
     x.row.assign(2 * static_cast<size_t>(x.n_rho), 0);
     x.tag.assign(x.n_rho, 0);
@@ -124,6 +159,9 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
         finish(i, range, counts[0], false);
         finish(i + 1, next, counts[1], false);
       });
+#if SDHCAL_HAVE_AVX512
+  if (by_rows) avx512::TransposeMasks(x.blocks.data(), n_q, n, x.hot.data());
+#endif
 }
 
 }  // namespace sdhcal

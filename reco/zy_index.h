@@ -38,6 +38,9 @@ struct ZyIndex {
   std::vector<int> hot_list;    ///< scratch: the row's hot bins in increasing ρ′
   std::vector<int> hot_buffer;  ///< scratch: the same with AVX-512, n_rho + 16 entries
   std::vector<int> hot_points;  ///< scratch: the points between the row's first and last hot bin
+  /// scratch (AVX-512): the hot masks by θ′ row, blocks[((p / 64) · kClasses · words + k ·
+  /// words + r / 64) · 64 + r % 64] bit p % 64 ↔ point p hot with label k at θ′ row r.
+  std::vector<uint64_t> blocks;
 
   /// ρ′ bin of point p at the θ′ sample i (first_theta ≤ i < end_theta).
   int Bin(int p, int i) const { return bins[static_cast<size_t>(i - first_theta) * n_points + p]; }
