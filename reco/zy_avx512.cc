@@ -109,25 +109,12 @@ SDHCAL_AVX512 inline void Transpose8x8(__m512i* v) {
   }
 }
 
-}  // namespace
-
-SDHCAL_AVX512 void HotLabelMasks(const int16_t* bins, int n, const int* hot_bins, int n_hot,
-                                 size_t label_stride, size_t word_stride, uint64_t* rows) {
-  if (n_hot == 1) {
-    // One hot bin (the commonest row): its points are label 0's, one compare per 32.
-    const __m512i bin = _mm512_set1_epi16(static_cast<int16_t>(hot_bins[0]));
-    auto* out = reinterpret_cast<unsigned char*>(rows);
-    for (int p = 0; p < n; p += 32) {
-      const __mmask32 valid = FirstLanes(n - p);
-      const uint32_t in =
-          _mm512_mask_cmpeq_epi16_mask(valid, _mm512_maskz_loadu_epi16(valid, bins + p), bin);
-      std::memcpy(out + ((p >> 6) * word_stride) * sizeof(uint64_t) + 4 * ((p >> 5) & 1), &in,
-                  sizeof in);
-    }
-    return;
-  }
-  // Labels that occur: the others' masks are left as they are (zero).
-  const int labels = std::min(n_hot, kHotLabels);
+// Calls sink(hot, label, p) for the points p … p + 31 (p = 0, 32, …, < n): `hot` has lane q
+// set when bins[p + q] is hot_bins[h] for some h < n_hot, and bits 0 and 1 of the 16-bit
+// lanes of `label` hold h mod kHotLabels there.
+template <typename Sink>
+SDHCAL_AVX512 inline void ForEachHotChunk(const int16_t* bins, int n, const int* hot_bins,
+                                          int n_hot, Sink& sink) {
   const int label_mask = kHotLabels - 1;
   const int front = hot_bins[0], span = hot_bins[n_hot - 1] - front;
   if (span < 64) {
@@ -149,7 +136,7 @@ SDHCAL_AVX512 void HotLabelMasks(const int16_t* bins, int n, const int* hot_bins
       const __mmask32 hot = _mm512_mask_test_epi16_mask(near, tag, _mm512_set1_epi16(0x100));
       const __m512i label =
           _mm512_and_si512(tag, _mm512_set1_epi16(static_cast<int16_t>(label_mask)));
-      StoreLabelMasks(hot, label, p, labels, label_stride, word_stride, rows);
+      sink(hot, label, p);
     }
     return;
   }
@@ -166,8 +153,67 @@ SDHCAL_AVX512 void HotLabelMasks(const int16_t* bins, int n, const int* hot_bins
       label =
           _mm512_mask_mov_epi16(label, in, _mm512_set1_epi16(static_cast<int16_t>(h & label_mask)));
     }
+    sink(hot, label, p);
+  }
+}
+
+// ForEachHotChunk's sink for HotLabelMasks.
+struct LabelMaskSink {
+  int labels;
+  size_t label_stride, word_stride;
+  uint64_t* rows;
+  SDHCAL_AVX512 void operator()(__mmask32 hot, __m512i label, int p) const {
     StoreLabelMasks(hot, label, p, labels, label_stride, word_stride, rows);
   }
+};
+
+// ForEachHotChunk's sink for HotPointCodes: the codes p · kHotLabels + label of the hot lanes,
+// each half compacted and stored whole at codes + kept (room for 16 more).
+struct CodeSink {
+  int* codes;
+  int kept = 0;
+  SDHCAL_AVX512 void operator()(__mmask32 hot, __m512i label, int p) {
+    const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    for (int half = 0; half < 2; ++half) {
+      const __mmask16 k = static_cast<__mmask16>(hot >> (16 * half));
+      const __m512i index = _mm512_add_epi32(iota, _mm512_set1_epi32(p + 16 * half));
+      const __m512i lab = _mm512_cvtepi16_epi32(half ? _mm512_extracti64x4_epi64(label, 1)
+                                                     : _mm512_castsi512_si256(label));
+      const __m512i code = _mm512_add_epi32(_mm512_slli_epi32(index, 2), lab);
+      _mm512_storeu_si512(codes + kept, _mm512_maskz_compress_epi32(k, code));
+      kept += __builtin_popcount(k);
+    }
+  }
+};
+static_assert(kHotLabels == 4, "CodeSink shifts by 2");
+
+}  // namespace
+
+SDHCAL_AVX512 void HotLabelMasks(const int16_t* bins, int n, const int* hot_bins, int n_hot,
+                                 size_t label_stride, size_t word_stride, uint64_t* rows) {
+  if (n_hot == 1) {
+    // One hot bin (the commonest row): its points are label 0's, one compare per 32.
+    const __m512i bin = _mm512_set1_epi16(static_cast<int16_t>(hot_bins[0]));
+    auto* out = reinterpret_cast<unsigned char*>(rows);
+    for (int p = 0; p < n; p += 32) {
+      const __mmask32 valid = FirstLanes(n - p);
+      const uint32_t in =
+          _mm512_mask_cmpeq_epi16_mask(valid, _mm512_maskz_loadu_epi16(valid, bins + p), bin);
+      std::memcpy(out + ((p >> 6) * word_stride) * sizeof(uint64_t) + 4 * ((p >> 5) & 1), &in,
+                  sizeof in);
+    }
+    return;
+  }
+  // Labels that occur: the others' masks are left as they are (zero).
+  LabelMaskSink sink{std::min(n_hot, kHotLabels), label_stride, word_stride, rows};
+  ForEachHotChunk(bins, n, hot_bins, n_hot, sink);
+}
+
+SDHCAL_AVX512 int HotPointCodes(const int16_t* bins, int n, const int* hot_bins, int n_hot,
+                                int* codes) {
+  CodeSink sink{codes};
+  ForEachHotChunk(bins, n, hot_bins, n_hot, sink);
+  return sink.kept;
 }
 
 SDHCAL_AVX512 void TransposeMasks(const uint64_t* blocks, int n_q, int n, uint64_t* out) {

@@ -26,6 +26,12 @@ inline constexpr int kHotLabels = 4;
 void HotLabelMasks(const int16_t* bins, int n, const int* hot_bins, int n_hot, size_t label_stride,
                    size_t word_stride, uint64_t* rows);
 
+/// The hot points of one θ′ row for MarkHotPoints' point-by-point path: for each p < n whose
+/// bin bins[p] is hot_bins[h] for some h < n_hot, appends p · kHotLabels + (h mod kHotLabels)
+/// to codes, in increasing p (codes needs room for n + 16 entries). Returns how many. hot_bins
+/// as for HotLabelMasks.
+int HotPointCodes(const int16_t* bins, int n, const int* hot_bins, int n_hot, int* codes);
+
 /// Transposes bit matrices: bit b of out[p · n_q + q] = bit p % 64 of
 /// blocks[((p / 64) · n_q + q) · 64 + b], for p < n, q < n_q, b < 64 (blocks of 64 rows of
 /// 64 points; the bits of points ≥ n are ignored).

@@ -12,6 +12,9 @@ namespace {
 // grows with them; past it the tag look-up per point is cheaper (by a count of operations).
 constexpr int kMaxHotBinsCompared = 24;
 
+// Points from which BuildZyIndex marks the hot points by rows with AVX-512.
+constexpr int kByRowsFrom = 176;
+
 // Tag of a hot bin: kTagHot | label.
 constexpr uint8_t kTagHot = 0x80;
 static_assert((ZyIndex::kClasses & (ZyIndex::kClasses - 1)) == 0, "labels are taken mod 2^k");
@@ -61,16 +64,29 @@ void MarkHotRow(const int16_t* bins, int n, int r, const int* hot_list, int n_ho
 #endif
 
 // Sets row r's bits of the points in the row's hot bins (hot_list[0, n_hot), n_hot ≥ 1): hot
-// bin number h gets label h mod kClasses.
-void MarkHotPoints(const int16_t* bins, int n, int r, const int* hot_list, int n_hot, ZyIndex* x) {
+// bin number h gets label h mod kClasses. By rows (MarkHotRow) or point by point.
+void MarkHotPoints(const int16_t* bins, int n, int r, const int* hot_list, int n_hot, bool by_rows,
+                   ZyIndex* x) {
 #if SDHCAL_HAVE_AVX512
-  if (UseAvx512()) {
+  if (by_rows) {
     MarkHotRow(bins, n, r, hot_list, n_hot, x);
     return;
   }
 #endif
   uint64_t* hot = x->hot.data() + (r >> 6);
   const uint64_t bit = uint64_t{1} << (r & 63);
+#if SDHCAL_HAVE_AVX512
+  // A few hot bins (the common case): one compare per hot bin and 32 points, and writes for the
+  // hot points only.
+  if (n_hot <= kMaxHotBinsCompared && UseAvx512()) {
+    if (x->hot_points.size() < static_cast<size_t>(n) + 16) x->hot_points.resize(n + 16);
+    int* codes = x->hot_points.data();
+    const int m = avx512::HotPointCodes(bins, n, hot_list, n_hot, codes);
+    // codes[q] = p · kClasses + label: the mask word of point p and that label.
+    for (int q = 0; q < m; ++q) hot[static_cast<size_t>(codes[q]) * x->words] |= bit;
+    return;
+  }
+#endif
   const size_t point_stride = static_cast<size_t>(ZyIndex::kClasses) * x->words;
   ForEachTaggedPoint(bins, n, hot_list, n_hot, x, [&](int p, unsigned t) {
     const uint64_t is_hot = uint64_t{0} - (t >> 7);
@@ -96,7 +112,9 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
   if (x.bins.size() < cells) x.bins.resize(cells);
   const int n_q = ZyIndex::kClasses * x.words;  // mask words per point
   const size_t masks = static_cast<size_t>(n) * n_q;
-  const bool by_rows = UseAvx512();  // MarkHotRow, then TransposeMasks
+  // MarkHotRow, then TransposeMasks: its fixed cost (the blocks zeroed and transposed) pays
+  // from about kByRowsFrom points (measured).
+  const bool by_rows = UseAvx512() && n >= kByRowsFrom;
   if (by_rows) {
     x.hot.resize(masks);  // every word is written by TransposeMasks
     x.blocks.assign(static_cast<size_t>((n + 63) / 64) * n_q * 64, 0);
@@ -127,7 +145,7 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
       // The hot bins listed and the counts zeroed in one pass.
       int* hot = x.hot_buffer.data();
       const int n_hot = avx512::TakeAtLeastAndClear(count, range.lo, range.hi, votes, hot);
-      if (n_hot > 0) MarkHotPoints(bins_of(i), n, i - x.first_theta, hot, n_hot, &x);
+      if (n_hot > 0) MarkHotPoints(bins_of(i), n, i - x.first_theta, hot, n_hot, by_rows, &x);
       return;
     }
 #endif
@@ -137,7 +155,7 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
     }
     if (!x.hot_list.empty()) {
       MarkHotPoints(bins_of(i), n, i - x.first_theta, x.hot_list.data(),
-                    static_cast<int>(x.hot_list.size()), &x);
+                    static_cast<int>(x.hot_list.size()), by_rows, &x);
     }
     std::fill(count + range.lo, count + range.hi + 1, 0);
   };
