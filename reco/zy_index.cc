@@ -12,7 +12,9 @@ namespace {
 // grows with them; past it the tag look-up per point is cheaper (by a count of operations).
 constexpr int kMaxHotBinsCompared = 24;
 
-// Points from which BuildZyIndex marks the hot points by rows with AVX-512.
+// Points from which BuildZyIndex marks the hot points by rows with AVX-512. Measured: by rows
+// for every event, the whole reconstruction was 4 % slower at 40 GeV (131 candidates) and 2–4 %
+// faster at 80 GeV (206); 176 was the fastest threshold tried (docs/RECO.md).
 constexpr int kByRowsFrom = 176;
 
 // Tag of a hot bin: kTagHot | label.
@@ -65,8 +67,8 @@ void MarkHotRow(const int16_t* bins, int n, int r, const int* hot_list, int n_ho
 
 // Sets row r's bits of the points in the row's hot bins (hot_list[0, n_hot), n_hot ≥ 1): hot
 // bin number h gets label h mod kClasses. By rows (MarkHotRow) or point by point.
-void MarkHotPoints(const int16_t* bins, int n, int r, const int* hot_list, int n_hot, bool by_rows,
-                   ZyIndex* x) {
+void MarkHotPoints(const int16_t* bins, int n, int r, const int* hot_list, int n_hot,
+                   [[maybe_unused]] bool by_rows, ZyIndex* x) {
 #if SDHCAL_HAVE_AVX512
   if (by_rows) {
     MarkHotRow(bins, n, r, hot_list, n_hot, x);
