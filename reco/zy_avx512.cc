@@ -191,19 +191,6 @@ static_assert(kHotLabels == 4, "CodeSink shifts by 2");
 
 SDHCAL_AVX512 void HotLabelMasks(const int16_t* bins, int n, const int* hot_bins, int n_hot,
                                  size_t label_stride, size_t word_stride, uint64_t* rows) {
-  if (n_hot == 1) {
-    // One hot bin (the commonest row): its points are label 0's, one compare per 32.
-    const __m512i bin = _mm512_set1_epi16(static_cast<int16_t>(hot_bins[0]));
-    auto* out = reinterpret_cast<unsigned char*>(rows);
-    for (int p = 0; p < n; p += 32) {
-      const __mmask32 valid = FirstLanes(n - p);
-      const uint32_t in =
-          _mm512_mask_cmpeq_epi16_mask(valid, _mm512_maskz_loadu_epi16(valid, bins + p), bin);
-      std::memcpy(out + ((p >> 6) * word_stride) * sizeof(uint64_t) + 4 * ((p >> 5) & 1), &in,
-                  sizeof in);
-    }
-    return;
-  }
   // Labels that occur: the others' masks are left as they are (zero).
   LabelMaskSink sink{std::min(n_hot, kHotLabels), label_stride, word_stride, rows};
   ForEachHotChunk(bins, n, hot_bins, n_hot, sink);
