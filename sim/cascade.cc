@@ -182,13 +182,33 @@ void Cascade::FollowCharged(const Particle& p, bool primary_here, Rng& rng,
                                              std::max(std::fabs(p.dir.z), 0.2))});
     draft.first_layer = draft.last_layer = k0;
   }
-  const TransportResult r = TransportCharged(ctx, p.pos, p.dir, p.kinetic_gev, seg, rng, crossings);
-  draft.end = r.end;
-  if (r.first_layer >= 0) {
-    draft.first_layer =
-        draft.first_layer < 0 ? r.first_layer : std::min(draft.first_layer, r.first_layer);
-    draft.last_layer = std::max(draft.last_layer, r.last_layer);
+  // Inelastic and elastic collisions share one exponential path (λ_tot = λ_in / (1 + σ_el /
+  // σ_in)); an elastic one turns the particle and it goes on as the same segment.
+  const double elastic_ratio =
+      muon ? 0.0
+           : (p.species == Species::kProton ? model_.nucleon_elastic_ratio
+                                            : model_.pion_elastic_ratio);
+  const double lambda_inel = ctx.lambda_cm;
+  if (lambda_inel > 0 && elastic_ratio > 0) ctx.lambda_cm = lambda_inel / (1.0 + elastic_ratio);
+  const double p_elastic = elastic_ratio / (1.0 + elastic_ratio);
+  Vec3 leg_pos = p.pos, leg_dir = p.dir;
+  double leg_t = p.kinetic_gev;
+  TransportResult r;
+  for (int leg = 0; leg < 64; ++leg) {
+    r = TransportCharged(ctx, leg_pos, leg_dir, leg_t, seg, rng, crossings);
+    if (r.first_layer >= 0) {
+      draft.first_layer =
+          draft.first_layer < 0 ? r.first_layer : std::min(draft.first_layer, r.first_layer);
+      draft.last_layer = std::max(draft.last_layer, r.last_layer);
+    }
+    if (r.fate != Fate::kInteracted || !(rng.Uniform() < p_elastic)) break;
+    const double pm = std::sqrt(r.kinetic_gev * (r.kinetic_gev + 2.0 * table.mass()));
+    leg_pos = r.end;
+    leg_dir = ElasticDirection(r.dir, pm, rng);
+    leg_t = r.kinetic_gev;
+    r.fate = Fate::kEscaped;  // in case the guard ends the loop
   }
+  draft.end = r.end;
   draft.crossings = static_cast<int>(crossings->size() - before);
   segments->push_back(draft);
   if (r.fate == Fate::kEscaped) stats->escaped_gev += r.kinetic_gev;
@@ -305,6 +325,23 @@ void Cascade::SparseNeutronHits(const Vec3& pos, Rng& rng, std::vector<GapCrossi
     draft.crossings = 1;
     segments->push_back(draft);
   }
+}
+
+Vec3 Cascade::ElasticDirection(const Vec3& dir, double p_gev, Rng& rng) const {
+  // Momentum transfer |t| (GeV²) from a coherent diffraction peak exp(−b1 |t|), b1 = 14.5
+  // A^0.66, plus a wide incoherent term exp(−b2 |t|), b2 = 10 GeV⁻², with relative weights
+  // A^1.63 / b1 and 1.4 A^0.33 / b2: the GHEISHA parameterisation used by Geant4's
+  // G4HadronElastic (A ≤ 62). Small recoil: |t| = 2 p² (1 − cos θ) with p unchanged.
+  const double a = model_.elastic_target_a;
+  const double b1 = 14.5 * std::pow(a, 0.66), b2 = 10.0;
+  const double w1 = std::pow(a, 1.63) / b1, w2 = 1.4 * std::pow(a, 0.33) / b2;
+  const double t_max = 4.0 * p_gev * p_gev;
+  double t;
+  do {
+    t = rng.Exponential() / (rng.Uniform() * (w1 + w2) < w1 ? b1 : b2);
+  } while (t > t_max);
+  const double cos_theta = std::clamp(1.0 - t / (2.0 * p_gev * p_gev), -1.0, 1.0);
+  return Rotate(dir, cos_theta, kTwoPi * rng.Uniform());
 }
 
 void Cascade::Interact(Species projectile, double kinetic_gev, const Vec3& pos, const Vec3& dir,

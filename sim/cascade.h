@@ -98,6 +98,8 @@ class Cascade {
   void SparseNeutronHits(const Vec3& pos, Rng& rng, std::vector<GapCrossing>* crossings,
                          std::vector<SegmentDraft>* segments) const;
   bool Inside(const Vec3& p) const;
+  /// Direction after a hadron–nucleus elastic scattering of a particle of momentum p (GeV).
+  Vec3 ElasticDirection(const Vec3& dir, double p_gev, Rng& rng) const;
 
   CascadeModel model_;
   EmShowerConfig em_;

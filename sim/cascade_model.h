@@ -64,6 +64,16 @@ struct CascadeModel {
   double pion_lambda_factor = 1.05;
   /// Nucleon inelastic length over λ_I.
   double nucleon_lambda_factor = 1.0;
+  // --- Hadron–nucleus elastic scattering (charged pions and protons; neutrons' directions do
+  // not matter here). Rate as σ_el / σ_inel, so the inelastic length above is unchanged.
+  /// Nucleons: λ_I / λ_T − 1 for iron, 131.9 / 83.3 − 1 (PDG, nuclear interaction and
+  /// collision lengths). 0 disables elastic scattering.
+  double nucleon_elastic_ratio = 0.58;
+  /// Charged pions: the nucleon ratio times the pion-to-nucleon ratio of the same quantity
+  /// where PDG lists both (0.80; an estimate, iron's pion collision length is not used here).
+  double pion_elastic_ratio = 0.47;
+  /// Target mass number for the momentum-transfer distribution (iron).
+  double elastic_target_a = 55.85;
   // --- Meson production in an inelastic interaction with available energy E.
   /// Mean number of produced mesons (π±, π0, besides the leading particle):
   /// n = a + b ln(E/GeV) + c ln²(E/GeV).
