@@ -349,6 +349,35 @@ void Cascade::Interact(Species projectile, double kinetic_gev, const Vec3& pos, 
   const CascadeModel& m = model_;
   const double e = kinetic_gev;
   if (!(e > 0)) return;
+  if (projectile != Species::kPi0 && rng.Uniform() < m.quasi_elastic_probability) {
+    // A quasi-free elastic collision with one nucleon at rest: |t| ~ Exp(b), energy transfer
+    // ν = |t| / 2 m_N, the projectile's angle from the two-body kinematics.
+    const double mass = Mass(projectile);
+    const double p_in = std::sqrt(e * (e + 2.0 * mass));
+    const double e_in = e + mass;
+    const double s_cm = mass * mass + kProtonMass * kProtonMass + 2.0 * e_in * kProtonMass;
+    const double p_cm2 = std::max(0.0, (s_cm - (mass + kProtonMass) * (mass + kProtonMass)) *
+                                           (s_cm - (mass - kProtonMass) * (mass - kProtonMass)) /
+                                           (4.0 * s_cm));
+    // Truncated at |t|_max = 4 p*² by inversion.
+    const double b = m.quasi_elastic_slope;
+    const double t = -std::log1p(-rng.Uniform() * -std::expm1(-b * 4.0 * p_cm2)) / b;
+    const double nu = t / (2.0 * kProtonMass);
+    const double e_out = e - nu;
+    if (e_out > 0 && nu > m.binding_energy_gev) {
+      const double p_out = std::sqrt(e_out * (e_out + 2.0 * mass));
+      const double cos_theta =
+          std::clamp((e_in * (e_out + mass) - mass * mass - 0.5 * t) / (p_in * p_out), -1.0, 1.0);
+      const double phi = kTwoPi * rng.Uniform();
+      const Vec3 dir_out = Rotate(dir, cos_theta, phi);
+      stack->push_back({projectile, e_out, pos, dir_out});
+      const Vec3 recoil = dir * p_in - dir_out * p_out;
+      const Species struck =
+          rng.Uniform() < m.knockon_proton_fraction ? Species::kProton : Species::kNeutron;
+      stack->push_back({struck, nu - m.binding_energy_gev, pos, recoil.Unit()});
+      return;
+    }
+  }
   const double log_e = std::log1p(e);
   const bool below_threshold = e < m.meson_threshold_gev;
   // Nuclear break-up: knock-on nucleons at large angles, then evaporation neutrons.
