@@ -188,9 +188,15 @@ void Cascade::FollowCharged(const Particle& p, bool primary_here, Rng& rng,
       muon ? 0.0
            : (p.species == Species::kProton ? model_.nucleon_elastic_ratio
                                             : model_.pion_elastic_ratio);
+  // Three channels share one exponential path: coherent elastic (σ_el − σ_qe), quasi-elastic
+  // (σ_qe) and inelastic (σ_in, whose length is ctx.lambda_cm). The first two turn the
+  // particle, which goes on as the same segment.
+  const double qe_ratio = muon ? 0.0 : model_.quasi_elastic_probability;
+  const double coh_ratio = std::max(0.0, elastic_ratio - qe_ratio);
   const double lambda_inel = ctx.lambda_cm;
-  if (lambda_inel > 0 && elastic_ratio > 0) ctx.lambda_cm = lambda_inel / (1.0 + elastic_ratio);
-  const double p_elastic = elastic_ratio / (1.0 + elastic_ratio);
+  if (lambda_inel > 0) ctx.lambda_cm = lambda_inel / (1.0 + coh_ratio + qe_ratio);
+  const double p_coh = coh_ratio / (1.0 + coh_ratio + qe_ratio);
+  const double p_qe = qe_ratio / (1.0 + coh_ratio + qe_ratio);
   Vec3 leg_pos = p.pos, leg_dir = p.dir;
   double leg_t = p.kinetic_gev;
   TransportResult r;
@@ -201,11 +207,18 @@ void Cascade::FollowCharged(const Particle& p, bool primary_here, Rng& rng,
           draft.first_layer < 0 ? r.first_layer : std::min(draft.first_layer, r.first_layer);
       draft.last_layer = std::max(draft.last_layer, r.last_layer);
     }
-    if (r.fate != Fate::kInteracted || !(rng.Uniform() < p_elastic)) break;
-    const double pm = std::sqrt(r.kinetic_gev * (r.kinetic_gev + 2.0 * table.mass()));
+    if (r.fate != Fate::kInteracted) break;
+    const double u = rng.Uniform();
+    if (u >= p_coh + p_qe) break;  // inelastic
     leg_pos = r.end;
-    leg_dir = ElasticDirection(r.dir, pm, rng);
+    leg_dir = r.dir;
     leg_t = r.kinetic_gev;
+    if (u < p_coh) {
+      const double pm = std::sqrt(leg_t * (leg_t + 2.0 * table.mass()));
+      leg_dir = ElasticDirection(r.dir, pm, rng);
+    } else if (!QuasiElastic(p.species, &leg_t, &leg_dir, leg_pos, rng, stack)) {
+      continue;  // no transfer above the binding energy: nothing happens
+    }
     r.fate = Fate::kEscaped;  // in case the guard ends the loop
   }
   draft.end = r.end;
@@ -328,20 +341,46 @@ void Cascade::SparseNeutronHits(const Vec3& pos, Rng& rng, std::vector<GapCrossi
 }
 
 Vec3 Cascade::ElasticDirection(const Vec3& dir, double p_gev, Rng& rng) const {
-  // Momentum transfer |t| (GeV²) from a coherent diffraction peak exp(−b1 |t|), b1 = 14.5
-  // A^0.66, plus a wide incoherent term exp(−b2 |t|), b2 = 10 GeV⁻², with relative weights
-  // A^1.63 / b1 and 1.4 A^0.33 / b2: the GHEISHA parameterisation used by Geant4's
-  // G4HadronElastic (A ≤ 62). Small recoil: |t| = 2 p² (1 − cos θ) with p unchanged.
-  const double a = model_.elastic_target_a;
-  const double b1 = 14.5 * std::pow(a, 0.66), b2 = 10.0;
-  const double w1 = std::pow(a, 1.63) / b1, w2 = 1.4 * std::pow(a, 0.33) / b2;
+  // Coherent elastic scattering off the nucleus: |t| (GeV²) ~ exp(−b |t|), b = 14.5 A^0.66,
+  // the diffraction term of the GHEISHA parameterisation in Geant4's G4HadronElastic (A ≤ 62;
+  // its second, wide term is the quasi-elastic channel, QuasiElastic). Recoil neglected.
+  const double b1 = 14.5 * std::pow(model_.elastic_target_a, 0.66);
   const double t_max = 4.0 * p_gev * p_gev;
-  double t;
-  do {
-    t = rng.Exponential() / (rng.Uniform() * (w1 + w2) < w1 ? b1 : b2);
-  } while (t > t_max);
+  const double t = -std::log1p(-rng.Uniform() * -std::expm1(-b1 * t_max)) / b1;
   const double cos_theta = std::clamp(1.0 - t / (2.0 * p_gev * p_gev), -1.0, 1.0);
   return Rotate(dir, cos_theta, kTwoPi * rng.Uniform());
+}
+
+bool Cascade::QuasiElastic(Species projectile, double* kinetic_gev, Vec3* dir, const Vec3& pos,
+                           Rng& rng, std::vector<Particle>* stack) const {
+  // A quasi-free elastic collision with one nucleon at rest: |t| ~ Exp(b) truncated at
+  // 4 p*² (by inversion), energy transfer ν = |t| / 2 m_N, the projectile's angle from the
+  // two-body kinematics; the struck nucleon recoils with ν less its binding energy.
+  const CascadeModel& m = model_;
+  const double e = *kinetic_gev;
+  const double mass = Mass(projectile);
+  const double p_in = std::sqrt(e * (e + 2.0 * mass));
+  const double e_in = e + mass;
+  const double s_cm = mass * mass + kProtonMass * kProtonMass + 2.0 * e_in * kProtonMass;
+  const double p_cm2 = std::max(0.0, (s_cm - (mass + kProtonMass) * (mass + kProtonMass)) *
+                                         (s_cm - (mass - kProtonMass) * (mass - kProtonMass)) /
+                                         (4.0 * s_cm));
+  const double b = m.quasi_elastic_slope;
+  const double t = -std::log1p(-rng.Uniform() * -std::expm1(-b * 4.0 * p_cm2)) / b;
+  const double nu = t / (2.0 * kProtonMass);
+  const double e_out = e - nu;
+  if (!(e_out > 0) || !(nu > m.binding_energy_gev)) return false;
+  const double p_out = std::sqrt(e_out * (e_out + 2.0 * mass));
+  const double cos_theta =
+      std::clamp((e_in * (e_out + mass) - mass * mass - 0.5 * t) / (p_in * p_out), -1.0, 1.0);
+  const Vec3 dir_out = Rotate(*dir, cos_theta, kTwoPi * rng.Uniform());
+  const Vec3 recoil = *dir * p_in - dir_out * p_out;
+  const Species struck =
+      rng.Uniform() < m.knockon_proton_fraction ? Species::kProton : Species::kNeutron;
+  stack->push_back({struck, nu - m.binding_energy_gev, pos, recoil.Unit()});
+  *kinetic_gev = e_out;
+  *dir = dir_out;
+  return true;
 }
 
 void Cascade::Interact(Species projectile, double kinetic_gev, const Vec3& pos, const Vec3& dir,
@@ -349,35 +388,6 @@ void Cascade::Interact(Species projectile, double kinetic_gev, const Vec3& pos, 
   const CascadeModel& m = model_;
   const double e = kinetic_gev;
   if (!(e > 0)) return;
-  if (projectile != Species::kPi0 && rng.Uniform() < m.quasi_elastic_probability) {
-    // A quasi-free elastic collision with one nucleon at rest: |t| ~ Exp(b), energy transfer
-    // ν = |t| / 2 m_N, the projectile's angle from the two-body kinematics.
-    const double mass = Mass(projectile);
-    const double p_in = std::sqrt(e * (e + 2.0 * mass));
-    const double e_in = e + mass;
-    const double s_cm = mass * mass + kProtonMass * kProtonMass + 2.0 * e_in * kProtonMass;
-    const double p_cm2 = std::max(0.0, (s_cm - (mass + kProtonMass) * (mass + kProtonMass)) *
-                                           (s_cm - (mass - kProtonMass) * (mass - kProtonMass)) /
-                                           (4.0 * s_cm));
-    // Truncated at |t|_max = 4 p*² by inversion.
-    const double b = m.quasi_elastic_slope;
-    const double t = -std::log1p(-rng.Uniform() * -std::expm1(-b * 4.0 * p_cm2)) / b;
-    const double nu = t / (2.0 * kProtonMass);
-    const double e_out = e - nu;
-    if (e_out > 0 && nu > m.binding_energy_gev) {
-      const double p_out = std::sqrt(e_out * (e_out + 2.0 * mass));
-      const double cos_theta =
-          std::clamp((e_in * (e_out + mass) - mass * mass - 0.5 * t) / (p_in * p_out), -1.0, 1.0);
-      const double phi = kTwoPi * rng.Uniform();
-      const Vec3 dir_out = Rotate(dir, cos_theta, phi);
-      stack->push_back({projectile, e_out, pos, dir_out});
-      const Vec3 recoil = dir * p_in - dir_out * p_out;
-      const Species struck =
-          rng.Uniform() < m.knockon_proton_fraction ? Species::kProton : Species::kNeutron;
-      stack->push_back({struck, nu - m.binding_energy_gev, pos, recoil.Unit()});
-      return;
-    }
-  }
   const double log_e = std::log1p(e);
   const bool below_threshold = e < m.meson_threshold_gev;
   // Nuclear break-up: knock-on nucleons at large angles, then evaporation neutrons.

@@ -100,6 +100,11 @@ class Cascade {
   bool Inside(const Vec3& p) const;
   /// Direction after a hadron–nucleus elastic scattering of a particle of momentum p (GeV).
   Vec3 ElasticDirection(const Vec3& dir, double p_gev, Rng& rng) const;
+  /// Quasi-free elastic scattering off one nucleon: updates the projectile's kinetic energy
+  /// and direction and pushes the recoil nucleon; false (nothing changed) when the energy
+  /// transfer is below the binding energy.
+  bool QuasiElastic(Species projectile, double* kinetic_gev, Vec3* dir, const Vec3& pos, Rng& rng,
+                    std::vector<Particle>* stack) const;
 
   CascadeModel model_;
   EmShowerConfig em_;

@@ -74,11 +74,12 @@ struct CascadeModel {
   double pion_elastic_ratio = 0.47;
   /// Target mass number for the momentum-transfer distribution (iron).
   double elastic_target_a = 55.85;
-  // --- Quasi-elastic (single quasi-free hadron–nucleon) collisions, a share of the inelastic
-  // ones: the projectile scatters elastically off one nucleon of the nucleus and goes on with
-  // nearly all its energy at a t-channel angle; the struck nucleon recoils. Estimate: in a
-  // Glauber picture of a π (p) on iron at ~1 GeV about a third of the inelastic collisions
-  // hold a single hadron–nucleon collision, and about half of those are elastic.
+  // --- Quasi-elastic (single quasi-free hadron–nucleon elastic) collisions: a share of the
+  // elastic ratios above (PDG's collision length counts elastic and quasi-elastic, its
+  // interaction length neither), in units of σ_inel. The projectile scatters off one nucleon
+  // and goes on with nearly all its energy at a t-channel angle; the struck nucleon recoils.
+  // Estimate (Glauber picture, π or p on iron at ~1 GeV): a third of the collisions hold a
+  // single hadron–nucleon collision, about half of those elastic.
   double quasi_elastic_probability = 0.16;
   /// Slope b of dσ/dt ∝ exp(−b|t|) of the hadron–nucleon elastic scattering, GeV⁻² (πN and
   /// NN elastic at a few GeV/c: 6–8).
