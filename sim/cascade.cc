@@ -207,7 +207,8 @@ void Cascade::FollowCharged(const Particle& p, bool primary_here, Rng& rng,
           draft.first_layer < 0 ? r.first_layer : std::min(draft.first_layer, r.first_layer);
       draft.last_layer = std::max(draft.last_layer, r.last_layer);
     }
-    if (r.fate != Fate::kInteracted) break;
+    // Without elastic channels no number is drawn: the events are those of the model before.
+    if (r.fate != Fate::kInteracted || !(p_coh + p_qe > 0)) break;
     const double u = rng.Uniform();
     if (u >= p_coh + p_qe) break;  // inelastic
     leg_pos = r.end;

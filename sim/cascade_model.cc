@@ -47,12 +47,21 @@ double SamplePhotonuclearEnergy(const PhotonuclearModel& m, double energy_gev, d
   return std::clamp(1.0 / inv, lo, hi);
 }
 
-std::vector<std::string> ModelNames() { return {"baseline", "high_multiplicity", "high_pt"}; }
+std::vector<std::string> ModelNames() {
+  return {"baseline", "simdigital", "high_multiplicity", "high_pt"};
+}
 
 CascadeModel ModelByName(const std::string& name) {
   CascadeModel m;
   m.name = name;
   if (name == "baseline") return m;
+  if (name == "simdigital") {
+    m.nucleon_elastic_ratio = 0;
+    m.pion_elastic_ratio = 0;
+    m.quasi_elastic_probability = 0;
+    m.mean_pt_gev = 0.5;
+    return m;
+  }
   if (name == "high_multiplicity") {
     m.multiplicity_a *= 1.3;
     m.multiplicity_b *= 1.3;

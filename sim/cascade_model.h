@@ -98,7 +98,10 @@ struct CascadeModel {
   /// Probability that a charged-pion projectile's leading particle is a π0 (charge exchange).
   double charge_exchange_probability = 0.08;
   /// Mean transverse momentum of produced particles, GeV (p_T ~ p_T exp(−2 p_T / <p_T>)).
-  double mean_pt_gev = 0.5;
+  /// 0.35 GeV, the typical ⟨p_T⟩ of pions produced at these energies (PDG RPP, "Plots of
+  /// cross sections and related quantities"), gives the real 80 GeV run's track content
+  /// (docs/SIMULATION.md, "Two models"); the "simdigital" model keeps 0.5 GeV.
+  double mean_pt_gev = 0.35;
   /// Below this available energy an interaction produces no mesons, only nuclear break-up.
   double meson_threshold_gev = 0.3;
   // --- Nuclear break-up.
@@ -138,9 +141,12 @@ struct CascadeModel {
   PhotonuclearModel photonuclear;
 };
 
-/// The named models: "baseline", "high_multiplicity" (30 % more secondaries, softer p_T) and
-/// "high_pt" (fewer secondaries, 40 % larger p_T). Throws std::invalid_argument for an
-/// unknown name, listing the known ones.
+/// The named models: "baseline" (the default, following the SDHCAL's 2012 beam data),
+/// "simdigital" (the parameters tuned to the Geant4 + SimDigital reference: no elastic
+/// scattering, ⟨p_T⟩ = 0.5 GeV), and two variations of the baseline, "high_multiplicity" (30 %
+/// more secondaries, softer p_T) and "high_pt" (fewer secondaries, 40 % larger p_T). Throws
+/// std::invalid_argument for an unknown name, listing the known ones. The digitiser and
+/// EM-shower settings of each model are in SimConfigForModel (sim/simulator.h).
 CascadeModel ModelByName(const std::string& name);
 /// Names accepted by ModelByName.
 std::vector<std::string> ModelNames();

@@ -51,6 +51,18 @@ Digitizer::Digitizer(const DigitizerConfig& config, const Geometry& geometry)
     }
     layer_eff_[k] = e;
   }
+  if (config.beam_gain_loss > 0) {
+    const int nx = geometry.n_pads_x, ny = geometry.n_pads_y;
+    pad_gain_.resize(static_cast<size_t>(nx) * ny);
+    for (int j = 0; j < ny; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const double r = std::hypot((i + 0.5) * geometry.pad_pitch_cm - config.beam_axis_x_cm,
+                                    (j + 0.5) * geometry.pad_pitch_cm - config.beam_axis_y_cm);
+        pad_gain_[static_cast<size_t>(j) * nx + i] = static_cast<float>(
+            1.0 - config.beam_gain_loss * std::exp(-r / config.beam_gain_radius_cm));
+      }
+    }
+  }
   dead_.assign(static_cast<size_t>(nk) * asics_per_layer_, 0);
   for (const auto& [k, a] : config.dead_asics) {
     if (k < 0 || k >= nk || a < 0 || a >= asics_per_layer_) {
@@ -202,6 +214,9 @@ void Digitizer::Avalanche(const GapCrossing& c, Rng& rng, DigitizerScratch* scra
   if (c.ionisation != 1.f) {
     factor = std::min(config_.max_charge_factor,
                       std::pow(static_cast<double>(c.ionisation), config_.ionisation_exponent));
+  }
+  if (!pad_gain_.empty()) {
+    factor *= pad_gain_[static_cast<size_t>(std::clamp(j, 0, ny - 1)) * nx + std::clamp(i, 0, nx - 1)];
   }
   const float q = static_cast<float>(rng.Gamma(config_.polya_shape) * gamma_scale_ * factor);
   const size_t cell = static_cast<size_t>(cy) * n_cells + cx;

@@ -21,20 +21,32 @@ struct DigitizerConfig {
   std::vector<std::pair<int, double>> layer_efficiency;
   /// Dead ASICs as (layer, ASIC index within the layer, Geometry::Asic): they fire nothing.
   std::vector<std::pair<int, int>> dead_asics;
-  /// Mean avalanche charge of one MIP, pC. SimDigital's production value is ≈ 5.56 pC with
-  /// effective thresholds 0.114 / 6.1 / 16.8 pC; with our nominal 0.114 / 5 / 15 pC, 5.3 pC
-  /// gives the reference's threshold-2/3 fractions (docs/SIMULATION.md, tuning record).
-  double charge_mean_pc = 5.3;
-  /// Polya (gamma) shape parameter of the avalanche charge (1 = exponential; SimDigital 2.3).
-  double polya_shape = 2.3;
-  /// Mean number of pads fired by one perpendicular MIP (SPEC §6 and paper §3.1: about 1.7).
-  /// The induction width is solved for at construction to reproduce it.
-  double mip_multiplicity = 1.7;
+  /// Mean avalanche charge of one MIP, pC, and the Polya (gamma) shape of its distribution
+  /// (1 = exponential). 5.2 pC and shape 1 give the threshold fractions 0.82 / 0.16 / 0.019 of
+  /// the muons of run 715480 far from the beam (docs/SIMULATION.md, "Two models"). The
+  /// "simdigital" model keeps SimDigital's shape 2.3 with 5.3 pC, which gives the Geant4 +
+  /// SimDigital reference's fractions with our nominal 0.114 / 5 / 15 pC thresholds
+  /// (SimDigital: ≈ 5.56 pC with effective thresholds 0.114 / 6.1 / 16.8 pC).
+  double charge_mean_pc = 5.2;
+  double polya_shape = 1.0;
+  /// Mean number of pads fired by one perpendicular MIP: 1.78, measured by `effmap` on the
+  /// muons of run 715480 (SPEC §6 and paper §3.1: about 1.7, which "simdigital" keeps). The
+  /// induction width is solved for at construction to reproduce it.
+  double mip_multiplicity = 1.78;
   /// The mean charge grows as (relative ionisation)^exponent: stopping particles give
   /// higher-threshold hits (paper §3.2 footnote).
   double ionisation_exponent = 0.7;
   /// Cap on the charge factor from ionisation.
   double max_charge_factor = 15.0;
+  /// Gain loss under the beam (the GRPCs' rate effect: the resistive plates' current under the
+  /// beam's particle flux lowers the field in the gas where the beam and its showers cross).
+  /// The mean avalanche charge is multiplied by 1 − loss · exp(−r / radius), r the distance
+  /// of the pad centre from the beam axis. Measured on the muons of run 715480 by their
+  /// distance from the run's showers (docs/SIMULATION.md); 0 switches it off.
+  double beam_gain_loss = 0.4;
+  double beam_gain_radius_cm = 10.0;
+  /// Where the beam axis crosses the gaps, cm (set by the Simulator from the beam spot).
+  double beam_axis_x_cm = 0.0, beam_axis_y_cm = 0.0;
   /// Mean number of noise hits per event at random pads (paper §4: about one).
   double noise_hits_per_event = 1.0;
   /// Insulating gap between neighbouring pads, cm (paper §2.2: 0.406 mm); charge induced
@@ -63,6 +75,7 @@ class DigitizerScratch {
   std::vector<int32_t> order;          // crossings stably sorted by layer
   std::vector<int32_t> layer_start;
   int32_t lo_word = 0, hi_word = -1;   // range of touched bitmap words
+
   /// Marks pad `index` as touched.
   void Touch(int32_t index);
 };
@@ -113,6 +126,7 @@ class Digitizer {
   std::vector<double> layer_eff_;
   std::vector<double> avalanche_prob_;  // per layer: efficiency / p_detect, capped at 1
   std::vector<uint8_t> dead_;           // per (layer, ASIC)
+  std::vector<float> pad_gain_;         // per pad (j, i) of a layer; empty = no gain loss
   std::vector<float> table_;            // [cell_y][cell_x][3 × 3] charge fractions
   // Per cell, the neighbours above min_fraction: offsets (di, dj) and fractions.
   struct Share {

@@ -37,6 +37,9 @@ sim::CascadeModel ModelFor(const CascadeTuning& c) {
   m.multiplicity_b *= c.multiplicity_scale;
   m.multiplicity_c *= c.multiplicity_scale;
   m.mean_pt_gev *= c.pt_scale;
+  m.nucleon_elastic_ratio *= c.elastic_scale;
+  m.pion_elastic_ratio *= c.elastic_scale;
+  m.quasi_elastic_probability *= c.elastic_scale;
   m.photonuclear.enabled = c.photonuclear;
   return m;
 }
@@ -46,6 +49,21 @@ void Require(bool ok, const std::string& what) {
 }
 
 }  // namespace
+
+SimConfig SimConfigForModel(const std::string& model) {
+  sim::ModelByName(model);  // throws for an unknown name, listing the known ones
+  SimConfig c;
+  c.cascade.model = model;
+  if (model == "simdigital") {
+    c.cascade.em_track_length_scale = 0.56;
+    c.cascade.em_moliere_scale = 1.3;
+    c.digitizer.charge_mean_pc = 5.3;
+    c.digitizer.polya_shape = 2.3;
+    c.digitizer.mip_multiplicity = 1.7;
+    c.digitizer.beam_gain_loss = 0.0;
+  }
+  return c;
+}
 
 SimScratch::SimScratch() : digitizer(std::make_unique<sim::DigitizerScratch>()) {}
 SimScratch::~SimScratch() = default;
@@ -71,12 +89,16 @@ void SimConfig::Validate(const Geometry& geometry) const {
   r.AboveUpTo(cascade.multiplicity_scale, 0, 10,
               "cascade.multiplicity_scale (--multiplicity_scale)");
   r.AboveUpTo(cascade.pt_scale, 0, 10, "cascade.pt_scale (--pt_scale)");
+  r.Closed(cascade.elastic_scale, 0, 10, "cascade.elastic_scale (--elastic_scale)");
   r.AboveUpTo(cascade.em_track_length_scale, 0, 10,
               "cascade.em_track_length_scale (--em_scale)");
+  r.AboveUpTo(cascade.em_moliere_scale, 0, 10, "cascade.em_moliere_scale (--em_moliere_scale)");
   const sim::DigitizerConfig& d = digitizer;
   r.Closed(d.efficiency, 0, 1, "digitizer.efficiency (--efficiency)");
   r.AboveUpTo(d.charge_mean_pc, 0, 1000, "digitizer.charge_mean_pc (--charge_mean_pc)");
   r.AboveUpTo(d.polya_shape, 0, 100, "digitizer.polya_shape (--polya_shape)");
+  r.Closed(d.beam_gain_loss, 0, 0.95, "digitizer.beam_gain_loss (--beam_gain_loss)");
+  r.AboveUpTo(d.beam_gain_radius_cm, 0, 1000, "digitizer.beam_gain_radius_cm (--beam_gain_radius_cm)");
   r.Closed(d.noise_hits_per_event, 0, 10000, "digitizer.noise_hits_per_event (--noise_hits)");
   r.Closed(d.mip_multiplicity, 1, 10, "digitizer.mip_multiplicity (--mip_multiplicity)");
   r.Closed(d.ionisation_exponent, 0, 5, "digitizer.ionisation_exponent");
@@ -108,10 +130,14 @@ Simulator::Simulator(const SimConfig& config, const Geometry& geometry)
   primary_mass_ = sim::Mass(s);
   sim::EmShowerConfig em;
   em.track_length_scale = config.cascade.em_track_length_scale;
+  em.moliere_scale = config.cascade.em_moliere_scale;
   em.z_front_cm = -config.beam.front_absorber_layers * geometry.layer_pitch_cm;
   cascade_ = std::make_unique<sim::Cascade>(ModelFor(config.cascade), em, MaterialFor(geometry),
                                             geometry);
-  digitizer_ = std::make_unique<sim::Digitizer>(config.digitizer, geometry);
+  sim::DigitizerConfig dc = config.digitizer;
+  dc.beam_axis_x_cm = config.beam.x_cm.value_or(0.5 * geometry.WidthX());
+  dc.beam_axis_y_cm = config.beam.y_cm.value_or(0.5 * geometry.WidthY());
+  digitizer_ = std::make_unique<sim::Digitizer>(dc, geometry);
 }
 
 Simulator::~Simulator() = default;
@@ -198,9 +224,13 @@ RunMetadata Simulator::Metadata() const {
   m.Set("noise_hits_per_event", FormatDouble(c.digitizer.noise_hits_per_event));
   m.Set("charge_mean_pc", FormatDouble(c.digitizer.charge_mean_pc));
   m.Set("polya_shape", FormatDouble(c.digitizer.polya_shape));
+  m.Set("beam_gain_loss", FormatDouble(c.digitizer.beam_gain_loss));
+  m.Set("beam_gain_radius_cm", FormatDouble(c.digitizer.beam_gain_radius_cm));
   m.Set("multiplicity_scale", FormatDouble(c.cascade.multiplicity_scale));
   m.Set("pt_scale", FormatDouble(c.cascade.pt_scale));
+  m.Set("elastic_scale", FormatDouble(c.cascade.elastic_scale));
   m.Set("em_track_length_scale", FormatDouble(c.cascade.em_track_length_scale));
+  m.Set("em_moliere_scale", FormatDouble(c.cascade.em_moliere_scale));
   m.Set("photonuclear", c.cascade.photonuclear ? "true" : "false");
   m.Set("induction_width_cm", FormatDouble(digitizer_->induction_width_cm()));
   m.Set("layers", std::to_string(g.n_layers));

@@ -43,7 +43,14 @@ struct CascadeTuning {
   std::string model = "baseline";       ///< named cascade parameter set (sim/cascade_model.h)
   double multiplicity_scale = 1.0;      ///< multiplies the model's secondary-meson multiplicity
   double pt_scale = 1.0;                ///< multiplies the model's mean transverse momentum
-  double em_track_length_scale = 0.56;  ///< multiplies the EM showers' charged track length
+  /// Multiplies the model's hadron–nucleus elastic and quasi-elastic rates (0 = none).
+  double elastic_scale = 1.0;
+  /// The EM showers' charged track length (sim::EmShowerConfig::track_length_scale) and the
+  /// Molière radius of their lateral profile in units of iron's: 0.7 and 2.0 give the hit
+  /// count and density of the 80 GeV showers of run 715480 together with the digitiser's
+  /// settings; "simdigital" keeps 0.56 and 1.3, tuned to the Geant4 + SimDigital reference.
+  double em_track_length_scale = 0.7;
+  double em_moliere_scale = 2.0;
   /// Photonuclear interactions of the EM showers' photons, with the rates of
   /// sim::PhotonuclearModel (Rossi's photon track length × the γA cross-section; cited in
   /// sim/cascade_model.h). false gives the events of the toolkit before the model, bit for bit.
@@ -64,6 +71,14 @@ struct SimConfig {
   /// positive scales, efficiencies in [0, 1], layers and ASICs inside `geometry`.
   void Validate(const Geometry& geometry) const;
 };
+
+/// The defaults of a named model (sim::ModelNames()): "baseline" is SimConfig{} (the
+/// settings that follow the SDHCAL's 2012 beam data: run 715480 and the logbook's hit
+/// counts); "simdigital" has the cascade, EM and digitiser settings tuned to the Geant4 +
+/// SimDigital reference (no gain loss under the beam, SimDigital's Polya shape); the
+/// variations of the cascade ("high_multiplicity", "high_pt") keep the baseline's digitiser.
+/// Throws std::invalid_argument for an unknown name.
+SimConfig SimConfigForModel(const std::string& model);
 
 /// One simulated event with its truth.
 struct SimEvent {

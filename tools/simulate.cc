@@ -43,7 +43,9 @@ DEFINE_int32(front_absorber_layers, kSim.beam.front_absorber_layers,
              "Layers of absorber in front of layer 0; the beam starts at z = -N * layer pitch "
              "(0 ... 10; 1 as in the Geant4 + SimDigital reference)");
 DEFINE_string(model, kSim.cascade.model.c_str(),
-              "Cascade parameter set: baseline, high_multiplicity, high_pt");
+              "Named model: baseline (follows the SDHCAL's 2012 beam data), simdigital (tuned to the "
+              "Geant4 + SimDigital reference), high_multiplicity, high_pt (variations of baseline); "
+              "it sets the defaults of the digitiser and EM settings below, which a given flag overrides");
 DEFINE_double(mip_multiplicity, kSim.digitizer.mip_multiplicity,
               "Mean pads fired by a perpendicular MIP (tunes induction)");
 DEFINE_double(noise_hits, kSim.digitizer.noise_hits_per_event,
@@ -51,11 +53,20 @@ DEFINE_double(noise_hits, kSim.digitizer.noise_hits_per_event,
 DEFINE_double(charge_mean_pc, kSim.digitizer.charge_mean_pc, "Mean avalanche charge of one MIP, pC");
 DEFINE_double(polya_shape, kSim.digitizer.polya_shape,
               "Polya (gamma) shape of the avalanche charge");
+DEFINE_double(beam_gain_loss, kSim.digitizer.beam_gain_loss,
+              "Gain loss under the beam: the mean avalanche charge is multiplied by "
+              "1 - loss * exp(-r / --beam_gain_radius_cm), r the distance from the beam axis (0 ... 0.95)");
+DEFINE_double(beam_gain_radius_cm, kSim.digitizer.beam_gain_radius_cm,
+              "Radius of the gain loss under the beam, cm");
 DEFINE_double(multiplicity_scale, kSim.cascade.multiplicity_scale,
               "Scales the model's secondary-meson multiplicity");
 DEFINE_double(pt_scale, kSim.cascade.pt_scale, "Scales the model's mean transverse momentum");
+DEFINE_double(elastic_scale, kSim.cascade.elastic_scale,
+              "Scales the model's hadron-nucleus elastic and quasi-elastic rates (0 ... 10; 0 = none)");
 DEFINE_double(em_scale, kSim.cascade.em_track_length_scale,
               "Charged track length of EM showers, in units of E/E_c X0");
+DEFINE_double(em_moliere_scale, kSim.cascade.em_moliere_scale,
+              "Molière radius of the EM showers' lateral profile, in units of iron's (0 ... 10)");
 DEFINE_bool(photonuclear, kSim.cascade.photonuclear,
             "Photonuclear interactions of the EM showers' photons (hadrons, hence track "
             "segments, in electron showers; docs/SIMULATION.md); false gives the events of "
@@ -70,7 +81,12 @@ bool IsDefault(const char* flag) {
 }
 
 SimConfig SimConfigFromFlags() {
-  SimConfig c;
+  // The model sets the defaults of its own settings (SimConfigForModel); the flags' defaults
+  // are the baseline's, so a flag overrides the model only when it is given.
+  SimConfig c = SimConfigForModel(FLAGS_model);
+  const auto model_setting = [](const char* flag, double value, double* field) {
+    if (!IsDefault(flag)) *field = value;
+  };
   c.beam.particle = FLAGS_particle;
   c.beam.energy_gev = FLAGS_energy;
   if (!IsDefault("beam_x")) c.beam.x_cm = FLAGS_beam_x;
@@ -82,14 +98,17 @@ SimConfig SimConfigFromFlags() {
   c.digitizer.efficiency = FLAGS_efficiency;
   c.digitizer.layer_efficiency = ParseLayerEfficiencies(FLAGS_layer_efficiency);
   c.digitizer.dead_asics = ParseDeadAsics(FLAGS_dead_asics);
-  c.digitizer.mip_multiplicity = FLAGS_mip_multiplicity;
+  model_setting("mip_multiplicity", FLAGS_mip_multiplicity, &c.digitizer.mip_multiplicity);
   c.digitizer.noise_hits_per_event = FLAGS_noise_hits;
-  c.digitizer.charge_mean_pc = FLAGS_charge_mean_pc;
-  c.digitizer.polya_shape = FLAGS_polya_shape;
-  c.cascade.model = FLAGS_model;
+  model_setting("charge_mean_pc", FLAGS_charge_mean_pc, &c.digitizer.charge_mean_pc);
+  model_setting("polya_shape", FLAGS_polya_shape, &c.digitizer.polya_shape);
+  model_setting("beam_gain_loss", FLAGS_beam_gain_loss, &c.digitizer.beam_gain_loss);
+  model_setting("beam_gain_radius_cm", FLAGS_beam_gain_radius_cm, &c.digitizer.beam_gain_radius_cm);
   c.cascade.multiplicity_scale = FLAGS_multiplicity_scale;
   c.cascade.pt_scale = FLAGS_pt_scale;
-  c.cascade.em_track_length_scale = FLAGS_em_scale;
+  c.cascade.elastic_scale = FLAGS_elastic_scale;
+  model_setting("em_scale", FLAGS_em_scale, &c.cascade.em_track_length_scale);
+  model_setting("em_moliere_scale", FLAGS_em_moliere_scale, &c.cascade.em_moliere_scale);
   c.cascade.photonuclear = FLAGS_photonuclear;
   c.seed = FLAGS_seed;
   c.run = FLAGS_run;
@@ -177,8 +196,8 @@ SDHCAL_REGISTER_COMMAND(Command{
     .flags = Flags({{"particle", "energy", "events", "first_event", "seed", "run", "output",
                      "truth", "efficiency", "layer_efficiency", "dead_asics", "beam_x", "beam_y",
                      "beam_sigma", "beam_theta_deg", "beam_phi_deg", "front_absorber_layers", "model", "mip_multiplicity",
-                     "noise_hits", "charge_mean_pc", "polya_shape", "multiplicity_scale",
-                     "pt_scale", "em_scale", "photonuclear", "threads"},
+                     "noise_hits", "charge_mean_pc", "polya_shape", "beam_gain_loss", "beam_gain_radius_cm", "multiplicity_scale",
+                     "pt_scale", "elastic_scale", "em_scale", "em_moliere_scale", "photonuclear", "threads"},
                     kGeometryFlags, kProgressFlags}),
     .run =
         [] {
