@@ -51,18 +51,6 @@ Digitizer::Digitizer(const DigitizerConfig& config, const Geometry& geometry)
     }
     layer_eff_[k] = e;
   }
-  if (config.beam_gain_loss > 0) {
-    const int nx = geometry.n_pads_x, ny = geometry.n_pads_y;
-    pad_gain_.resize(static_cast<size_t>(nx) * ny);
-    for (int j = 0; j < ny; ++j) {
-      for (int i = 0; i < nx; ++i) {
-        const double r = std::hypot((i + 0.5) * geometry.pad_pitch_cm - config.beam_axis_x_cm,
-                                    (j + 0.5) * geometry.pad_pitch_cm - config.beam_axis_y_cm);
-        pad_gain_[static_cast<size_t>(j) * nx + i] = static_cast<float>(
-            1.0 - config.beam_gain_loss * std::exp(-r / config.beam_gain_radius_cm));
-      }
-    }
-  }
   dead_.assign(static_cast<size_t>(nk) * asics_per_layer_, 0);
   for (const auto& [k, a] : config.dead_asics) {
     if (k < 0 || k >= nk || a < 0 || a >= asics_per_layer_) {
@@ -78,8 +66,8 @@ Digitizer::Digitizer(const DigitizerConfig& config, const Geometry& geometry)
   const double target = config.mip_multiplicity;
   double lo = 1e-4, hi = 0.45 * geometry.pad_pitch_cm;
   double m_lo, m_hi, p;
-  MipResponse(lo, &m_lo, &p);
-  MipResponse(hi, &m_hi, &p);
+  MipResponse(lo, 1.0, &m_lo, &p);
+  MipResponse(hi, 1.0, &m_hi, &p);
   if (!(target >= m_lo && target <= m_hi)) {
     throw std::invalid_argument("MIP pad multiplicity " + std::to_string(target) +
                                 " is not reachable (range " + std::to_string(m_lo) + " … " +
@@ -88,18 +76,19 @@ Digitizer::Digitizer(const DigitizerConfig& config, const Geometry& geometry)
   for (int it = 0; it < 40; ++it) {
     const double mid = 0.5 * (lo + hi);
     double m;
-    MipResponse(mid, &m, &p);
+    MipResponse(mid, 1.0, &m, &p);
     (m < target ? lo : hi) = mid;
   }
   width_cm_ = 0.5 * (lo + hi);
   inv_pitch_ = 1.0 / geometry.pad_pitch_cm;
   gamma_scale_ = config.charge_mean_pc / config.polya_shape;
-  MipResponse(width_cm_, &calibrated_multiplicity_, &p_detect_);
+  MipResponse(width_cm_, 1.0, &calibrated_multiplicity_, &p_detect_);
   avalanche_prob_.resize(nk);
   for (int k = 0; k < nk; ++k) {
     avalanche_prob_[k] = p_detect_ > 0 ? std::min(1.0, layer_eff_[k] / p_detect_) : 1.0;
   }
   BuildTable(width_cm_, &table_);
+  if (config.beam_gain_loss > 0) BuildGainMap();
   const size_t cells = table_.size() / 9;
   share_begin_.assign(cells + 1, 0);
   for (size_t c = 0; c < cells; ++c) {
@@ -135,11 +124,12 @@ void Digitizer::BuildTable(double width_cm, std::vector<float>* table) const {
   }
 }
 
-void Digitizer::MipResponse(double width_cm, double* multiplicity, double* p_detect) const {
+void Digitizer::MipResponse(double width_cm, double gain, double* multiplicity,
+                            double* p_detect) const {
   std::vector<float> table;
   BuildTable(width_cm, &table);
   const double k = config_.polya_shape;
-  const double scale = config_.charge_mean_pc / k;  // gamma scale θ
+  const double scale = gain * config_.charge_mean_pc / k;  // gamma scale θ
   const double thr = geometry_.thresholds_pc[0];
   double sum_m = 0, sum_p = 0;
   const size_t cells = table.size() / 9;
@@ -155,6 +145,34 @@ void Digitizer::MipResponse(double width_cm, double* multiplicity, double* p_det
   }
   *p_detect = sum_p / cells;
   *multiplicity = sum_p > 0 ? sum_m / sum_p : 0.0;
+}
+
+void Digitizer::BuildGainMap() {
+  const Geometry& g = geometry_;
+  const int nx = g.n_pads_x, ny = g.n_pads_y;
+  const double ax = config_.beam_axis_x_cm.value_or(0.5 * g.WidthX());
+  const double ay = config_.beam_axis_y_cm.value_or(0.5 * g.WidthY());
+  // P(detect) is smooth in the gain: tabulated on a fine grid and interpolated per pad.
+  constexpr int kGrid = 32;
+  const double g_min = 1.0 - config_.beam_gain_loss;
+  std::vector<double> detect(kGrid + 1);
+  for (int n = 0; n <= kGrid; ++n) {
+    double m = 0;
+    MipResponse(width_cm_, g_min + (1.0 - g_min) * n / kGrid, &m, &detect[n]);
+  }
+  pad_gain_.resize(static_cast<size_t>(nx) * ny);
+  pad_detect_.resize(pad_gain_.size());
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const double r = std::hypot((i + 0.5) * g.pad_pitch_cm - ax, (j + 0.5) * g.pad_pitch_cm - ay);
+      const double gain = 1.0 - config_.beam_gain_loss * std::exp(-r / config_.beam_gain_radius_cm);
+      const double u = std::clamp((gain - g_min) / (1.0 - g_min) * kGrid, 0.0, double{kGrid});
+      const int n = std::min(kGrid - 1, static_cast<int>(u));
+      const size_t index = static_cast<size_t>(j) * nx + i;
+      pad_gain_[index] = static_cast<float>(gain);
+      pad_detect_[index] = static_cast<float>(detect[n] + (u - n) * (detect[n + 1] - detect[n]));
+    }
+  }
 }
 
 void DigitizerScratch::Touch(int32_t index) {
@@ -203,20 +221,28 @@ void Digitizer::Avalanche(const GapCrossing& c, Rng& rng, DigitizerScratch* scra
   const Geometry& g = geometry_;
   const int nx = g.n_pads_x, ny = g.n_pads_y;
   const int n_cells = config_.table_cells;
-  if (rng.Uniform() >= avalanche_prob_[c.layer]) return;  // inefficient
   const double u = c.x_cm * inv_pitch_, v = c.y_cm * inv_pitch_;
   const double fi = std::floor(u), fj = std::floor(v);
-  if (fi < -1 || fj < -1 || fi > nx || fj > ny) return;
+  double factor = 1.0;
+  if (pad_gain_.empty()) {
+    if (rng.Uniform() >= avalanche_prob_[c.layer]) return;  // inefficient
+    if (fi < -1 || fj < -1 || fi > nx || fj > ny) return;
+  } else {
+    // Under the beam the charge is smaller and the avalanche more likely, so that a crossing
+    // is detected with the layer's efficiency wherever it is.
+    const size_t pad = static_cast<size_t>(std::clamp(fj, 0.0, ny - 1.0)) * nx +
+                       static_cast<size_t>(std::clamp(fi, 0.0, nx - 1.0));
+    const double p = std::min(1.0, layer_eff_[c.layer] / std::max(1e-9, double{pad_detect_[pad]}));
+    if (rng.Uniform() >= p) return;  // inefficient
+    if (fi < -1 || fj < -1 || fi > nx || fj > ny) return;
+    factor = pad_gain_[pad];
+  }
   const int i = static_cast<int>(fi), j = static_cast<int>(fj);
   const int cx = std::min(n_cells - 1, static_cast<int>((u - fi) * n_cells));
   const int cy = std::min(n_cells - 1, static_cast<int>((v - fj) * n_cells));
-  double factor = 1.0;
   if (c.ionisation != 1.f) {
-    factor = std::min(config_.max_charge_factor,
-                      std::pow(static_cast<double>(c.ionisation), config_.ionisation_exponent));
-  }
-  if (!pad_gain_.empty()) {
-    factor *= pad_gain_[static_cast<size_t>(std::clamp(j, 0, ny - 1)) * nx + std::clamp(i, 0, nx - 1)];
+    factor *= std::min(config_.max_charge_factor,
+                       std::pow(static_cast<double>(c.ionisation), config_.ionisation_exponent));
   }
   const float q = static_cast<float>(rng.Gamma(config_.polya_shape) * gamma_scale_ * factor);
   const size_t cell = static_cast<size_t>(cy) * n_cells + cx;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -45,8 +46,10 @@ struct DigitizerConfig {
   /// distance from the run's showers (docs/SIMULATION.md); 0 switches it off.
   double beam_gain_loss = 0.4;
   double beam_gain_radius_cm = 10.0;
-  /// Where the beam axis crosses the gaps, cm (set by the Simulator from the beam spot).
-  double beam_axis_x_cm = 0.0, beam_axis_y_cm = 0.0;
+  /// Where the beam axis crosses the gaps, cm (the Simulator sets the beam spot's centre);
+  /// unset = the detector centre. The efficiency stays `efficiency` everywhere: the
+  /// avalanche probability makes up for the lower detection probability of a smaller charge.
+  std::optional<double> beam_axis_x_cm, beam_axis_y_cm;
   /// Mean number of noise hits per event at random pads (paper §4: about one).
   double noise_hits_per_event = 1.0;
   /// Insulating gap between neighbouring pads, cm (paper §2.2: 0.406 mm); charge induced
@@ -109,8 +112,11 @@ class Digitizer {
 
  private:
   void BuildTable(double width_cm, std::vector<float>* table) const;
-  // Mean multiplicity and detection probability for induction width d (exact in the charge).
-  void MipResponse(double width_cm, double* multiplicity, double* p_detect) const;
+  // Mean multiplicity and detection probability for induction width d (exact in the charge),
+  // for a mean charge of gain × charge_mean_pc.
+  void MipResponse(double width_cm, double gain, double* multiplicity, double* p_detect) const;
+  // Per pad of a layer: the gain under the beam and the detection probability at that gain.
+  void BuildGainMap();
   // The steps of Digitize: crossings in layer order, one avalanche induced on the pads,
   // random noise pads, then the touched pads turned into hits (and reset).
   void OrderByLayer(const std::vector<GapCrossing>& crossings, DigitizerScratch* scratch) const;
@@ -127,6 +133,7 @@ class Digitizer {
   std::vector<double> avalanche_prob_;  // per layer: efficiency / p_detect, capped at 1
   std::vector<uint8_t> dead_;           // per (layer, ASIC)
   std::vector<float> pad_gain_;         // per pad (j, i) of a layer; empty = no gain loss
+  std::vector<float> pad_detect_;       // detection probability at that pad's gain
   std::vector<float> table_;            // [cell_y][cell_x][3 × 3] charge fractions
   // Per cell, the neighbours above min_fraction: offsets (di, dj) and fractions.
   struct Share {

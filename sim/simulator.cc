@@ -135,8 +135,8 @@ Simulator::Simulator(const SimConfig& config, const Geometry& geometry)
   cascade_ = std::make_unique<sim::Cascade>(ModelFor(config.cascade), em, MaterialFor(geometry),
                                             geometry);
   sim::DigitizerConfig dc = config.digitizer;
-  dc.beam_axis_x_cm = config.beam.x_cm.value_or(0.5 * geometry.WidthX());
-  dc.beam_axis_y_cm = config.beam.y_cm.value_or(0.5 * geometry.WidthY());
+  dc.beam_axis_x_cm = config.beam.x_cm;  // unset: the detector centre, as the beam's
+  dc.beam_axis_y_cm = config.beam.y_cm;
   digitizer_ = std::make_unique<sim::Digitizer>(dc, geometry);
 }
 

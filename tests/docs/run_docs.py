@@ -29,7 +29,7 @@ again for every run) holding
 
 Rewrite rules (small overrides so that the suite stays short; the docs' text is never edited;
 each rule applies to the lines of sh blocks only, and the log lists every line it changed):
-  R1  --events=N                    becomes --events=min(N, 200)
+  R1  --events=N                    becomes --events=min(N, 400)
   R2  build/sdhcal demo / $B demo   without --events gets --events=200
   R3  snakemake ...                 gets `--configfile workflow/config_test.yaml
                                     docs_test_campaign.yaml` right after the word (a file the
@@ -56,7 +56,7 @@ RUN_LANGS = {"sh", "bash"}
 # with a link to a code folder (report/, io/, ...), an output of the same name (say
 # --output_dir=report) would land inside the source tree.
 LINKED = ("configs", "workflow", "tests", "dev", ".ci")
-MAX_EVENTS = 200
+MAX_EVENTS = 400  # the README's calibration needs a two-step peak at 4 energies
 DEMO_EVENTS = 200
 
 FENCE = re.compile(r"^(?P<indent> {0,12})(?P<fence>`{3,}|~{3,})(?P<info>.*)$")

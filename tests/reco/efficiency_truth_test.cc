@@ -12,9 +12,11 @@ namespace {
 
 constexpr int kDeadLayer = 15, kDeadAsic = 78;  // ASIC (6, 6): the beam spot crosses it
 
-EfficiencyMap Measure(const std::string& particle, int events, uint64_t seed) {
+EfficiencyMap Measure(const std::string& particle, int events, uint64_t seed,
+                      double gain_loss = SimConfig{}.digitizer.beam_gain_loss) {
   const Geometry g;
   SimConfig sim;
+  sim.digitizer.beam_gain_loss = gain_loss;
   sim.beam.particle = particle;
   sim.beam.energy_gev = 40;
   sim.seed = seed;
@@ -55,8 +57,12 @@ TEST(EfficiencyTruthTest, MuonRunsGiveBackTheSimulatedEfficiencies) {
   for (int k : {3, 8, 25, 40, 44}) ExpectLayer(map, k, 0.96, 0.01);
   EXPECT_EQ(map.asic(kDeadLayer, kDeadAsic).tracks, 0);
   EXPECT_GT(map.vetoed_dead(), 0);
-  // Single-MIP multiplicity of the digitiser is 1.7 at normal incidence.
-  EXPECT_NEAR(map.layer(25).Multiplicity(), 1.7, 0.1);
+  // The efficiencies above hold under the beam's gain loss (the default); the single-MIP
+  // multiplicity there is below the digitiser's nominal one, which a run without the loss
+  // gives back at normal incidence.
+  const double nominal = SimConfig{}.digitizer.mip_multiplicity;
+  EXPECT_LT(map.layer(25).Multiplicity(), nominal - 0.1);
+  EXPECT_NEAR(Measure("mu-", 1500, 7, 0.0).layer(25).Multiplicity(), nominal, 0.1);
 }
 
 TEST(EfficiencyTruthTest, ShowerTracksGiveBackTheSimulatedEfficiencies) {

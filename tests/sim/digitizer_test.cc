@@ -37,25 +37,71 @@ MipStats FireMips(const Digitizer& d, const Geometry& g, int k, int n, uint64_t 
   return s;
 }
 
+// No noise and no gain loss under the beam: the digitiser at its nominal gain.
 DigitizerConfig Quiet() {
   DigitizerConfig c;
   c.noise_hits_per_event = 0;
+  c.beam_gain_loss = 0;
   return c;
 }
 
-TEST(DigitizerTest, SingleMipGivesMultiplicity17AndEfficiency096) {
+TEST(DigitizerTest, SingleMipGivesTheSetMultiplicityAndEfficiency) {
   const Geometry g;
-  const Digitizer d(Quiet(), g);
-  EXPECT_GT(d.induction_width_cm(), 0.01);
-  EXPECT_LT(d.induction_width_cm(), 0.4);
-  EXPECT_NEAR(d.calibrated_multiplicity(), 1.7, 1e-3);
-  const MipStats s = FireMips(d, g, 10, 40000, 1);
-  EXPECT_NEAR(s.multiplicity, 1.70, 0.03);
-  EXPECT_NEAR(s.efficiency, 0.96, 0.005);
-  // With the SimDigital-like charge (gamma, 5.3 pC, shape 2.3) about one hit in five of a
-  // single MIP crosses 5 pC, as in the reference's first layers (docs/SIMULATION.md).
-  EXPECT_GT(s.high_fraction, 0.10);
-  EXPECT_LT(s.high_fraction, 0.30);
+  for (const double multiplicity : {1.7, 1.78}) {  // "simdigital" and the default
+    DigitizerConfig c = Quiet();
+    c.mip_multiplicity = multiplicity;
+    const Digitizer d(c, g);
+    EXPECT_GT(d.induction_width_cm(), 0.01);
+    EXPECT_LT(d.induction_width_cm(), 0.4);
+    EXPECT_NEAR(d.calibrated_multiplicity(), multiplicity, 1e-3);
+    const MipStats s = FireMips(d, g, 10, 40000, 1);
+    EXPECT_NEAR(s.multiplicity, multiplicity, 0.03);
+    EXPECT_NEAR(s.efficiency, 0.96, 0.005);
+    // About one hit in six of a single MIP crosses 5 pC (run 715480's muons: 0.18 above the
+    // first threshold; the Geant4 + SimDigital reference's first layers: about one in five).
+    EXPECT_GT(s.high_fraction, 0.10);
+    EXPECT_LT(s.high_fraction, 0.30);
+  }
+}
+
+// Fires `n` perpendicular MIPs at the pad whose centre is (x, y) cm, one event each.
+MipStats FireMipsAt(const Digitizer& d, double x, double y, int n, uint64_t seed) {
+  Rng rng(seed);
+  DigitizerScratch scratch;
+  std::vector<GapCrossing> c(1);
+  std::vector<Hit> hits;
+  long detected = 0, pads = 0, high = 0;
+  for (int e = 0; e < n; ++e) {
+    c[0] = {0, 10, static_cast<float>(x + rng.Uniform(-0.5, 0.5)),
+            static_cast<float>(y + rng.Uniform(-0.5, 0.5)), 1.f};
+    d.Digitize(c, rng, &scratch, &hits);
+    if (!hits.empty()) ++detected;
+    pads += hits.size();
+    for (const Hit& h : hits) high += h.threshold > 1;
+  }
+  return {double(detected) / n, double(pads) / detected, double(high) / pads};
+}
+
+TEST(DigitizerTest, GainLossUnderTheBeamLowersTheChargeButNotTheEfficiency) {
+  const Geometry g;
+  DigitizerConfig c = Quiet();
+  c.beam_gain_loss = 0.4;
+  c.beam_gain_radius_cm = 10;
+  const Digitizer d(c, g);
+  const double cx = 0.5 * g.WidthX(), cy = 0.5 * g.WidthY();
+  const MipStats axis = FireMipsAt(d, cx + 0.5, cy + 0.5, 40000, 5);
+  const MipStats far = FireMipsAt(d, cx + 40.5, cy + 0.5, 40000, 6);
+  // The efficiency is the setting everywhere (binomial σ ≈ 0.001).
+  EXPECT_NEAR(axis.efficiency, 0.96, 0.005);
+  EXPECT_NEAR(far.efficiency, 0.96, 0.005);
+  // 40 % less charge on the axis: fewer pads over the first threshold and far fewer over
+  // 5 pC; 40 cm away (exp(−4) ≈ 2 % of the loss) the nominal response.
+  EXPECT_LT(axis.multiplicity, far.multiplicity - 0.1);
+  EXPECT_LT(axis.high_fraction, 0.75 * far.high_fraction);
+  const Digitizer nominal(Quiet(), g);
+  const MipStats n = FireMipsAt(nominal, cx + 40.5, cy + 0.5, 40000, 6);
+  EXPECT_NEAR(far.multiplicity, n.multiplicity, 0.03);
+  EXPECT_NEAR(far.high_fraction, n.high_fraction, 0.01);
 }
 
 TEST(DigitizerTest, MultiplicityFollowsTheSetting) {

@@ -80,11 +80,28 @@ TEST(PhotonuclearTest, OffGivesTheEventsOfTheSimulationBeforeTheModel) {
   for (const auto& [particle, digest] :
        {std::pair<const char*, uint64_t>{"e-", 356444195848272693ULL},
         std::pair<const char*, uint64_t>{"pi-", 1142287822311032069ULL}}) {
-    SimConfig c;
+    // The model of those days is "simdigital" (sim/simulator.h, SimConfigForModel).
+    SimConfig c = SimConfigForModel("simdigital");
     c.beam.particle = particle;
     c.beam.energy_gev = 30;
     c.seed = 3;
     c.cascade.photonuclear = false;
+    EXPECT_EQ(HitDigest(Simulator(c, g), 50), digest) << particle;
+  }
+}
+
+TEST(PhotonuclearTest, SimdigitalModelGivesTheEventsOfTheSimulationBeforeTheTwoModels) {
+  // The digests of `sdhcal simulate --particle=P --energy=30 --seed=3` (events 0-49) as built
+  // at 2e6e95d, before the default model followed the beam data (the hits CSVs of that
+  // build and of `--model=simdigital` are identical; the loop of HitDigest over them).
+  const Geometry g;
+  for (const auto& [particle, digest] :
+       {std::pair<const char*, uint64_t>{"e-", 1979313506036709732ULL},
+        std::pair<const char*, uint64_t>{"pi-", 1120124506648362666ULL}}) {
+    SimConfig c = SimConfigForModel("simdigital");
+    c.beam.particle = particle;
+    c.beam.energy_gev = 30;
+    c.seed = 3;
     EXPECT_EQ(HitDigest(Simulator(c, g), 50), digest) << particle;
   }
 }

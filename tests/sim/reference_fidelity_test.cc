@@ -37,7 +37,9 @@ constexpr uint64_t kSeeds[] = {13, 1, 2, 3, 4242};
 constexpr int kEvents = 4000;
 
 report::HitObservables Simulate(double kinetic_gev, int events, uint64_t seed) {
-  SimConfig c;
+  // The reference is Geant4 + SimDigital: the model tuned to it (the default follows the
+  // beam data, docs/SIMULATION.md "Two models").
+  SimConfig c = SimConfigForModel("simdigital");
   c.beam.particle = "pi-";
   c.beam.energy_gev = kinetic_gev + kPionMassGev;
   c.seed = seed;
