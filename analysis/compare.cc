@@ -97,6 +97,7 @@ SampleEnergy CompareAccumulator::NewCell(double energy_gev) const {
 void CompareAccumulator::Add(const std::string& label, const EventFeatures& event,
                              std::span<const TrackRecord> tracks) {
   if (!config_.particle.empty() && event.particle != config_.particle) return;
+  if (event.nhit <= config_.nhit_above) return;
   const auto it = std::find(result_.labels.begin(), result_.labels.end(), label);
   const size_t s = static_cast<size_t>(it - result_.labels.begin());
   if (it == result_.labels.end()) {

@@ -58,6 +58,9 @@ struct CompareConfig {
   double angle_bin_deg = 5.0;       ///< ψ bin width, degrees (ψ is 0 … 90°)
   double angle_max_deg = 90.0;
   std::string particle;             ///< only events of this particle column value ("" = all)
+  /// Only events with more hits than this (−1 = all): e.g. 500 keeps the hadron showers of
+  /// a real run that mixes them with muons (run 715480, docs/SIMULATION.md).
+  int64_t nhit_above = -1;
 };
 
 /// One observable of one sample at one energy.
@@ -90,7 +93,7 @@ class CompareAccumulator {
   explicit CompareAccumulator(const CompareConfig& config) : config_(config) {}
   /// Adds one event of sample `label` (created on first use): its track count, and each
   /// track's length_lambda and angle_deg. Events of another particle than
-  /// config.particle are skipped.
+  /// config.particle, or with config.nhit_above hits or fewer, are skipped.
   void Add(const std::string& label, const EventFeatures& event,
            std::span<const TrackRecord> tracks);
   /// The result so far (energies sorted).

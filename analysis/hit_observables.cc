@@ -249,11 +249,13 @@ HitObservableComparison CompareHitObservable(const HitObservables& sample,
 HitObservables ReadHitObservables(const std::string& path, const Geometry& geometry,
                                   const HitObservablesConfig& config,
                                   const HitReaderOptions& options, int64_t max_events,
-                                  uint64_t* dropped_out_of_geometry) {
+                                  uint64_t* dropped_out_of_geometry, int64_t nhit_above) {
   HitObservables obs(geometry, config);
   const std::unique_ptr<HitReader> reader = OpenHitReader(path, geometry, options);
   Event event;
-  while ((max_events == 0 || obs.events() < max_events) && reader->Next(&event)) obs.Add(event);
+  while ((max_events == 0 || obs.events() < max_events) && reader->Next(&event)) {
+    if (static_cast<int64_t>(event.hits.size()) > nhit_above) obs.Add(event);
+  }
   if (dropped_out_of_geometry) *dropped_out_of_geometry = reader->dropped_out_of_geometry();
   return obs;
 }

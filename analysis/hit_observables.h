@@ -151,14 +151,16 @@ HitObservableComparison CompareHitObservable(const HitObservables& sample,
                                              const HitObservables& reference, HitObservable o);
 
 /// Streams the events of hit file `path` (.csv, .h5, .slcio; OpenHitReader with `options`)
-/// into observables: the first `max_events` events, or all for 0. Memory stays bounded.
+/// with more than `nhit_above` hits (−1: every event) into observables: the first
+/// `max_events` of them, or all for 0. Memory stays bounded.
 /// Throws InputError naming the file on a missing or malformed file. When
 /// `dropped_out_of_geometry` is given, it receives the number of hits the reader skipped as
 /// outside the geometry (OutOfGeometry::kDrop; 0 under kError, which throws instead).
 HitObservables ReadHitObservables(const std::string& path, const Geometry& geometry,
                                   const HitObservablesConfig& config,
                                   const HitReaderOptions& options, int64_t max_events,
-                                  uint64_t* dropped_out_of_geometry = nullptr);
+                                  uint64_t* dropped_out_of_geometry = nullptr,
+                                  int64_t nhit_above = -1);
 
 /// One sample of a comparison: a name, its file and its observables.
 struct HitSample {

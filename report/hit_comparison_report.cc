@@ -125,6 +125,7 @@ std::vector<HitSampleInput> ParseHitSamples(const std::string& text) {
 
 void HitComparisonConfig::Validate() const {
   if (max_events < 0) throw std::invalid_argument("max_events must be >= 0 (0: all)");
+  if (nhit_above < -1) throw std::invalid_argument("nhit_above must be >= -1 (-1: all events)");
   observables.Validate();
 }
 
@@ -137,7 +138,7 @@ std::vector<HitSample> ReadHitSamples(const std::vector<HitSampleInput>& inputs,
   for (const HitSampleInput& in : inputs) {
     uint64_t dropped = 0;
     HitObservables obs = ReadHitObservables(in.path, geometry, config.observables, options,
-                                            config.max_events, &dropped);
+                                            config.max_events, &dropped, config.nhit_above);
     out.push_back({in.name, in.path, std::move(obs), dropped});
   }
   return out;

@@ -28,6 +28,8 @@ std::vector<HitSampleInput> ParseHitSamples(const std::string& text);
 struct HitComparisonConfig {
   HitObservablesConfig observables;  ///< binning, the same for every sample
   int64_t max_events = 0;            ///< events read per sample (0: all)
+  /// Only events with more hits than this (−1 = all); max_events counts the kept ones.
+  int64_t nhit_above = -1;
   /// Throws std::invalid_argument naming the field (max_events < 0, a bad binning).
   void Validate() const;
 };

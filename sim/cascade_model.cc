@@ -60,6 +60,7 @@ CascadeModel ModelByName(const std::string& name) {
     m.pion_elastic_ratio = 0;
     m.quasi_elastic_probability = 0;
     m.mean_pt_gev = 0.5;
+    m.pi0_probability = 0.33;
     return m;
   }
   if (name == "high_multiplicity") {

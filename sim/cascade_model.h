@@ -91,7 +91,7 @@ struct CascadeModel {
   double multiplicity_b = 0.6;
   double multiplicity_c = 0.45;
   /// Probability that a produced meson is a π0 (isospin: about 1/3).
-  double pi0_probability = 0.33;
+  double pi0_probability = 0.38;
   /// Leading-particle energy fraction ~ Beta(alpha, beta) (mean alpha / (alpha + beta)).
   double leading_alpha = 0.8;
   double leading_beta = 3.2;

@@ -22,6 +22,8 @@ const sdhcal::report::CompareConfig kCompare;  // the defaults of the flags belo
 
 DEFINE_string(compare_particle, kCompare.particle.c_str(),
               "Compare: only events of this particle column value (empty: all)");
+DEFINE_int64(compare_nhit_above, kCompare.nhit_above,
+             "Compare: only events with more hits than this (-1: all; 500 keeps a real run's hadron showers)");
 DEFINE_int32(compare_max_tracks, kCompare.max_tracks, "Compare: track-count histogram range 0 ... N (last bin: >= N)");
 DEFINE_double(compare_length_bin, kCompare.length_bin_lambda, "Compare: track-length bin width, lambda_I");
 DEFINE_double(compare_length_max, kCompare.length_max_lambda, "Compare: track-length axis end, lambda_I");
@@ -37,6 +39,10 @@ CompareOptions CompareOptionsFromFlags() {
   o.samples = FLAGS_samples;
   o.output_dir = FLAGS_output_dir;
   o.config.particle = FLAGS_compare_particle;
+  if (FLAGS_compare_nhit_above < -1) {
+    throw std::invalid_argument("--compare_nhit_above must be >= -1 (-1: all events)");
+  }
+  o.config.nhit_above = FLAGS_compare_nhit_above;
   o.config.max_tracks = FLAGS_compare_max_tracks;
   o.config.length_bin_lambda = FLAGS_compare_length_bin;
   o.config.length_max_lambda = FLAGS_compare_length_max;
@@ -67,9 +73,10 @@ SDHCAL_REGISTER_COMMAND(Command{
     .name = "compare",
     .summary = "compare HT-track observables of samples: distributions, ratios, means vs energy",
     .usage = "sdhcal compare --samples=LABEL=FEATURES.csv:TRACKS.csv,... --output_dir=DIR\n"
-             "  [--compare_particle=pi-] [--compare_max_tracks=40] [--compare_length_bin=0.2]\n"
-             "  [--compare_length_max=10] [--compare_angle_bin_deg=5]",
-    .flags = {"samples", "output_dir", "compare_particle", "compare_max_tracks",
+             "  [--compare_particle=pi-] [--compare_nhit_above=500] [--compare_max_tracks=40]\n"
+             "  [--compare_length_bin=0.2]"
+             " [--compare_length_max=10] [--compare_angle_bin_deg=5]",
+    .flags = {"samples", "output_dir", "compare_particle", "compare_nhit_above", "compare_max_tracks",
               "compare_length_bin", "compare_length_max", "compare_angle_bin_deg"},
     .run = [] { Compare(CompareOptionsFromFlags()); return 0; },
     .order = 70,

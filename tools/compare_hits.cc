@@ -17,6 +17,9 @@ const sdhcal::report::HitComparisonConfig kDefaults;
 }  // namespace
 
 DECLARE_string(samples);  // defined in compare.cc (one flag, two commands)
+DEFINE_int64(compare_hits_nhit_above, kDefaults.nhit_above,
+             "Compare-hits: only events with more hits than this (-1: all; 500 keeps a real run's "
+             "hadron showers)");
 DEFINE_int32(compare_hits_nhit_bin, kDefaults.observables.nhit_bin,
              "Compare-hits: Nhit histogram bin width, hits");
 DEFINE_int32(compare_hits_nhit_max, kDefaults.observables.nhit_max,
@@ -35,6 +38,10 @@ int RunCompareHits() {
   RequireFlag("samples", FLAGS_samples);
   RequireFlag("output_dir", FLAGS_output_dir);
   report::HitComparisonConfig config;
+  if (FLAGS_compare_hits_nhit_above < -1) {
+    throw std::invalid_argument("--compare_hits_nhit_above must be >= -1 (-1: all events)");
+  }
+  config.nhit_above = FLAGS_compare_hits_nhit_above;
   config.observables.nhit_bin = FLAGS_compare_hits_nhit_bin;
   config.observables.nhit_max = FLAGS_compare_hits_nhit_max;
   config.observables.radial_max_cm = FLAGS_compare_hits_radial_max_cm;
@@ -72,8 +79,8 @@ SDHCAL_REGISTER_COMMAND(Command{
     .usage = "sdhcal compare-hits --samples=NAME=FILE,NAME=FILE,... --output_dir=DIR\n"
              "  [--events=N per sample (default: all)] [--lcio_collection=HCALEndcap]\n"
              "  [--out_of_geometry=error|drop]"
-             "  [--compare_hits_nhit_bin=10] [--compare_hits_radial_max_cm=40]",
-    .flags = Flags({{"samples", "output_dir", "events",
+             "  [--compare_hits_nhit_above=500] [--compare_hits_nhit_bin=10] [--compare_hits_radial_max_cm=40]",
+    .flags = Flags({{"samples", "output_dir", "events", "compare_hits_nhit_above",
                      "compare_hits_nhit_bin", "compare_hits_nhit_max",
                      "compare_hits_radial_max_cm", "compare_hits_per_fired_layer_bin",
                      "compare_hits_per_fired_layer_max"},

@@ -25,6 +25,12 @@
 #include "tools/steps.h"
 
 DEFINE_string(tracks, "", "Optional tracks CSV (one row per track, SPEC §7)");
+DEFINE_double(logbook_energy, sdhcal::tools::RecoOptions{}.logbook_energy_gev,
+              "Beam energy of the run from the logbook, GeV, for inputs whose metadata has none "
+              "(a real run's hits); an input that records another energy is refused (0: from the files)");
+DEFINE_string(logbook_particle, sdhcal::tools::RecoOptions{}.logbook_particle.c_str(),
+              "Beam particle of the run from the logbook (e.g. pi-), for inputs whose metadata has "
+              "none; an input that records another particle is refused (empty: from the files)");
 DEFINE_int64(max_event_hits, sdhcal::tools::RecoOptions{}.max_event_hits,
              "Skip (do not reconstruct) events with more hits than this; each skipped event is "
              "counted in the summary (0 = no cap)");
@@ -118,6 +124,22 @@ void RecoRun::OnFile(const HitReader& reader) {
   files_.push_back({reader.path()});
   particle_ = reader.metadata().particle();
   energy_gev_ = BeamEnergy(reader);
+  // The logbook fills in what the file does not record, and must agree with what it does.
+  if (options_.logbook_energy_gev > 0) {
+    if (energy_gev_ > 0 && energy_gev_ != options_.logbook_energy_gev) {
+      throw InputError(reader.path() + ": run metadata: energy_gev=" + FormatDouble(energy_gev_) +
+                       " differs from --logbook_energy=" +
+                       FormatDouble(options_.logbook_energy_gev));
+    }
+    energy_gev_ = options_.logbook_energy_gev;
+  }
+  if (!options_.logbook_particle.empty()) {
+    if (!particle_.empty() && particle_ != options_.logbook_particle) {
+      throw InputError(reader.path() + ": run metadata: particle=" + particle_ +
+                       " differs from --logbook_particle=" + options_.logbook_particle);
+    }
+    particle_ = options_.logbook_particle;
+  }
   if (particle_.find_first_of(",\n\r") != std::string::npos) {
     throw InputError(reader.path() + ": run metadata: particle '" + particle_ +
                      "' contains a separator");
@@ -207,6 +229,8 @@ RecoOptions RecoOptionsFromFlags() {
   o.batch_events = FLAGS_batch_events;
   o.max_event_hits = FLAGS_max_event_hits;
   o.shard = ShardFromFlags();
+  o.logbook_energy_gev = FLAGS_logbook_energy;
+  o.logbook_particle = FLAGS_logbook_particle;
   return o;
 }
 
@@ -215,6 +239,13 @@ void RecoWithProgress(const RecoOptions& options, const ProgressOptions& progres
   if (options.inputs.empty()) throw std::invalid_argument("--input lists no file");
   if (options.batch_events < 1) throw std::invalid_argument("--batch_events must be >= 1");
   if (options.max_event_hits < 0) throw std::invalid_argument("--max_event_hits must be >= 0");
+  if (!(options.logbook_energy_gev >= 0 && options.logbook_energy_gev <= 10000)) {
+    throw std::invalid_argument("--logbook_energy must be in [0, 10000] GeV (0: from the files), got " +
+                                FormatDouble(options.logbook_energy_gev));
+  }
+  if (options.logbook_particle.find_first_of(",\n\r") != std::string::npos) {
+    throw std::invalid_argument("--logbook_particle must not contain a separator");
+  }
   for (const std::string& in : options.inputs) {
     if (in == options.features || in == options.tracks) {
       throw std::invalid_argument("input '" + in + "' is also an output");
@@ -245,6 +276,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .usage = "sdhcal reco --input=F[,F...] --features=OUT.csv [--tracks=OUT.csv] [--threads=N]\n"
              "  [--flagfile=configs/hough_paper.flags]",
     .flags = Flags({{"input", "features", "tracks", "batch_events", "max_event_hits", "threads", "shard",
+                     "logbook_energy", "logbook_particle",
 },
                     kHitReaderFlags, kGeometryFlags, RecoFlagNames(), kProgressFlags}),
     .run =

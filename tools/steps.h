@@ -57,6 +57,11 @@ struct RecoOptions {
   int batch_events = 2048;     ///< events held in memory and reconstructed per batch
   int64_t max_event_hits = 0;  ///< skip events with more hits (0 = no cap)
   Shard shard;                 ///< only this shard of the inputs (core/shard.h)
+  /// The run's beam energy (GeV) and particle from the logbook, for inputs whose metadata
+  /// has none (a real run's hits); 0 and "" = take them from each file. An input whose
+  /// metadata says otherwise is refused.
+  double logbook_energy_gev = 0;
+  std::string logbook_particle;
 };
 void Reco(const RecoOptions& options);
 

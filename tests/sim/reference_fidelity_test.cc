@@ -59,8 +59,10 @@ report::HitObservables Simulate(double kinetic_gev, int events, uint64_t seed) {
 
 double Relative(double a, double b) { return (a - b) / b; }
 
+// `radial`: whether the radial profile is held to its tolerance (it is printed either way).
 void ExpectWithinTolerances(const report::HitObservables& sim,
-                            const report::HitObservables& ref, const char* label) {
+                            const report::HitObservables& ref, const char* label,
+                            bool radial = true) {
   SCOPED_TRACE(label);
   EXPECT_LT(std::fabs(Relative(sim.MeanNhit().value, ref.MeanNhit().value)), 0.05)
       << "mean Nhit " << sim.MeanNhit().value << " vs " << ref.MeanNhit().value;
@@ -97,6 +99,7 @@ void ExpectWithinTolerances(const report::HitObservables& sim,
     const double ratio = s[b].value / r[b].value;
     const double error = std::hypot(s[b].error / r[b].value, ratio * r[b].error / r[b].value);
     std::printf(" %.2f±%.2f", ratio, error);
+    if (!radial) continue;
     EXPECT_LT(std::fabs(ratio - 1.0), 0.15 + 2.0 * error)
         << "radial bin " << b << ": " << s[b].value << " vs " << r[b].value << " (ratio "
         << ratio << " ± " << error << ")";
@@ -105,6 +108,16 @@ void ExpectWithinTolerances(const report::HitObservables& sim,
 }
 
 class ReferenceFidelityTest : public ::testing::TestWithParam<uint64_t> {};
+
+TEST_P(ReferenceFidelityTest, Pion1GeV) {
+  uint64_t dropped = 0;
+  const report::HitObservables ref = ReadReference("pim1evt1000.slcio", &dropped);
+  EXPECT_EQ(ref.events(), 1000);
+  // Counts, thresholds and depth hold at 1 GeV; the radial profile does not (too narrow
+  // beyond 3 cm: 0.7-0.8 of the reference's; docs/SIMULATION.md, "Known limitations"), so it
+  // is printed, not asserted.
+  ExpectWithinTolerances(Simulate(1, kEvents, GetParam()), ref, "pi- 1 GeV", /*radial=*/false);
+}
 
 TEST_P(ReferenceFidelityTest, Pion5GeV) {
   uint64_t dropped = 0;
