@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace sdhcal {
@@ -183,6 +184,61 @@ TEST(SimulatorTest, ModelsDifferInSecondaryMultiplicity) {
     return n;
   };
   EXPECT_GT(count_tracks("high_multiplicity"), 1.1 * count_tracks("high_pt"));
+}
+
+TEST(SimulatorTest, NamedModelsSetTheirDefaults) {
+  // "baseline" is SimConfig{}; "simdigital" the settings tuned to the Geant4 + SimDigital
+  // reference; the cascade variations keep the baseline's digitiser.
+  const SimConfig base = SimConfigForModel("baseline");
+  const SimConfig plain;
+  EXPECT_EQ(base.digitizer.charge_mean_pc, plain.digitizer.charge_mean_pc);
+  EXPECT_EQ(base.digitizer.beam_gain_loss, plain.digitizer.beam_gain_loss);
+  EXPECT_EQ(base.cascade.em_moliere_scale, plain.cascade.em_moliere_scale);
+  const SimConfig sd = SimConfigForModel("simdigital");
+  EXPECT_EQ(sd.cascade.model, "simdigital");
+  EXPECT_EQ(sd.digitizer.polya_shape, 2.3);
+  EXPECT_EQ(sd.digitizer.charge_mean_pc, 5.3);
+  EXPECT_EQ(sd.digitizer.mip_multiplicity, 1.7);
+  EXPECT_EQ(sd.digitizer.beam_gain_loss, 0.0);
+  EXPECT_EQ(sd.cascade.em_track_length_scale, 0.56);
+  EXPECT_EQ(sd.cascade.em_moliere_scale, 1.3);
+  const SimConfig hp = SimConfigForModel("high_pt");
+  EXPECT_EQ(hp.digitizer.polya_shape, plain.digitizer.polya_shape);
+  EXPECT_THROW(SimConfigForModel("nope"), std::invalid_argument);
+}
+
+TEST(SimulatorTest, ElasticScatteringTurnsHadronsWithoutEndingThem) {
+  // 1 GeV π−: the beam track (segment 0) until its inelastic interaction. Elastic and
+  // quasi-elastic collisions turn it (the segment goes on), so its end lies farther from the
+  // beam line; its length is set by the inelastic length, which they leave alone.
+  const Geometry g;
+  const auto measure = [&](double elastic_scale, double* spread, double* layers) {
+    SimConfig c;
+    c.beam.energy_gev = 1.13957;
+    c.beam.sigma_cm = 0;
+    c.cascade.elastic_scale = elastic_scale;
+    const Simulator sim(c, g);
+    SimEvent ev;
+    double sum_r = 0, sum_l = 0;
+    int n = 0;
+    for (int e = 0; e < 3000; ++e) {
+      sim.Generate(e, &ev);
+      if (ev.segments.empty() || ev.segments[0].first_layer < 0) continue;
+      const TruthSegment& s = ev.segments[0];
+      sum_r += std::hypot(s.x1_cm - s.x0_cm, s.y1_cm - s.y0_cm);
+      sum_l += s.last_layer - s.first_layer + 1;
+      ++n;
+    }
+    *spread = sum_r / n;
+    *layers = sum_l / n;
+  };
+  double r0 = 0, l0 = 0, r1 = 0, l1 = 0;
+  measure(0.0, &r0, &l0);
+  measure(1.0, &r1, &l1);
+  std::printf("beam track: lateral displacement %.2f -> %.2f cm, layers %.2f -> %.2f\n", r0, r1, l0, l1);
+  EXPECT_GT(r1, 1.3 * r0) << "mean lateral displacement of the beam track, cm: " << r0 << " -> "
+                          << r1;
+  EXPECT_NEAR(l1 / l0, 1.0, 0.15) << "layers crossed by the beam track: " << l0 << " -> " << l1;
 }
 
 }  // namespace
