@@ -6,6 +6,7 @@
 
 #include <set>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace sdhcal::sim {
@@ -15,29 +16,33 @@ struct MipStats {
   double efficiency = 0, multiplicity = 0, high_fraction = 0;
 };
 
-// Fires `n` single perpendicular MIPs at uniform positions of layer k, one event each.
-MipStats FireMips(const Digitizer& d, const Geometry& g, int k, int n, uint64_t seed) {
+// Fires `n` single perpendicular MIPs in layer k, one event each, at the positions `where`
+// draws (x, y in cm).
+template <typename Where>
+MipStats FireMipsWith(const Digitizer& d, int k, int n, uint64_t seed, Where where) {
   Rng rng(seed);
   DigitizerScratch scratch;
   std::vector<GapCrossing> c(1);
   std::vector<Hit> hits;
   long detected = 0, pads = 0, high = 0;
   for (int e = 0; e < n; ++e) {
-    c[0] = {0, k, static_cast<float>(rng.Uniform(10, g.WidthX() - 10)),
-            static_cast<float>(rng.Uniform(10, g.WidthY() - 10)), 1.f};
+    const auto [x, y] = where(rng);
+    c[0] = {0, k, static_cast<float>(x), static_cast<float>(y), 1.f};
     d.Digitize(c, rng, &scratch, &hits);
     if (!hits.empty()) ++detected;
     pads += hits.size();
     for (const Hit& h : hits) high += h.threshold > 1;
   }
-  MipStats s;
-  s.efficiency = double(detected) / n;
-  s.multiplicity = double(pads) / detected;
-  s.high_fraction = double(high) / pads;
-  return s;
+  return {double(detected) / n, double(pads) / detected, double(high) / pads};
 }
 
-// No noise and no gain loss under the beam: the digitiser at its nominal gain.
+// ... at uniform positions of layer k, 10 cm inside its edges.
+MipStats FireMips(const Digitizer& d, const Geometry& g, int k, int n, uint64_t seed) {
+  return FireMipsWith(d, k, n, seed, [&](Rng& rng) {
+    return std::pair{rng.Uniform(10, g.WidthX() - 10), rng.Uniform(10, g.WidthY() - 10)};
+  });
+}
+
 DigitizerConfig Quiet() {
   DigitizerConfig c;
   c.noise_hits_per_event = 0;
@@ -64,22 +69,11 @@ TEST(DigitizerTest, SingleMipGivesTheSetMultiplicityAndEfficiency) {
   }
 }
 
-// Fires `n` perpendicular MIPs at the pad whose centre is (x, y) cm, one event each.
+// ... uniformly over the pad whose centre is (x, y) cm, in layer 10.
 MipStats FireMipsAt(const Digitizer& d, double x, double y, int n, uint64_t seed) {
-  Rng rng(seed);
-  DigitizerScratch scratch;
-  std::vector<GapCrossing> c(1);
-  std::vector<Hit> hits;
-  long detected = 0, pads = 0, high = 0;
-  for (int e = 0; e < n; ++e) {
-    c[0] = {0, 10, static_cast<float>(x + rng.Uniform(-0.5, 0.5)),
-            static_cast<float>(y + rng.Uniform(-0.5, 0.5)), 1.f};
-    d.Digitize(c, rng, &scratch, &hits);
-    if (!hits.empty()) ++detected;
-    pads += hits.size();
-    for (const Hit& h : hits) high += h.threshold > 1;
-  }
-  return {double(detected) / n, double(pads) / detected, double(high) / pads};
+  return FireMipsWith(d, 10, n, seed, [&](Rng& rng) {
+    return std::pair{x + rng.Uniform(-0.5, 0.5), y + rng.Uniform(-0.5, 0.5)};
+  });
 }
 
 TEST(DigitizerTest, GainLossUnderTheBeamLowersTheChargeButNotTheEfficiency) {
