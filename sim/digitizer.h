@@ -47,8 +47,11 @@ struct DigitizerConfig {
   double beam_gain_loss = 0.4;
   double beam_gain_radius_cm = 10.0;
   /// Where the beam axis crosses the gaps, cm (the Simulator sets the beam spot's centre);
-  /// unset = the detector centre. The efficiency stays `efficiency` everywhere: the
-  /// avalanche probability makes up for the lower detection probability of a smaller charge.
+  /// unset = the detector centre. The efficiency, averaged over a pad, stays `efficiency`
+  /// everywhere: the avalanche probability makes up for the lower detection probability of a
+  /// smaller charge (as it does at the nominal gain, where a pad's corner is below the average
+  /// and its centre above; at a corner under the beam the smaller charge widens that dip: a
+  /// point beam on the central corner measures 0.903 instead of 0.926).
   std::optional<double> beam_axis_x_cm, beam_axis_y_cm;
   /// Mean number of noise hits per event at random pads (paper §4: about one).
   double noise_hits_per_event = 1.0;
