@@ -85,7 +85,9 @@ std::string SimulatedCsv() {
   static const std::string path = [] {
     const std::string p =
         (std::filesystem::temp_directory_path() / "sdhcal_io_bench_pi80.csv").string();
-    SimConfig config;
+    // The events the speed figures of docs/PERFORMANCE.md have been measured on since they
+    // began: the model of then, so that a change of the default model does not move them.
+    SimConfig config = SimConfigForModel("simdigital");
     config.beam.energy_gev = 80;
     config.seed = 20120101;
     const Simulator sim(config, Geometry());

@@ -20,7 +20,9 @@ const std::vector<Event>& Sample(const std::string& particle, double energy_gev)
   static std::map<std::pair<std::string, double>, std::vector<Event>> cache;
   auto& events = cache[{particle, energy_gev}];
   if (events.empty()) {
-    SimConfig config;
+    // The events the speed figures of docs/PERFORMANCE.md have been measured on since they
+    // began: the model of then, so that a change of the default model does not move them.
+    SimConfig config = SimConfigForModel("simdigital");
     config.beam.particle = particle;
     config.beam.energy_gev = energy_gev;
     config.seed = 20120101;

@@ -1,7 +1,7 @@
 # The default campaign of workflow/Snakefile: small enough to run in a few minutes on 2 cores,
 # large enough for the calibrator's defaults (Huber loss, cubic linearity correction, which
 # needs >= 4 beam energies with >= 50 selected training events each: measured with this
-# file, 2317 of the 5000 simulated pions are selected even-numbered training events, about
+# file, 2280 of the 5000 simulated pions are selected even-numbered training events, about
 # 460 per energy). docs/CAMPAIGNS.md explains every key.
 #
 # Relative paths: `sdhcal` and the *_flagfiles are taken relative to the repository root

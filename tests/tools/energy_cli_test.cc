@@ -133,19 +133,18 @@ TEST(EnergyCliTest, BeamCalibrationAppliesToNewRuns) {
   EXPECT_EQ(WithoutProvenance(ReadText(rep / "energies.csv")), WithoutProvenance(csv));
 
   // Linearity at the interpolated energies. Tolerances from 13 seeds of this chain (the
-  // same sizes; 2026-12-24, training runs seeded 7000 + E + 100000 k, new runs 9000 + E +
-  // 100000 k, k = 0 … 12, docs/CALIBRATION.md): the mean ± standard deviation of
-  // (E − E_beam)/E_beam over the seeds was +1.6 ± 1.5 % (standard) / +1.8 ± 1.7 % (HT) at
-  // 15 GeV, −0.1 ± 1.3 % / +0.2 ± 1.2 % at 25 and −0.1 ± 1.3 % / −0.5 ± 1.3 % at 45 GeV. The
-  // spread is the new run's peak error with the correction's own, fitted to ~190-event peaks.
-  // The +2 % at 15 GeV is a bias whose cause is not established. The bounds are the bias plus
-  // three standard deviations, rounded up: 7 %, 5 %, 5 % (the 45 GeV bound was 3 % from an
-  // earlier scan of 0.8 % spread: about two standard deviations of this one, a bound a
-  // seed could fail without anything being wrong).
+  // same sizes; 2026-12-24 with the simulation's default model, training runs seeded
+  // 7000 + E + 100000 k, new runs 9000 + E + 100000 k, k = 0 … 12, docs/CALIBRATION.md): the
+  // mean ± standard deviation of (E − E_beam)/E_beam over the seeds was +1.2 ± 2.1 %
+  // (standard) / +1.3 ± 2.8 % (HT) at 15 GeV, −0.8 ± 1.0 % / −1.2 ± 1.6 % at 25 and
+  // −0.4 ± 1.3 % / −0.4 ± 1.3 % at 45 GeV; the largest |linearity| of the 13 seeds 4.6 / 5.9 %,
+  // 2.3 / 3.9 % and 3.2 / 2.6 %. The spread is the new run's peak error with the correction's
+  // own, fitted to ~190-event peaks. The bounds are the larger |mean| plus three standard
+  // deviations, rounded up: 10 %, 6 %, 5 %.
   const std::string summary = ReadText(rep / "summary.csv");
   const std::vector<std::string> energies = Column(summary, "energy_gev");
   ASSERT_EQ(energies, (std::vector<std::string>{"15", "25", "45"}));
-  const double tolerance[] = {0.07, 0.05, 0.05};
+  const double tolerance[] = {0.10, 0.06, 0.05};
   for (const char* col : {"linearity_std", "linearity_ht"}) {
     const std::vector<std::string> lin = Column(summary, col);
     for (size_t k = 0; k < lin.size(); ++k) {
