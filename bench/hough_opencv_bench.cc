@@ -64,8 +64,8 @@ HoughBinning PaperBinning() {
 
 void RunOurs(const HoughBinning& b, const Points& p, HoughAccumulator* acc,
              std::vector<HoughPeak>* peaks) {
-  FillAccumulator(b, p.z, p.u, 7, acc);
-  FindPeaks(*acc, peaks);
+  FillAccumulator(b, p.z, p.u, acc);
+  FindPeaks(*acc, 7, peaks);
 }
 
 void RunOpenCv(const Points& p, cv::Mat* lines) {

@@ -28,6 +28,26 @@ void Clusters::Clear() {
   n_hits.clear();
 }
 
+ClusterColumns Columns(const Clusters& clusters, Clusters* copy) {
+  const size_t n = clusters.clusters.size();
+  const Clusters* from = &clusters;
+  if (clusters.x_cm.size() != n || clusters.y_cm.size() != n || clusters.z_cm.size() != n ||
+      clusters.n_hits.size() != n) {
+    copy->x_cm.clear();
+    copy->y_cm.clear();
+    copy->z_cm.clear();
+    copy->n_hits.clear();
+    for (const Cluster& c : clusters.clusters) {
+      copy->x_cm.push_back(c.x_cm);
+      copy->y_cm.push_back(c.y_cm);
+      copy->z_cm.push_back(c.z_cm);
+      copy->n_hits.push_back(c.n_hits);
+    }
+    from = copy;
+  }
+  return {from->x_cm.data(), from->y_cm.data(), from->z_cm.data(), from->n_hits.data()};
+}
+
 namespace {
 
 // The 4-byte row loads of the grid's last row read this many bytes past it.

@@ -43,6 +43,18 @@ struct Clusters {
   void Clear();
 };
 
+/// The columns of a Clusters (cm, hits), indexed by cluster.
+struct ClusterColumns {
+  const double* x_cm;
+  const double* y_cm;
+  const double* z_cm;
+  const int32_t* n_hits;
+};
+
+/// The columns of `clusters`: its own when BuildClusters filled them, else copies made in
+/// *copy (clusters made by hand, in tests). Valid while both live.
+ClusterColumns Columns(const Clusters& clusters, Clusters* copy);
+
 /// Caller-owned buffers for BuildClusters, one per thread. Between calls every `occupied`
 /// byte is 0: each layer's clustering clears the pads it marked.
 struct ClusterScratch {

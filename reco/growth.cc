@@ -4,7 +4,7 @@
 #include <bit>
 #include <cmath>
 
-#include "core/avx512_intrinsics.h"
+#include "reco/kernels/kernels.h"
 
 namespace sdhcal {
 
@@ -29,35 +29,14 @@ double InPlaneLimit(const TrackFit& fit, double max_distance_cm) {
   return max_distance_cm * norm * (1 + 1e-9) + 1e-9;
 }
 
-#if SDHCAL_HAVE_AVX512
-// The first test of GrowTrack's loop for clusters [c, c + 8) (lanes of `valid`), from the
-// column copies: owner < 0, n_hits ≤ max, and both in-plane offsets within `limit`, each
-// computed as LineFit::At (intercept + slope · z, no FMA) so that the bits are the same.
-SDHCAL_AVX512 uint32_t MaybeNear(const Clusters& cl, const int* owner, int c, __mmask8 valid,
-                                 const TrackFit& fit, int max_hits, double limit) {
-  const __m256i own = _mm256_maskz_loadu_epi32(valid, owner + c);
-  const __m256i hits = _mm256_maskz_loadu_epi32(valid, cl.n_hits.data() + c);
-  __mmask8 m = _mm256_mask_cmplt_epi32_mask(valid, own, _mm256_setzero_si256());
-  m = _mm256_mask_cmple_epi32_mask(m, hits, _mm256_set1_epi32(max_hits));
-  const __m512d z = _mm512_maskz_loadu_pd(valid, cl.z_cm.data() + c);
-  const __m512d x = _mm512_maskz_loadu_pd(valid, cl.x_cm.data() + c);
-  const __m512d y = _mm512_maskz_loadu_pd(valid, cl.y_cm.data() + c);
-  const __m512d ex = _mm512_sub_pd(x, _mm512_add_pd(_mm512_set1_pd(fit.x.intercept_cm),
-                                                    _mm512_mul_pd(_mm512_set1_pd(fit.x.slope), z)));
-  const __m512d ey = _mm512_sub_pd(y, _mm512_add_pd(_mm512_set1_pd(fit.y.intercept_cm),
-                                                    _mm512_mul_pd(_mm512_set1_pd(fit.y.slope), z)));
-  const __m512d lim = _mm512_set1_pd(limit);
-  m = _mm512_mask_cmp_pd_mask(m, _mm512_abs_pd(ex), lim, _CMP_LE_OQ);
-  m = _mm512_mask_cmp_pd_mask(m, _mm512_abs_pd(ey), lim, _CMP_LE_OQ);
-  return m;
-}
-#endif
-
 }  // namespace
 
 int GrowTrack(const Clusters& clusters, const GrowthConfig& config, double pad_pitch_cm,
               std::span<const int> owner, std::vector<int>* track, TrackFit* fit) {
   if (!config.enabled || track->empty()) return 0;
+  Clusters copy;
+  const ClusterColumns col = Columns(clusters, &copy);
+  const kernels::Kernels& k = kernels::Active();
   int added_total = 0;
   const int n_layers = static_cast<int>(clusters.layer_begin.size()) - 1;
   for (int iteration = 0; iteration < config.max_iterations && fit->ok(); ++iteration) {
@@ -68,45 +47,29 @@ int GrowTrack(const Clusters& clusters, const GrowthConfig& config, double pad_p
     const double limit = InPlaneLimit(*fit, config.max_distance_cm);
     const int c_end = clusters.LayerBegin(k_hi + 1);
     int c = clusters.LayerBegin(k_lo);
-    // The exact tests of a cluster that passed the first one.
-    const auto consider = [&](int q) {
-      const Cluster& cl = clusters[q];
-      if (DistanceToLine(*fit, cl.x_cm, cl.y_cm, cl.z_cm) > config.max_distance_cm) return;
-      // The original members are sorted; binary search them (new ones are appended).
-      if (std::binary_search(track->begin(), track->begin() + before, q)) return;
-      track->push_back(q);
-    };
-#if SDHCAL_HAVE_AVX512
-    if (UseAvx512() && clusters.x_cm.size() == clusters.clusters.size() &&
-        owner.size() >= clusters.clusters.size()) {
-      // Eight clusters a test; the few that pass take the exact tests below, in order. The
-      // track's own clusters pass the first test and are most of those: they are left out
-      // here, found by walking the sorted members alongside (a binary search each cost more).
-      size_t member = static_cast<size_t>(
-          std::lower_bound(track->begin(), track->begin() + before, c) - track->begin());
-      for (; c < c_end; c += 8) {
-        const __mmask8 valid = static_cast<__mmask8>(FirstLanes(c_end - c));
-        uint32_t members = 0;
-        for (; member < before && (*track)[member] < c + 8; ++member) {
-          members |= 1u << ((*track)[member] - c);
-        }
-        for (uint32_t m =
-                 MaybeNear(clusters, owner.data(), c, valid, *fit, config.max_cluster_hits, limit) &
-                 ~members;
-             m; m &= m - 1) {
-          consider(c + std::countr_zero(m));
+    // Eight clusters a test without square root or division (most are far from the line);
+    // the few that pass take the exact test, in order. The track's own clusters pass the first
+    // test and are most of those: they are left out, found by walking the sorted members
+    // alongside (a binary search each cost more, measured).
+    size_t member = static_cast<size_t>(
+        std::lower_bound(track->begin(), track->begin() + before, c) - track->begin());
+    for (; c < c_end; c += 8) {
+      const int count = std::min(8, c_end - c);
+      uint32_t members = 0;
+      for (; member < before && (*track)[member] < c + 8; ++member) {
+        members |= 1u << ((*track)[member] - c);
+      }
+      uint32_t near = k.near_line8(col.x_cm + c, col.y_cm + c, col.z_cm + c, col.n_hits + c,
+                                   owner.data() + c, count, fit->x.intercept_cm, fit->x.slope,
+                                   fit->y.intercept_cm, fit->y.slope, config.max_cluster_hits,
+                                   limit);
+      for (near &= ~members; near; near &= near - 1) {
+        const int q = c + std::countr_zero(near);
+        const Cluster& cl = clusters[q];
+        if (DistanceToLine(*fit, cl.x_cm, cl.y_cm, cl.z_cm) <= config.max_distance_cm) {
+          track->push_back(q);
         }
       }
-    }
-#endif
-    for (; c < c_end; ++c) {
-      // Most clusters are far from the line: a test without square root or division first,
-      // all conditions in one branch (each alone would mispredict).
-      const Cluster& cl = clusters[c];
-      const bool maybe = (owner[c] < 0) & (cl.n_hits <= config.max_cluster_hits) &
-                         (std::abs(cl.x_cm - fit->x.At(cl.z_cm)) <= limit) &
-                         (std::abs(cl.y_cm - fit->y.At(cl.z_cm)) <= limit);
-      if (maybe) consider(c);
     }
     const int added = static_cast<int>(track->size() - before);
     if (added == 0) break;

@@ -6,7 +6,7 @@
 namespace sdhcal {
 
 void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
-                     std::span<const double> u, int min_votes, HoughAccumulator* acc) {
+                     std::span<const double> u, HoughAccumulator* acc) {
   const int nt = binning.n_theta(), nr = binning.n_rho();
   const int first = binning.first_theta(), end = binning.end_theta();
   if (acc->n_theta != nt || acc->n_rho != nr ||
@@ -29,7 +29,6 @@ void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
   }
   acc->first_theta = first;
   acc->end_theta = end;
-  acc->min_votes = min_votes;
   const int n = static_cast<int>(z.size());
   acc->n_points = n;
   acc->has_point_bins = n <= HoughAccumulator::kMaxStoredPoints;

@@ -28,7 +28,6 @@ struct HoughAccumulator {
   int first_theta = 0;  ///< θ samples outside [first_theta, end_theta) are vetoed (not filled)
   int end_theta = 0;
   int n_points = 0;
-  int min_votes = 0;             ///< the candidate threshold of the last fill
   std::vector<uint16_t> counts;  ///< entries of bin (i, b) at counts[i * n_rho + b]
   /// Per θ row (n_theta of each), the ρ bins the last fill may have touched: [row_lo[i],
   /// row_hi[i]], empty when row_lo[i] > row_hi[i] (vetoed rows, no points). Every entry lies
@@ -46,6 +45,7 @@ struct HoughAccumulator {
   // Scratch of the fill, FindPeaks and CollectPeakPoints, not part of the value.
   mutable std::vector<int16_t> row_bins;       ///< ρ bins of the points at one θ
   mutable std::vector<int> vote_counts;        ///< FindPeaks: peaks per vote count
+  mutable std::vector<int> peak_bins;          ///< FindPeaks: one row's peak bins
   mutable std::vector<HoughPeak> found_peaks;  ///< FindPeaks: the peaks before the sort
 
   /// Entries of bin (i, b); 0 outside the grid.
@@ -56,9 +56,9 @@ struct HoughAccumulator {
 };
 
 /// Fills *acc with the points (z[p], u[p]) (cm): for each non-vetoed θ_i, one entry in the ρ
-/// bin of ρ = z cos θ_i + u sin θ_i. Points outside the ρ axis do not vote. `min_votes` (≥ 1)
-/// is kept for the peak finding. z and u must have the same size.
+/// bin of ρ = z cos θ_i + u sin θ_i. Points outside the ρ axis do not vote. z and u must
+/// have the same size.
 void FillAccumulator(const HoughBinning& binning, std::span<const double> z,
-                     std::span<const double> u, int min_votes, HoughAccumulator* acc);
+                     std::span<const double> u, HoughAccumulator* acc);
 
 }  // namespace sdhcal

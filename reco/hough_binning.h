@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "reco/hough_config.h"
+#include "reco/kernels/kernels.h"
 
 namespace sdhcal {
 
@@ -33,14 +34,16 @@ class HoughBinning {
     return FloorToBin((z * cos_[i] + u * sin_[i] - rho_min_) * inv_rho_bin_);
   }
   double inv_rho_bin() const { return inv_rho_bin_; }
+  /// The ρ axis at θ_i, for the kernels (reco/kernels/kernels.h).
+  kernels::RhoAxis Axis(int i) const { return {cos_[i], sin_[i], rho_min_, inv_rho_bin_, n_rho_}; }
 
   /// Most ρ bins an axis may have (the bins are stored as 16-bit numbers, and kRhoOutside
   /// lies below them).
-  static constexpr int kMaxRhoBins = 16000;
+  static constexpr int kMaxRhoBins = kernels::kMaxRhoBins;
 
-  /// floor(t) for |t| < 16384 without a libm call (vectorisable); the accumulator fill and
-  /// RhoBin share it so that they always agree.
-  static int FloorToBin(double t) { return static_cast<int>(t + 16384.0) - 16384; }
+  /// floor(t) for |t| < 16384 (kernels::FloorToBin): the kernels and RhoBin share it so that
+  /// they always agree.
+  static int FloorToBin(double t) { return kernels::FloorToBin(t); }
 
  private:
   int n_theta_;

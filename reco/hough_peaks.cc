@@ -1,90 +1,24 @@
 #include "reco/hough_peaks.h"
 
 #include <algorithm>
-#include <bit>
 #include <cstdlib>
-
-#include "core/simd_level.h"
-#include "reco/hough_avx512.h"
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace sdhcal {
 namespace {
 
-// A row of zeros standing for the rows beyond the θ axis.
+// A row of zeros standing for the rows beyond the θ axis (with the slack row_peaks reads).
 const uint16_t kZeroRow[HoughBinning::kMaxRhoBins + 16] = {};
 
-// Whether bin b of `row` (count c ≥ the threshold) is a peak: no neighbour has more entries,
-// and of equal ones only the lowest flat index (the row above, the bin to the left) wins.
-bool IsPeakAt(const uint16_t* up, const uint16_t* row, const uint16_t* down, int b, int nr) {
-  const int c = row[b];
-  const auto at = [nr](const uint16_t* r, int k) { return k < 0 || k >= nr ? 0 : r[k]; };
-  return c > at(up, b - 1) && c > at(up, b) && c > at(up, b + 1) && c > at(row, b - 1) &&
-         c >= at(row, b + 1) && c >= at(down, b - 1) && c >= at(down, b) && c >= at(down, b + 1);
-}
-
 // Writes the peaks of row i among bins [lo, hi] to out, in increasing ρ bin, and returns how
-// many (at most one per bin).
-int RowPeaks(const HoughAccumulator& acc, int i, int lo, int hi, HoughPeak* out) {
-  int found = 0;
+// many (at most one per bin). `bins` is scratch of hi − lo + 1 entries.
+int RowPeaks(const kernels::Kernels& k, const HoughAccumulator& acc, int i, int lo, int hi,
+             int threshold, int* bins, HoughPeak* out) {
   const int nr = acc.n_rho;
   const uint16_t* row = acc.counts.data() + static_cast<size_t>(i) * nr;
   const uint16_t* up = i > 0 ? row - nr : kZeroRow;
   const uint16_t* down = i + 1 < acc.n_theta ? row + nr : kZeroRow;
-  const int threshold = std::max(1, acc.min_votes);
-  int b = lo;
-  const auto scalar = [&](int k) {
-    if (row[k] >= threshold && IsPeakAt(up, row, down, k, nr)) out[found++] = {i, k, row[k]};
-  };
-  if (b == 0 && b <= hi) scalar(b++);
-#if SDHCAL_HAVE_AVX512
-  if (UseAvx512()) {
-    // 32 bins at a time; masked loads keep the neighbours off the axis at 0.
-    for (; b <= hi; b += 32) {
-      for (uint32_t m = avx512::PeakLanes(up, row, down, b, FirstLanes(hi + 1 - b), nr, threshold);
-           m; m &= m - 1) {
-        const int k = b + std::countr_zero(m);
-        out[found++] = {i, k, row[k]};
-      }
-    }
-    return found;
-  }
-#endif
-#if defined(__SSE2__)
-  // Eight bins at a time, away from the ends of the axis. Unsigned 16-bit compares by
-  // saturating subtraction: c > x ⇔ c ⊖ x ≠ 0, and c ≥ x ⇔ x ⊖ c = 0.
-  const __m128i zero = _mm_setzero_si128();
-  const __m128i below = _mm_set1_epi16(static_cast<int16_t>(threshold - 1));
-  const auto load = [](const uint16_t* r, int k) {
-    return _mm_loadu_si128(reinterpret_cast<const __m128i*>(r + k));
-  };
-  for (; b + 8 <= hi + 1 && b + 9 <= nr; b += 8) {
-    const __m128i c = load(row, b);
-    // Lanes that fail: below the threshold, or not above a lower-index neighbour ...
-    __m128i fail = _mm_subs_epu16(c, below);
-    fail = _mm_cmpeq_epi16(fail, zero);
-    if (_mm_movemask_epi8(fail) == 0xFFFF) continue;  // most of a row's range is below it
-    fail = _mm_or_si128(fail, _mm_cmpeq_epi16(_mm_subs_epu16(c, load(up, b - 1)), zero));
-    fail = _mm_or_si128(fail, _mm_cmpeq_epi16(_mm_subs_epu16(c, load(up, b)), zero));
-    fail = _mm_or_si128(fail, _mm_cmpeq_epi16(_mm_subs_epu16(c, load(up, b + 1)), zero));
-    fail = _mm_or_si128(fail, _mm_cmpeq_epi16(_mm_subs_epu16(c, load(row, b - 1)), zero));
-    // ... or below a higher-index one.
-    __m128i above = _mm_subs_epu16(load(row, b + 1), c);
-    above = _mm_or_si128(above, _mm_subs_epu16(load(down, b - 1), c));
-    above = _mm_or_si128(above, _mm_subs_epu16(load(down, b), c));
-    above = _mm_or_si128(above, _mm_subs_epu16(load(down, b + 1), c));
-    fail = _mm_or_si128(fail, _mm_xor_si128(_mm_cmpeq_epi16(above, zero), _mm_set1_epi16(-1)));
-    for (unsigned mask = ~static_cast<unsigned>(_mm_movemask_epi8(fail)) & 0x5555u; mask;
-         mask &= mask - 1) {
-      const int k = b + std::countr_zero(mask) / 2;
-      out[found++] = {i, k, row[k]};
-    }
-  }
-#endif
-  for (; b <= hi; ++b) scalar(b);
+  const int found = k.row_peaks(up, row, down, lo, hi, nr, threshold, bins);
+  for (int f = 0; f < found; ++f) out[f] = {i, bins[f], row[bins[f]]};
   return found;
 }
 
@@ -97,10 +31,13 @@ int RangedRows(const HoughAccumulator& acc) {
 
 }  // namespace
 
-void FindPeaks(const HoughAccumulator& acc, std::vector<HoughPeak>* peaks) {
+void FindPeaks(const HoughAccumulator& acc, int threshold, std::vector<HoughPeak>* peaks) {
   // Row by row over each row's range: the peaks come out in increasing flat index. Found into
   // the accumulator's scratch (at most one peak per bin scanned), then sorted into *peaks.
+  const kernels::Kernels& kern = kernels::Active();
+  threshold = std::max(1, threshold);
   std::vector<HoughPeak>& found = acc.found_peaks;
+  std::vector<int>& bins = acc.peak_bins;
   size_t n = 0;
   int max_votes = 0, min_votes = 1 << 30;
   const int rows = RangedRows(acc);
@@ -108,11 +45,12 @@ void FindPeaks(const HoughAccumulator& acc, std::vector<HoughPeak>* peaks) {
     const int lo = acc.row_lo[i], hi = acc.row_hi[i];
     if (lo > hi) continue;
     if (found.size() < n + (hi - lo + 1)) found.resize(n + (hi - lo + 1));
+    if (bins.size() < static_cast<size_t>(hi - lo + 1)) bins.resize(hi - lo + 1);
     const size_t before = n;
-    n += RowPeaks(acc, i, lo, hi, found.data() + n);
-    for (size_t k = before; k < n; ++k) {
-      max_votes = std::max(max_votes, found[k].votes);
-      min_votes = std::min(min_votes, found[k].votes);
+    n += RowPeaks(kern, acc, i, lo, hi, threshold, bins.data(), found.data() + n);
+    for (size_t f = before; f < n; ++f) {
+      max_votes = std::max(max_votes, found[f].votes);
+      min_votes = std::min(min_votes, found[f].votes);
     }
   }
   peaks->resize(n);  // constructs only what the last calls' peaks did not reach
@@ -145,9 +83,9 @@ void FindPeaks(const HoughAccumulator& acc, std::vector<HoughPeak>* peaks) {
   }
 }
 
-bool FindBestBin(const HoughAccumulator& acc, HoughPeak* best) {
+bool FindBestBin(const HoughAccumulator& acc, int min_votes, HoughPeak* best) {
   // Strictly more than the best so far, in increasing flat index: ties keep the lowest.
-  int best_i = -1, best_b = 0, best_count = std::max(1, acc.min_votes) - 1;
+  int best_i = -1, best_b = 0, best_count = std::max(1, min_votes) - 1;
   const int rows = RangedRows(acc);
   for (int i = 0; i < rows; ++i) {
     const uint16_t* row = acc.counts.data() + static_cast<size_t>(i) * acc.n_rho;

@@ -10,15 +10,16 @@
 
 namespace sdhcal {
 
-/// Fills *peaks (cleared first) with the candidate bins (count ≥ the accumulator's min_votes,
-/// within its rows' ranges row_lo … row_hi) that are local maxima: no candidate among the 8
-/// adjacent bins has more entries, and of equal neighbours only the one with the lowest flat index
-/// (θ first, then ρ) is kept. Sorted by decreasing votes, then by increasing flat index.
-void FindPeaks(const HoughAccumulator& acc, std::vector<HoughPeak>* peaks);
+/// Fills *peaks (cleared first) with the candidate bins (count ≥ min_votes, the paper's
+/// "more than 6 entries" for 7, HoughConfig::min_votes; within the rows' ranges row_lo …
+/// row_hi) that are local maxima: no candidate among the 8 adjacent bins has more entries, and
+/// of equal neighbours only the one with the lowest flat index (θ first, then ρ) is kept.
+/// Sorted by decreasing votes, then by increasing flat index. min_votes < 1 counts as 1.
+void FindPeaks(const HoughAccumulator& acc, int min_votes, std::vector<HoughPeak>* peaks);
 
-/// The single most populated candidate bin (lowest flat index among ties). Returns false
-/// when no bin reached min_votes.
-bool FindBestBin(const HoughAccumulator& acc, HoughPeak* best);
+/// The single most populated candidate bin (count ≥ min_votes; lowest flat index among ties).
+/// Returns false when no bin reached min_votes.
+bool FindBestBin(const HoughAccumulator& acc, int min_votes, HoughPeak* best);
 
 /// Fills *points (cleared first) with the points (z[p], u[p]) (cm, the ones `acc` was filled
 /// with) whose ρ bin at the peak's θ lies within ±collect_rho_bins of the peak's bin, in

@@ -12,14 +12,10 @@
 namespace sdhcal {
 
 /// ρ bin stored for a point that falls off the ρ axis (below every bin of the axis).
-inline constexpr int16_t kRhoOutside = -HoughBinning::kMaxRhoBins;
+using kernels::kRhoOutside;
 
 /// What RhoBinsAtTheta found in one row.
-struct RowBins {
-  int outside = 0;  ///< points off the ρ axis
-  int lo = 0;       ///< lowest bin on the axis (lo > hi: none)
-  int hi = -1;      ///< highest bin on the axis
-};
+using kernels::RowBins;
 
 /// The bounding box of a point set (cm), for RhoBinsAtTheta: where the whole box lies on a
 /// row's ρ axis, the per-point tests for points off the axis are skipped.
@@ -78,22 +74,12 @@ void ForEachRow(const HoughBinning& binning, int first, int end, std::span<const
   }
 }
 
-/// CountRow and AppendAtLeast in one pass, for rows with fewer votes than bins in their range
-/// (where candidates are rare and a scan of the whole range would cost more than a compare on
-/// every vote): appends every bin b that reaches `threshold`, in increasing b. Returns how
-/// many were appended.
-int CountRowListing(const int16_t* bins, int n, bool any_outside, uint16_t* row, int threshold,
-                    std::vector<int>* out);
-
 /// Writes to out, in increasing p, every p < n with lo ≤ bins[p] ≤ hi and !(skip && skip[p])
-/// (skip may be null), and returns how many. Branch-free (a table of lane permutations per 4
-/// points), since which points match is data-dependent: out must have room for n entries, of
-/// which those beyond the count may be overwritten.
-int CompactBinsInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t* skip, int* out);
-
-/// Appends to *out every b in [lo, hi] with row[b] ≥ threshold (≥ 1), in increasing b (the
-/// plain path of the (z, y) index; with AVX-512 it lists and zeroes in one pass). Returns how
-/// many were appended.
-int AppendAtLeast(const uint16_t* row, int lo, int hi, int threshold, std::vector<int>* out);
+/// (skip may be null), and returns how many (the kernel compact_bins_in_range). out must have
+/// room for n entries, of which those beyond the count may be overwritten.
+inline int CompactBinsInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t* skip,
+                              int* out) {
+  return kernels::Active().compact_bins_in_range(bins, n, lo, hi, skip, out);
+}
 
 }  // namespace sdhcal

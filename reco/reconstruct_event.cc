@@ -10,6 +10,7 @@
 namespace sdhcal {
 namespace {
 
+// The settings HoughBinning is made from (min_votes through the in-layer veto).
 bool SameBinning(const HoughConfig& a, const HoughConfig& b) {
   return a.n_theta == b.n_theta && a.rho_bin_cm == b.rho_bin_cm && a.rho_min_cm == b.rho_min_cm &&
          a.rho_max_cm == b.rho_max_cm && a.min_votes == b.min_votes &&
@@ -110,9 +111,9 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
     s->x.push_back(clusters[c].x_cm);
     s->y.push_back(clusters[c].y_cm);
   }
-  FillAccumulator(*s->zx_binning, s->z, s->x, hough.min_votes, &s->first);
+  FillAccumulator(*s->zx_binning, s->z, s->x, &s->first);
   clock.Enter(Stage::kZxPeaks);
-  FindPeaks(s->first, &s->peaks);
+  FindPeaks(s->first, hough.min_votes, &s->peaks);
   if (diagnostics) {
     diagnostics->zx_accumulator = s->first;
     diagnostics->zx_binning = *s->zx_binning;

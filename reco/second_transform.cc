@@ -5,10 +5,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "core/simd_level.h"
-#include "reco/bit_counters.h"
 #include "reco/hough_accumulator.h"
-#include "reco/zy_avx512.h"
 
 namespace sdhcal {
 
@@ -91,25 +88,6 @@ void BestBinOfRow(const int16_t* bins, const uint64_t* members, int point_words,
   }
 }
 
-// Step 3 of ConfirmInZYIndexed for word w of the θ′ masks: for each bit r of `rows`, the
-// points q (bits of row_points[r · point_words …]) hot at sample 64w + r in a label that
-// reached the threshold there (at_least).
-void TransposeHotPoints(const ZyIndex& x, const int* pts, int m, const uint64_t* at_least, int w,
-                        uint64_t rows, int point_words, uint64_t* row_points) {
-  const int words = x.words;
-  for (uint64_t left = rows; left; left &= left - 1) {
-    std::fill_n(row_points + std::countr_zero(left) * point_words, point_words, 0);
-  }
-  for (int q = 0; q < m; ++q) {
-    const uint64_t* h = x.Masks(pts[q]);
-    uint64_t hot = 0;
-    for (int k = 0; k < ZyIndex::kClasses; ++k) hot |= h[k * words + w] & at_least[k * words + w];
-    for (uint64_t b = hot; b; b &= b - 1) {
-      row_points[std::countr_zero(b) * point_words + (q >> 6)] |= uint64_t{1} << (q & 63);
-    }
-  }
-}
-
 }  // namespace
 
 bool ConfirmInZYIndexed(const ZyIndex& x, const HoughConfig& config, std::vector<int>* points,
@@ -125,15 +103,9 @@ bool ConfirmInZYIndexed(const ZyIndex& x, const HoughConfig& config, std::vector
   const int lanes = ZyIndex::kClasses * words;  // lane k · words + w: label k, word w
   // 1. Per θ′ sample and label, whether at least `votes` of the points lie in hot bins of
   // that label (a bin holding ≥ votes points needs ≥ votes of one label).
+  const kernels::Kernels& k = kernels::Active();
   s->at_least.resize(lanes);
-  // With AVX-512, the paper's binning (two words) and up to one word of points: one register.
-#if SDHCAL_HAVE_AVX512
-  const bool vector = lanes == avx512::kZyLanes && m <= 64 && votes <= 7 && UseAvx512();
-  if (vector) avx512::CountAtLeast8(x.hot.data(), pts, m, votes, s->at_least.data());
-#else
-  constexpr bool vector = false;
-#endif
-  if (!vector) CountAtLeast(x.hot.data(), lanes, pts, m, votes, &s->planes, s->at_least.data());
+  k.count_at_least(x.hot.data(), lanes, pts, m, votes, &s->planes, s->at_least.data());
   if (s->count.size() != static_cast<size_t>(x.n_rho)) s->count.assign(x.n_rho, 0);
   uint16_t* count = s->count.data();
   // Per surviving sample of one word, the points whose bin is hot there (a bit per point).
@@ -144,18 +116,13 @@ bool ConfirmInZYIndexed(const ZyIndex& x, const HoughConfig& config, std::vector
   for (int w = 0; w < words; ++w) {
     // 2. Samples where some label has ≥ votes points. No other sample can reach votes.
     uint64_t rows = 0;
-    for (int k = 0; k < ZyIndex::kClasses; ++k) rows |= s->at_least[k * words + w];
+    for (int label = 0; label < ZyIndex::kClasses; ++label) {
+      rows |= s->at_least[label * words + w];
+    }
     if (!rows) continue;
-      // 3. Transpose: for each surviving sample, its hot points of the labels that reached
-      // votes there (a bin of another label holds fewer than votes of the points).
-#if SDHCAL_HAVE_AVX512
-    if (vector) {
-      avx512::HotPointsOfRows(x.hot.data(), pts, m, s->at_least.data(), w, rows, row_points);
-    }
-#endif
-    if (!vector) {
-      TransposeHotPoints(x, pts, m, s->at_least.data(), w, rows, point_words, row_points);
-    }
+    // 3. Transpose: for each surviving sample, its hot points of the labels that reached
+    // votes there (a bin of another label holds fewer than votes of the points).
+    k.hot_points_of_rows(x.hot.data(), words, pts, m, s->at_least.data(), w, rows, row_points);
     // 4. Exact counts of those bins of each surviving sample (all their points are among
     // the ones taken), in increasing θ′ so that the lowest θ′ wins ties as in ConfirmInZY.
     for (uint64_t left = rows; left; left &= left - 1) {

@@ -2,27 +2,24 @@
 
 #include <algorithm>
 
-#include "core/simd_level.h"
-#include "reco/zy_avx512.h"
-
 namespace sdhcal {
 namespace {
 
-// Rows with at most this many hot bins take the AVX-512 path of MarkHotPoints, whose cost
-// grows with them; past it the tag look-up per point is cheaper (by a count of operations).
+// Rows with at most this many hot bins are marked by the kernels that compare each point with
+// every hot bin (hot_point_codes, hot_label_masks), whose cost grows with them; past it the
+// tag look-up per point is cheaper (by a count of operations).
 constexpr int kMaxHotBinsCompared = 24;
 
-// Points from which BuildZyIndex marks the hot points by rows with AVX-512. Measured: by rows
-// for every event, the whole reconstruction was 4 % slower at 40 GeV (131 candidates) and 2–4 %
-// faster at 80 GeV (206); 176 was the fastest threshold tried (docs/RECO.md).
+// Points from which BuildZyIndex marks the hot points by rows (then transposes the masks).
+// Measured with AVX-512: by rows for every event, the whole reconstruction was 4 % slower at
+// 40 GeV (131 candidates) and 2–4 % faster at 80 GeV (206); 176 was the fastest threshold tried
+// (docs/RECO.md). The plain level takes the same path, so both run one algorithm.
 constexpr int kByRowsFrom = 176;
 
 // Tag of a hot bin: kTagHot | label.
 constexpr uint8_t kTagHot = 0x80;
 static_assert((ZyIndex::kClasses & (ZyIndex::kClasses - 1)) == 0, "labels are taken mod 2^k");
-#if SDHCAL_HAVE_AVX512
-static_assert(avx512::kHotLabels == ZyIndex::kClasses);
-#endif
+static_assert(kernels::kHotLabels == ZyIndex::kClasses);
 
 // Calls mark(p, tag) for the points p whose bins lie between the row's first and last hot
 // bin (hot_list[0, n_hot), n_hot ≥ 1): tag = kTagHot | label when the bin is hot number h
@@ -45,17 +42,17 @@ void ForEachTaggedPoint(const int16_t* bins, int n, const int* hot_list, int n_h
   for (int h = 0; h < n_hot; ++h) x->tag[hot_list[h]] = 0;
 }
 
-#if SDHCAL_HAVE_AVX512
 // Row r's hot points as masks over the points, one per label, into x->blocks (see
-// BuildZyIndex), which TransposeMasks turns into the points' masks: stores of a mask per 32
+// BuildZyIndex), which transpose_masks turns into the points' masks: stores of a mask per 32
 // points instead of a write per hot point.
-void MarkHotRow(const int16_t* bins, int n, int r, const int* hot_list, int n_hot, ZyIndex* x) {
+void MarkHotRow(const kernels::Kernels& k, const int16_t* bins, int n, int r, const int* hot_list,
+                int n_hot, ZyIndex* x) {
   const size_t label_stride = static_cast<size_t>(x->words) * 64;
   const size_t word_stride = label_stride * ZyIndex::kClasses;
   uint64_t* row = x->blocks.data() + static_cast<size_t>(r >> 6) * 64 + (r & 63);
   // The compares' cost grows with the hot bins when they span more than the 64-bin table.
   if (n_hot <= kMaxHotBinsCompared || hot_list[n_hot - 1] - hot_list[0] < 64) {
-    avx512::HotLabelMasks(bins, n, hot_list, n_hot, label_stride, word_stride, row);
+    k.hot_label_masks(bins, n, hot_list, n_hot, label_stride, word_stride, row);
     return;
   }
   ForEachTaggedPoint(bins, n, hot_list, n_hot, x, [&](int p, unsigned t) {
@@ -63,32 +60,27 @@ void MarkHotRow(const int16_t* bins, int n, int r, const int* hot_list, int n_ho
         static_cast<uint64_t>(t >> 7) << (p & 63);
   });
 }
-#endif
 
 // Sets row r's bits of the points in the row's hot bins (hot_list[0, n_hot), n_hot ≥ 1): hot
 // bin number h gets label h mod kClasses. By rows (MarkHotRow) or point by point.
-void MarkHotPoints(const int16_t* bins, int n, int r, const int* hot_list, int n_hot,
-                   [[maybe_unused]] bool by_rows, ZyIndex* x) {
-#if SDHCAL_HAVE_AVX512
+void MarkHotPoints(const kernels::Kernels& k, const int16_t* bins, int n, int r,
+                   const int* hot_list, int n_hot, bool by_rows, ZyIndex* x) {
   if (by_rows) {
-    MarkHotRow(bins, n, r, hot_list, n_hot, x);
+    MarkHotRow(k, bins, n, r, hot_list, n_hot, x);
     return;
   }
-#endif
   uint64_t* hot = x->hot.data() + (r >> 6);
   const uint64_t bit = uint64_t{1} << (r & 63);
-#if SDHCAL_HAVE_AVX512
-  // A few hot bins (the common case): one compare per hot bin and 32 points, and writes for the
+  // A few hot bins (the common case): one compare per hot bin and point, and writes for the
   // hot points only.
-  if (n_hot <= kMaxHotBinsCompared && UseAvx512()) {
+  if (n_hot <= kMaxHotBinsCompared) {
     if (x->hot_points.size() < static_cast<size_t>(n) + 16) x->hot_points.resize(n + 16);
     int* codes = x->hot_points.data();
-    const int m = avx512::HotPointCodes(bins, n, hot_list, n_hot, codes);
+    const int m = k.hot_point_codes(bins, n, hot_list, n_hot, codes);
     // codes[q] = p · kClasses + label: the mask word of point p and that label.
     for (int q = 0; q < m; ++q) hot[static_cast<size_t>(codes[q]) * x->words] |= bit;
     return;
   }
-#endif
   const size_t point_stride = static_cast<size_t>(ZyIndex::kClasses) * x->words;
   ForEachTaggedPoint(bins, n, hot_list, n_hot, x, [&](int p, unsigned t) {
     const uint64_t is_hot = uint64_t{0} - (t >> 7);
@@ -101,6 +93,7 @@ void MarkHotPoints(const int16_t* bins, int n, int r, const int* hot_list, int n
 
 void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
                   std::span<const double> y, int min_votes, ZyIndex* index) {
+  const kernels::Kernels& k = kernels::Active();
   ZyIndex& x = *index;
   const int n = static_cast<int>(z.size());
   x.n_points = n;
@@ -114,11 +107,11 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
   if (x.bins.size() < cells) x.bins.resize(cells);
   const int n_q = ZyIndex::kClasses * x.words;  // mask words per point
   const size_t masks = static_cast<size_t>(n) * n_q;
-  // MarkHotRow, then TransposeMasks: its fixed cost (the blocks zeroed and transposed) pays
+  // MarkHotRow, then transpose_masks: its fixed cost (the blocks zeroed and transposed) pays
   // from about kByRowsFrom points (measured).
-  const bool by_rows = UseAvx512() && n >= kByRowsFrom;
+  const bool by_rows = n >= kByRowsFrom;
   if (by_rows) {
-    x.hot.resize(masks);  // every word is written by TransposeMasks
+    x.hot.resize(masks);  // every word is written by transpose_masks
     x.blocks.assign(static_cast<size_t>((n + 63) / 64) * n_q * 64, 0);
   } else {
     x.hot.assign(masks, 0);
@@ -133,55 +126,31 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
   // as in FillAccumulator.
   uint16_t* const counts[2] = {x.row.data(), x.row.data() + x.n_rho};
   const int votes = std::max(1, min_votes);
-  const bool may_list = !UseAvx512();  // as FillAccumulator
   const PointBox box(z, y);
   // Rows r = i − first_theta of the θ′ axis; bins data(): n may be 0.
   const auto bins_of = [&](int i) {
     return x.bins.data() + static_cast<size_t>(i - x.first_theta) * n;
   };
-  const auto lists = [&](const RowBins& range) { return may_list && n < range.hi - range.lo + 1; };
-  // After row i's votes in `count`: its hot points, then the count row zeroed again.
-  const auto finish = [&](int i, const RowBins& range, uint16_t* count, bool listed) {
-#if SDHCAL_HAVE_AVX512
-    if (!listed && UseAvx512()) {
-      // The hot bins listed and the counts zeroed in one pass.
-      int* hot = x.hot_buffer.data();
-      const int n_hot = avx512::TakeAtLeastAndClear(count, range.lo, range.hi, votes, hot);
-      if (n_hot > 0) MarkHotPoints(bins_of(i), n, i - x.first_theta, hot, n_hot, by_rows, &x);
-      return;
-    }
-#endif
-    if (!listed) {
-      x.hot_list.clear();
-      AppendAtLeast(count, range.lo, range.hi, votes, &x.hot_list);
-    }
-    if (!x.hot_list.empty()) {
-      MarkHotPoints(bins_of(i), n, i - x.first_theta, x.hot_list.data(),
-                    static_cast<int>(x.hot_list.size()), by_rows, &x);
-    }
-    std::fill(count + range.lo, count + range.hi + 1, 0);
+  // After row i's votes in `count`: its hot bins listed and the counts zeroed in one pass,
+  // then its hot points marked.
+  const auto finish = [&](int i, const RowBins& range, uint16_t* count) {
+    int* hot = x.hot_buffer.data();
+    const int n_hot = k.take_at_least_and_clear(count, range.lo, range.hi, votes, hot);
+    if (n_hot > 0) MarkHotPoints(k, bins_of(i), n, i - x.first_theta, hot, n_hot, by_rows, &x);
   };
   ForEachRow(
       binning_zy, x.first_theta, x.end_theta, z, y, box, bins_of,
-      [&](const RowBins& range) { return !lists(range); },
+      [](const RowBins&) { return true; },
       [&](int i, const RowBins& range) {
-        if (lists(range)) {
-          x.hot_list.clear();
-          CountRowListing(bins_of(i), n, range.outside > 0, counts[0], votes, &x.hot_list);
-          finish(i, range, counts[0], true);
-          return;
-        }
         CountRow(bins_of(i), n, range.outside > 0, counts[0]);
-        finish(i, range, counts[0], false);
+        finish(i, range, counts[0]);
       },
       [&](int i, const RowBins& range, const RowBins& next) {
         CountTwoRows(bins_of(i), bins_of(i + 1), n, counts[0], counts[1]);
-        finish(i, range, counts[0], false);
-        finish(i + 1, next, counts[1], false);
+        finish(i, range, counts[0]);
+        finish(i + 1, next, counts[1]);
       });
-#if SDHCAL_HAVE_AVX512
-  if (by_rows) avx512::TransposeMasks(x.blocks.data(), n_q, n, x.hot.data());
-#endif
+  if (by_rows) k.transpose_masks(x.blocks.data(), n_q, n, x.hot.data());
 }
 
 }  // namespace sdhcal

@@ -16,6 +16,7 @@
 #include "io/features_csv.h"
 #include "io/input_error.h"
 #include "io/tracks_csv.h"
+#include "reco/kernels/simd_level.h"
 #include "reco/reco_pipeline.h"
 #include "reco/track_record.h"
 #include "tools/command.h"
@@ -28,6 +29,9 @@ DEFINE_string(tracks, "", "Optional tracks CSV (one row per track, SPEC §7)");
 DEFINE_int64(max_event_hits, sdhcal::tools::RecoOptions{}.max_event_hits,
              "Skip (do not reconstruct) events with more hits than this; each skipped event is "
              "counted in the summary (0 = no cap)");
+DEFINE_string(simd, sdhcal::tools::RecoOptions{}.simd,
+              "SIMD level of the reconstruction's kernels: auto (the CPU's best), plain or avx512; "
+              "every level gives the same outputs");
 
 namespace sdhcal::tools {
 namespace {
@@ -207,6 +211,7 @@ RecoOptions RecoOptionsFromFlags() {
   o.batch_events = FLAGS_batch_events;
   o.max_event_hits = FLAGS_max_event_hits;
   o.shard = ShardFromFlags();
+  o.simd = FLAGS_simd;
   return o;
 }
 
@@ -222,6 +227,7 @@ void RecoWithProgress(const RecoOptions& options, const ProgressOptions& progres
   }
   options.geometry.Validate();
   options.config.Validate(options.geometry);
+  SelectSimdLevel(ParseSimdLevel(options.simd));
   RecoPipelineOptions pipeline;
   pipeline.threads = ResolveThreads(options.threads);
   pipeline.batch_events = static_cast<size_t>(options.batch_events);
@@ -243,8 +249,9 @@ SDHCAL_REGISTER_COMMAND(Command{
     .name = "reco",
     .summary = "Hough-transform track reconstruction: hits -> features (and tracks) CSV",
     .usage = "sdhcal reco --input=F[,F...] --features=OUT.csv [--tracks=OUT.csv] [--threads=N]\n"
+             "  [--simd=auto|plain|avx512]\n"
              "  [--flagfile=configs/hough_paper.flags]",
-    .flags = Flags({{"input", "features", "tracks", "batch_events", "max_event_hits", "threads", "shard",
+    .flags = Flags({{"input", "features", "tracks", "batch_events", "max_event_hits", "threads", "shard", "simd",
 },
                     kHitReaderFlags, kGeometryFlags, RecoFlagNames(), kProgressFlags}),
     .run =

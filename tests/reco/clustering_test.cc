@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "tests/reco/clustering_reference.h"
+#include "reco/reference/clustering.h"
 #include "tests/reco/simulated_samples.h"
 #include "tests/reco/synthetic_events.h"
 #include "tests/simd_levels.h"
@@ -106,7 +106,7 @@ TEST(Clustering, EmptyEventAndOutOfGeometryHit) {
   EXPECT_THROW(BuildClusters(e, small, &s, &out), std::invalid_argument);
 }
 
-// The fast BuildClusters against the plain reference (clustering_reference.h), exactly:
+// The fast BuildClusters against the plain reference (reco/reference/clustering.h), exactly:
 // every field of every cluster (barycentres bit for bit), hit_index and layer_begin.
 void ExpectSameAsReference(const Event& e, const Geometry& g, ClusterScratch* s,
                            reference::ClusterScratch* rs, const std::string& what) {

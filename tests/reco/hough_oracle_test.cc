@@ -1,4 +1,4 @@
-// The fast Hough core against its plain reference (hough_reference.h), exactly: counts,
+// The fast Hough core against its plain reference (reco/reference/hough.h), exactly: counts,
 // candidate bins, peaks in order and collected points, on simulated showers and on random
 // point sets of the sizes the OpenCV comparison uses, with refills of other sizes in between
 // (the fill clears only what the last one touched) and points off a narrow ρ axis.
@@ -12,7 +12,7 @@
 #include "reco/hough_accumulator.h"
 #include "reco/hough_peaks.h"
 #include "reco/isolation.h"
-#include "tests/reco/hough_reference.h"
+#include "reco/reference/hough.h"
 #include "tests/reco/simulated_samples.h"
 #include "tests/simd_levels.h"
 
@@ -27,7 +27,7 @@ struct Points {
 void ExpectSameAsReferenceNow(const HoughBinning& b, const Points& p, int min_votes,
                               const reference::Accumulator& ref, HoughAccumulator* acc,
                               std::mt19937_64* rng, int* peaks_seen) {
-  FillAccumulator(b, p.z, p.u, min_votes, acc);
+  FillAccumulator(b, p.z, p.u, acc);
   ASSERT_EQ(acc->counts.size(), ref.counts.size());
   for (size_t f = 0; f < ref.counts.size(); ++f) {
     ASSERT_EQ(acc->counts[f], ref.counts[f]) << "bin " << f << " of " << p.z.size() << " points";
@@ -40,7 +40,7 @@ void ExpectSameAsReferenceNow(const HoughBinning& b, const Points& p, int min_vo
     }
   }
   HoughPeak best, ref_best;
-  const bool any = FindBestBin(*acc, &best);
+  const bool any = FindBestBin(*acc, min_votes, &best);
   ASSERT_EQ(any, reference::BestBin(ref, &ref_best));
   if (any) {
     ASSERT_EQ(best.theta_index, ref_best.theta_index);
@@ -48,7 +48,7 @@ void ExpectSameAsReferenceNow(const HoughBinning& b, const Points& p, int min_vo
     ASSERT_EQ(best.votes, ref_best.votes);
   }
   std::vector<HoughPeak> peaks;
-  FindPeaks(*acc, &peaks);
+  FindPeaks(*acc, min_votes, &peaks);
   const std::vector<HoughPeak> ref_peaks = reference::Peaks(ref);
   ASSERT_EQ(peaks.size(), ref_peaks.size());
   for (size_t k = 0; k < peaks.size(); ++k) {

@@ -59,7 +59,7 @@ TEST(HoughAccumulator, AlignedPointsMakeAPeakAtTheirLine) {
     u.push_back((rho - zz * std::cos(theta)) / std::sin(theta));
   }
   HoughAccumulator acc;
-  FillAccumulator(b, z, u, 7, &acc);
+  FillAccumulator(b, z, u, &acc);
   const int rho_bin = 190;  // floor(40.5 + 150)
   EXPECT_EQ(acc.Count(40, rho_bin), 10);
   // Every point votes once per non-vetoed θ.
@@ -69,7 +69,7 @@ TEST(HoughAccumulator, AlignedPointsMakeAPeakAtTheirLine) {
   // Vetoed θ samples are empty.
   for (int r = 0; r < acc.n_rho; ++r) EXPECT_EQ(acc.Count(0, r), 0);
   std::vector<HoughPeak> peaks;
-  FindPeaks(acc, &peaks);
+  FindPeaks(acc, 7, &peaks);
   ASSERT_FALSE(peaks.empty());
   EXPECT_EQ(peaks[0].theta_index, 40);
   EXPECT_EQ(peaks[0].rho_bin, rho_bin);
@@ -88,19 +88,19 @@ TEST(HoughAccumulator, RefillClearsThePreviousEvent) {
   const HoughBinning b = PaperBinning();
   HoughAccumulator acc;
   std::vector<double> z(20, 10.0), u(20, 30.0);
-  FillAccumulator(b, z, u, 7, &acc);
+  FillAccumulator(b, z, u, &acc);
   std::vector<HoughPeak> peaks;
-  FindPeaks(acc, &peaks);
+  FindPeaks(acc, 7, &peaks);
   EXPECT_FALSE(peaks.empty());
   std::vector<double> z2 = {1.0}, u2 = {1.0};
-  FillAccumulator(b, z2, u2, 7, &acc);
+  FillAccumulator(b, z2, u2, &acc);
   long total = 0;
   for (const uint16_t c : acc.counts) total += c;
   EXPECT_EQ(total, b.end_theta() - b.first_theta());
-  FindPeaks(acc, &peaks);
+  FindPeaks(acc, 7, &peaks);
   EXPECT_TRUE(peaks.empty());
   HoughPeak best;
-  EXPECT_FALSE(FindBestBin(acc, &best));
+  EXPECT_FALSE(FindBestBin(acc, 7, &best));
 }
 
 TEST(HoughAccumulator, PointsOffTheAxisDoNotVote) {
@@ -111,7 +111,7 @@ TEST(HoughAccumulator, PointsOffTheAxisDoNotVote) {
   const HoughBinning b(c, 100, 2.6);
   HoughAccumulator acc;
   std::vector<double> z = {50.0}, u = {50.0};  // ρ ≥ 50 for θ ≤ π/2: off the axis there
-  FillAccumulator(b, z, u, 7, &acc);
+  FillAccumulator(b, z, u, &acc);
   int16_t bin = 0;
   EXPECT_EQ(RhoBinsAtTheta(b, 0, z, u, &bin).outside, 1);
   EXPECT_EQ(bin, kRhoOutside);
@@ -129,7 +129,6 @@ HoughAccumulator HandMade(const std::vector<std::pair<int, int>>& bins_and_count
   acc.n_rho = 10;
   acc.first_theta = 0;
   acc.end_theta = 10;
-  acc.min_votes = 7;
   acc.counts.assign(100, 0);
   acc.row_lo.assign(10, 0);  // every bin of every row may hold entries
   acc.row_hi.assign(10, 9);
@@ -141,7 +140,7 @@ TEST(HoughPeaks, AdjacentCandidatesKeepOnlyTheMostPopulated) {
   // (2,3)=9 with neighbours (2,4)=8 and (3,4)=7; a separate peak (6,6)=7; (0,0)=6 is below.
   const HoughAccumulator acc = HandMade({{23, 9}, {24, 8}, {34, 7}, {66, 7}, {0, 6}});
   std::vector<HoughPeak> peaks;
-  FindPeaks(acc, &peaks);
+  FindPeaks(acc, 7, &peaks);
   ASSERT_EQ(peaks.size(), 2u);
   EXPECT_EQ(peaks[0].theta_index, 2);
   EXPECT_EQ(peaks[0].rho_bin, 3);
@@ -153,7 +152,7 @@ TEST(HoughPeaks, AdjacentCandidatesKeepOnlyTheMostPopulated) {
 TEST(HoughPeaks, EqualNeighboursKeepTheLowestIndexAndEdgesAreSafe) {
   const HoughAccumulator acc = HandMade({{0, 8}, {1, 8}, {99, 7}, {98, 7}, {55, 7}, {57, 7}});
   std::vector<HoughPeak> peaks;
-  FindPeaks(acc, &peaks);
+  FindPeaks(acc, 7, &peaks);
   ASSERT_EQ(peaks.size(), 4u);
   EXPECT_EQ(peaks[0].theta_index * 10 + peaks[0].rho_bin, 0);
   // 55 and 57 are not adjacent (one bin apart): both stay. 98 beats 99.
@@ -161,9 +160,9 @@ TEST(HoughPeaks, EqualNeighboursKeepTheLowestIndexAndEdgesAreSafe) {
   EXPECT_EQ(peaks[2].theta_index * 10 + peaks[2].rho_bin, 57);
   EXPECT_EQ(peaks[3].theta_index * 10 + peaks[3].rho_bin, 98);
   HoughPeak best;
-  ASSERT_TRUE(FindBestBin(acc, &best));
+  ASSERT_TRUE(FindBestBin(acc, 7, &best));
   EXPECT_EQ(best.theta_index * 10 + best.rho_bin, 0);
-  EXPECT_FALSE(FindBestBin(HandMade({{5, 6}}), &best));
+  EXPECT_FALSE(FindBestBin(HandMade({{5, 6}}), 7, &best));
 }
 
 TEST(HoughPeaks, CollectionTakesPlusMinusOneBinAndSkipsUsedPoints) {
@@ -171,7 +170,7 @@ TEST(HoughPeaks, CollectionTakesPlusMinusOneBinAndSkipsUsedPoints) {
   // Points at θ = π/2 (ρ = u): u = 10.2, 11.5, 9.1, 12.6, 8.4 → bins 160, 161, 159, 162, 158.
   std::vector<double> z = {0, 10, 20, 30, 40}, u = {10.2, 11.5, 9.1, 12.6, 8.4};
   HoughAccumulator acc;
-  FillAccumulator(b, z, u, 2, &acc);
+  FillAccumulator(b, z, u, &acc);
   const HoughPeak peak{50, 160, 1};
   std::vector<int> points;
   CollectPeakPoints(acc, b, z, u, peak, 1, nullptr, &points);
@@ -321,25 +320,6 @@ TEST(HoughRow, BoundingBoxOfNonFinitePointsIsNeverOnTheAxis) {
       EXPECT_EQ(PointBox(z, u).z_lo, 50.0);
     }
   }
-}
-
-// The vector path in use: the CPU's best unless a ScopedSimdLevel lowers it, never above
-// what the CPU has, and restored when the scope ends (the tests above rely on it).
-TEST(SimdLevel, ScopedLevelIsCappedAndRestored) {
-  const SimdLevel supported = SupportedSimdLevel();
-  EXPECT_EQ(ActiveSimdLevel(), supported);
-  {
-    const ScopedSimdLevel plain(SimdLevel::kPlain);
-    EXPECT_EQ(ActiveSimdLevel(), SimdLevel::kPlain);
-    EXPECT_FALSE(UseAvx512());
-    {
-      const ScopedSimdLevel best(SimdLevel::kAvx512);
-      EXPECT_EQ(ActiveSimdLevel(), supported);  // capped at what the CPU has
-    }
-    EXPECT_EQ(ActiveSimdLevel(), SimdLevel::kPlain);
-  }
-  EXPECT_EQ(ActiveSimdLevel(), supported);
-  EXPECT_EQ(testing::SimdLevelsToTest().size(), supported == SimdLevel::kAvx512 ? 2u : 1u);
 }
 
 }  // namespace

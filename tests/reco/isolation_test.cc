@@ -7,7 +7,7 @@
 #include <random>
 #include <string>
 
-#include "tests/reco/clustering_reference.h"
+#include "reco/reference/clustering.h"
 #include "tests/reco/simulated_samples.h"
 #include "tests/reco/synthetic_events.h"
 #include "tests/simd_levels.h"

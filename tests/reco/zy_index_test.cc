@@ -172,8 +172,8 @@ void CheckAgainstReference(const HoughConfig& config, int events, int min_confir
   std::vector<int> points;
   int sets = 0, confirmed = 0;
   for (const Sample& s : SimulatedSamples("pi-", 40, events)) {
-    FillAccumulator(zx, s.z, s.x, config.min_votes, &acc);
-    FindPeaks(acc, &peaks);
+    FillAccumulator(zx, s.z, s.x, &acc);
+    FindPeaks(acc, config.min_votes, &peaks);
     BuildZyIndex(zy, s.z, s.y, config.min_votes, &index);
     for (const HoughPeak& peak : peaks) {
       CollectPeakPoints(acc, zx, s.z, s.x, peak, config.collect_rho_bins, nullptr, &points);

@@ -1,7 +1,9 @@
-// The plain implementations of the Hough core, kept as the oracle the fast ones
-// (reco/hough_accumulator, reco/hough_peaks, reco/hough_row) must match exactly: one
-// HoughBinning::RhoBin per point and θ, a full accumulator, the 8-neighbour test bin by bin
-// and a comparison sort. These are the project's first implementations, before issue 18.
+// The reference Hough core (paper §2.2, SPEC §3.3–3.5), part of the reference reconstruction
+// (reconstruct_reference.h) that the fast one (reco/hough_accumulator, hough_peaks, hough_row,
+// zy_index, second_transform) must match exactly at every SIMD level: one HoughBinning::RhoBin
+// per point and θ, a full accumulator, the 8-neighbour test bin by bin and a comparison sort.
+// These are the project's first implementations, before issue 18. Written for reading, not
+// speed.
 #pragma once
 
 #include <algorithm>

@@ -1,14 +1,17 @@
-#include "reco/zy_avx512.h"
-
+// AVX-512 kernels of the (z, y) index and of its confirmation (kernels.h). The confirmation's
+// kernels are for an index of two 64-bit words of θ′ samples per label (the paper's 100
+// samples): a point's 4 labels × 2 words of hot masks are one 512-bit register. Each gives
+// exactly what its plain version (plain.cc) gives.
 #include <algorithm>
 #include <bit>
 #include <cstring>
 
-#include "core/avx512_intrinsics.h"
+#include "reco/kernels/avx512.h"
+#include "reco/kernels/avx512_intrinsics.h"
 
 #if SDHCAL_HAVE_AVX512
 
-namespace sdhcal::avx512 {
+namespace sdhcal::kernels::avx512 {
 
 SDHCAL_AVX512 int TakeAtLeastAndClear(uint16_t* row, int lo, int hi, int threshold, int* out) {
   const __m512i at = _mm512_set1_epi16(static_cast<int16_t>(threshold));
@@ -289,6 +292,6 @@ SDHCAL_AVX512 void HotPointsOfRows(const uint64_t* masks, const int* index, int 
   }
 }
 
-}  // namespace sdhcal::avx512
+}  // namespace sdhcal::kernels::avx512
 
 #endif  // SDHCAL_HAVE_AVX512

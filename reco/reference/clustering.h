@@ -1,7 +1,8 @@
-// The plain implementations of clustering and isolation, kept as the oracle the fast ones
-// (reco/clustering, reco/isolation) must match exactly: a per-pad 32-bit stamp grid, a
-// depth-first growth that tests the 8 neighbours one by one, and the O(n²) window count per
-// layer. These are the project's implementations before issue 18 sped them up.
+// The reference clustering and isolation (paper §2.2, SPEC §3.1–3.2), part of the reference
+// reconstruction (reconstruct_reference.h) that the fast ones (reco/clustering,
+// reco/isolation) must match exactly: a per-pad 32-bit stamp grid, a depth-first growth that
+// tests the 8 neighbours one by one, and the O(n²) window count per layer. These are the
+// project's implementations before issue 18 sped them up. Written for reading, not speed.
 #pragma once
 
 #include <algorithm>

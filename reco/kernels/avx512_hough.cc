@@ -1,15 +1,20 @@
-#include "reco/hough_avx512.h"
-
+// AVX-512 kernels of the Hough transforms (kernels.h): the ρ bins of a row, the compaction
+// of the points in a ρ range and the peak test. 512-bit registers take 8 doubles or 32 bins per
+// instruction, and mask registers replace loop tails (masked loads do not fault past an
+// array's end). Each gives exactly what its plain version (plain.cc) gives.
 #include <algorithm>
+#include <bit>
 
-#include "core/avx512_intrinsics.h"
+#include "reco/kernels/avx512.h"
+#include "reco/kernels/avx512_intrinsics.h"
+#include "reco/kernels/plain_kernels.h"
 
 #if SDHCAL_HAVE_AVX512
 
-namespace sdhcal::avx512 {
+namespace sdhcal::kernels::avx512 {
 namespace {
 
-// HoughBinning::FloorToBin((z·c + u·s − ρ_min)·inv) + 16384 for the points of lanes m, in the
+// FloorToBin((z·c + u·s − ρ_min)·inv) + 16384 for the points of lanes m, in the
 // same order of operations. (Helpers, not lambdas: a lambda does not take the target.)
 // With kUnitBin (1 cm bins, the paper's: inv = 1) the multiply by inv is left out, which
 // changes no bit (t · 1 = t for every double, NaN included).
@@ -94,8 +99,11 @@ SDHCAL_AVX512 RowBins RhoBinsImpl(double c, double s, double rho_min, double inv
 
 }  // namespace
 
-RowBins RhoBins(double c, double s, double rho_min, double inv_rho_bin, int n_rho, const double* z,
-                const double* u, int n, bool on_axis, int16_t* out) {
+RowBins RhoBins(const RhoAxis& axis, const double* z, const double* u, int n, bool on_axis,
+                int16_t* out) {
+  const double c = axis.cos_theta, s = axis.sin_theta, rho_min = axis.rho_min;
+  const double inv_rho_bin = axis.inv_bin;
+  const int n_rho = axis.n_rho;
   if (inv_rho_bin == 1.0) {
     return on_axis ? RhoBinsImpl<true, true>(c, s, rho_min, inv_rho_bin, n_rho, z, u, n, out)
                    : RhoBinsImpl<false, true>(c, s, rho_min, inv_rho_bin, n_rho, z, u, n, out);
@@ -160,12 +168,15 @@ SDHCAL_AVX512 int CompactImpl(const int16_t* bins, int n, int lo, int hi, const 
 SDHCAL_AVX512
 int CompactBinsInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t* skip, int* out) {
   // Every bin is below kMaxRhoBins: a higher hi changes nothing, and keeps the span < 2^15.
-  hi = std::min(hi, HoughBinning::kMaxRhoBins);
+  hi = std::min(hi, kMaxRhoBins);
   if (lo > hi) return 0;
   return skip ? CompactImpl<true>(bins, n, lo, hi, skip, out)
               : CompactImpl<false>(bins, n, lo, hi, skip, out);
 }
 
+namespace {
+
+// For bins b … b + 31 of `row` (those of `lanes`; all in [1, n_rho)), the bits of the peaks.
 SDHCAL_AVX512
 uint32_t PeakLanes(const uint16_t* up, const uint16_t* row, const uint16_t* down, int b,
                    uint32_t lanes, int n_rho, int threshold) {
@@ -186,6 +197,27 @@ uint32_t PeakLanes(const uint16_t* up, const uint16_t* row, const uint16_t* down
   return peak;
 }
 
-}  // namespace sdhcal::avx512
+}  // namespace
+
+SDHCAL_AVX512
+int RowPeaks(const uint16_t* up, const uint16_t* row, const uint16_t* down, int lo, int hi,
+             int n_rho, int threshold, int* out) {
+  int found = 0, b = lo;
+  // Bin 0 alone (its left neighbours are off the axis); then 32 bins at a time, masked loads
+  // keeping the neighbours off the axis at 0.
+  if (b == 0 && b <= hi) {
+    if (plain::IsPeakAt(up, row, down, 0, n_rho, threshold)) out[found++] = 0;
+    ++b;
+  }
+  for (; b <= hi; b += 32) {
+    for (uint32_t m = PeakLanes(up, row, down, b, FirstLanes(hi + 1 - b), n_rho, threshold); m;
+         m &= m - 1) {
+      out[found++] = b + std::countr_zero(m);
+    }
+  }
+  return found;
+}
+
+}  // namespace sdhcal::kernels::avx512
 
 #endif  // SDHCAL_HAVE_AVX512
