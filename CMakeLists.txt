@@ -13,8 +13,8 @@ option(SDHCAL_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(SDHCAL_WERROR "Treat warnings as errors" OFF)
 
 add_compile_options(-Wall -Wextra)
-# No fused multiply-adds: the reconstruction's hot loops are compiled for several instruction
-# sets (core/simd_clones.h), and every version must round exactly as the baseline does.
+# No fused multiply-adds: the reconstruction's kernels exist for several instruction sets
+# (reco/kernels/kernels.h), and every version must round exactly as the plain one does.
 add_compile_options(-ffp-contract=off)
 if(SDHCAL_WERROR)
   add_compile_options(-Werror)

@@ -6,10 +6,6 @@
 #include <cstddef>
 #include <cstring>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 namespace sdhcal {
 
 int Clusters::LayerBegin(int k) const {
@@ -156,36 +152,7 @@ struct Extent {
   uint64_t thresholds = 0;  ///< packed, see kThresholdCount
 };
 
-#if defined(__SSE2__)
-// Sums, minima and maxima of i and j in vector lanes: a hit's bytes (i, j, k, threshold, …)
-// widened to 16 bits for the minima and maxima, to 32 bits for the sums (< 2^31).
-class PadSums {
- public:
-  explicit PadSums(const Hit& h) : min_(Widen(h)), max_(min_), sum_(Sum32(min_)) {}
-  void Add(const Hit& h) {
-    const __m128i v = Widen(h);
-    min_ = _mm_min_epi16(min_, v);
-    max_ = _mm_max_epi16(max_, v);
-    sum_ = _mm_add_epi32(sum_, Sum32(v));
-  }
-  void Finish(Extent* e) const {
-    e->min_i = _mm_extract_epi16(min_, 0);
-    e->min_j = _mm_extract_epi16(min_, 1);
-    e->max_i = _mm_extract_epi16(max_, 0);
-    e->max_j = _mm_extract_epi16(max_, 1);
-    e->sum_i = _mm_cvtsi128_si32(sum_);
-    e->sum_j = _mm_cvtsi128_si32(_mm_srli_si128(sum_, 4));
-  }
-
- private:
-  static __m128i Widen(const Hit& h) {
-    return _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(&h)),
-                             _mm_setzero_si128());
-  }
-  static __m128i Sum32(__m128i v16) { return _mm_unpacklo_epi16(v16, _mm_setzero_si128()); }
-  __m128i min_, max_, sum_;
-};
-#else
+// Sums, minima and maxima of i and j over a cluster's distinct pads.
 class PadSums {
  public:
   explicit PadSums(const Hit& h) {
@@ -216,7 +183,6 @@ class PadSums {
   }
   Extent e_;
 };
-#endif
 
 // The 8-connected pads from seed_cell (cleared, with an occupied neighbour), visited in the
 // order of a stack that pushes the neighbours in the reference order and pops the last:

@@ -112,8 +112,9 @@ void CheckFlagValue(const std::string& arg, const std::string& flag, const std::
 
 // Flags that never change a result: where files are (inputs and outputs), how the work is
 // spread (threads, batches, shards, the SIMD level: every level gives the same bits) and what
-// is shown while it runs. Every other flag of a command is recorded in its outputs' provenance (core/provenance.h), so that the outputs
-// of any --threads value and the shards of one run carry the same record.
+// is shown while it runs. Every other flag of a command is recorded in its outputs' provenance
+// (core/provenance.h), so that the outputs of any --threads value and the shards of one run
+// carry the same record.
 const std::vector<std::string> kNotResultFlags = {
     "input",    "output",   "output_dir", "features",     "tracks",           "truth",
     "standard", "ht",       "constants",  "samples",      "effmap",           "hit_maps",

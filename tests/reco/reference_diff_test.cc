@@ -132,7 +132,7 @@ TEST_P(ReferenceDiff, Geant4ReferenceSample) {
   HitReaderOptions options;  // docs/SIMULATION.md: its collection, 7 hits off the pads dropped
   options.lcio_collection = "HCALEndcap";
   options.out_of_geometry = OutOfGeometry::kDrop;
-  EXPECT_EQ(CompareFile(path, g, config, options, 300), 300);
+  EXPECT_EQ(CompareFile(path, g, config, options, 1000), 1000);
 }
 
 TEST_P(ReferenceDiff, RawDaqRun) {
