@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <cstring>
 
+#include "reco/kernels/inline_sse2.h"
+
 namespace sdhcal {
 
 int Clusters::LayerBegin(int k) const {
@@ -147,41 +149,9 @@ void PushNeighbours(size_t cell, size_t stride, uint8_t* occupied, uint32_t* sta
 }
 
 // A grown cluster's sums over its distinct pads.
-struct Extent {
-  int n = 0, sum_i = 0, sum_j = 0, min_i = 0, max_i = 0, min_j = 0, max_j = 0;
+struct Extent : kernels::PadExtent {
+  int n = 0;
   uint64_t thresholds = 0;  ///< packed, see kThresholdCount
-};
-
-// Sums, minima and maxima of i and j over a cluster's distinct pads.
-class PadSums {
- public:
-  explicit PadSums(const Hit& h) {
-    e_.min_i = e_.max_i = h.i;
-    e_.min_j = e_.max_j = h.j;
-    Sum(h);
-  }
-  void Add(const Hit& h) {
-    e_.min_i = std::min<int>(e_.min_i, h.i);
-    e_.max_i = std::max<int>(e_.max_i, h.i);
-    e_.min_j = std::min<int>(e_.min_j, h.j);
-    e_.max_j = std::max<int>(e_.max_j, h.j);
-    Sum(h);
-  }
-  void Finish(Extent* e) const {
-    e->min_i = e_.min_i;
-    e->max_i = e_.max_i;
-    e->min_j = e_.min_j;
-    e->max_j = e_.max_j;
-    e->sum_i = e_.sum_i;
-    e->sum_j = e_.sum_j;
-  }
-
- private:
-  void Sum(const Hit& h) {
-    e_.sum_i += h.i;
-    e_.sum_j += h.j;
-  }
-  Extent e_;
 };
 
 // The 8-connected pads from seed_cell (cleared, with an occupied neighbour), visited in the
@@ -192,7 +162,7 @@ Extent Grow(const Hit* hits, size_t seed_cell, size_t stride, ClusterScratch* s,
   uint8_t* occupied = s->occupied.data();
   uint32_t* stack = s->stack.data();
   const int seed = grid_hit[seed_cell];
-  PadSums sums(hits[seed]);
+  kernels::PadSums sums(hits[seed]);
   uint64_t thresholds = kThresholdCount[hits[seed].threshold];
   int n = 0;
   hit_out[n++] = seed;
@@ -217,9 +187,9 @@ Extent Grow(const Hit* hits, size_t seed_cell, size_t stride, ClusterScratch* s,
     }
   }
   Extent e;
+  static_cast<kernels::PadExtent&>(e) = sums.Result();
   e.n = n;
   e.thresholds = thresholds;
-  sums.Finish(&e);
   return e;
 }
 

@@ -3,20 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "reco/kernels/inline_sse2.h"
+
 namespace sdhcal {
 
 PointBox::PointBox(std::span<const double> z, std::span<const double> u) {
-  const size_t n = z.size();
-  if (n == 0) return;
-  z_lo = z_hi = z[0];
-  u_lo = u_hi = u[0];
-  for (size_t p = 0; p < n; ++p) {
-    finite &= std::isfinite(z[p]) & std::isfinite(u[p]);
-    z_lo = std::min(z_lo, z[p]);
-    z_hi = std::max(z_hi, z[p]);
-    u_lo = std::min(u_lo, u[p]);
-    u_hi = std::max(u_hi, u[p]);
-  }
+  if (z.empty()) return;
+  finite = kernels::BoundingBox(z.data(), u.data(), z.size(), &z_lo, &z_hi, &u_lo, &u_hi);
 }
 
 bool PointBox::OnAxis(const HoughBinning& binning, int i) const {

@@ -5,16 +5,10 @@
 namespace sdhcal {
 namespace {
 
-// Rows with at most this many hot bins are marked by the kernels that compare each point with
-// every hot bin (hot_point_codes, hot_label_masks), whose cost grows with them; past it the
-// tag look-up per point is cheaper (by a count of operations).
+// Rows with at most this many hot bins are marked by the kernel that compares each point with
+// the hot bins (hot_point_codes), whose cost grows with them; past it the tag look-up per point
+// is cheaper (by a count of operations).
 constexpr int kMaxHotBinsCompared = 24;
-
-// Points from which BuildZyIndex marks the hot points by rows (then transposes the masks).
-// Measured with AVX-512: by rows for every event, the whole reconstruction was 4 % slower at
-// 40 GeV (131 candidates) and 2–4 % faster at 80 GeV (206); 176 was the fastest threshold tried
-// (docs/RECO.md). The plain level takes the same path, so both run one algorithm.
-constexpr int kByRowsFrom = 176;
 
 // Tag of a hot bin: kTagHot | label.
 constexpr uint8_t kTagHot = 0x80;
@@ -42,33 +36,10 @@ void ForEachTaggedPoint(const int16_t* bins, int n, const int* hot_list, int n_h
   for (int h = 0; h < n_hot; ++h) x->tag[hot_list[h]] = 0;
 }
 
-// Row r's hot points as masks over the points, one per label, into x->blocks (see
-// BuildZyIndex), which transpose_masks turns into the points' masks: stores of a mask per 32
-// points instead of a write per hot point.
-void MarkHotRow(const kernels::Kernels& k, const int16_t* bins, int n, int r, const int* hot_list,
-                int n_hot, ZyIndex* x) {
-  const size_t label_stride = static_cast<size_t>(x->words) * 64;
-  const size_t word_stride = label_stride * ZyIndex::kClasses;
-  uint64_t* row = x->blocks.data() + static_cast<size_t>(r >> 6) * 64 + (r & 63);
-  // The compares' cost grows with the hot bins when they span more than the 64-bin table.
-  if (n_hot <= kMaxHotBinsCompared || hot_list[n_hot - 1] - hot_list[0] < 64) {
-    k.hot_label_masks(bins, n, hot_list, n_hot, label_stride, word_stride, row);
-    return;
-  }
-  ForEachTaggedPoint(bins, n, hot_list, n_hot, x, [&](int p, unsigned t) {
-    row[(t & (ZyIndex::kClasses - 1)) * label_stride + (p >> 6) * word_stride] |=
-        static_cast<uint64_t>(t >> 7) << (p & 63);
-  });
-}
-
 // Sets row r's bits of the points in the row's hot bins (hot_list[0, n_hot), n_hot ≥ 1): hot
-// bin number h gets label h mod kClasses. By rows (MarkHotRow) or point by point.
+// bin number h gets label h mod kClasses.
 void MarkHotPoints(const kernels::Kernels& k, const int16_t* bins, int n, int r,
-                   const int* hot_list, int n_hot, bool by_rows, ZyIndex* x) {
-  if (by_rows) {
-    MarkHotRow(k, bins, n, r, hot_list, n_hot, x);
-    return;
-  }
+                   const int* hot_list, int n_hot, ZyIndex* x) {
   uint64_t* hot = x->hot.data() + (r >> 6);
   const uint64_t bit = uint64_t{1} << (r & 63);
   // A few hot bins (the common case): one compare per hot bin and point, and writes for the
@@ -105,17 +76,7 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
   x.words = (rows + 63) / 64;
   const size_t cells = static_cast<size_t>(rows) * n;
   if (x.bins.size() < cells) x.bins.resize(cells);
-  const int n_q = ZyIndex::kClasses * x.words;  // mask words per point
-  const size_t masks = static_cast<size_t>(n) * n_q;
-  // MarkHotRow, then transpose_masks: its fixed cost (the blocks zeroed and transposed) pays
-  // from about kByRowsFrom points (measured).
-  const bool by_rows = n >= kByRowsFrom;
-  if (by_rows) {
-    x.hot.resize(masks);  // every word is written by transpose_masks
-    x.blocks.assign(static_cast<size_t>((n + 63) / 64) * n_q * 64, 0);
-  } else {
-    x.hot.assign(masks, 0);
-  }
+  x.hot.assign(static_cast<size_t>(n) * ZyIndex::kClasses * x.words, 0);
   if (x.row.size() != 2 * static_cast<size_t>(x.n_rho)) {
     x.row.assign(2 * static_cast<size_t>(x.n_rho), 0);
     x.tag.assign(x.n_rho, 0);
@@ -136,7 +97,7 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
   const auto finish = [&](int i, const RowBins& range, uint16_t* count) {
     int* hot = x.hot_buffer.data();
     const int n_hot = k.take_at_least_and_clear(count, range.lo, range.hi, votes, hot);
-    if (n_hot > 0) MarkHotPoints(k, bins_of(i), n, i - x.first_theta, hot, n_hot, by_rows, &x);
+    if (n_hot > 0) MarkHotPoints(k, bins_of(i), n, i - x.first_theta, hot, n_hot, &x);
   };
   ForEachRow(
       binning_zy, x.first_theta, x.end_theta, z, y, box, bins_of,
@@ -150,7 +111,6 @@ void BuildZyIndex(const HoughBinning& binning_zy, std::span<const double> z,
         finish(i, range, counts[0]);
         finish(i + 1, next, counts[1]);
       });
-  if (by_rows) k.transpose_masks(x.blocks.data(), n_q, n, x.hot.data());
 }
 
 }  // namespace sdhcal

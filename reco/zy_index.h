@@ -37,11 +37,6 @@ struct ZyIndex {
   std::vector<uint8_t> tag;     ///< scratch: per bin of the row, hot flag and label (kept 0)
   std::vector<int> hot_buffer;  ///< scratch: the row's hot bins in increasing ρ′ (n_rho + 16)
   std::vector<int> hot_points;  ///< scratch: the points between the row's first and last hot bin
-  /// scratch (events of many candidates): the hot masks by θ′ row, blocks[((p / 64) ·
-  /// kClasses · words + k · words + r / 64) · 64 + r % 64] bit p % 64 ↔ point p hot with
-  /// label k at θ′ row r.
-  std::vector<uint64_t> blocks;
-
   /// ρ′ bin of point p at the θ′ sample i (first_theta ≤ i < end_theta).
   int Bin(int p, int i) const { return bins[static_cast<size_t>(i - first_theta) * n_points + p]; }
   /// Mask word w of point p for label k.

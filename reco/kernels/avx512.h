@@ -16,10 +16,7 @@ int CompactBinsInRange(const int16_t* bins, int n, int lo, int hi, const uint8_t
 int RowPeaks(const uint16_t* up, const uint16_t* row, const uint16_t* down, int lo, int hi,
              int n_rho, int threshold, int* out);
 int TakeAtLeastAndClear(uint16_t* row, int lo, int hi, int threshold, int* out);
-void HotLabelMasks(const int16_t* bins, int n, const int* hot_bins, int n_hot, size_t label_stride,
-                   size_t word_stride, uint64_t* rows);
 int HotPointCodes(const int16_t* bins, int n, const int* hot_bins, int n_hot, int* codes);
-void TransposeMasks(const uint64_t* blocks, int n_q, int n, uint64_t* out);
 
 /// Lanes of one point's masks in the (z, y) index with two words per label: label k, word w
 /// at lane k · 2 + w.

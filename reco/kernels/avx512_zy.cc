@@ -35,83 +35,6 @@ SDHCAL_AVX512 int TakeAtLeastAndClear(uint16_t* row, int lo, int hi, int thresho
 
 namespace {
 
-// Stores the masks of points p … p + 31 for HotLabelMasks: `hot` has lane q set when point
-// p + q is hot, and bits 0 and 1 of the 16-bit lanes of `label` hold its label.
-SDHCAL_AVX512 inline void StoreLabelMasks(__mmask32 hot, __m512i label, int p, int labels,
-                                          size_t label_stride, size_t word_stride, uint64_t* rows) {
-  // The label's two bits as masks; each label's mask from them in scalar logic.
-  const uint32_t b0 = _mm512_mask_test_epi16_mask(hot, label, _mm512_set1_epi16(1));
-  const uint32_t b1 = _mm512_mask_test_epi16_mask(hot, label, _mm512_set1_epi16(2));
-  const uint32_t h = hot;
-  const uint32_t in[4] = {h & ~(b0 | b1), b0 & ~b1, b1 & ~b0, b0 & b1};
-  // Points p … p + 31 are the low or high half of word p / 64 (little-endian x86).
-  auto* out = reinterpret_cast<unsigned char*>(rows + static_cast<size_t>(p >> 6) * word_stride) +
-              4 * ((p >> 5) & 1);
-  for (int k = 0; k < labels; ++k) {
-    std::memcpy(out + k * label_stride * sizeof(uint64_t), &in[k], sizeof in[k]);
-  }
-}
-
-// One stage of the 64 × 64 transpose (TransposeMasks) between rows r and r + d of the rows
-// in lanes: t = ((M[r] >> d) ^ M[r + d]) & m; M[r + d] ^= t; M[r] ^= t << d.
-template <int d>
-SDHCAL_AVX512 inline void SwapAcross(__m512i* lo, __m512i* hi, __m512i m) {
-  const __m512i t = _mm512_and_si512(_mm512_xor_si512(_mm512_srli_epi64(*lo, d), *hi), m);
-  *hi = _mm512_xor_si512(*hi, t);
-  *lo = _mm512_xor_si512(*lo, _mm512_slli_epi64(t, d));
-}
-
-// The same stage for rows d = 4, 2 or 1 lanes apart in one register (`low`: the lanes of
-// rows r; `partner`: each lane's pair swapped in).
-template <int d>
-SDHCAL_AVX512 inline __m512i SwapWithin(__m512i a, __m512i partner, __mmask8 low, __m512i m) {
-  const __m512i lo = _mm512_mask_blend_epi64(low, partner, a);
-  const __m512i hi = _mm512_mask_blend_epi64(low, a, partner);
-  const __m512i t = _mm512_and_si512(_mm512_xor_si512(_mm512_srli_epi64(lo, d), hi), m);
-  return _mm512_xor_si512(a, _mm512_mask_blend_epi64(low, t, _mm512_slli_epi64(t, d)));
-}
-
-// Transposes the 64 × 64 bit matrix in a[0 … 7] (lane l of a[i]: row 8i + l, bit c: column
-// c): afterwards row c holds bit r = the old row r's bit c. Swaps blocks of halving size.
-SDHCAL_AVX512 inline void Transpose64(__m512i* a) {
-  const __m512i m32 = _mm512_set1_epi64(0x00000000FFFFFFFFll);
-  const __m512i m16 = _mm512_set1_epi64(0x0000FFFF0000FFFFll);
-  const __m512i m8 = _mm512_set1_epi64(0x00FF00FF00FF00FFll);
-  for (int i = 0; i < 4; ++i) SwapAcross<32>(&a[i], &a[i + 4], m32);
-  for (int i : {0, 1, 4, 5}) SwapAcross<16>(&a[i], &a[i + 2], m16);
-  for (int i : {0, 2, 4, 6}) SwapAcross<8>(&a[i], &a[i + 1], m8);
-  const __m512i m4 = _mm512_set1_epi64(0x0F0F0F0F0F0F0F0Fll);
-  const __m512i m2 = _mm512_set1_epi64(0x3333333333333333ll);
-  const __m512i m1 = _mm512_set1_epi64(0x5555555555555555ll);
-  for (int i = 0; i < 8; ++i) {
-    __m512i v = a[i];
-    v = SwapWithin<4>(v, _mm512_shuffle_i64x2(v, v, _MM_SHUFFLE(1, 0, 3, 2)), 0x0F, m4);
-    v = SwapWithin<2>(v, _mm512_permutex_epi64(v, _MM_SHUFFLE(1, 0, 3, 2)), 0x33, m2);
-    v = SwapWithin<1>(v, _mm512_permutex_epi64(v, _MM_SHUFFLE(2, 3, 0, 1)), 0x55, m1);
-    a[i] = v;
-  }
-}
-
-// Transposes 8 × 8 64-bit words: afterwards lane i of v[j] is the old lane j of v[i].
-SDHCAL_AVX512 inline void Transpose8x8(__m512i* v) {
-  __m512i u[8];
-  for (int a = 0; a < 8; a += 2) {
-    u[a] = _mm512_unpacklo_epi64(v[a], v[a + 1]);
-    u[a + 1] = _mm512_unpackhi_epi64(v[a], v[a + 1]);
-  }
-  const __m512i even = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
-  const __m512i odd = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
-  __m512i w[8];
-  for (int a : {0, 1, 4, 5}) {
-    w[a] = _mm512_permutex2var_epi64(u[a], even, u[a + 2]);
-    w[a + 2] = _mm512_permutex2var_epi64(u[a], odd, u[a + 2]);
-  }
-  for (int a = 0; a < 4; ++a) {
-    v[a] = _mm512_shuffle_i64x2(w[a], w[a + 4], _MM_SHUFFLE(1, 0, 1, 0));
-    v[a + 4] = _mm512_shuffle_i64x2(w[a], w[a + 4], _MM_SHUFFLE(3, 2, 3, 2));
-  }
-}
-
 // Calls sink(hot, label, p) for the points p … p + 31 (p = 0, 32, …, < n): `hot` has lane q
 // set when bins[p + q] is hot_bins[h] for some h < n_hot, and bits 0 and 1 of the 16-bit
 // lanes of `label` hold h mod kHotLabels there.
@@ -160,16 +83,6 @@ SDHCAL_AVX512 inline void ForEachHotChunk(const int16_t* bins, int n, const int*
   }
 }
 
-// ForEachHotChunk's sink for HotLabelMasks.
-struct LabelMaskSink {
-  int labels;
-  size_t label_stride, word_stride;
-  uint64_t* rows;
-  SDHCAL_AVX512 void operator()(__mmask32 hot, __m512i label, int p) const {
-    StoreLabelMasks(hot, label, p, labels, label_stride, word_stride, rows);
-  }
-};
-
 // ForEachHotChunk's sink for HotPointCodes: the codes p · kHotLabels + label of the hot lanes,
 // each half compacted and stored whole at codes + kept (room for 16 more).
 struct CodeSink {
@@ -192,51 +105,11 @@ static_assert(kHotLabels == 4, "CodeSink shifts by 2");
 
 }  // namespace
 
-SDHCAL_AVX512 void HotLabelMasks(const int16_t* bins, int n, const int* hot_bins, int n_hot,
-                                 size_t label_stride, size_t word_stride, uint64_t* rows) {
-  // Labels that occur: the others' masks are left as they are (zero).
-  LabelMaskSink sink{std::min(n_hot, kHotLabels), label_stride, word_stride, rows};
-  ForEachHotChunk(bins, n, hot_bins, n_hot, sink);
-}
-
 SDHCAL_AVX512 int HotPointCodes(const int16_t* bins, int n, const int* hot_bins, int n_hot,
                                 int* codes) {
   CodeSink sink{codes};
   ForEachHotChunk(bins, n, hot_bins, n_hot, sink);
   return sink.kept;
-}
-
-SDHCAL_AVX512 void TransposeMasks(const uint64_t* blocks, int n_q, int n, uint64_t* out) {
-  alignas(64) uint64_t t[8 * 64];  // the transposed blocks of one group of 64 points
-  for (int P = 0; P * 64 < n; ++P) {
-    const int rows = std::min(64, n - 64 * P);
-    uint64_t* o = out + static_cast<size_t>(64) * P * n_q;
-    for (int q0 = 0; q0 < n_q; q0 += 8) {
-      const int nq = std::min(8, n_q - q0);
-      for (int q = 0; q < nq; ++q) {
-        const uint64_t* b = blocks + (static_cast<size_t>(P) * n_q + q0 + q) * 64;
-        __m512i a[8];
-        for (int i = 0; i < 8; ++i) a[i] = _mm512_loadu_si512(b + 8 * i);
-        Transpose64(a);
-        for (int i = 0; i < 8; ++i) _mm512_store_si512(t + 64 * q + 8 * i, a[i]);
-      }
-      if (nq == 8 && n_q == 8) {
-        // A point's 8 words are one register: 8 points at a time, an 8 × 8 transpose of words.
-        for (int g = 0; g < rows; g += 8) {
-          __m512i v[8];
-          for (int q = 0; q < 8; ++q) v[q] = _mm512_load_si512(t + 64 * q + g);
-          Transpose8x8(v);
-          for (int i = 0; i < std::min(8, rows - g); ++i) {
-            _mm512_storeu_si512(o + static_cast<size_t>(g + i) * 8, v[i]);
-          }
-        }
-        continue;
-      }
-      for (int r = 0; r < rows; ++r) {
-        for (int q = 0; q < nq; ++q) o[static_cast<size_t>(r) * n_q + q0 + q] = t[64 * q + r];
-      }
-    }
-  }
 }
 
 SDHCAL_AVX512 void CountAtLeast8(const uint64_t* masks, const int* index, int m, int threshold,

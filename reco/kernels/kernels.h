@@ -73,23 +73,10 @@ struct Kernels {
   /// (room: hi − lo + 17); row[lo, hi] is zeroed. Returns how many.
   int (*take_at_least_and_clear)(uint16_t* row, int lo, int hi, int threshold, int* out);
 
-  /// The hot points of one θ′ row as bit masks over the points: for each label k <
-  /// kHotLabels, bit p % 64 of rows[k · label_stride + (p / 64) · word_stride] is set when
-  /// bins[p] is hot_bins[h] for some h < n_hot with h mod kHotLabels = k (p < n). The 32-bit
-  /// halves of the masks of labels k < min(n_hot, kHotLabels) are stored whole for every
-  /// group of 32 points (bits from n on cleared); the others are left alone. hot_bins (n_hot ≥
-  /// 1) are increasing, ≥ 0 and below kMaxRhoBins.
-  void (*hot_label_masks)(const int16_t* bins, int n, const int* hot_bins, int n_hot,
-                          size_t label_stride, size_t word_stride, uint64_t* rows);
-
-  /// For each p < n whose bin bins[p] is hot_bins[h] (h < n_hot, as hot_label_masks), appends
-  /// p · kHotLabels + h mod kHotLabels to codes, in increasing p (room: n + 16). Returns how
-  /// many.
+  /// For each p < n whose bin bins[p] is hot_bins[h] for some h < n_hot, appends
+  /// p · kHotLabels + h mod kHotLabels to codes, in increasing p (room: n + 16). hot_bins
+  /// (n_hot ≥ 1) are increasing, ≥ 0 and below kMaxRhoBins. Returns how many.
   int (*hot_point_codes)(const int16_t* bins, int n, const int* hot_bins, int n_hot, int* codes);
-
-  /// Bit b of out[p · n_q + q] = bit p % 64 of blocks[((p / 64) · n_q + q) · 64 + b], for
-  /// p < n, q < n_q, b < 64 (blocks of 64 rows of 64 points; bits of points ≥ n ignored).
-  void (*transpose_masks)(const uint64_t* blocks, int n_q, int n, uint64_t* out);
 
   /// out[l] (l < lanes) gets bit b set when at least `threshold` (≥ 1) of the m masks
   /// masks[index[q] · lanes + l], q < m, have bit b set. *scratch is a caller-owned buffer.

@@ -86,66 +86,41 @@ int TakeAtLeastAndClear(uint16_t* row, int lo, int hi, int threshold, int* out) 
 
 namespace {
 
-// The number h of hot bin `bin` (hot_bins increasing), or −1 when it is not hot.
-int HotNumber(const int* hot_bins, int n_hot, int bin) {
-  const int* h = std::lower_bound(hot_bins, hot_bins + n_hot, bin);
-  return h != hot_bins + n_hot && *h == bin ? static_cast<int>(h - hot_bins) : -1;
+// Calls sink(p, label) for each p < n in increasing p: label = h mod kHotLabels when bins[p] is
+// hot_bins[h], else −1. When the hot bins lie within 64 bins of the first, by a table of their
+// labels; else by comparing with each hot bin (the caller's rows have few:
+// kMaxHotBinsCompared in zy_index.cc).
+template <typename Sink>
+void ForEachHotPoint(const int16_t* bins, int n, const int* hot_bins, int n_hot, Sink sink) {
+  const int front = hot_bins[0], span = hot_bins[n_hot - 1] - front;
+  if (span < 64) {
+    int8_t label[64];
+    std::fill_n(label, 64, -1);
+    for (int h = 0; h < n_hot; ++h) label[hot_bins[h] - front] = static_cast<int8_t>(h % kHotLabels);
+    for (int p = 0; p < n; ++p) {
+      // Bins below front wrap above span (bins ≥ −kMaxRhoBins, front ≥ 0).
+      const unsigned offset = static_cast<unsigned>(bins[p] - front);
+      sink(p, offset <= static_cast<unsigned>(span) ? label[offset] : -1);
+    }
+    return;
+  }
+  for (int p = 0; p < n; ++p) {
+    int label = -1;
+    for (int h = 0; h < n_hot; ++h) label = bins[p] == hot_bins[h] ? h % kHotLabels : label;
+    sink(p, label);
+  }
 }
 
 }  // namespace
 
-void HotLabelMasks(const int16_t* bins, int n, const int* hot_bins, int n_hot, size_t label_stride,
-                   size_t word_stride, uint64_t* rows) {
-  const int labels = std::min(n_hot, kHotLabels);
-  for (int p0 = 0; p0 < n; p0 += 32) {
-    uint32_t in[kHotLabels] = {};
-    for (int q = 0; q < 32 && p0 + q < n; ++q) {
-      const int h = HotNumber(hot_bins, n_hot, bins[p0 + q]);
-      if (h >= 0) in[h % kHotLabels] |= 1u << q;
-    }
-    // Points p0 … p0 + 31 are the low or high half of word p0 / 64.
-    const int shift = 32 * ((p0 >> 5) & 1);
-    uint64_t* word = rows + static_cast<size_t>(p0 >> 6) * word_stride;
-    for (int k = 0; k < labels; ++k) {
-      uint64_t& w = word[k * label_stride];
-      w = (w & ~(uint64_t{0xFFFFFFFF} << shift)) | uint64_t{in[k]} << shift;
-    }
-  }
-}
-
 int HotPointCodes(const int16_t* bins, int n, const int* hot_bins, int n_hot, int* codes) {
+  // Without a branch: which points are hot is data-dependent and would mispredict.
   int kept = 0;
-  for (int p = 0; p < n; ++p) {
-    const int h = HotNumber(hot_bins, n_hot, bins[p]);
-    if (h >= 0) codes[kept++] = p * kHotLabels + h % kHotLabels;
-  }
+  ForEachHotPoint(bins, n, hot_bins, n_hot, [&](int p, int label) {
+    codes[kept] = p * kHotLabels + (label & (kHotLabels - 1));
+    kept += label >= 0;
+  });
   return kept;
-}
-
-void Transpose64(uint64_t* a) {
-  // Swaps blocks of halving size d between rows r and r + d (bit d of r clear):
-  // t = ((a[r] >> d) ^ a[r + d]) & m; a[r + d] ^= t; a[r] ^= t << d.
-  uint64_t m = 0x00000000FFFFFFFFull;
-  for (int d = 32; d > 0; d >>= 1, m ^= m << d) {
-    for (int r = 0; r < 64; ++r) {
-      if (r & d) continue;
-      const uint64_t t = ((a[r] >> d) ^ a[r + d]) & m;
-      a[r + d] ^= t;
-      a[r] ^= t << d;
-    }
-  }
-}
-
-void TransposeMasks(const uint64_t* blocks, int n_q, int n, uint64_t* out) {
-  uint64_t t[64];
-  for (int P = 0; P * 64 < n; ++P) {
-    const int rows = std::min(64, n - 64 * P);
-    for (int q = 0; q < n_q; ++q) {
-      std::memcpy(t, blocks + (static_cast<size_t>(P) * n_q + q) * 64, sizeof t);
-      Transpose64(t);
-      for (int r = 0; r < rows; ++r) out[(static_cast<size_t>(64) * P + r) * n_q + q] = t[r];
-    }
-  }
 }
 
 void HotPointsOfRows(const uint64_t* masks, int words, const int* index, int m,
@@ -224,9 +199,7 @@ const Kernels kPlainKernels = {
     .compact_bins_in_range = plain::CompactBinsInRange,
     .row_peaks = plain::RowPeaks,
     .take_at_least_and_clear = plain::TakeAtLeastAndClear,
-    .hot_label_masks = plain::HotLabelMasks,
     .hot_point_codes = plain::HotPointCodes,
-    .transpose_masks = plain::TransposeMasks,
     .count_at_least = CountAtLeast,
     .hot_points_of_rows = plain::HotPointsOfRows,
     .isolated_in_layer = plain::IsolatedInLayer,

@@ -19,12 +19,7 @@ bool IsPeakAt(const uint16_t* up, const uint16_t* row, const uint16_t* down, int
 int RowPeaks(const uint16_t* up, const uint16_t* row, const uint16_t* down, int lo, int hi,
              int n_rho, int threshold, int* out);
 int TakeAtLeastAndClear(uint16_t* row, int lo, int hi, int threshold, int* out);
-void HotLabelMasks(const int16_t* bins, int n, const int* hot_bins, int n_hot, size_t label_stride,
-                   size_t word_stride, uint64_t* rows);
 int HotPointCodes(const int16_t* bins, int n, const int* hot_bins, int n_hot, int* codes);
-/// The 64 × 64 bit transpose of transpose_masks, on 64 rows in place.
-void Transpose64(uint64_t* rows);
-void TransposeMasks(const uint64_t* blocks, int n_q, int n, uint64_t* out);
 void HotPointsOfRows(const uint64_t* masks, int words, const int* index, int m,
                      const uint64_t* at_least, int w, uint64_t rows, uint64_t* row_points);
 void IsolatedInLayer(const double* x, const double* y, const int32_t* hits, int m, int max_hits,

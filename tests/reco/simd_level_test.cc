@@ -62,7 +62,7 @@ class KernelPair : public ::testing::Test {
   std::mt19937_64 rng_{30};
 };
 
-TEST_F(KernelPair, HotBinsGiveTheSameMasksCodesAndLists) {
+TEST_F(KernelPair, HotBinsGiveTheSameCodesAndLists) {
   for (int trial = 0; trial < 400; ++trial) {
     const int n = std::uniform_int_distribution<int>(1, 300)(rng_);
     const int n_rho = 320;
@@ -92,21 +92,6 @@ TEST_F(KernelPair, HotBinsGiveTheSameMasksCodesAndLists) {
     codes_a.resize(m);
     codes_b.resize(m);
     ASSERT_EQ(codes_a, codes_b);
-    // Masks of one θ′ row r = 5 among 2 words × 4 labels, stored by rows, then transposed.
-    const int words = 2, n_q = kernels::kHotLabels * words;
-    const size_t label_stride = static_cast<size_t>(words) * 64, word_stride = label_stride * 4;
-    std::vector<uint64_t> blocks_a(static_cast<size_t>((n + 63) / 64) * n_q * 64, 0);
-    std::vector<uint64_t> blocks_b = blocks_a;
-    plain_.hot_label_masks(bins.data(), n, hot_a.data(), n_hot, label_stride, word_stride,
-                           blocks_a.data() + 5);
-    vector_.hot_label_masks(bins.data(), n, hot_a.data(), n_hot, label_stride, word_stride,
-                            blocks_b.data() + 5);
-    ASSERT_EQ(blocks_a, blocks_b);
-    for (uint64_t& w : blocks_a) w ^= rng_();  // every bit position of the transpose
-    std::vector<uint64_t> out_a(static_cast<size_t>(n) * n_q), out_b(out_a.size());
-    plain_.transpose_masks(blocks_a.data(), n_q, n, out_a.data());
-    vector_.transpose_masks(blocks_a.data(), n_q, n, out_b.data());
-    ASSERT_EQ(out_a, out_b);
   }
 }
 
