@@ -10,11 +10,11 @@
 namespace sdhcal {
 namespace {
 
-// The settings HoughBinning is made from (min_votes through the in-layer veto).
+// The settings HoughBinning is made from: min_votes only through the in-layer veto.
 bool SameBinning(const HoughConfig& a, const HoughConfig& b) {
   return a.n_theta == b.n_theta && a.rho_bin_cm == b.rho_bin_cm && a.rho_min_cm == b.rho_min_cm &&
-         a.rho_max_cm == b.rho_max_cm && a.min_votes == b.min_votes &&
-         a.in_layer_veto == b.in_layer_veto;
+         a.rho_max_cm == b.rho_max_cm && a.in_layer_veto == b.in_layer_veto &&
+         (!a.in_layer_veto || a.min_votes == b.min_votes);
 }
 
 void PrepareBinnings(const Geometry& g, const HoughConfig& h, RecoScratch* s) {
