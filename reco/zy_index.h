@@ -37,6 +37,7 @@ struct ZyIndex {
   std::vector<uint8_t> tag;     ///< scratch: per bin of the row, hot flag and label (kept 0)
   std::vector<int> hot_buffer;  ///< scratch: the row's hot bins in increasing ρ′ (n_rho + 16)
   std::vector<int> hot_points;  ///< scratch: the points between the row's first and last hot bin
+
   /// ρ′ bin of point p at the θ′ sample i (first_theta ≤ i < end_theta).
   int Bin(int p, int i) const { return bins[static_cast<size_t>(i - first_theta) * n_points + p]; }
   /// Mask word w of point p for label k.

@@ -124,6 +124,21 @@ TEST_P(ReferenceDiff, SimulatedPionsOtherSettings) {
   EXPECT_GT(tracks_, 30);
 }
 
+// Another binning: 0.8 cm ρ bins (the kernels' non-unit bin path) and 150 θ samples (three mask
+// words per label in the (z, y) index, where the AVX-512 table falls back to plain kernels).
+TEST_P(ReferenceDiff, SimulatedPionsOtherBinning) {
+  const Geometry g;
+  RecoConfig config;
+  config.hough.rho_bin_cm = 0.8;
+  config.hough.n_theta = 150;
+  ValidateRecoConfig(config, g);
+  testing::ForEachSimulatedEvent(g, {{"pi-", 30}, {"mu-", 10}}, 11, 25,
+                                 [&](const Event& e, const std::string& label) {
+                                   if (!Compare(e, g, config, label)) FAIL() << label;
+                                 });
+  EXPECT_GT(tracks_, 30);
+}
+
 TEST_P(ReferenceDiff, Geant4ReferenceSample) {
   const Geometry g;
   RecoConfig config;
