@@ -1,6 +1,6 @@
 // The SIMD levels a test runs in turn (reco/kernels/simd_level.h): the plain one always, and
-// the AVX-512 one where the CPU has it (and SDHCAL_SIMD does not cap it at plain), so that each
-// is compared with the reference on this machine. A level the CPU lacks is reported: the test
+// SSE2 and AVX-512 where the CPU has them (and SDHCAL_SIMD does not cap them), so that each is
+// compared with the reference on this machine. A level the CPU lacks is reported: the test
 // ends SKIPPED (GTEST_SKIP, which CTest's gtest discovery counts as skipped), never passed.
 #pragma once
 
@@ -14,13 +14,15 @@
 namespace sdhcal::testing {
 
 inline std::vector<SimdLevel> SimdLevelsToTest() {
-  std::vector<SimdLevel> levels = {SimdLevel::kPlain};
-  if (SupportedSimdLevel() == SimdLevel::kAvx512) levels.push_back(SimdLevel::kAvx512);
+  std::vector<SimdLevel> levels;
+  for (const SimdLevel level : {SimdLevel::kPlain, SimdLevel::kSse2, SimdLevel::kAvx512}) {
+    if (level <= SupportedSimdLevel()) levels.push_back(level);
+  }
   return levels;
 }
 
 /// Runs body() once per level, that level active, with the level's name in failures. When the
-/// CPU lacks AVX-512 the plain level still runs, and the test is then marked skipped.
+/// CPU lacks a level the others still run, and the test is then marked skipped.
 template <typename Body>
 void ForEachSimdLevel(Body body) {
   for (const SimdLevel level : SimdLevelsToTest()) {
@@ -30,7 +32,8 @@ void ForEachSimdLevel(Body body) {
     if (::testing::Test::HasFatalFailure()) return;
   }
   if (SupportedSimdLevel() != SimdLevel::kAvx512 && !::testing::Test::HasFailure()) {
-    GTEST_SKIP() << "AVX-512 not available (CPU or SDHCAL_SIMD=plain): only the plain level ran";
+    GTEST_SKIP() << "not every SIMD level is available (CPU or SDHCAL_SIMD): the best that ran is "
+                 << SimdLevelName(SupportedSimdLevel());
   }
 }
 

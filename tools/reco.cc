@@ -30,8 +30,8 @@ DEFINE_int64(max_event_hits, sdhcal::tools::RecoOptions{}.max_event_hits,
              "Skip (do not reconstruct) events with more hits than this; each skipped event is "
              "counted in the summary (0 = no cap)");
 DEFINE_string(simd, sdhcal::tools::RecoOptions{}.simd,
-              "SIMD level of the reconstruction's kernels: auto (the CPU's best), plain or avx512; "
-              "every level gives the same outputs");
+              "SIMD level of the reconstruction's kernels: auto (the CPU's best), plain, sse2 or "
+              "avx512; every level gives the same outputs");
 
 namespace sdhcal::tools {
 namespace {
@@ -249,7 +249,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .name = "reco",
     .summary = "Hough-transform track reconstruction: hits -> features (and tracks) CSV",
     .usage = "sdhcal reco --input=F[,F...] --features=OUT.csv [--tracks=OUT.csv] [--threads=N]\n"
-             "  [--simd=auto|plain|avx512]\n"
+             "  [--simd=auto|plain|sse2|avx512]\n"
              "  [--flagfile=configs/hough_paper.flags]",
     .flags = Flags({{"input", "features", "tracks", "batch_events", "max_event_hits", "threads", "shard", "simd",
 },

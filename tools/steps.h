@@ -57,7 +57,8 @@ struct RecoOptions {
   int batch_events = 2048;     ///< events held in memory and reconstructed per batch
   int64_t max_event_hits = 0;  ///< skip events with more hits (0 = no cap)
   Shard shard;                 ///< only this shard of the inputs (core/shard.h)
-  /// Kernels' SIMD level: auto (the CPU's best), plain or avx512 (reco/kernels/simd_level.h).
+  /// Kernels' SIMD level: auto (the CPU's best), plain, sse2 or avx512
+  /// (reco/kernels/simd_level.h).
   std::string simd = "auto";
 };
 void Reco(const RecoOptions& options);

@@ -112,13 +112,17 @@ struct Kernels {
                                   bool* inside, int* start);
 };
 
-/// The plain table (plain.cc), and the AVX-512 one (avx512_stages.cc; the plain one
-/// where the build has no AVX-512). Constant-initialised, so usable during static start-up.
+/// The plain table (plain.cc), the SSE2 one (sse2.cc) and the AVX-512 one (avx512_stages.cc);
+/// a build without SSE2 or AVX-512 has the plain table under those names. Constant-initialised,
+/// so usable during static start-up.
 extern const Kernels kPlainKernels;
+extern const Kernels kSse2Kernels;
 extern const Kernels kAvx512Kernels;
 /// The table of `level`.
 inline const Kernels& KernelsFor(SimdLevel level) {
-  return level == SimdLevel::kAvx512 ? kAvx512Kernels : kPlainKernels;
+  return level == SimdLevel::kAvx512 ? kAvx512Kernels
+         : level == SimdLevel::kSse2 ? kSse2Kernels
+                                      : kPlainKernels;
 }
 
 namespace internal {

@@ -13,23 +13,29 @@ const kernels::Kernels* kernels::internal::active = &kernels::kPlainKernels;
 namespace {
 
 SimdLevel CpuLevel() {
+#if defined(__SSE2__)
+  SimdLevel level = SimdLevel::kSse2;
+#else
+  SimdLevel level = SimdLevel::kPlain;
+#endif
 #if SDHCAL_HAVE_AVX512
   __builtin_cpu_init();
   if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
       __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq") &&
       __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt")) {
-    return SimdLevel::kAvx512;
+    level = SimdLevel::kAvx512;
   }
 #endif
-  return SimdLevel::kPlain;
+  return level;
 }
 
-// The CPU's level, capped by SDHCAL_SIMD=plain (a test harness pretending the CPU lacks
-// AVX-512). Another value than plain, auto, avx512 or empty is a programmer's error of the
-// environment: ignored here, and named by ParseSimdLevel when a tool is asked for it.
+// The CPU's level, capped by SDHCAL_SIMD=plain or =sse2 (a test harness pretending the CPU
+// has no more). Other values (auto, avx512, empty, a typo) leave the CPU's level.
 SimdLevel Detect() {
   const char* env = std::getenv("SDHCAL_SIMD");
-  if (env && std::string(env) == "plain") return SimdLevel::kPlain;
+  const std::string cap = env ? env : "";
+  if (cap == "plain") return SimdLevel::kPlain;
+  if (cap == "sse2") return std::min(CpuLevel(), SimdLevel::kSse2);
   return CpuLevel();
 }
 
@@ -56,7 +62,15 @@ SimdLevel SupportedSimdLevel() {
 SimdLevel ActiveSimdLevel() { return g_active; }
 
 const char* SimdLevelName(SimdLevel level) {
-  return level == SimdLevel::kAvx512 ? "avx512" : "plain";
+  switch (level) {
+    case SimdLevel::kAvx512:
+      return "avx512";
+    case SimdLevel::kSse2:
+      return "sse2";
+    case SimdLevel::kPlain:
+      break;
+  }
+  return "plain";
 }
 
 SimdLevel ParseSimdLevel(const std::string& name) {
@@ -65,14 +79,16 @@ SimdLevel ParseSimdLevel(const std::string& name) {
     return SupportedSimdLevel();
   } else if (name == "plain") {
     level = SimdLevel::kPlain;
+  } else if (name == "sse2") {
+    level = SimdLevel::kSse2;
   } else if (name == "avx512") {
     level = SimdLevel::kAvx512;
   } else {
-    throw std::invalid_argument("--simd=" + name + ": expected auto, plain or avx512");
+    throw std::invalid_argument("--simd=" + name + ": expected auto, plain, sse2 or avx512");
   }
   if (level > SupportedSimdLevel()) {
     throw std::invalid_argument(
-        "--simd=" + name + ": this CPU (or SDHCAL_SIMD=plain) does not allow it; the best here is " +
+        "--simd=" + name + ": this CPU (or SDHCAL_SIMD) does not allow it; the best here is " +
         SimdLevelName(SupportedSimdLevel()));
   }
   return level;

@@ -1,5 +1,5 @@
 // Which implementation of the reconstruction's kernels runs (reco/kernels/kernels.h): the plain
-// C++ one, or the one written with AVX-512 intrinsics. One build runs on any x86-64 CPU; the
+// C++ one, the x86-64 baseline (SSE2), or AVX-512. One build runs on any x86-64 CPU; the
 // level is chosen once, at start-up, from the CPU and the environment variable SDHCAL_SIMD,
 // and every level gives the same bits (tests/reco/reference_diff_test.cc compares each with
 // the reference reconstruction, reco/reference/reconstruct_reference.h).
@@ -19,23 +19,24 @@
 namespace sdhcal {
 
 enum class SimdLevel {
-  kPlain = 0,   ///< the plain C++ kernels (what the compiler makes of them)
-  kAvx512 = 1,  ///< the AVX-512 kernels
+  kPlain = 0,   ///< the plain C++ kernels (what the compiler makes of them), written for reading
+  kSse2 = 1,    ///< the plain table with SSE2 kernels where they pay (every x86-64 CPU)
+  kAvx512 = 2,  ///< the AVX-512 kernels
 };
 
-/// The best level this build, this CPU and SDHCAL_SIMD allow. SDHCAL_SIMD=plain caps it at
-/// kPlain (as if the CPU had no AVX-512: tests then report the AVX-512 cases as skipped);
-/// unset, empty, "auto" or "avx512" leave the CPU's best. Read once.
+/// The best level this build, this CPU and SDHCAL_SIMD allow. SDHCAL_SIMD=plain or =sse2 caps
+/// it there (as if the CPU had no more: tests then report the levels above as skipped); unset,
+/// empty, "auto" or "avx512" leave the CPU's best. Read once.
 SimdLevel SupportedSimdLevel();
 
 /// The level whose kernels are in use: SupportedSimdLevel() unless SelectSimdLevel or a
 /// ScopedSimdLevel chose another.
 SimdLevel ActiveSimdLevel();
 
-/// "plain" or "avx512".
+/// "plain", "sse2" or "avx512".
 const char* SimdLevelName(SimdLevel level);
 
-/// The level named "auto" (SupportedSimdLevel()), "plain" or "avx512". Throws
+/// The level named "auto" (SupportedSimdLevel()), "plain", "sse2" or "avx512". Throws
 /// std::invalid_argument, with a one-line reason, for another name or for a level above
 /// SupportedSimdLevel().
 SimdLevel ParseSimdLevel(const std::string& name);

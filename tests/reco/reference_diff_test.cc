@@ -61,7 +61,7 @@ class ReferenceDiff : public ::testing::TestWithParam<SimdLevel> {
   void SetUp() override {
     if (GetParam() > SupportedSimdLevel()) {
       GTEST_SKIP() << SimdLevelName(GetParam())
-                   << " is not available here (CPU or SDHCAL_SIMD=plain): not compared";
+                   << " is not available here (CPU or SDHCAL_SIMD): not compared";
     }
     level_ = std::make_unique<ScopedSimdLevel>(GetParam());
     ASSERT_EQ(ActiveSimdLevel(), GetParam());
@@ -167,7 +167,7 @@ TEST_P(ReferenceDiff, RawDaqRun) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Levels, ReferenceDiff,
-                         ::testing::Values(SimdLevel::kPlain, SimdLevel::kAvx512),
+                         ::testing::Values(SimdLevel::kPlain, SimdLevel::kSse2, SimdLevel::kAvx512),
                          [](const ::testing::TestParamInfo<SimdLevel>& info) {
                            return std::string(SimdLevelName(info.param));
                          });

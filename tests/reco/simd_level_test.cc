@@ -32,13 +32,18 @@ TEST(SimdLevel, ScopedLevelIsCappedAndRestored) {
     EXPECT_EQ(ActiveSimdLevel(), SimdLevel::kPlain);
   }
   EXPECT_EQ(ActiveSimdLevel(), supported);
-  EXPECT_EQ(testing::SimdLevelsToTest().size(), supported == SimdLevel::kAvx512 ? 2u : 1u);
+  EXPECT_EQ(testing::SimdLevelsToTest().size(), static_cast<size_t>(supported) + 1);
+  EXPECT_EQ(kernels::kSse2Kernels.level, SimdLevel::kSse2);
+  EXPECT_EQ(kernels::kAvx512Kernels.level, SimdLevel::kAvx512);
 }
 
 TEST(SimdLevel, ParsesNamesAndRefusesWhatTheCpuLacks) {
   EXPECT_EQ(ParseSimdLevel("auto"), SupportedSimdLevel());
   EXPECT_EQ(ParseSimdLevel("plain"), SimdLevel::kPlain);
   EXPECT_THROW(ParseSimdLevel("sse9"), std::invalid_argument);
+  if (SupportedSimdLevel() >= SimdLevel::kSse2) {
+    EXPECT_EQ(ParseSimdLevel("sse2"), SimdLevel::kSse2);
+  }
   if (SupportedSimdLevel() == SimdLevel::kAvx512) {
     EXPECT_EQ(ParseSimdLevel("avx512"), SimdLevel::kAvx512);
   } else {
@@ -51,18 +56,21 @@ TEST(SimdLevel, ParsesNamesAndRefusesWhatTheCpuLacks) {
   }
 }
 
-// Both tables, or a skip when the CPU lacks AVX-512.
-class KernelPair : public ::testing::Test {
+// The plain table against the SSE2 and the AVX-512 one (a test each), or a skip when the CPU
+// lacks the level.
+class KernelPair : public ::testing::TestWithParam<SimdLevel> {
  protected:
   void SetUp() override {
-    if (SupportedSimdLevel() != SimdLevel::kAvx512) GTEST_SKIP() << "AVX-512 not available";
+    if (GetParam() > SupportedSimdLevel()) {
+      GTEST_SKIP() << SimdLevelName(GetParam()) << " not available";
+    }
   }
   const kernels::Kernels& plain_ = kernels::kPlainKernels;
-  const kernels::Kernels& vector_ = kernels::kAvx512Kernels;
+  const kernels::Kernels& vector_ = kernels::KernelsFor(GetParam());
   std::mt19937_64 rng_{30};
 };
 
-TEST_F(KernelPair, HotBinsGiveTheSameCodesAndLists) {
+TEST_P(KernelPair, HotBinsGiveTheSameCodesAndLists) {
   for (int trial = 0; trial < 400; ++trial) {
     const int n = std::uniform_int_distribution<int>(1, 300)(rng_);
     const int n_rho = 320;
@@ -95,7 +103,7 @@ TEST_F(KernelPair, HotBinsGiveTheSameCodesAndLists) {
   }
 }
 
-TEST_F(KernelPair, PeaksCountsAndHotPointsAgree) {
+TEST_P(KernelPair, PeaksCountsAndHotPointsAgree) {
   for (int trial = 0; trial < 300; ++trial) {
     // Three rows of small counts with plateaus (ties) and the axis ends.
     const int n_rho = std::uniform_int_distribution<int>(1, 200)(rng_);
@@ -140,6 +148,12 @@ TEST_F(KernelPair, PeaksCountsAndHotPointsAgree) {
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Levels, KernelPair,
+                         ::testing::Values(SimdLevel::kSse2, SimdLevel::kAvx512),
+                         [](const ::testing::TestParamInfo<SimdLevel>& info) {
+                           return std::string(SimdLevelName(info.param));
+                         });
 
 }  // namespace
 }  // namespace sdhcal
