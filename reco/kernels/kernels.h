@@ -1,13 +1,12 @@
 // The reconstruction's hot loops as kernels on plain data (spans as pointer and count, ρ bins,
-// vote counts, bit masks), behind one table of function pointers (issue 30, in the manner of
-// simdjson's `implementation` and Highway's dispatch table). Each kernel has a plain C++
-// version written for reading (plain.cc) and, where it pays, an AVX-512 one
-// (avx512_*.cc). The table of the active level (simd_level.h) is chosen once at
+// vote counts, bit masks), behind one table of function pointers per SIMD level (issue 30, in
+// the manner of simdjson's `implementation` and Highway's dispatch table). Each kernel has a
+// plain C++ version written for reading (plain.cc) and, where it pays, SSE2 (sse2.cc) and
+// AVX-512 (avx512_*.cc) ones. The table of the active level (simd_level.h) is chosen once at
 // start-up; the stages call Active().kernel(...) and contain no intrinsics and no test of the
-// level. Every version of a kernel runs the same algorithm and gives the same bits: the same
-// double operations in the same order (no fused multiply-add, -ffp-contract=off), the same
-// lists in the same order. Where a kernel has no AVX-512 version, both tables hold the plain
-// one.
+// level. Every version of a kernel gives the same bits: the same double operations in the
+// same order (no fused multiply-add, -ffp-contract=off), the same lists in the same order.
+// Where a kernel has no vector version, a level's table holds the plain one.
 #pragma once
 
 #include <cstddef>

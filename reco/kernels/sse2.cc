@@ -2,8 +2,9 @@
 // the level of those without AVX-512. It is the plain table with the three kernels where the
 // compiler does not vectorise the plain loops and a scalar step per point or bin costs most:
 // the compaction of the points in a ρ range (each peak's points), the hot points of a θ′ row
-// (when its hot bins lie within 64 bins) and the peak test (measured at π− 80 GeV: the plain level 123 µs an event, this one
-// docs/PERFORMANCE.md). Each gives exactly what its plain version (plain.cc) gives.
+// (when its hot bins lie within 64 bins) and the peak test. Measured at π− 80 GeV: ~90 µs an
+// event against ~120 µs for the plain level (docs/PERFORMANCE.md). Each gives exactly what
+// its plain version (plain.cc) gives.
 #include <algorithm>
 #include <bit>
 #include <cstdint>
