@@ -6,9 +6,7 @@
 #include <cstddef>
 #include <cstring>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "reco/kernels/inline_sse2.h"
 
 namespace sdhcal {
 
@@ -26,6 +24,26 @@ void Clusters::Clear() {
   y_cm.clear();
   z_cm.clear();
   n_hits.clear();
+}
+
+ClusterColumns Columns(const Clusters& clusters, Clusters* copy) {
+  const size_t n = clusters.clusters.size();
+  const Clusters* from = &clusters;
+  if (clusters.x_cm.size() != n || clusters.y_cm.size() != n || clusters.z_cm.size() != n ||
+      clusters.n_hits.size() != n) {
+    copy->x_cm.clear();
+    copy->y_cm.clear();
+    copy->z_cm.clear();
+    copy->n_hits.clear();
+    for (const Cluster& c : clusters.clusters) {
+      copy->x_cm.push_back(c.x_cm);
+      copy->y_cm.push_back(c.y_cm);
+      copy->z_cm.push_back(c.z_cm);
+      copy->n_hits.push_back(c.n_hits);
+    }
+    from = copy;
+  }
+  return {from->x_cm.data(), from->y_cm.data(), from->z_cm.data(), from->n_hits.data()};
 }
 
 namespace {
@@ -131,72 +149,10 @@ void PushNeighbours(size_t cell, size_t stride, uint8_t* occupied, uint32_t* sta
 }
 
 // A grown cluster's sums over its distinct pads.
-struct Extent {
-  int n = 0, sum_i = 0, sum_j = 0, min_i = 0, max_i = 0, min_j = 0, max_j = 0;
+struct Extent : kernels::PadExtent {
+  int n = 0;
   uint64_t thresholds = 0;  ///< packed, see kThresholdCount
 };
-
-#if defined(__SSE2__)
-// Sums, minima and maxima of i and j in vector lanes: a hit's bytes (i, j, k, threshold, …)
-// widened to 16 bits for the minima and maxima, to 32 bits for the sums (< 2^31).
-class PadSums {
- public:
-  explicit PadSums(const Hit& h) : min_(Widen(h)), max_(min_), sum_(Sum32(min_)) {}
-  void Add(const Hit& h) {
-    const __m128i v = Widen(h);
-    min_ = _mm_min_epi16(min_, v);
-    max_ = _mm_max_epi16(max_, v);
-    sum_ = _mm_add_epi32(sum_, Sum32(v));
-  }
-  void Finish(Extent* e) const {
-    e->min_i = _mm_extract_epi16(min_, 0);
-    e->min_j = _mm_extract_epi16(min_, 1);
-    e->max_i = _mm_extract_epi16(max_, 0);
-    e->max_j = _mm_extract_epi16(max_, 1);
-    e->sum_i = _mm_cvtsi128_si32(sum_);
-    e->sum_j = _mm_cvtsi128_si32(_mm_srli_si128(sum_, 4));
-  }
-
- private:
-  static __m128i Widen(const Hit& h) {
-    return _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(&h)),
-                             _mm_setzero_si128());
-  }
-  static __m128i Sum32(__m128i v16) { return _mm_unpacklo_epi16(v16, _mm_setzero_si128()); }
-  __m128i min_, max_, sum_;
-};
-#else
-class PadSums {
- public:
-  explicit PadSums(const Hit& h) {
-    e_.min_i = e_.max_i = h.i;
-    e_.min_j = e_.max_j = h.j;
-    Sum(h);
-  }
-  void Add(const Hit& h) {
-    e_.min_i = std::min<int>(e_.min_i, h.i);
-    e_.max_i = std::max<int>(e_.max_i, h.i);
-    e_.min_j = std::min<int>(e_.min_j, h.j);
-    e_.max_j = std::max<int>(e_.max_j, h.j);
-    Sum(h);
-  }
-  void Finish(Extent* e) const {
-    e->min_i = e_.min_i;
-    e->max_i = e_.max_i;
-    e->min_j = e_.min_j;
-    e->max_j = e_.max_j;
-    e->sum_i = e_.sum_i;
-    e->sum_j = e_.sum_j;
-  }
-
- private:
-  void Sum(const Hit& h) {
-    e_.sum_i += h.i;
-    e_.sum_j += h.j;
-  }
-  Extent e_;
-};
-#endif
 
 // The 8-connected pads from seed_cell (cleared, with an occupied neighbour), visited in the
 // order of a stack that pushes the neighbours in the reference order and pops the last:
@@ -206,7 +162,7 @@ Extent Grow(const Hit* hits, size_t seed_cell, size_t stride, ClusterScratch* s,
   uint8_t* occupied = s->occupied.data();
   uint32_t* stack = s->stack.data();
   const int seed = grid_hit[seed_cell];
-  PadSums sums(hits[seed]);
+  kernels::PadSums sums(hits[seed]);
   uint64_t thresholds = kThresholdCount[hits[seed].threshold];
   int n = 0;
   hit_out[n++] = seed;
@@ -231,9 +187,9 @@ Extent Grow(const Hit* hits, size_t seed_cell, size_t stride, ClusterScratch* s,
     }
   }
   Extent e;
+  static_cast<kernels::PadExtent&>(e) = sums.Result();
   e.n = n;
   e.thresholds = thresholds;
-  sums.Finish(&e);
   return e;
 }
 

@@ -10,10 +10,11 @@
 namespace sdhcal {
 namespace {
 
+// The settings HoughBinning is made from: min_votes only through the in-layer veto.
 bool SameBinning(const HoughConfig& a, const HoughConfig& b) {
   return a.n_theta == b.n_theta && a.rho_bin_cm == b.rho_bin_cm && a.rho_min_cm == b.rho_min_cm &&
-         a.rho_max_cm == b.rho_max_cm && a.min_votes == b.min_votes &&
-         a.in_layer_veto == b.in_layer_veto;
+         a.rho_max_cm == b.rho_max_cm && a.in_layer_veto == b.in_layer_veto &&
+         (!a.in_layer_veto || a.min_votes == b.min_votes);
 }
 
 void PrepareBinnings(const Geometry& g, const HoughConfig& h, RecoScratch* s) {
@@ -110,9 +111,9 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
     s->x.push_back(clusters[c].x_cm);
     s->y.push_back(clusters[c].y_cm);
   }
-  FillAccumulator(*s->zx_binning, s->z, s->x, hough.min_votes, &s->first);
+  FillAccumulator(*s->zx_binning, s->z, s->x, &s->first);
   clock.Enter(Stage::kZxPeaks);
-  FindPeaks(s->first, &s->peaks);
+  FindPeaks(s->first, hough.min_votes, &s->peaks);
   if (diagnostics) {
     diagnostics->zx_accumulator = s->first;
     diagnostics->zx_binning = *s->zx_binning;

@@ -1,5 +1,7 @@
-// The vector paths a test runs in turn (core/simd_level.h): the plain one always, and the
-// AVX-512 one where the CPU has it, so that each is compared with the reference on this machine.
+// The SIMD levels a test runs in turn (reco/kernels/simd_level.h): the plain one always, and
+// SSE2 and AVX-512 where the CPU has them (and SDHCAL_SIMD does not cap them), so that each is
+// compared with the reference on this machine. A level the CPU lacks is reported: the test
+// ends SKIPPED (GTEST_SKIP, which CTest's gtest discovery counts as skipped), never passed.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -7,28 +9,31 @@
 #include <string>
 #include <vector>
 
-#include "core/simd_level.h"
+#include "reco/kernels/simd_level.h"
 
 namespace sdhcal::testing {
 
 inline std::vector<SimdLevel> SimdLevelsToTest() {
-  std::vector<SimdLevel> levels = {SimdLevel::kPlain};
-  if (SupportedSimdLevel() == SimdLevel::kAvx512) levels.push_back(SimdLevel::kAvx512);
+  std::vector<SimdLevel> levels;
+  for (const SimdLevel level : {SimdLevel::kPlain, SimdLevel::kSse2, SimdLevel::kAvx512}) {
+    if (level <= SupportedSimdLevel()) levels.push_back(level);
+  }
   return levels;
 }
 
-inline std::string SimdLevelName(SimdLevel level) {
-  return level == SimdLevel::kAvx512 ? "AVX-512" : "plain";
-}
-
-/// Runs body() once per level, that level active, with the level's name in failures.
+/// Runs body() once per level, that level active, with the level's name in failures. When the
+/// CPU lacks a level the others still run, and the test is then marked skipped.
 template <typename Body>
 void ForEachSimdLevel(Body body) {
   for (const SimdLevel level : SimdLevelsToTest()) {
-    SCOPED_TRACE("vector path: " + SimdLevelName(level));
+    SCOPED_TRACE(std::string("SIMD level: ") + SimdLevelName(level));
     const ScopedSimdLevel scoped(level);
     body();
     if (::testing::Test::HasFatalFailure()) return;
+  }
+  if (SupportedSimdLevel() != SimdLevel::kAvx512 && !::testing::Test::HasFailure()) {
+    GTEST_SKIP() << "not every SIMD level is available (CPU or SDHCAL_SIMD): the best that ran is "
+                 << SimdLevelName(SupportedSimdLevel());
   }
 }
 

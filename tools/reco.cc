@@ -16,6 +16,7 @@
 #include "io/features_csv.h"
 #include "io/input_error.h"
 #include "io/tracks_csv.h"
+#include "reco/kernels/simd_level.h"
 #include "reco/reco_pipeline.h"
 #include "reco/track_record.h"
 #include "tools/command.h"
@@ -34,6 +35,9 @@ DEFINE_string(logbook_particle, sdhcal::tools::RecoOptions{}.logbook_particle.c_
 DEFINE_int64(max_event_hits, sdhcal::tools::RecoOptions{}.max_event_hits,
              "Skip (do not reconstruct) events with more hits than this; each skipped event is "
              "counted in the summary (0 = no cap)");
+DEFINE_string(simd, sdhcal::tools::RecoOptions{}.simd,
+              "SIMD level of the reconstruction's kernels: auto (the CPU's best), plain, sse2 or "
+              "avx512; every level gives the same outputs");
 
 namespace sdhcal::tools {
 namespace {
@@ -231,6 +235,7 @@ RecoOptions RecoOptionsFromFlags() {
   o.shard = ShardFromFlags();
   o.logbook_energy_gev = FLAGS_logbook_energy;
   o.logbook_particle = FLAGS_logbook_particle;
+  o.simd = FLAGS_simd;
   return o;
 }
 
@@ -253,6 +258,7 @@ void RecoWithProgress(const RecoOptions& options, const ProgressOptions& progres
   }
   options.geometry.Validate();
   options.config.Validate(options.geometry);
+  SelectSimdLevel(ParseSimdLevel(options.simd));
   RecoPipelineOptions pipeline;
   pipeline.threads = ResolveThreads(options.threads);
   pipeline.batch_events = static_cast<size_t>(options.batch_events);
@@ -274,10 +280,10 @@ SDHCAL_REGISTER_COMMAND(Command{
     .name = "reco",
     .summary = "Hough-transform track reconstruction: hits -> features (and tracks) CSV",
     .usage = "sdhcal reco --input=F[,F...] --features=OUT.csv [--tracks=OUT.csv] [--threads=N]\n"
+             "  [--simd=auto|plain|sse2|avx512]\n"
              "  [--flagfile=configs/hough_paper.flags]",
     .flags = Flags({{"input", "features", "tracks", "batch_events", "max_event_hits", "threads", "shard",
-                     "logbook_energy", "logbook_particle",
-},
+                     "simd", "logbook_energy", "logbook_particle"},
                     kHitReaderFlags, kGeometryFlags, RecoFlagNames(), kProgressFlags}),
     .run =
         [] {

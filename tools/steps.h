@@ -62,6 +62,9 @@ struct RecoOptions {
   /// metadata says otherwise is refused.
   double logbook_energy_gev = 0;
   std::string logbook_particle;
+  /// Kernels' SIMD level: auto (the CPU's best), plain, sse2 or avx512
+  /// (reco/kernels/simd_level.h).
+  std::string simd = "auto";
 };
 void Reco(const RecoOptions& options);
 

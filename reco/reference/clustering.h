@@ -1,7 +1,8 @@
-// The plain implementations of clustering and isolation, kept as the oracle the fast ones
-// (reco/clustering, reco/isolation) must match exactly: a per-pad 32-bit stamp grid, a
-// depth-first growth that tests the 8 neighbours one by one, and the O(n²) window count per
-// layer. These are the project's implementations before issue 18 sped them up.
+// The reference clustering and isolation (paper §2.2, SPEC §3.1–3.2), part of the reference
+// reconstruction (reconstruct_reference.h) that the fast ones (reco/clustering,
+// reco/isolation) must match exactly: a per-pad 32-bit stamp grid, a depth-first growth that
+// tests the 8 neighbours one by one, and the O(n²) window count per layer. These are the
+// project's implementations before issue 18 sped them up. Written for reading, not speed.
 #pragma once
 
 #include <algorithm>
@@ -195,16 +196,15 @@ inline void SelectIsolated(const Clusters& clusters, const IsolationConfig& conf
     for (int c = begin; c < end; ++c) {
       const Cluster& a = clusters[c];
       if (a.n_hits > config.max_hits) continue;
-      // Branch-free over the layer (the window test is data-dependent and would
-      // mispredict): count the other clusters in the square, note any dense one.
+      // Count the other clusters in the square, note any dense one.
       int neighbours = 0;
       bool dense = false;
       for (int d = begin; d < end; ++d) {
         const Cluster& b = clusters[d];
-        const bool in = (d != c) & (std::abs(b.x_cm - a.x_cm) < config.half_window_cm) &
-                        (std::abs(b.y_cm - a.y_cm) < config.half_window_cm);
+        const bool in = d != c && std::abs(b.x_cm - a.x_cm) < config.half_window_cm &&
+                        std::abs(b.y_cm - a.y_cm) < config.half_window_cm;
         neighbours += in;
-        dense |= in & (b.n_hits > config.dense_neighbour_hits);
+        dense = dense || (in && b.n_hits > config.dense_neighbour_hits);
       }
       const bool isolated = neighbours <= config.max_neighbours && !dense;
       if (isolated) candidates->push_back(c);
