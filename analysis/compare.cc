@@ -5,11 +5,18 @@
 #include <set>
 #include <stdexcept>
 
+#include "fit/histogram.h"
 #include "io/features_csv.h"
 #include "io/input_error.h"
 
 namespace sdhcal::report {
 namespace {
+
+// The settings of the axes with their flags, as the messages name them.
+const char* const kLengthMax = "length_max_lambda (--compare_length_max)";
+const char* const kLengthBin = "length_bin_lambda (--compare_length_bin)";
+const char* const kAngleMax = "angle_max_deg";
+const char* const kAngleBin = "angle_bin_deg (--compare_angle_bin_deg)";
 
 std::string Trim(const std::string& s) {
   const size_t a = s.find_first_not_of(" \t");
@@ -83,10 +90,10 @@ const SampleEnergy* CompareResult::Find(size_t s, double energy_gev) const {
 SampleEnergy CompareAccumulator::NewCell(double energy_gev) const {
   SampleEnergy cell;
   cell.energy_gev = energy_gev;
-  const int length_bins =
-      std::max(1, static_cast<int>(std::lround(config_.length_max_lambda / config_.length_bin_lambda)));
+  const int length_bins = fit::AxisBins(config_.length_max_lambda, config_.length_bin_lambda,
+                                        kLengthMax, kLengthBin);
   const int angle_bins =
-      std::max(1, static_cast<int>(std::lround(config_.angle_max_deg / config_.angle_bin_deg)));
+      fit::AxisBins(config_.angle_max_deg, config_.angle_bin_deg, kAngleMax, kAngleBin);
   // Track counts: integer n in the bin [n − ½, n + ½).
   cell.obs[0].hist = BinnedCounts(-0.5, config_.max_tracks + 0.5, config_.max_tracks + 1);
   cell.obs[1].hist = BinnedCounts(0, length_bins * config_.length_bin_lambda, length_bins);
@@ -134,11 +141,14 @@ CompareResult CompareAccumulator::Result() const {
 
 CompareResult ReadCompareSamples(const std::vector<CompareInput>& inputs,
                                  const CompareConfig& config) {
-  if (config.max_tracks < 1 || !(config.length_bin_lambda > 0) ||
-      !(config.length_max_lambda > 0) || !(config.angle_bin_deg > 0) ||
-      !(config.angle_max_deg > 0)) {
-    throw std::invalid_argument("compare: histogram ranges and bin widths must be positive");
+  // Every axis under the one rule of fit::AxisBins, checked before any file is read.
+  if (config.max_tracks < 1 || config.max_tracks >= fit::kMaxHistogramBins) {
+    throw std::invalid_argument("max_tracks (--compare_max_tracks) must be in 1 … " +
+                                std::to_string(fit::kMaxHistogramBins - 1) + ", got " +
+                                std::to_string(config.max_tracks));
   }
+  fit::AxisBins(config.length_max_lambda, config.length_bin_lambda, kLengthMax, kLengthBin);
+  fit::AxisBins(config.angle_max_deg, config.angle_bin_deg, kAngleMax, kAngleBin);
   CompareAccumulator acc(config);
   std::vector<TrackValues> values;
   std::vector<TrackRecord> event_tracks;

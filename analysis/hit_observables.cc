@@ -6,6 +6,9 @@
 #include <optional>
 #include <stdexcept>
 
+#include "core/event.h"
+#include "fit/histogram.h"
+
 namespace sdhcal::report {
 namespace {
 
@@ -46,10 +49,22 @@ void RequireCompatible(const HitObservables& a, const HitObservables& b, const c
 }  // namespace
 
 void HitObservablesConfig::Validate() const {
+  // Every axis under the one rule of fit::AxisBins (at most fit::kMaxHistogramBins bins). The
+  // messages start with the field, which is the flag without its --compare_hits_ prefix.
   if (nhit_bin < 1) throw std::invalid_argument("nhit_bin must be >= 1");
   if (nhit_max < nhit_bin) throw std::invalid_argument("nhit_max must be >= nhit_bin");
-  if (!(radial_max_cm > 0)) throw std::invalid_argument("radial_max_cm must be > 0");
-  if (!(per_fired_layer_bin > 0)) throw std::invalid_argument("per_fired_layer_bin must be > 0");
+  if (nhit_max / nhit_bin > fit::kMaxHistogramBins) {
+    throw std::invalid_argument("nhit_bin = " + std::to_string(nhit_bin) + " gives " +
+                                std::to_string(nhit_max / nhit_bin) + " bins over [0, " +
+                                std::to_string(nhit_max) + ") (nhit_max), more than " +
+                                std::to_string(fit::kMaxHistogramBins) +
+                                " (the most bins of any histogram axis)");
+  }
+  if (!(radial_max_cm > 0) || !std::isfinite(radial_max_cm)) {
+    throw std::invalid_argument("radial_max_cm must be a finite number > 0");
+  }
+  fit::AxisBins(per_fired_layer_max, per_fired_layer_bin, "per_fired_layer_max",
+                "per_fired_layer_bin");
   if (!(per_fired_layer_max >= per_fired_layer_bin)) {
     throw std::invalid_argument("per_fired_layer_max must be >= per_fired_layer_bin");
   }
@@ -70,10 +85,17 @@ HitObservables::HitObservables(const Geometry& geometry, const HitObservablesCon
   layer_threshold_hits_.assign(layers, {0, 0, 0});
   layer_fired_.assign(layers, 0);
   const int nhit_bins = config_.nhit_max / config_.nhit_bin;
+  if (!(config_.radial_max_cm / geometry_.pad_pitch_cm <= fit::kMaxHistogramBins)) {
+    throw std::invalid_argument(
+        "radial_max_cm (--compare_hits_radial_max_cm) = " + FormatDouble(config_.radial_max_cm) +
+        " gives more than " + std::to_string(fit::kMaxHistogramBins) +
+        " bins of one pad pitch (the most bins of any histogram axis)");
+  }
   const int radial_bins =
       std::max(1, static_cast<int>(std::ceil(config_.radial_max_cm / geometry_.pad_pitch_cm)));
-  const int per_layer_bins = std::max(
-      1, static_cast<int>(std::lround(config_.per_fired_layer_max / config_.per_fired_layer_bin)));
+  const int per_layer_bins = fit::AxisBins(config_.per_fired_layer_max,
+                                           config_.per_fired_layer_bin, "per_fired_layer_max",
+                                           "per_fired_layer_bin");
   hist_[Index(HitObservable::kNhit)] =
       BinnedCounts(0, static_cast<double>(nhit_bins) * config_.nhit_bin, nhit_bins);
   hist_[Index(HitObservable::kThresholds)] = BinnedCounts(0.5, 3.5, 3);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "calib/calibrator.h"
+#include "calib/selection.h"
 
 namespace sdhcal::calib {
 
@@ -26,9 +27,7 @@ void CalibConfig::Validate() const {
           "inverse_response.tolerance must be > 0");
   require(ir.max_iterations >= 1, "inverse_response.max_iterations must be >= 1");
   require(ir.min_events >= 2, "inverse_response.min_events must be >= 2");
-  require(selection.fiducial_max_cm > selection.fiducial_min_cm,
-          "selection.fiducial_max_cm must exceed selection.fiducial_min_cm "
-          "(--select_fiducial_cm=min,max)");
+  ValidateSelection(selection);
 }
 
 }  // namespace sdhcal::calib

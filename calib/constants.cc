@@ -45,10 +45,9 @@ FitObjective ParseObjective(const std::string& name) {
 }
 
 double CalibrationConstants::Value(const std::string& name) const {
-  for (size_t k = 0; k < names.size(); ++k) {
-    if (names[k] == name) return values[k];
-  }
-  throw std::out_of_range("no parameter '" + name + "'");
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) throw std::out_of_range("no parameter '" + name + "'");
+  return values[it - names.begin()];
 }
 
 namespace {
@@ -56,6 +55,8 @@ namespace {
 constexpr const char* kFormat = "sdhcal-calibration";
 constexpr int kVersion = 1;
 constexpr size_t kMaxConstantsBytes = 16 << 20;  // a constants file is a few kB
+constexpr double kMaxMagnitude = 1e30;  // |any number|, covariance 1e60: else energies overflow
+constexpr const char* kTooLarge = "must be within ±1e30 (an energy computed with it overflows)";
 
 // Locates a failure inside the document: "file: /pointer: reason".
 [[noreturn]] void Fail(const std::string& path, const std::string& pointer,
@@ -77,6 +78,7 @@ double Number(const Json& j, const std::string& pointer, const char* key,
   if (!v.is_number()) Fail(path, pointer + "/" + key, "expected a number");
   const double d = v.get<double>();
   if (!std::isfinite(d)) Fail(path, pointer + "/" + key, "must be finite");
+  if (std::fabs(d) > kMaxMagnitude) Fail(path, pointer + "/" + key, kTooLarge);
   return d;
 }
 
@@ -121,9 +123,8 @@ std::string ConstantsToJsonText(const CalibrationConstants& c) {
   j["chi2"] = c.chi2;
   j["ndf"] = c.ndf;
   j["chi2_ndf"] = c.ndf > 0 ? c.chi2 / c.ndf : 0.0;
-  j["events"] = {{"read", c.events_read},
-                 {"selected", c.events_selected},
-                 {"training", c.events_training}};
+  j["events"] = {
+      {"read", c.events_read}, {"selected", c.events_selected}, {"training", c.events_training}};
   j["training"] = SplitName(c.train);
   j["selection"] = SelectionToJson(c.selection, c.fiducial_applied);
   j["energies_gev"] = c.energies_gev;
@@ -168,7 +169,6 @@ std::string ConstantsToJsonText(const CalibrationConstants& c) {
 void WriteConstantsJson(const std::string& path, const CalibrationConstants& c) {
   WriteFileAtomically(path, ConstantsToJsonText(c));
 }
-
 namespace {
 
 // Parses `text`, turning nlohmann's errors into InputError with the file and line.
@@ -250,7 +250,7 @@ void ReadParameters(const Json& j, const std::string& path, CalibrationConstants
       const std::string cell = ptr + "/" + std::to_string(col);
       if (!cov[r][col].is_number()) Fail(path, cell, "expected a number");
       const double v = cov[r][col].get<double>();
-      if (!std::isfinite(v)) Fail(path, cell, "must be finite");
+      if (!(std::fabs(v) <= 1e60)) Fail(path, cell, "must be within ±1e60");
       c.covariance.push_back(v);
     }
   }
@@ -350,8 +350,9 @@ void ReadLinearity(const Json& j, const std::string& path, CalibrationConstants*
     }
     for (size_t k = 0; k < coeffs.size(); ++k) {
       const double v = coeffs[k].is_number() ? coeffs[k].get<double>() : NAN;
-      if (!std::isfinite(v)) {
-        Fail(path, ptr + "/coefficients/" + std::to_string(k), "expected a finite number");
+      if (!std::isfinite(v) || std::fabs(v) > kMaxMagnitude) {
+        Fail(path, ptr + "/coefficients/" + std::to_string(k),
+             std::isfinite(v) ? kTooLarge : "expected a finite number");
       }
       l.coefficients.push_back(v);
     }

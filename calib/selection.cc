@@ -1,6 +1,10 @@
 #include "calib/selection.h"
 
+#include "core/config_check.h"
+#include "core/event.h"
+
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 
 namespace sdhcal::calib {
@@ -128,6 +132,21 @@ T Get(const nlohmann::ordered_json& j, const char* key) {
 }
 }  // namespace
 
+void ValidateSelection(const EventSelection& s) {
+  const RangeCheck check("event selection");
+  check.Int(s.min_tracks, 0, 16581375, "min_tracks (--select_min_tracks)");
+  check.Int(s.max_shower_start, -1, 254, "max_shower_start (--select_max_shower_start)");
+  check.Closed(s.max_track_hit_fraction, 0, 1,
+               "max_track_hit_fraction (--select_max_track_fraction)");
+  check.Closed(s.fiducial_min_cm, -1000, 1000, "fiducial_min_cm (--select_fiducial_cm=min,max)");
+  check.Closed(s.fiducial_max_cm, -1000, 1000, "fiducial_max_cm (--select_fiducial_cm=min,max)");
+  if (!(s.fiducial_max_cm > s.fiducial_min_cm)) {
+    check.Fail("fiducial_max_cm must exceed fiducial_min_cm (--select_fiducial_cm=min,max), got " +
+               FormatDouble(s.fiducial_min_cm) + "," + FormatDouble(s.fiducial_max_cm));
+  }
+  check.Closed(s.min_energy_gev, 0, 1e4, "min_energy_gev");
+}
+
 EventSelection SelectionFromJson(const nlohmann::ordered_json& j) {
   if (!j.is_object()) throw std::runtime_error("expected an object");
   EventSelection s;
@@ -146,6 +165,11 @@ EventSelection SelectionFromJson(const nlohmann::ordered_json& j) {
   s.fiducial_min_cm = Get<double>(j, "fiducial_min_cm");
   s.fiducial_max_cm = Get<double>(j, "fiducial_max_cm");
   s.min_energy_gev = Get<double>(j, "min_energy_gev");
+  try {
+    ValidateSelection(s);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(e.what());
+  }
   return s;
 }
 

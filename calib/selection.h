@@ -56,6 +56,13 @@ struct EventSelection {
   double min_energy_gev = 0.0;    ///< rows with energy_gev <= this are dropped (no beam energy)
 };
 
+/// Every setting of `s` in its range, named with its flag (core/config_check.h), the one
+/// check that `calibrate`, `energy` and `report` make (issue 35): min_tracks 0 … 16581375,
+/// max_shower_start −1 … 254, max_track_hit_fraction in [0, 1], the fiducial edges finite in
+/// [−1000, 1000] cm with min < max, min_energy_gev in [0, 10^4]. NaN and ±inf fail every check.
+/// Throws std::invalid_argument "event selection: ...".
+void ValidateSelection(const EventSelection& s);
+
 /// A selection bound to a features table: resolves the fiducial columns once.
 class SelectionFilter {
  public:

@@ -2,9 +2,38 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
+#include <string>
 
 namespace sdhcal::fit {
+namespace {
+std::string Shortest(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+}  // namespace
+
+int AxisBins(double max, double width, const std::string& max_setting,
+             const std::string& width_setting) {
+  if (!(std::isfinite(width) && width > 0)) {
+    throw std::invalid_argument(width_setting + " must be a finite number > 0, got " +
+                                Shortest(width));
+  }
+  if (!(std::isfinite(max) && max > 0)) {
+    throw std::invalid_argument(max_setting + " must be a finite number > 0, got " + Shortest(max));
+  }
+  const double bins = std::max(1.0, std::round(max / width));
+  if (!(bins <= kMaxHistogramBins)) {
+    throw std::invalid_argument(width_setting + " = " + Shortest(width) + " gives " +
+                                Shortest(bins) + " bins over [0, " + Shortest(max) + ") (" +
+                                max_setting + "), more than " +
+                                std::to_string(kMaxHistogramBins) +
+                                " (the most bins of any histogram axis)");
+  }
+  return static_cast<int>(bins);
+}
 
 int Histogram::Find(double x) const {
   if (!(x >= lo)) return -1;
@@ -31,7 +60,12 @@ double Histogram::Integral() const {
 }
 
 Histogram MakeHistogram(double lo, double hi, int bins) {
-  if (bins < 1 || !(hi > lo)) throw std::invalid_argument("MakeHistogram: bad binning");
+  if (bins < 1 || bins > kMaxHistogramBins || !(hi > lo) || !std::isfinite(lo) ||
+      !std::isfinite(hi) || !std::isfinite(hi - lo)) {
+    throw std::invalid_argument("histogram axis [" + Shortest(lo) + ", " + Shortest(hi) +
+                                ") in " + std::to_string(bins) + " bins: need finite edges, " +
+                                "lo < hi and 1 … " + std::to_string(kMaxHistogramBins) + " bins");
+  }
   Histogram h;
   h.lo = lo;
   h.hi = hi;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <span>
+#include <string>
 #include <vector>
 
 namespace sdhcal::fit {
@@ -25,8 +26,21 @@ struct Histogram {
   double Integral() const;
 };
 
-/// Empty histogram of `bins` >= 1 bins over [lo, hi), hi > lo.
+/// Empty histogram of `bins` >= 1 bins over [lo, hi), hi > lo, lo and hi finite, at most
+/// kMaxHistogramBins bins.
 Histogram MakeHistogram(double lo, double hi, int bins);
+
+/// The most bins of any histogram axis of the toolkit (issue 35): a figure, a CSV and a
+/// χ² over more bins than this say nothing more, and their memory would be set by a flag.
+inline constexpr int kMaxHistogramBins = 1000000;
+
+/// The one rule for an axis given by a width (issue 35): [0, max) in bins of `width`,
+/// rounded to the nearest whole number of bins and at least one. `width` and `max` must be
+/// finite and > 0, and the axis must hold at most kMaxHistogramBins bins. `width_setting` and
+/// `max_setting` name the settings with their flags ("length_bin_lambda (--compare_length_bin)");
+/// the std::invalid_argument names both, the values and the bound.
+int AxisBins(double max, double width, const std::string& max_setting,
+             const std::string& width_setting);
 
 /// The binning rule for a sample (documented in docs/CALIBRATION.md):
 ///  - robust width s = IQR / 1.349 (the σ of a Gaussian with that inter-quartile range);

@@ -8,6 +8,8 @@
 #include <cerrno>
 #include <csignal>
 #include <cstring>
+#include <filesystem>
+#include <string>
 #include <mutex>
 
 #include "io/input_error.h"
@@ -105,6 +107,22 @@ bool IsSpecialFile(const std::string& path) {
   return stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
 }
 
+// The file an output really is (issue 35): an output that is a symbolic link is written
+// through it, so the temporary file is made next to the link's target and renamed onto the
+// target, and the link stays a link (renaming onto the link replaced it by a regular file
+// and left the target's old content). A dangling link names the file it would create.
+std::string OutputTarget(const std::string& final_path) {
+  struct stat st {};
+  if (lstat(final_path.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return final_path;
+  std::error_code ec;
+  const std::filesystem::path target = std::filesystem::weakly_canonical(final_path, ec);
+  if (ec) throw OutputError(final_path + ": cannot follow the symbolic link: " + ec.message());
+  return target.string();
+}
+
+// Longest file name (not path) of a temporary file: NAME_MAX on Linux filesystems.
+constexpr size_t kNameMax = 255;
+
 }  // namespace
 
 std::string MakeTempPath(const std::string& final_path) {
@@ -113,13 +131,24 @@ std::string MakeTempPath(const std::string& final_path) {
                       "device or pipe)");
   }
   RegisterOutput(final_path);
-  std::string path = final_path + ".tmp." + std::to_string(getpid()) + "." +
-                     std::to_string(g_counter.fetch_add(1));
+  const std::string target = OutputTarget(final_path);
+  const std::string suffix = ".tmp." + std::to_string(getpid()) + "." +
+                             std::to_string(g_counter.fetch_add(1));
+  // A legal output name of up to 255 bytes keeps its temporary name within NAME_MAX too
+  // (issue 35): the name is cut before the suffix, which alone makes it unique.
+  const size_t slash = target.rfind('/');
+  const size_t name_start = slash == std::string::npos ? 0 : slash + 1;
+  std::string path = target;
+  if (target.size() - name_start + suffix.size() > kNameMax) {
+    path.resize(name_start + (kNameMax > suffix.size() ? kNameMax - suffix.size() : 0));
+  }
+  path += suffix;
   Register(path);
   return path;
 }
 
-void CommitTempPath(const std::string& temp_path, const std::string& final_path) {
+void CommitTempPath(const std::string& temp_path, const std::string& given_path) {
+  const std::string final_path = OutputTarget(given_path);
   if (internal::TransactionOpen()) {  // renamed with the command's other outputs
     internal::StageCommit(temp_path, final_path);
     return;

@@ -46,8 +46,12 @@ class AtomicFile {
 /// Throws OutputError when `final_path` exists and is not a regular file.
 /// For writers that create the file through another library (HDF5). Pair with
 /// CommitTempPath / DiscardTempPath.
+/// The temporary name is `<final>.tmp.<pid>.<n>`, with the final file name cut so that the
+/// temporary one stays within NAME_MAX (255 bytes). An output that is a symbolic link is
+/// written through it: the temporary file goes next to the link's target.
 std::string MakeTempPath(const std::string& final_path);
-/// Renames `temp_path` onto `final_path`; throws OutputError on failure.
+/// Renames `temp_path` onto `final_path` (onto its target when it is a symbolic link);
+/// throws OutputError on failure.
 void CommitTempPath(const std::string& temp_path, const std::string& final_path);
 /// Deletes `temp_path` (if present) and unregisters it.
 void DiscardTempPath(const std::string& temp_path);

@@ -20,9 +20,16 @@ inline constexpr hsize_t kEventChunk = 1 << 14; // elements per chunk of the eve
 /// segments), as are h5py's automatic chunks.
 inline constexpr size_t kMaxChunkBytes = 4 << 20;
 
-// HDF5 prints its error stack by default; we report errors ourselves.
+// HDF5 prints its error stack by default; we report errors ourselves. Called before any
+// other HDF5 function (the reader and the writer start with it), it also tells HDF5 not to
+// close what is still open at exit (H5dont_atexit): a file whose last flush failed (a full
+// disk, EFBIG) cannot be closed, and HDF5's exit handler, closing it again, crashed in
+// H5F__close_cb (issue 35). The toolkit closes every object itself (the writer in order:
+// datasets, then the file), so nothing is left to the exit handler but such a file, whose
+// temporary name is already removed.
 inline void SilenceHdf5() {
   static bool done = [] {
+    H5dont_atexit();
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     return true;
   }();

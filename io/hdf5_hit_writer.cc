@@ -1,6 +1,7 @@
 #include "io/hdf5_hits.h"
 
 #include <array>
+#include <cerrno>
 #include <cstring>
 #include <vector>
 
@@ -50,9 +51,12 @@ class AppendColumn {
     Handle file_space(H5Dget_space(dataset_.get()), H5Sclose);
     Handle mem_space(H5Screate_simple(1, &count, nullptr), H5Sclose);
     H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &size_, nullptr, &count, nullptr);
+    errno = 0;
     if (H5Dwrite(dataset_.get(), mem_type_, mem_space.get(), file_space.get(), H5P_DEFAULT,
                  buffer_.data()) < 0) {
-      Fail("write failed (disk full?)");
+      // HDF5's file driver leaves the system's reason in errno (ENOSPC, EFBIG).
+      Fail(errno != 0 ? "write failed: " + std::string(std::strerror(errno))
+                      : std::string("write failed (disk full?)"));
     }
     size_ = new_size;
     buffer_.clear();
@@ -60,7 +64,7 @@ class AppendColumn {
   void Close() { dataset_.Reset(); }
 
  private:
-  [[noreturn]] void Fail(const char* what) const {
+  [[noreturn]] void Fail(const std::string& what) const {
     throw OutputError(final_path_ + ": dataset " + name_ + ": " + what);
   }
   Handle dataset_;
@@ -148,8 +152,12 @@ class Hdf5HitWriter final : public HitWriter {
     segment_.Close();
     events_.Close();
     first_hit_.Close();
+    errno = 0;
     if (H5Fclose(file_.Release()) < 0) {
-      throw OutputError(final_path_ + ": closing the HDF5 file failed (disk full?)");
+      // The file stays open in HDF5 (its flush failed): not closed again, here or at exit
+      // (SilenceHdf5); the destructor removes the temporary file.
+      throw OutputError(final_path_ + ": closing the HDF5 file failed: " +
+                        (errno != 0 ? std::string(std::strerror(errno)) : "disk full?"));
     }
     CommitTempPath(temp_path_, final_path_);
     closed_ = true;

@@ -99,20 +99,36 @@ std::unique_ptr<HitWriter> CreateHitWriter(const std::string& path,
 std::vector<uint64_t> CountEvents(const std::vector<std::string>& paths, const Geometry& geometry,
                                   const HitReaderOptions& options) {
   std::vector<uint64_t> counts;
-  Event event;
-  for (const std::string& path : paths) {
-    {
+  // Every file stays registered until all are counted, so that the same file given twice is
+  // refused here too (issue 35: a sharded run opens only the files of its shard, and
+  // `--shard=0/2 --input=a.csv,a.csv` was accepted); then all are forgotten, for the pass
+  // that reads them.
+  size_t registered = 0;
+  const auto forget = [&] {
+    for (size_t k = 0; k < registered; ++k) ForgetInput(paths[k]);
+    registered = 0;
+  };
+  try {
+    Event event;
+    for (const std::string& path : paths) {
       std::unique_ptr<HitReader> reader = OpenHitReader(path, geometry, options);
+      ++registered;
       uint64_t n = 0;
       if (const auto known = reader->KnownEventCount()) {
         n = *known;
       } else {
         while (reader->Next(&event)) ++n;
       }
+      // A file without a single event is refused, whatever the shard (reco refuses it in a
+      // whole run): it is almost always a truncated transfer.
+      if (n == 0) throw InputError(path + ": no events (header only, or a truncated file?)");
       counts.push_back(n);
     }
-    ForgetInput(path);
+  } catch (...) {
+    forget();
+    throw;
   }
+  forget();
   return counts;
 }
 

@@ -93,8 +93,10 @@ std::unique_ptr<HitReader> OpenHitReader(const std::string& path, const Geometry
                                          const HitReaderOptions& options = {});
 
 /// The number of events of each file (HDF5 from its index, the other formats by reading
-/// them, which also checks them). Each file is closed again and forgotten as an input of the
-/// command's transaction (ForgetInput), so the pass that then reads it registers it as usual.
+/// them, which also checks them). Throws InputError for a file without events and, through
+/// the command's transaction, for a file given twice. Each file is closed again and, once all
+/// are counted, forgotten as an input (ForgetInput), so the pass that then reads it registers
+/// it as usual.
 std::vector<uint64_t> CountEvents(const std::vector<std::string>& paths, const Geometry& geometry,
                                   const HitReaderOptions& options = {});
 

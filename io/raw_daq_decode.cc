@@ -1,5 +1,8 @@
 #include "io/raw_daq_decode.h"
 
+#include <cstdint>
+#include <string>
+
 namespace sdhcal::raw {
 namespace {
 
@@ -88,10 +91,16 @@ DaqLayout DetectLayout(const uint8_t* data, size_t size) {
 void DecodeDif(const uint8_t* data, size_t size, DaqLayout layout, DecodedDif* out) {
   out->hits.clear();
   out->frames = 0;
+  // The prefix's DIF word as read (all 32 bits): a word >= 256 is no DIF id of the one-byte
+  // header, so it disagrees with any header, and is compared like any other (issue 35; it
+  // was skipped). `prefix_dif` is what the errors before the header name: the word when it
+  // is a DIF id, else -1.
   int prefix_dif = -1;
+  int64_t prefix_word = -1;
   uint32_t prefix_bytes = 0;
   if (layout == DaqLayout::kDimDaq && size >= kDimDaqPrefixBytes) {
     const uint32_t id = LittleEndianWord(data + 16);
+    prefix_word = id;
     if (id < 256) prefix_dif = static_cast<int>(id);
     prefix_bytes = LittleEndianWord(data + 20);
   }
@@ -113,9 +122,9 @@ void DecodeDif(const uint8_t* data, size_t size, DaqLayout layout, DecodedDif* o
   h.absolute_bcid = uint64_t{BigEndian(p + 14, 3)} * kBcidModulo + BigEndian(p + 17, 3);
   h.dif_bcid = BigEndian(p + 20, 3);
   h.lines = p[23];
-  if (prefix_dif >= 0 && prefix_dif != h.dif) {
+  if (prefix_word >= 0 && prefix_word != h.dif) {
     throw DifError(16, h.dif,
-                   "the DimDaq prefix names DIF " + std::to_string(prefix_dif) +
+                   "the DimDaq prefix names DIF " + std::to_string(prefix_word) +
                        ", the header at byte " + std::to_string(h.start) + " DIF " +
                        std::to_string(h.dif));
   }

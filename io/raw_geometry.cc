@@ -1,5 +1,7 @@
 #include "io/raw_geometry.h"
 
+#include <array>
+#include <cctype>
 #include <charconv>
 #include <string_view>
 #include <vector>
@@ -70,12 +72,26 @@ void ReadTable(const std::string& path, const char* what, std::string_view heade
   if (!have_header) throw in.NoHeader(std::string(header));
 }
 
+// "pad" after trimming blanks and folding case.
+bool LooksLikePad(std::string_view type) {
+  const size_t b = type.find_first_not_of(" \t\r");
+  if (b == std::string_view::npos) return false;
+  type = type.substr(b, type.find_last_not_of(" \t\r") + 1 - b);
+  if (type.size() != 3) return false;
+  for (size_t k = 0; k < 3; ++k) {
+    if (std::tolower(static_cast<unsigned char>(type[k])) != "pad"[k]) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 RawGeometry RawGeometry::Load(const std::string& geometry, const std::string& pad_map,
                               const std::string& asic_shift) {
   RawGeometry g;
   std::array<bool, 64> channel_seen{};
+  std::array<int, 64> pad_channel;  // the channel of each of the 8 x 8 pads, or -1
+  pad_channel.fill(-1);
   ReadTable(pad_map, "pad map", "channel,map_i,map_j", 3,
             [&](const std::vector<int64_t>& v, const std::vector<std::string_view>&) {
               if (v[0] < 0 || v[0] >= 64) return std::string("channel outside 0-63");
@@ -83,6 +99,15 @@ RawGeometry RawGeometry::Load(const std::string& geometry, const std::string& pa
               if (v[1] < 0 || v[1] > 7 || v[2] < 0 || v[2] > 7) {
                 return std::string("map_i and map_j must be in 0-7 (an ASIC has 8 x 8 pads)");
               }
+              // 64 channels on 64 pads: two channels on one pad would merge their hits and
+              // leave another pad unread (issue 35).
+              int& owner = pad_channel[v[1] * 8 + v[2]];
+              if (owner >= 0) {
+                return "channel " + std::to_string(v[0]) + ": pad (" + std::to_string(v[1]) +
+                       ", " + std::to_string(v[2]) + ") is already channel " +
+                       std::to_string(owner) + "'s";
+              }
+              owner = static_cast<int>(v[0]);
               channel_seen[v[0]] = true;
               g.channels_[v[0]] = {static_cast<int>(v[1]), static_cast<int>(v[2])};
               return std::string();
@@ -121,6 +146,13 @@ RawGeometry RawGeometry::Load(const std::string& geometry, const std::string& pa
         if (v[1] < 1 || v[1] > 255) return std::string("k (the plate) outside 1-255");
         if (v[2] < 0 || v[2] > 1000 || v[3] < 0 || v[3] > 1000) {
           return std::string("dif_x and dif_y must be in 0-1000");
+        }
+        // The type is compared exactly: 'pad' with spaces or in another case ("PAD ") is
+        // refused, not read as a DIF of another type (which unmapped it; issue 35).
+        if (f[4] != "pad" && LooksLikePad(f[4])) {
+          return "type '" + Printable(f[4]) +
+                 "' is 'pad' with spaces or in another case: write 'pad' (any other type is "
+                 "not read as pads)";
         }
         d = DifPlacement{true, f[4] == "pad", static_cast<int>(v[1]), static_cast<int>(v[2]),
                          static_cast<int>(v[3])};

@@ -25,6 +25,18 @@ std::string RawOptions::AsicShiftPath() const {
 
 void RawOptions::Validate() const {
   const RangeCheck r("raw DAQ settings");
+  // A folder is no table (issue 35: --raw_geometry=. gave "cannot open pad map"): the flag
+  // that named it is named, before the tables beside it are looked for.
+  const auto table = [&](const std::string& path, const char* setting) {
+    std::error_code ec;
+    if (!path.empty() && std::filesystem::is_directory(path, ec)) {
+      r.Fail(std::string(setting) + " '" + Printable(path) +
+             "' is a folder, not a CSV table file");
+    }
+  };
+  table(geometry, "geometry (--raw_geometry)");
+  table(pad_map, "pad_map (--raw_pad_map)");
+  table(asic_shift, "asic_shift (--raw_asic_shift)");
   r.Int(layer_offset, -255, 255, "layer_offset (--raw_layer_offset)");
   if (collection.empty()) r.Fail("collection (--raw_collection) is empty");
   events.Validate();

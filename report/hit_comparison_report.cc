@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "io/atomic_file.h"
+#include "io/input_error.h"
 #include "analysis/compare.h"
 #include "plot/html_page.h"
 #include "report/compare_output.h"
@@ -138,6 +139,11 @@ std::vector<HitSample> ReadHitSamples(const std::vector<HitSampleInput>& inputs,
     uint64_t dropped = 0;
     HitObservables obs = ReadHitObservables(in.path, geometry, config.observables, options,
                                             config.max_events, &dropped);
+    // A sample without a single event compares nothing (χ² of ndf 0): refused as reco
+    // refuses it (issue 35), almost always a truncated transfer.
+    if (obs.events() == 0) {
+      throw InputError(in.path + ": no events (header only, or a truncated file?)");
+    }
     out.push_back({in.name, in.path, std::move(obs), dropped});
   }
   return out;

@@ -77,7 +77,7 @@ CalibrateOptions CalibrateOptionsFromFlags() {
   RequireFlag("features", FLAGS_features);
   RequireFlag("output", FLAGS_output);
   CalibrateOptions o;
-  o.features = SplitList(FLAGS_features);
+  o.features = FileList("features", FLAGS_features);
   o.output = FLAGS_output;
   calib::CalibConfig& config = o.config;
   config.model = calib::ParseModelName(FLAGS_method);

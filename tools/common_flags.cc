@@ -3,6 +3,7 @@
 #include <glog/logging.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -136,6 +137,14 @@ std::vector<std::string> SplitList(const std::string& text, char sep) {
   return out;
 }
 
+std::vector<std::string> FileList(const std::string& flag, const std::string& value) {
+  std::vector<std::string> files = SplitList(value);
+  if (files.empty()) {
+    throw std::invalid_argument("--" + flag + "='" + Printable(value) + "' lists no file");
+  }
+  return files;
+}
+
 Shard ShardFromFlags() { return ParseShard(FLAGS_shard); }
 
 HitReaderOptions HitReaderOptionsFromFlags() {
@@ -180,6 +189,9 @@ double ParseNumber(const std::string& text, const std::string& what) {
   if (used != text.size() || text.empty()) {
     throw std::invalid_argument(what + ": '" + Printable(text) + "' is not a number");
   }
+  if (!std::isfinite(v)) {  // the rule of every floating flag (tools/main.cc)
+    throw std::invalid_argument(what + ": '" + Printable(text) + "' is not a finite number");
+  }
   return v;
 }
 
@@ -198,8 +210,13 @@ Geometry GeometryFromFlags() {
   if (items.size() != 3) throw std::invalid_argument("--thresholds_pc needs three values");
   for (int t = 0; t < 3; ++t) {
     size_t used = 0;
-    g.thresholds_pc[t] = std::stod(items[t], &used);
-    if (used != items[t].size() || !(g.thresholds_pc[t] > 0)) {
+    try {
+      g.thresholds_pc[t] = std::stod(items[t], &used);
+    } catch (const std::logic_error&) {
+      used = 0;
+    }
+    if (used != items[t].size() || !(g.thresholds_pc[t] > 0) ||
+        !std::isfinite(g.thresholds_pc[t])) {
       throw std::invalid_argument("--thresholds_pc: bad value '" + items[t] + "'");
     }
   }

@@ -77,6 +77,9 @@ void ReportOutOfGeometry(const char* command, const HitReader& reader);
 
 /// Splits "a,b,c" into trimmed non-empty items.
 std::vector<std::string> SplitList(const std::string& text, char sep = ',');
+/// A flag that lists files (--input, --features, ...): SplitList, and a list of no file
+/// (`--features=,`) is refused naming the flag (issue 35: merge wrote a 0-byte file).
+std::vector<std::string> FileList(const std::string& flag, const std::string& value);
 
 /// Throws std::invalid_argument("--name is required") when `value` is empty.
 void RequireFlag(const char* name, const std::string& value);

@@ -46,7 +46,7 @@ EffmapOptions EffmapOptionsFromFlags() {
   RequireFlag("input", FLAGS_input);
   RequireFlag("output_dir", FLAGS_output_dir);
   EffmapOptions o;
-  o.inputs = SplitList(FLAGS_input);
+  o.inputs = FileList("input", FLAGS_input);
   o.output_dir = FLAGS_output_dir;
   o.geometry = GeometryFromFlags();
   o.reco = RecoConfigFromFlags();

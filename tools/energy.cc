@@ -150,8 +150,8 @@ EnergyOptions EnergyOptionsFromFlags() {
   RequireFlag("features", FLAGS_features);
   RequireFlag("output", FLAGS_output);
   EnergyOptions o;
-  o.constants = SplitList(FLAGS_constants);
-  o.features = SplitList(FLAGS_features);
+  o.constants = FileList("constants", FLAGS_constants);
+  o.features = FileList("features", FLAGS_features);
   if (o.constants.empty()) throw std::invalid_argument("--constants names no file");
   if (o.features.empty()) throw std::invalid_argument("--features names no file");
   o.output = FLAGS_output;

@@ -51,14 +51,14 @@ int RunEvaluate() {
   options.batch_events = static_cast<size_t>(std::max(1, FLAGS_batch_events));
   options.reader = HitReaderOptionsFromFlags();
   options.shard = ShardFromFlags();  // of each hit file: each is evaluated against its truth
-  const std::vector<std::string> inputs = SplitList(FLAGS_input);
+  const std::vector<std::string> inputs = FileList("input", FLAGS_input);
   // Counted in events, as reco does (the total where the inputs tell it cheaply).
   Progress progress("sdhcal evaluate",
                     CheapEventTotal(inputs, geometry, options.reader, options.shard),
                     progress_options);
   uint64_t events_done = 0;
   const analysis::EvaluationResult result = analysis::EvaluateTruth(
-      inputs, SplitList(FLAGS_truth), geometry, config, options, eval,
+      inputs, FileList("truth", FLAGS_truth), geometry, config, options, eval,
       [&](const HitReader& r) { ReportOutOfGeometry("evaluate", r); },
       [&] { progress.Update(++events_done); });
   progress.Finish();

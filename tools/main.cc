@@ -4,6 +4,8 @@
 #include <glog/logging.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <exception>
 #include <fstream>
@@ -107,6 +109,12 @@ void CheckFlagValue(const std::string& arg, const std::string& flag, const std::
   if (gflags::SetCommandLineOption(flag.c_str(), value.c_str()).empty()) {
     throw std::invalid_argument(where + "bad value '" + Printable(value) + "' for --" + flag +
                                 " (" + info.type + ")");
+  }
+  // One rule for every floating flag (issue 35): NaN would turn a cut off (every comparison
+  // with it is false) and no setting of the toolkit means anything at infinity.
+  if (info.type == "double" && !std::isfinite(std::strtod(value.c_str(), nullptr))) {
+    throw std::invalid_argument(where + "bad value '" + Printable(value) + "' for --" + flag +
+                                " (double): must be a finite number");
   }
 }
 

@@ -32,7 +32,7 @@ int RunMerge() {
   }
   if (!FLAGS_effmap.empty()) {
     RequireFlag("output_dir", FLAGS_output_dir);
-    const std::vector<std::string> dirs = SplitList(FLAGS_effmap);
+    const std::vector<std::string> dirs = FileList("effmap", FLAGS_effmap);
     // Steps: each counts.csv read, then the merged report written.
     Progress progress("sdhcal merge", dirs.size() + 1, progress_options, "steps");
     std::vector<EfficiencyCounts> parts;
@@ -53,7 +53,7 @@ int RunMerge() {
   }
   RequireFlag("output", FLAGS_output);
   const bool features = !FLAGS_features.empty();
-  const std::vector<std::string> parts = SplitList(features ? FLAGS_features : FLAGS_tracks);
+  const std::vector<std::string> parts = features ? FileList("features", FLAGS_features) : FileList("tracks", FLAGS_tracks);
   // Each part is read in full first, so a malformed one is refused before anything is
   // written; features are also checked for an event in two parts (calib::ReadFeatureTable).
   // Steps: each part checked, then all of them joined (one step: io/table_concat.h).

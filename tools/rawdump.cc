@@ -143,7 +143,7 @@ int RunRawdump() {
   RequireFlag("raw_geometry", FLAGS_raw_geometry);
   const Geometry geometry = GeometryFromFlags();
   const HitReaderOptions options = HitReaderOptionsFromFlags();
-  const std::vector<std::string> inputs = SplitList(FLAGS_input);
+  const std::vector<std::string> inputs = FileList("input", FLAGS_input);
   if (!FLAGS_hit_maps.empty() && inputs.size() != 1) {
     throw std::invalid_argument("--hit_maps draws one file: give one --input");
   }

@@ -89,9 +89,12 @@ class RecoRun {
   void PrintSummary(size_t total, int threads) const;
 
  private:
-  // A file without a single event is refused: it is almost always a truncated transfer.
+  // A file without a single event is refused: it is almost always a truncated transfer. A
+  // shard may hold no event of a file, or none at all (more shards than events): an empty
+  // shard is valid and writes header-only outputs (issue 35); the files were counted, and
+  // an empty one refused, by CountEvents.
   void CheckLastFile() const {
-    if (!files_.empty() && files_.back().read == 0) {
+    if (options_.shard.whole() && !files_.empty() && files_.back().read == 0) {
       throw InputError(files_.back().path + ": no events (header only, or a truncated file?)");
     }
   }
@@ -197,7 +200,7 @@ RecoOptions RecoOptionsFromFlags() {
   RequireFlag("input", FLAGS_input);
   RequireFlag("features", FLAGS_features);
   RecoOptions o;
-  o.inputs = SplitList(FLAGS_input);
+  o.inputs = FileList("input", FLAGS_input);
   o.features = FLAGS_features;
   o.tracks = FLAGS_tracks;
   o.geometry = GeometryFromFlags();

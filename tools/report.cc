@@ -47,7 +47,7 @@ ReportOptions ReportOptionsFromFlags() {
   RequireFlag("ht", FLAGS_ht);
   RequireFlag("output_dir", FLAGS_output_dir);
   ReportOptions o;
-  o.features = SplitList(FLAGS_features);
+  o.features = FileList("features", FLAGS_features);
   o.standard = FLAGS_standard;
   o.ht = FLAGS_ht;
   o.output_dir = FLAGS_output_dir;

@@ -74,6 +74,7 @@ void ApplyFlag(const std::string& name, calib::EventSelection* s) {
 calib::EventSelection SelectionFromFlags() {
   calib::EventSelection s;
   for (const std::string& name : kSelectionFlags) ApplyFlag(name, &s);
+  calib::ValidateSelection(s);
   return s;
 }
 
@@ -84,6 +85,7 @@ calib::EventSelection OverrideSelectionFromFlags(calib::EventSelection recorded,
     ApplyFlag(name, &recorded);
     if (given) given->push_back(name);
   }
+  calib::ValidateSelection(recorded);  // the one check of calibrate, energy and report
   return recorded;
 }
 

@@ -35,24 +35,14 @@ SeparationOptions SeparationOptionsFromFlags() {
   RequireFlag("features", FLAGS_features);
   RequireFlag("output_dir", FLAGS_output_dir);
   SeparationOptions o;
-  o.features = SplitList(FLAGS_features);
+  o.features = FileList("features", FLAGS_features);
   o.output_dir = FLAGS_output_dir;
   report::SeparationConfig& config = o.config;
   config.min_tracks = FLAGS_min_tracks;
   config.electron = FLAGS_electron_particle;
   config.hadron = FLAGS_hadron_particle;
   for (const std::string& e : SplitList(FLAGS_separation_energies)) {
-    size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(e, &used);
-    } catch (const std::logic_error&) {
-      used = 0;
-    }
-    if (used != e.size()) {
-      throw std::invalid_argument("--separation_energies: bad energy '" + e + "'");
-    }
-    config.figure_energies_gev.push_back(v);
+    config.figure_energies_gev.push_back(ParseNumber(e, "--separation_energies"));
   }
   return o;
 }

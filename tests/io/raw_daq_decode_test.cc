@@ -134,6 +134,19 @@ TEST(RawDaqDecode, DimDaqPrefixMustAgreeWithTheData) {
                "the DimDaq prefix names DIF 13, the header at byte 24 DIF 12");
 }
 
+// Issue 35: a prefix DIF word >= 256 (no one-byte DIF id) was skipped, so 0xFFFFFFFF over
+// DIF 16 decoded with "corrupt 0". Every word is compared.
+TEST(RawDaqDecode, DimDaqPrefixWordsOf256AndMoreAreCompared) {
+  for (const uint32_t word : {256u, 0x10010u, 0xFFFFFFFFu}) {
+    std::vector<uint8_t> b = EncodeDif(DaqLayout::kDimDaq, 16, 100, {{1, 0, 1, 99}});
+    for (int k = 0; k < 4; ++k) b[16 + k] = static_cast<uint8_t>(word >> (8 * k));
+    const DifError e = DecodeError(b, DaqLayout::kDimDaq);
+    EXPECT_EQ(e.offset(), 16u) << word;
+    EXPECT_EQ(std::string(e.what()), "the DimDaq prefix names DIF " + std::to_string(word) +
+                                         ", the header at byte 24 DIF 16");
+  }
+}
+
 TEST(RawDaqDecode, ShortBuffersAreErrorsNotReads) {
   const std::vector<uint8_t> good = EncodeDif(DaqLayout::kDimDaq, 12, 100, {{1, 0, 1, 99}});
   for (size_t n = 0; n < good.size(); ++n) {
