@@ -112,12 +112,16 @@ bool IsSpecialFile(const std::string& path) {
 // target, and the link stays a link (renaming onto the link replaced it by a regular file
 // and left the target's old content). A dangling link names the file it would create.
 std::string OutputTarget(const std::string& final_path) {
-  struct stat st {};
-  if (lstat(final_path.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return final_path;
+  namespace fs = std::filesystem;
+  fs::path p = final_path;
   std::error_code ec;
-  const std::filesystem::path target = std::filesystem::weakly_canonical(final_path, ec);
-  if (ec) throw OutputError(final_path + ": cannot follow the symbolic link: " + ec.message());
-  return target.string();
+  for (int depth = 0; fs::is_symlink(fs::symlink_status(p, ec)); ++depth) {
+    if (depth == 40) throw OutputError(final_path + ": too many levels of symbolic links");
+    const fs::path link = fs::read_symlink(p, ec);
+    if (ec) throw OutputError(final_path + ": cannot follow the symbolic link: " + ec.message());
+    p = link.is_absolute() ? link : p.parent_path() / link;
+  }
+  return p == fs::path(final_path) ? final_path : fs::weakly_canonical(p, ec).string();
 }
 
 // Longest file name (not path) of a temporary file: NAME_MAX on Linux filesystems.
