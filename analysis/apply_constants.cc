@@ -27,6 +27,15 @@ AppliedEnergies ApplyConstants(const calib::FeatureTable& table,
                                   calib::SplitName(c->train) + ")");
     }
   }
+  // Constants trained on every event leave no complement: evaluating "the half not trained
+  // on" would silently evaluate the training events (issue 35). Refused; --evaluate=all
+  // evaluates them knowingly.
+  if (which == EvaluationEvents::kComplement && train == calib::TrainingSplit::kAll) {
+    throw std::invalid_argument(
+        "--evaluate=complement: the constants were trained on all events (--train=all), so "
+        "no event is outside the training set; give --evaluate=all to evaluate the training "
+        "events, or constants trained on the even or odd events");
+  }
   // The evaluated event numbers: the complement of the training half, or all of them.
   const calib::TrainingSplit evaluated =
       which == EvaluationEvents::kAll || train == calib::TrainingSplit::kAll

@@ -17,7 +17,7 @@ namespace sdhcal::report {
 
 /// Which selected events get energies.
 enum class EvaluationEvents {
-  kComplement,  ///< the complement of the constants' training half (all for --train=all)
+  kComplement,  ///< the complement of the constants' training half (refused for --train=all)
   kAll,         ///< every selected event (runs that were not in the training set)
 };
 std::string EvaluationEventsName(EvaluationEvents e);

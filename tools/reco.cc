@@ -6,9 +6,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iterator>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/features.h"
@@ -56,6 +59,49 @@ struct FileCount {
 
 constexpr uint64_t kSkipsListed = 10;  // skipped events listed one by one on stderr
 
+// The (run, event) numbers read so far, as runs of consecutive event numbers of one file, so
+// that an event read twice (two inputs sharing event numbers: a CSV and an .slcio of one
+// run) is refused at reco time, not by the calibrate that reads its features (issue 35).
+// Memory: one entry per gap in the numbering of a file (a few for the usual consecutive
+// numbers; at most one per event).
+class EventNumbers {
+ public:
+  // Records (run, event) of file `file`; returns the file that already holds it, or -1.
+  int Add(int64_t run, uint64_t event, int file) {
+    auto next = spans_.upper_bound({run, event});
+    if (next != spans_.begin()) {
+      auto prev = std::prev(next);
+      if (prev->first.first == run && event <= prev->second.last) return prev->second.file;
+      if (prev->first.first == run && prev->second.last + 1 == event &&
+          prev->second.file == file) {
+        prev->second.last = event;
+        if (next != spans_.end() && next->first.first == run &&
+            next->first.second == event + 1 && next->second.file == file) {
+          prev->second.last = next->second.last;
+          spans_.erase(next);
+        }
+        return -1;
+      }
+    }
+    if (next != spans_.end() && next->first.first == run && next->first.second == event + 1 &&
+        next->second.file == file) {
+      const Span span{next->second.last, file};
+      spans_.erase(next);
+      spans_.emplace(std::make_pair(run, event), span);
+      return -1;
+    }
+    spans_.emplace(std::make_pair(run, event), Span{event, file});
+    return -1;
+  }
+
+ private:
+  struct Span {
+    uint64_t last;  // the last event number of the span (the key holds the first)
+    int file;
+  };
+  std::map<std::pair<int64_t, uint64_t>, Span> spans_;
+};
+
 // One run of the pipeline: the writers, the per-slot results of a batch, the counts.
 class RecoRun {
  public:
@@ -102,6 +148,7 @@ class RecoRun {
   void OnFile(const HitReader& reader);
   void Skip(const Event& event);
   void Commit(size_t slot);
+  void CheckUnique(const Event& event);
 
   const RecoOptions& options_;
   FeaturesWriter features_;
@@ -112,8 +159,19 @@ class RecoRun {
   double energy_gev_ = 0;
   uint64_t n_events_ = 0, n_tracks_ = 0, n_skipped_ = 0;
   std::vector<FileCount> files_;
+  EventNumbers numbers_;
   Progress progress_;
 };
+
+void RecoRun::CheckUnique(const Event& event) {
+  const int file = static_cast<int>(files_.size()) - 1;
+  const int first = numbers_.Add(event.run, event.event, file);
+  if (first >= 0) {
+    throw InputError(files_.back().path + ": event " + std::to_string(event.event) + " of run " +
+                     std::to_string(event.run) + " is already in " + files_[first].path +
+                     " (an event may be read once: its features would be counted twice)");
+  }
+}
 
 void RecoRun::OnFile(const HitReader& reader) {
   CheckLastFile();
@@ -128,6 +186,7 @@ void RecoRun::OnFile(const HitReader& reader) {
 }
 
 void RecoRun::Skip(const Event& event) {
+  CheckUnique(event);
   ++files_.back().read;
   ++files_.back().skipped;
   progress_.Update(n_events_ + ++n_skipped_);
@@ -165,7 +224,10 @@ RecoPipelineCallbacks RecoRun::Callbacks() {
     }
   };
   callbacks.skip = [this](const Event& event, SkipReason) { Skip(event); };
-  callbacks.commit = [this](size_t slot, const Event&) { Commit(slot); };
+  callbacks.commit = [this](size_t slot, const Event& event) {
+    CheckUnique(event);
+    Commit(slot);
+  };
   return callbacks;
 }
 

@@ -56,8 +56,14 @@ TEST(NothingLostTest, EveryEventOfEveryFileIsAccountedFor) {
   for (const Event& e : events) expect_skipped += e.hits.size() > cap;
   ASSERT_GT(expect_skipped, 0u);
   std::string inputs;
-  for (const auto& n : names) {
-    WriteHits(dir / n, events);
+  for (size_t k = 0; k < names.size(); ++k) {
+    // One run per file: reco refuses an event (run, event) read twice (issue 35).
+    const std::string& n = names[k];
+    RunMetadata meta = Metadata();
+    meta.Set("run", std::to_string(7 + k));
+    std::vector<Event> run = events;
+    for (Event& e : run) e.run = static_cast<int64_t>(7 + k);
+    WriteHits(dir / n, run, false, meta);
     if (!inputs.empty()) inputs += ',';
     inputs += (dir / n).string();
   }

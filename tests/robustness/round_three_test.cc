@@ -78,6 +78,14 @@ void AddClass10(std::vector<BadCase>& c) {
   c.push_back({"RecoShardSameCsvTwice", Text("in.csv", "# run=1\n" + kHitsHeader + "0,1,2,3,1\n"),
                "reco --shard=1/3 --input={d}/in.csv,{d}/in.csv --features={d}/f.csv", "in.csv",
                "is given twice as an input"});
+  // Two inputs sharing (run, event): refused by reco, not left for calibrate to refuse.
+  c.push_back({"RecoInputsShareEvents",
+               [](const fs::path& d) {
+                 WriteHits(d / "a.csv", SmallEvents(4));
+                 WriteHits(d / "b.slcio", SmallEvents(2));
+               },
+               "reco --input={d}/a.csv,{d}/b.slcio --features={d}/f.csv",
+               "b.slcio: event 0 of run 7", "/a.csv (an event may be read once"});
   c.push_back({"RecoShardHeaderOnlyFile",
                All({SmallH5(), Text("empty.csv", "# run=1\n" + kHitsHeader)}),
                "reco --shard=0/2 --input={d}/in.h5,{d}/empty.csv --features={d}/f.csv",
@@ -119,6 +127,16 @@ void AddClass11(std::vector<BadCase>& c) {
                       WriteText(d / "c.json", t);
                     }}),
                kEnergy, "c.json: /selection", "fiducial_max_cm must exceed fiducial_min_cm"});
+  // Constants trained on every event have no complement to evaluate.
+  c.push_back({"EnergyComplementOfTrainAll",
+               All({ConstantsAndFeatures(),
+                    [](const fs::path& d) {
+                      std::string t = ReadText(d / "c.json");
+                      Replace(&t, "\"training\": \"even\"", "\"training\": \"all\"");
+                      WriteText(d / "c.json", t);
+                    }}),
+               kEnergy + " --evaluate=complement", "--evaluate=complement",
+               "the constants were trained on all events (--train=all)"});
   c.push_back({"SimulateEnergyInfFlag", [](const fs::path&) {},
                "simulate --events=2 --output={d}/s.csv --beam_theta_deg=inf", "--beam_theta_deg",
                "must be a finite number"});

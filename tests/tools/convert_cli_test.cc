@@ -248,10 +248,13 @@ TEST_F(ConvertDropTest, RawReadout) {
 TEST_F(ConvertDropTest, RawRunsShareTheirTables) {
   const std::string copy = At("copy.slcio");
   cli_fs::copy_file(kRun726353, copy);
+  // A copy holds the same (run, event) numbers, which reco refuses (issue 35): shard 1 of 3
+  // reads the second third of the 3054 events, the end of the run and the start of the copy,
+  // so both readers open the tables and no event number is read twice.
   CliRun r = Sdhcal("reco " + kGeometry2014 + " --out_of_geometry=drop --input=" + kRun726353 +
-                    "," + copy + " --features=" + At("f.csv"));
+                    "," + copy + " --shard=1/3 --features=" + At("f.csv"));
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("3054 events read = 3054 reconstructed"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1018 events read = 1018 reconstructed"), std::string::npos) << r.output;
   const std::string table = At("table.csv");
   cli_fs::copy_file(kShared + "/raw-daq/dif_geometry_2014-12.csv", table);
   r = Sdhcal("convert --raw_geometry=" + table + " --raw_pad_map=" + kShared +
