@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "calib/feature_table.h"
+#include "core/event_numbers.h"
+#include "io/input_error.h"
 #include "io/output_transaction.h"
 #include "io/table_concat.h"
 #include "io/tracks_csv.h"
@@ -63,8 +65,27 @@ int RunMerge() {
     rows = calib::ReadFeatureTable(parts).rows.size();
     progress.Update(parts.size());
   } else {
+    // An event's tracks are in one part, as reco writes them: an event in two parts (a part
+    // given twice, or copied) would have its tracks counted twice (issue 35). Features are
+    // checked alike by ReadFeatureTable.
+    EventNumbers events;
     for (size_t k = 0; k < parts.size(); ++k) {
-      ReadTracks(parts[k], [&](const TrackRecord&) { ++rows; });
+      bool any = false;
+      int64_t run = 0;
+      uint64_t event = 0;
+      ReadTracks(parts[k], [&](const TrackRecord& t) {
+        ++rows;
+        if (any && t.run == run && t.event == event) return;  // the event's next track
+        any = true;
+        run = t.run;
+        event = t.event;
+        const int first = events.Add(run, event, static_cast<int>(k));
+        if (first >= 0) {
+          throw InputError(parts[k] + ": tracks of event " + std::to_string(event) + " of run " +
+                           std::to_string(run) + ", which " + parts[first] +
+                           " holds already (each event's tracks come from one part)");
+        }
+      });
       progress.Update(k + 1);
     }
   }

@@ -6,14 +6,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <iterator>
-#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <utility>
 #include <vector>
 
+#include "core/event_numbers.h"
 #include "core/features.h"
 #include "core/parallel.h"
 #include "io/features_csv.h"
@@ -59,48 +57,6 @@ struct FileCount {
 
 constexpr uint64_t kSkipsListed = 10;  // skipped events listed one by one on stderr
 
-// The (run, event) numbers read so far, as runs of consecutive event numbers of one file, so
-// that an event read twice (two inputs sharing event numbers: a CSV and an .slcio of one
-// run) is refused at reco time, not by the calibrate that reads its features (issue 35).
-// Memory: one entry per gap in the numbering of a file (a few for the usual consecutive
-// numbers; at most one per event).
-class EventNumbers {
- public:
-  // Records (run, event) of file `file`; returns the file that already holds it, or -1.
-  int Add(int64_t run, uint64_t event, int file) {
-    auto next = spans_.upper_bound({run, event});
-    if (next != spans_.begin()) {
-      auto prev = std::prev(next);
-      if (prev->first.first == run && event <= prev->second.last) return prev->second.file;
-      if (prev->first.first == run && prev->second.last + 1 == event &&
-          prev->second.file == file) {
-        prev->second.last = event;
-        if (next != spans_.end() && next->first.first == run &&
-            next->first.second == event + 1 && next->second.file == file) {
-          prev->second.last = next->second.last;
-          spans_.erase(next);
-        }
-        return -1;
-      }
-    }
-    if (next != spans_.end() && next->first.first == run && next->first.second == event + 1 &&
-        next->second.file == file) {
-      const Span span{next->second.last, file};
-      spans_.erase(next);
-      spans_.emplace(std::make_pair(run, event), span);
-      return -1;
-    }
-    spans_.emplace(std::make_pair(run, event), Span{event, file});
-    return -1;
-  }
-
- private:
-  struct Span {
-    uint64_t last;  // the last event number of the span (the key holds the first)
-    int file;
-  };
-  std::map<std::pair<int64_t, uint64_t>, Span> spans_;
-};
 
 // One run of the pipeline: the writers, the per-slot results of a batch, the counts.
 class RecoRun {

@@ -92,7 +92,18 @@ void AddClass10(std::vector<BadCase>& c) {
                "empty.csv", "no events (header only, or a truncated file?)"});
 }
 
+const std::string kTracks =
+    "run,event,track,nclusters,nhits,first_layer,last_layer,theta,rho,theta_p,rho_p,length_cm,"
+    "length_lambda,angle_deg,chi2ndf_x,chi2ndf_y,quality\n"
+    "7,0,0,10,12,0,9,1.5,10,1.5,10,25,1.5,3,0.5,0.5,1\n"
+    "7,0,1,10,12,0,9,1.5,10,1.5,10,25,1.5,3,0.5,0.5,1\n"
+    "7,1,0,10,12,0,9,1.5,10,1.5,10,25,1.5,3,0.5,0.5,1\n";
+
 void AddClass11(std::vector<BadCase>& c) {
+  // A tracks part given twice under two names: its rows were merged twice.
+  c.push_back({"MergeTracksPartCopied", All({Text("t0.csv", kTracks), Text("t1.csv", kTracks)}),
+               "merge --tracks={d}/t0.csv,{d}/t1.csv --output={d}/m.csv", "t1.csv",
+               "tracks of event 0 of run 7, which"});
   c.push_back({"MergeZeroParts", [](const fs::path&) {},
                "merge --features=, --output={d}/m.csv", "--features=','", "lists no file"});
   c.push_back({"MergeZeroTracksParts", [](const fs::path&) {},
