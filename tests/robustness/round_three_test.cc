@@ -364,5 +364,43 @@ TEST(RoundThreeTest, OutputThroughASymlinkKeepsTheLink) {
   if (!HasFailure()) fs::remove_all(d);
 }
 
+// The workflow's configuration is checked as a whole before anything is planned: one line per
+// problem (a dry run, in about a second; skipped without snakemake).
+TEST(RoundThreeTest, WorkflowConfigIsCheckedBeforePlanning) {
+  std::string out;
+  if (testing::RunCommand("command -v snakemake", &out) != 0) GTEST_SKIP() << "no snakemake";
+  const fs::path d = testing::ScratchDir();
+  WriteText(d / "bad.yaml",
+            "shards_per_file: 200000\nseed: -1\nthreads:\n  reco: -2\ncampaign:\n  pi-:\n"
+            "    energies: [10, 20, 20]\n    events_per_energy: 20\n    files_per_energy: 1\n"
+            "  e-:\n    energies: [10]\n    events_per_energy: 4\n    files_per_energy: 1\n"
+            "compare:\n  models: []\n");
+  WriteText(d / "shards.yaml",
+            "shards_per_file: 30\ncampaign:\n  pi-:\n    energies: [10, 20, 30, 40]\n"
+            "    events_per_energy: 20\n    files_per_energy: 1\ncompare:\n  models: []\n");
+  const std::string snakemake = "timeout 120 snakemake -n -q --cores 1 -s " +
+                                std::string(SDHCAL_SOURCE_DIR) + "/workflow/Snakefile --directory " +
+                                d.string() + " --configfile ";
+  const int status = testing::RunCommand(snakemake + (d / "bad.yaml").string(), &out);
+  EXPECT_NE(status, 0) << out;
+  for (const char* line :
+       {"the configuration has 5 problem(s):\n",
+        "\nconfig: seed: -1 is not an integer in 0 ... 18446744072\n",
+        "\nconfig: shards_per_file: 200000 is not an integer in 1 ... 100000\n",
+        "\nconfig: threads: reco: -2 is not an integer in 1 ... 1024\n",
+        "\nconfig: campaign: pi-: energies: 20 GeV is listed twice\n",
+        "\nconfig: campaign: pi-: energies: 2 beam energies, but the linearity correction of "
+        "degree 3 needs 4"}) {
+    EXPECT_NE(out.find(line), std::string::npos) << line << "\n" << out;
+  }
+  EXPECT_NE(testing::RunCommand(snakemake + (d / "shards.yaml").string(), &out), 0) << out;
+  EXPECT_NE(out.find("config: shards_per_file: 30 shards of files of 20 events (campaign: pi-): "
+                     "some shards would be empty"),
+            std::string::npos)
+      << out;
+  EXPECT_FALSE(fs::exists(d / "campaign")) << "planned or ran jobs";
+  if (!HasFailure()) fs::remove_all(d);
+}
+
 }  // namespace
 }  // namespace sdhcal::robust
