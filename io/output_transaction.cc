@@ -1,9 +1,14 @@
 #include "io/output_transaction.h"
 
+#include <sys/socket.h>
 #include <sys/stat.h>
+#include <sys/un.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
+#include <cstdio>
+#include <cstddef>
 #include <cstring>
 #include <filesystem>
 #include <iterator>
@@ -68,7 +73,49 @@ struct State {
   bool open = false;
   std::vector<std::pair<std::string, std::string>> staged;  // (temp, final)
   std::vector<FileId> inputs, pending_outputs;
+  std::vector<int> locks;  // one socket per output (OutputLock)
 };
+
+// A lock on one output, held by the run that writes it until its transaction ends (issue 35:
+// two runs into one folder both exited 0 and left a mix of both). It is a Unix socket bound
+// to an abstract name made from the output's canonical path: no file is created, and the
+// kernel releases it when the process ends, however it ends. The holder listens, so that a
+// second run can ask for its process id (SO_PEERCRED) and name it. Machine-local: runs on
+// two hosts of a cluster sharing a file system do not see each other's locks.
+int OutputLock(const FileId& id) {
+  uint64_t h = 1469598103934665603ull;  // FNV-1a of the canonical path
+  for (const unsigned char c : id.canonical) h = (h ^ c) * 1099511628211ull;
+  sockaddr_un addr{};
+  addr.sun_family = AF_UNIX;
+  const int n = std::snprintf(addr.sun_path + 1, sizeof addr.sun_path - 1, "sdhcal-output-%016llx",
+                              static_cast<unsigned long long>(h));
+  const socklen_t len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + n);
+  const int fd = socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) return -1;  // no lock rather than no output
+  if (bind(fd, reinterpret_cast<sockaddr*>(&addr), len) == 0 && listen(fd, 8) == 0) return fd;
+  const int bind_errno = errno;
+  close(fd);
+  if (bind_errno != EADDRINUSE) return -1;
+  std::string holder = "another run";
+  const int probe = socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  if (probe >= 0) {
+    ucred cred{};
+    socklen_t cred_len = sizeof cred;
+    if (connect(probe, reinterpret_cast<sockaddr*>(&addr), len) == 0 &&
+        getsockopt(probe, SOL_SOCKET, SO_PEERCRED, &cred, &cred_len) == 0 && cred.pid > 0) {
+      holder = "process " + std::to_string(cred.pid);
+    }
+    close(probe);
+  }
+  throw OutputError(id.given + ": " + holder +
+                    " of sdhcal is writing this output now; two runs into one output would mix "
+                    "their files (wait for it to end, or choose another output)");
+}
+
+void ReleaseLocks(State& s) {
+  for (const int fd : s.locks) close(fd);
+  s.locks.clear();
+}
 
 void (*g_after_rename)(size_t) = nullptr;
 
@@ -131,6 +178,8 @@ void RegisterOutput(const std::string& final_path) {
                         "; each output needs its own file");
     }
   }
+  const int output_lock = OutputLock(id);
+  if (output_lock >= 0) s.locks.push_back(output_lock);
   s.pending_outputs.push_back(id);
 }
 
@@ -152,6 +201,7 @@ OutputTransaction::~OutputTransaction() {
   s.staged.clear();
   s.pending_outputs.clear();
   s.inputs.clear();
+  ReleaseLocks(s);
   s.open = false;
 }
 
@@ -173,6 +223,7 @@ void OutputTransaction::Commit() {
       s.staged.clear();
       s.pending_outputs.clear();
       s.inputs.clear();
+      ReleaseLocks(s);
       s.open = false;
       throw OutputError(failed + ": cannot rename into place: " + reason +
                         " (every output of this run was removed)");
@@ -185,6 +236,7 @@ void OutputTransaction::Commit() {
   s.staged.clear();
   s.pending_outputs.clear();
   s.inputs.clear();
+  ReleaseLocks(s);
   s.open = false;
 }
 

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -361,6 +362,42 @@ TEST(RoundThreeTest, OutputThroughASymlinkKeepsTheLink) {
   EXPECT_TRUE(fs::is_symlink(d / "new.h5"));
   EXPECT_TRUE(fs::is_regular_file(d / "store" / "new.h5"));
   EXPECT_EQ(testing::ListDir(d / "store").size(), 2u) << "a temporary file was left behind";
+  if (!HasFailure()) fs::remove_all(d);
+}
+
+// Two runs onto one output set: the second is refused while the first writes (a lock per
+// output, held until the first commits), naming the first's process; the first completes.
+TEST(RoundThreeTest, SecondRunIntoTheSameOutputsIsRefused) {
+  const fs::path d = testing::ScratchDir();
+  const std::string outputs =
+      " --output=" + (d / "h.h5").string() + " --truth=" + (d / "t.csv").string();
+  const std::string first = std::string(SDHCAL_BINARY) +
+                            " simulate --particle=pi- --energy=50 --events=6000 --seed=1" +
+                            outputs + " > " + (d / "first.log").string() + " 2>&1; echo $? > " +
+                            (d / "first.status").string();
+  ASSERT_EQ(std::system(("(" + first + ") &").c_str()), 0);
+  // Wait until the first run has opened its outputs (its temporary files exist).
+  bool writing = false;
+  for (int k = 0; k < 2000 && !writing; ++k) {
+    for (const std::string& name : testing::ListDir(d)) writing |= name.find(".tmp.") != std::string::npos;
+    if (!writing) usleep(5000);
+  }
+  ASSERT_TRUE(writing) << "the first run did not start";
+  const RunResult second =
+      RunSdhcal("simulate --particle=pi- --energy=50 --events=10 --seed=2" + outputs);
+  EXPECT_EQ(second.status, 1) << second.output;
+  EXPECT_NE(second.output.find("of sdhcal is writing this output now"), std::string::npos)
+      << second.output;
+  EXPECT_NE(second.output.find("process "), std::string::npos) << second.output;
+  for (int k = 0; k < 12000 && !fs::exists(d / "first.status"); ++k) usleep(10000);
+  ASSERT_TRUE(fs::exists(d / "first.status"));
+  usleep(20000);
+  EXPECT_EQ(ReadText(d / "first.status"), "0\n") << ReadText(d / "first.log");
+  EXPECT_NE(ReadText(d / "t.csv").find("\n"), std::string::npos);
+  // Once the first has ended, the same outputs may be written again.
+  const RunResult third = RunSdhcal("simulate --particle=pi- --energy=50 --events=10 --seed=2" +
+                                    outputs);
+  EXPECT_EQ(third.status, 0) << third.output;
   if (!HasFailure()) fs::remove_all(d);
 }
 
