@@ -82,6 +82,8 @@ struct State {
 // kernel releases it when the process ends, however it ends. The holder listens, so that a
 // second run can ask for its process id (SO_PEERCRED) and name it. Machine-local: runs on
 // two hosts of a cluster sharing a file system do not see each other's locks.
+constexpr size_t kMaxLocks = 256;
+
 int OutputLock(const FileId& id) {
   uint64_t h = 1469598103934665603ull;  // FNV-1a of the canonical path
   for (const unsigned char c : id.canonical) h = (h ^ c) * 1099511628211ull;
@@ -178,8 +180,12 @@ void RegisterOutput(const std::string& final_path) {
                         "; each output needs its own file");
     }
   }
-  const int output_lock = OutputLock(id);
-  if (output_lock >= 0) s.locks.push_back(output_lock);
+  // At most kMaxLocks descriptors: a run with more outputs locks its first ones, which a
+  // second run onto the same set meets first all the same.
+  if (s.locks.size() < kMaxLocks) {
+    const int output_lock = OutputLock(id);
+    if (output_lock >= 0) s.locks.push_back(output_lock);
+  }
   s.pending_outputs.push_back(id);
 }
 
