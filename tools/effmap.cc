@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "reco/layer_efficiency.h"
+#include "core/event_numbers.h"
 #include "core/parallel.h"
+#include "io/input_error.h"
 #include "reco/reco_pipeline.h"
 #include "sim/config_text.h"
 #include "report/efficiency_report.h"
@@ -108,7 +110,18 @@ void EffmapWithProgress(const EffmapOptions& o, const ProgressOptions& progress_
   callbacks.analyse = [&](size_t slot, const Event&, const EventReco& reco) {
     map.Measure(reco, &ids[slot], &slots[slot]);
   };
-  callbacks.commit = [&](size_t slot, const Event&) {
+  // An event read twice (inputs sharing (run, event)) would count its crossings twice: refused
+  // as reco refuses it (core/event_numbers.h).
+  EventNumbers numbers;
+  std::vector<std::string> opened;
+  callbacks.on_file = [&](const HitReader& reader) { opened.push_back(reader.path()); };
+  callbacks.commit = [&](size_t slot, const Event& event) {
+    const int first = numbers.Add(event.run, event.event, static_cast<int>(opened.size()) - 1);
+    if (first >= 0) {
+      throw InputError(opened.back() + ": event " + std::to_string(event.event) + " of run " +
+                       std::to_string(event.run) + " is already in " + opened[first] +
+                       " (an event may be read once: its crossings would be counted twice)");
+    }
     map.Add(slots[slot]);
     progress.Update(++committed);
   };

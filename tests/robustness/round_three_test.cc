@@ -87,6 +87,13 @@ void AddClass10(std::vector<BadCase>& c) {
                },
                "reco --input={d}/a.csv,{d}/b.slcio --features={d}/f.csv",
                "b.slcio: event 0 of run 7", "/a.csv (an event may be read once"});
+  c.push_back({"EffmapInputsShareEvents",
+               [](const fs::path& d) {
+                 WriteHits(d / "a.h5", SmallEvents(4));
+                 WriteHits(d / "b.csv", SmallEvents(4));
+               },
+               "effmap --input={d}/a.h5,{d}/b.csv --output_dir={d}/eff", "b.csv: event 0 of run 7",
+               "/a.h5 (an event may be read once"});
   c.push_back({"RecoShardHeaderOnlyFile",
                All({SmallH5(), Text("empty.csv", "# run=1\n" + kHitsHeader)}),
                "reco --shard=0/2 --input={d}/in.h5,{d}/empty.csv --features={d}/f.csv",
