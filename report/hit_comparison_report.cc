@@ -126,6 +126,7 @@ std::vector<HitSampleInput> ParseHitSamples(const std::string& text) {
 
 void HitComparisonConfig::Validate() const {
   if (max_events < 0) throw std::invalid_argument("max_events must be >= 0 (0: all)");
+  if (nhit_above < -1) throw std::invalid_argument("nhit_above must be >= -1 (-1: all events)");
   observables.Validate();
 }
 
@@ -138,11 +139,15 @@ std::vector<HitSample> ReadHitSamples(const std::vector<HitSampleInput>& inputs,
   for (const HitSampleInput& in : inputs) {
     uint64_t dropped = 0;
     HitObservables obs = ReadHitObservables(in.path, geometry, config.observables, options,
-                                            config.max_events, &dropped);
+                                            config.max_events, &dropped, config.nhit_above);
     // A sample without a single event compares nothing (χ² of ndf 0): refused as reco
     // refuses it (issue 35), almost always a truncated transfer.
     if (obs.events() == 0) {
-      throw InputError(in.path + ": no events (header only, or a truncated file?)");
+      throw InputError(in.path + (config.nhit_above >= 0
+                                      ? ": no event with more than " +
+                                            std::to_string(config.nhit_above) +
+                                            " hits (--compare_hits_nhit_above)"
+                                      : ": no events (header only, or a truncated file?)"));
     }
     out.push_back({in.name, in.path, std::move(obs), dropped});
   }

@@ -21,67 +21,6 @@ Vec3 EmissionDirection(const Vec3& u, double p, double pt, Rng& rng) {
 
 }  // namespace
 
-int Pdg(Species s) {
-  switch (s) {
-    case Species::kPiPlus:
-      return 211;
-    case Species::kPiMinus:
-      return -211;
-    case Species::kPi0:
-      return 111;
-    case Species::kProton:
-      return 2212;
-    case Species::kNeutron:
-      return 2112;
-    case Species::kPhoton:
-      return 22;
-    case Species::kElectron:
-      return 11;
-    case Species::kMuMinus:
-      return 13;
-    case Species::kMuPlus:
-      return -13;
-  }
-  return 0;
-}
-
-double Mass(Species s) {
-  switch (s) {
-    case Species::kPiPlus:
-    case Species::kPiMinus:
-      return kPionMass;
-    case Species::kPi0:
-      return kPi0Mass;
-    case Species::kProton:
-      return kProtonMass;
-    case Species::kNeutron:
-      return kNeutronMass;
-    case Species::kPhoton:
-      return 0.0;
-    case Species::kElectron:
-      return kElectronMass;
-    case Species::kMuMinus:
-    case Species::kMuPlus:
-      return kMuonMass;
-  }
-  return 0.0;
-}
-
-int Charge(Species s) {
-  switch (s) {
-    case Species::kPiPlus:
-    case Species::kProton:
-    case Species::kMuPlus:
-      return 1;
-    case Species::kPiMinus:
-    case Species::kElectron:
-    case Species::kMuMinus:
-      return -1;
-    default:
-      return 0;
-  }
-}
-
 Cascade::Cascade(const CascadeModel& model, const EmShowerConfig& em, const Material& material,
                  const Geometry& geometry)
     : model_(model),
@@ -182,13 +121,47 @@ void Cascade::FollowCharged(const Particle& p, bool primary_here, Rng& rng,
                                              std::max(std::fabs(p.dir.z), 0.2))});
     draft.first_layer = draft.last_layer = k0;
   }
-  const TransportResult r = TransportCharged(ctx, p.pos, p.dir, p.kinetic_gev, seg, rng, crossings);
-  draft.end = r.end;
-  if (r.first_layer >= 0) {
-    draft.first_layer =
-        draft.first_layer < 0 ? r.first_layer : std::min(draft.first_layer, r.first_layer);
-    draft.last_layer = std::max(draft.last_layer, r.last_layer);
+  // Inelastic and elastic collisions share one exponential path (λ_tot = λ_in / (1 + σ_el /
+  // σ_in)); an elastic one turns the particle and it goes on as the same segment.
+  const double elastic_ratio =
+      muon ? 0.0
+           : (p.species == Species::kProton ? model_.nucleon_elastic_ratio
+                                            : model_.pion_elastic_ratio);
+  // Three channels share one exponential path: coherent elastic (σ_el − σ_qe), quasi-elastic
+  // (σ_qe) and inelastic (σ_in, whose length is ctx.lambda_cm). The first two turn the
+  // particle, which goes on as the same segment.
+  const double qe_ratio = muon ? 0.0 : model_.quasi_elastic_probability;
+  const double coh_ratio = std::max(0.0, elastic_ratio - qe_ratio);
+  const double lambda_inel = ctx.lambda_cm;
+  if (lambda_inel > 0) ctx.lambda_cm = lambda_inel / (1.0 + coh_ratio + qe_ratio);
+  const double p_coh = coh_ratio / (1.0 + coh_ratio + qe_ratio);
+  const double p_qe = qe_ratio / (1.0 + coh_ratio + qe_ratio);
+  Vec3 leg_pos = p.pos, leg_dir = p.dir;
+  double leg_t = p.kinetic_gev;
+  TransportResult r;
+  for (int leg = 0; leg < 64; ++leg) {
+    r = TransportCharged(ctx, leg_pos, leg_dir, leg_t, seg, rng, crossings);
+    if (r.first_layer >= 0) {
+      draft.first_layer =
+          draft.first_layer < 0 ? r.first_layer : std::min(draft.first_layer, r.first_layer);
+      draft.last_layer = std::max(draft.last_layer, r.last_layer);
+    }
+    // Without elastic channels no number is drawn: the events are those of the model before.
+    if (r.fate != Fate::kInteracted || !(p_coh + p_qe > 0)) break;
+    const double u = rng.Uniform();
+    if (u >= p_coh + p_qe) break;  // inelastic
+    leg_pos = r.end;
+    leg_dir = r.dir;
+    leg_t = r.kinetic_gev;
+    if (u < p_coh) {
+      const double pm = std::sqrt(leg_t * (leg_t + 2.0 * table.mass()));
+      leg_dir = ElasticDirection(r.dir, pm, rng);
+    } else if (!QuasiElastic(p.species, &leg_t, &leg_dir, leg_pos, rng, stack)) {
+      continue;  // no transfer above the binding energy: nothing happens
+    }
+    r.fate = Fate::kEscaped;  // in case the guard ends the loop
   }
+  draft.end = r.end;
   draft.crossings = static_cast<int>(crossings->size() - before);
   segments->push_back(draft);
   if (r.fate == Fate::kEscaped) stats->escaped_gev += r.kinetic_gev;

@@ -64,6 +64,26 @@ struct CascadeModel {
   double pion_lambda_factor = 1.05;
   /// Nucleon inelastic length over λ_I.
   double nucleon_lambda_factor = 1.0;
+  // --- Hadron–nucleus elastic scattering (charged pions and protons; neutrons' directions do
+  // not matter here). Rate as σ_el / σ_inel, so the inelastic length above is unchanged.
+  /// Nucleons: λ_I / λ_T − 1 for iron, 131.9 / 83.3 − 1 (PDG, nuclear interaction and
+  /// collision lengths). 0 disables elastic scattering.
+  double nucleon_elastic_ratio = 0.58;
+  /// Charged pions: the nucleon ratio times the pion-to-nucleon ratio of the same quantity
+  /// where PDG lists both (0.80; an estimate, iron's pion collision length is not used here).
+  double pion_elastic_ratio = 0.47;
+  /// Target mass number for the momentum-transfer distribution (iron).
+  double elastic_target_a = 55.85;
+  // --- Quasi-elastic (single quasi-free hadron–nucleon elastic) collisions: a share of the
+  // elastic ratios above (PDG's collision length counts elastic and quasi-elastic, its
+  // interaction length neither), in units of σ_inel. The projectile scatters off one nucleon
+  // and goes on with nearly all its energy at a t-channel angle; the struck nucleon recoils.
+  // Estimate (Glauber picture, π or p on iron at ~1 GeV): a third of the collisions hold a
+  // single hadron–nucleon collision, about half of those elastic.
+  double quasi_elastic_probability = 0.16;
+  /// Slope b of dσ/dt ∝ exp(−b|t|) of the hadron–nucleon elastic scattering, GeV⁻² (πN and
+  /// NN elastic at a few GeV/c: 6–8).
+  double quasi_elastic_slope = 7.0;
   // --- Meson production in an inelastic interaction with available energy E.
   /// Mean number of produced mesons (π±, π0, besides the leading particle):
   /// n = a + b ln(E/GeV) + c ln²(E/GeV).
@@ -71,14 +91,17 @@ struct CascadeModel {
   double multiplicity_b = 0.6;
   double multiplicity_c = 0.45;
   /// Probability that a produced meson is a π0 (isospin: about 1/3).
-  double pi0_probability = 0.33;
+  double pi0_probability = 0.38;
   /// Leading-particle energy fraction ~ Beta(alpha, beta) (mean alpha / (alpha + beta)).
   double leading_alpha = 0.8;
   double leading_beta = 3.2;
   /// Probability that a charged-pion projectile's leading particle is a π0 (charge exchange).
   double charge_exchange_probability = 0.08;
   /// Mean transverse momentum of produced particles, GeV (p_T ~ p_T exp(−2 p_T / <p_T>)).
-  double mean_pt_gev = 0.5;
+  /// 0.35 GeV, the typical ⟨p_T⟩ of pions produced at these energies (PDG RPP, "Plots of
+  /// cross sections and related quantities"), gives the real 80 GeV run's track content
+  /// (docs/SIMULATION.md, "Two models"); the "simdigital" model keeps 0.5 GeV.
+  double mean_pt_gev = 0.35;
   /// Below this available energy an interaction produces no mesons, only nuclear break-up.
   double meson_threshold_gev = 0.3;
   // --- Nuclear break-up.
@@ -118,9 +141,12 @@ struct CascadeModel {
   PhotonuclearModel photonuclear;
 };
 
-/// The named models: "baseline", "high_multiplicity" (30 % more secondaries, softer p_T) and
-/// "high_pt" (fewer secondaries, 40 % larger p_T). Throws std::invalid_argument for an
-/// unknown name, listing the known ones.
+/// The named models: "baseline" (the default, following the SDHCAL's 2012 beam data),
+/// "simdigital" (the parameters tuned to the Geant4 + SimDigital reference: no elastic
+/// scattering, ⟨p_T⟩ = 0.5 GeV), and two variations of the baseline, "high_multiplicity" (30 %
+/// more secondaries, softer p_T) and "high_pt" (fewer secondaries, 40 % larger p_T). Throws
+/// std::invalid_argument for an unknown name, listing the known ones. The digitiser and
+/// EM-shower settings of each model are in SimConfigForModel (sim/simulator.h).
 CascadeModel ModelByName(const std::string& name);
 /// Names accepted by ModelByName.
 std::vector<std::string> ModelNames();
