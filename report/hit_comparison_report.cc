@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "io/atomic_file.h"
+#include "io/input_error.h"
 #include "analysis/compare.h"
 #include "plot/html_page.h"
 #include "report/compare_output.h"
@@ -139,6 +140,15 @@ std::vector<HitSample> ReadHitSamples(const std::vector<HitSampleInput>& inputs,
     uint64_t dropped = 0;
     HitObservables obs = ReadHitObservables(in.path, geometry, config.observables, options,
                                             config.max_events, &dropped, config.nhit_above);
+    // A sample without a single event compares nothing (χ² of ndf 0): refused as reco
+    // refuses it (issue 35), almost always a truncated transfer.
+    if (obs.events() == 0) {
+      throw InputError(in.path + (config.nhit_above >= 0
+                                      ? ": no event with more than " +
+                                            std::to_string(config.nhit_above) +
+                                            " hits (--compare_hits_nhit_above)"
+                                      : ": no events (header only, or a truncated file?)"));
+    }
     out.push_back({in.name, in.path, std::move(obs), dropped});
   }
   return out;

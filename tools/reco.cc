@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/event_numbers.h"
 #include "core/features.h"
 #include "core/parallel.h"
 #include "io/features_csv.h"
@@ -66,6 +67,7 @@ struct FileCount {
 
 constexpr uint64_t kSkipsListed = 10;  // skipped events listed one by one on stderr
 
+
 // One run of the pipeline: the writers, the per-slot results of a batch, the counts.
 class RecoRun {
  public:
@@ -99,9 +101,12 @@ class RecoRun {
   void PrintSummary(size_t total, int threads) const;
 
  private:
-  // A file without a single event is refused: it is almost always a truncated transfer.
+  // A file without a single event is refused: it is almost always a truncated transfer. A
+  // shard may hold no event of a file, or none at all (more shards than events): an empty
+  // shard is valid and writes header-only outputs (issue 35); the files were counted, and
+  // an empty one refused, by CountEvents.
   void CheckLastFile() const {
-    if (!files_.empty() && files_.back().read == 0) {
+    if (options_.shard.whole() && !files_.empty() && files_.back().read == 0) {
       throw InputError(files_.back().path + ": no events (header only, or a truncated file?)");
     }
   }
@@ -109,6 +114,7 @@ class RecoRun {
   void OnFile(const HitReader& reader);
   void Skip(const Event& event);
   void Commit(size_t slot);
+  void CheckUnique(const Event& event);
 
   const RecoOptions& options_;
   FeaturesWriter features_;
@@ -119,8 +125,19 @@ class RecoRun {
   double energy_gev_ = 0;
   uint64_t n_events_ = 0, n_tracks_ = 0, n_skipped_ = 0;
   std::vector<FileCount> files_;
+  EventNumbers numbers_;
   Progress progress_;
 };
+
+void RecoRun::CheckUnique(const Event& event) {
+  const int file = static_cast<int>(files_.size()) - 1;
+  const int first = numbers_.Add(event.run, event.event, file);
+  if (first >= 0) {
+    throw InputError(files_.back().path + ": event " + std::to_string(event.event) + " of run " +
+                     std::to_string(event.run) + " is already in " + files_[first].path +
+                     " (an event may be read once: its features would be counted twice)");
+  }
+}
 
 void RecoRun::OnFile(const HitReader& reader) {
   CheckLastFile();
@@ -151,6 +168,7 @@ void RecoRun::OnFile(const HitReader& reader) {
 }
 
 void RecoRun::Skip(const Event& event) {
+  CheckUnique(event);
   ++files_.back().read;
   ++files_.back().skipped;
   progress_.Update(n_events_ + ++n_skipped_);
@@ -188,7 +206,10 @@ RecoPipelineCallbacks RecoRun::Callbacks() {
     }
   };
   callbacks.skip = [this](const Event& event, SkipReason) { Skip(event); };
-  callbacks.commit = [this](size_t slot, const Event&) { Commit(slot); };
+  callbacks.commit = [this](size_t slot, const Event& event) {
+    CheckUnique(event);
+    Commit(slot);
+  };
   return callbacks;
 }
 
@@ -223,7 +244,7 @@ RecoOptions RecoOptionsFromFlags() {
   RequireFlag("input", FLAGS_input);
   RequireFlag("features", FLAGS_features);
   RecoOptions o;
-  o.inputs = SplitList(FLAGS_input);
+  o.inputs = FileList("input", FLAGS_input);
   o.features = FLAGS_features;
   o.tracks = FLAGS_tracks;
   o.geometry = GeometryFromFlags();

@@ -67,7 +67,12 @@ TEST(RealRunCliTest, LogbookEnergyAndParticleFillWhatTheFileLacks) {
   for (const char* bad : {"nan", "-1", "1e6"}) {
     EXPECT_NE(Sdhcal("reco --input=" + sim + " --logbook_energy=" + bad + " --features=" + f,
                      &out), 0) << bad;
-    EXPECT_NE(out.find("--logbook_energy must be in [0, 10000]"), std::string::npos) << out;
+    // NaN is refused by the rule of every floating flag (tools/main.cc) before the range.
+    EXPECT_NE(out.find(std::string(bad) == "nan"
+                           ? "bad value 'nan' for --logbook_energy (double): must be a finite"
+                           : "--logbook_energy must be in [0, 10000]"),
+              std::string::npos)
+        << out;
   }
 }
 
