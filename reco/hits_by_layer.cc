@@ -38,6 +38,31 @@ void CountingSort(const Event& event, int n_layers, HitsByLayer* s) {
   for (int h = 0; h < n; ++h) order[count[hits[h].k + 1]++] = h;
 }
 
+// Within each layer, hits in (j, i) order, ties in input order: what the reconstruction
+// computes then depends on the set of hits only, not on the order a file lists them in (the
+// clusters' members and numbering, hence the fits' sums, follow this order).
+void SortWithinLayers(const Event& event, int n_layers, HitsByLayer* s) {
+  const Hit* hits = event.hits.data();
+  int* order = s->order.data();
+  for (int k = 0; k < n_layers; ++k) {
+    std::stable_sort(order + s->start[k], order + s->start[k + 1], [hits](int a, int b) {
+      return (hits[a].j << 8 | hits[a].i) < (hits[b].j << 8 | hits[b].i);
+    });
+  }
+}
+
+// True if the hits, already in layer order, are also in (j, i) order within each layer.
+bool SortedWithinLayers(const Event& event) {
+  const Hit* hits = event.hits.data();
+  for (size_t h = 1; h < event.hits.size(); ++h) {
+    if (hits[h].k == hits[h - 1].k &&
+        (hits[h].j << 8 | hits[h].i) < (hits[h - 1].j << 8 | hits[h - 1].i)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 const int* OrderHitsByLayer(const Event& event, const Geometry& geometry, HitsByLayer* s) {
@@ -52,13 +77,14 @@ const int* OrderHitsByLayer(const Event& event, const Geometry& geometry, HitsBy
     inside = n == 0;  // an empty grid holds no hit
   }
   if (!inside) ThrowFirstOutside(event, geometry);
-  if (sorted) {
+  if (sorted && SortedWithinLayers(event)) {
     // Grown, never refilled: the identity is the same for every event.
     for (int h = static_cast<int>(s->identity.size()); h < n; ++h) s->identity.push_back(h);
-    return s->identity.data();
+    return s->ordered = s->identity.data();
   }
   CountingSort(event, geometry.n_layers, s);
-  return s->order.data();
+  SortWithinLayers(event, geometry.n_layers, s);
+  return s->ordered = s->order.data();
 }
 
 }  // namespace sdhcal

@@ -5,13 +5,13 @@
 
 namespace sdhcal {
 
-void BuildLayerProfile(const Event& event, const Geometry& geometry, LayerProfile* p) {
-  p->hits.assign(geometry.n_layers, 0);
-  p->sum_x_cm.assign(geometry.n_layers, 0.0);
-  p->sum_y_cm.assign(geometry.n_layers, 0.0);
-  // The sums of the current layer stay in registers while the hits stay in it (they come
-  // layer by layer): the same additions in the same order, without a store and a reload of
-  // each sum per hit.
+namespace {
+
+// The sums of the current layer stay in registers while the hits stay in it (they come layer
+// by layer): the same additions in the same order, without a store and a reload of each sum
+// per hit. hit(o) is the o-th hit to add.
+template <typename HitAt>
+void SumLayers(size_t n, HitAt hit, const Geometry& geometry, LayerProfile* p) {
   int layer = -1, hits = 0;
   double sum_x = 0, sum_y = 0;
   const auto flush = [&] {
@@ -20,7 +20,8 @@ void BuildLayerProfile(const Event& event, const Geometry& geometry, LayerProfil
     p->sum_x_cm[layer] = sum_x;
     p->sum_y_cm[layer] = sum_y;
   };
-  for (const Hit& h : event.hits) {
+  for (size_t o = 0; o < n; ++o) {
+    const Hit& h = hit(o);
     if (h.k >= geometry.n_layers) continue;
     if (h.k != layer) {
       flush();
@@ -34,6 +35,21 @@ void BuildLayerProfile(const Event& event, const Geometry& geometry, LayerProfil
     sum_y += geometry.Y(h.j);
   }
   flush();
+}
+
+}  // namespace
+
+void BuildLayerProfile(const Event& event, const int* order, const Geometry& geometry,
+                       LayerProfile* p) {
+  p->hits.assign(geometry.n_layers, 0);
+  p->sum_x_cm.assign(geometry.n_layers, 0.0);
+  p->sum_y_cm.assign(geometry.n_layers, 0.0);
+  const Hit* hits = event.hits.data();
+  if (order) {
+    SumLayers(event.hits.size(), [&](size_t o) -> const Hit& { return hits[order[o]]; }, geometry, p);
+  } else {
+    SumLayers(event.hits.size(), [&](size_t o) -> const Hit& { return hits[o]; }, geometry, p);
+  }
 }
 
 IncomingDirection FitIncomingDirection(const LayerProfile& p, const Geometry& geometry,

@@ -30,8 +30,11 @@ struct LayerProfile {
   std::vector<double> sum_y_cm;
 };
 
-/// Fills *profile from the event's hits (n_layers entries).
-void BuildLayerProfile(const Event& event, const Geometry& geometry, LayerProfile* profile);
+/// Fills *profile from the event's hits (n_layers entries), summing them in the order
+/// `order` lists their indices (OrderHitsByLayer's, reco/hits_by_layer.h, so that the sums do
+/// not depend on the order a file lists the hits in), or in input order when it is null.
+void BuildLayerProfile(const Event& event, const int* order, const Geometry& geometry,
+                       LayerProfile* profile);
 
 /// Direction of the incoming hadron: dx/dz and dy/dz (ok = false, slopes 0, when fewer than
 /// 2 layers fired).

@@ -96,7 +96,10 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
 
   // Incoming direction and shower start (needed by the track observables).
   clock.Enter(Stage::kProfile);
-  BuildLayerProfile(event, geometry, &s->profile);
+  // Hits already in (k, j, i) order are summed directly (the identity order, no look-up).
+  const HitsByLayer& by_layer = s->cluster.by_layer;
+  BuildLayerProfile(event, by_layer.ordered == by_layer.identity.data() ? nullptr : by_layer.ordered,
+                    geometry, &s->profile);
   out->incoming =
       FitIncomingDirection(s->profile, geometry, config.observables.incoming_fit_layers);
   out->shower_start = ShowerStart(s->profile, config.observables);

@@ -31,8 +31,9 @@ struct ClusterScratch {
 
 namespace detail {
 
-// Counting sort of the hits by layer (stable: input order within a layer): s->order lists
-// hit indices layer by layer, s->layer_count[k] is where layer k starts.
+// The hits in (k, j, i) order (ties, a pad listed twice, in input order): s->order lists hit
+// indices layer by layer, s->layer_count[k] is where layer k starts. The reconstruction
+// depends on the set of hits only, not on the order a file lists them in.
 inline void SortByLayer(const Event& event, const Geometry& geometry, ClusterScratch* s) {
   const int n_layers = geometry.n_layers;
   const int n_hits = static_cast<int>(event.hits.size());
@@ -50,6 +51,11 @@ inline void SortByLayer(const Event& event, const Geometry& geometry, ClusterScr
   // layer_count[k] is now the start of layer k; use a moving cursor copy.
   s->stack.assign(s->layer_count.begin(), s->layer_count.end());
   for (int h = 0; h < n_hits; ++h) s->order[s->stack[event.hits[h].k]++] = h;
+  const auto pad = [&](int h) { return event.hits[h].j << 8 | event.hits[h].i; };
+  for (int k = 0; k < n_layers; ++k) {
+    std::stable_sort(s->order.begin() + s->layer_count[k], s->order.begin() + s->layer_count[k + 1],
+                     [&](int a, int b) { return pad(a) < pad(b); });
+  }
 }
 
 // The 8-connected cluster of layer k grown from hit `seed` over the pads stamped `occupied`

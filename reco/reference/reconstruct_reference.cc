@@ -72,7 +72,7 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
   out->owner.assign(clusters.size(), -1);
   // Incoming direction and shower start (for the track observables).
   LayerProfile profile;
-  BuildLayerProfile(event, geometry, &profile);
+  BuildLayerProfile(event, cluster_scratch.order.data(), geometry, &profile);
   out->incoming = FitIncomingDirection(profile, geometry, config.observables.incoming_fit_layers);
   out->shower_start = ShowerStart(profile, config.observables);
 

@@ -134,7 +134,7 @@ void ExpectSameAsReference(const Event& e, const Geometry& g, ClusterScratch* s,
 // The layer order at each SIMD level against a stable sort by layer: events of 0 … 70 hits
 // (every partial step of 8), in layer order, with one pair of neighbours swapped, shuffled,
 // with empty layers, all in one layer; a hit outside throws the same message.
-TEST(HitsByLayer, OrderAndStartsAreAStableSortByLayer) {
+TEST(HitsByLayer, OrderAndStartsAreAStableSortByLayerThenPad) {
   const Geometry g;
   std::mt19937_64 rng(4242);
   for (int n = 0; n <= 70; ++n) {
@@ -158,8 +158,9 @@ TEST(HitsByLayer, OrderAndStartsAreAStableSortByLayer) {
       }
       std::vector<int> want(n);
       std::iota(want.begin(), want.end(), 0);
-      std::stable_sort(want.begin(), want.end(),
-                       [&](int a, int b) { return e.hits[a].k < e.hits[b].k; });
+      // (k, j, i), ties (a pad drawn twice) in input order.
+      const auto key = [&](int h) { return (e.hits[h].k << 16) | (e.hits[h].j << 8) | e.hits[h].i; };
+      std::stable_sort(want.begin(), want.end(), [&](int a, int b) { return key(a) < key(b); });
       std::vector<int> want_start(g.n_layers + 1, 0);
       for (int k = 0; k <= g.n_layers; ++k) {
         want_start[k] = static_cast<int>(

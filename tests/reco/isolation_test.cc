@@ -45,7 +45,7 @@ TEST(Isolation, TwoNeighboursAllowedThreeNot) {
   EXPECT_EQ(Isolated(e).size(), 3u);
   AddHit(g, &e, 23, 23, 0);  // a third neighbour of (23,20); (20,20),(26,20) get 2 each
   const std::vector<int> kept = Isolated(e);
-  // Cluster order in the layer is input order: (20,20), (23,20), (26,20), (23,23).
+  // Clusters are numbered in (j, i) order: (20,20), (23,20), (26,20), (23,23).
   // (23,20) and (23,23) now have three neighbours each; the outer two have two.
   EXPECT_EQ(kept, std::vector<int>({0, 2}));
 }
@@ -61,8 +61,9 @@ TEST(Isolation, WindowIsStrictFiveCentimetres) {
   EXPECT_EQ(Isolated(e).size(), 4u);
   // A fourth one 4 pads away diagonally (4.16 cm in both) is inside the square of the
   // centre and of (45,40) and (40,45): it has three neighbours, the others at most two.
+  // Clusters are numbered in (j, i) order: (35,40), (40,40), (45,40), (44,44), (40,45).
   AddHit(g, &e, 44, 44, 5);
-  EXPECT_EQ(Isolated(e), std::vector<int>({0, 1, 2, 3}));
+  EXPECT_EQ(Isolated(e), std::vector<int>({0, 1, 2, 4}));
 }
 
 TEST(Isolation, DenseNeighbourVetoesOnlyAboveFiveHits) {

@@ -24,14 +24,14 @@ TEST(Observables, IncomingDirectionFitsTheFirstTenFiredLayers) {
   for (int k = 2; k < 12; ++k) AddHit(g, &e, 10 + 2 * (k - 2), 40, k);
   for (int k = 12; k < 30; ++k) AddHit(g, &e, 90, 5, k);
   LayerProfile p;
-  BuildLayerProfile(e, g, &p);
+  BuildLayerProfile(e, nullptr, g, &p);
   const IncomingDirection d = FitIncomingDirection(p, g, 10);
   ASSERT_TRUE(d.ok);
   EXPECT_NEAR(d.dx_dz, 2 * g.pad_pitch_cm / g.layer_pitch_cm, 1e-12);
   EXPECT_NEAR(d.dy_dz, 0.0, 1e-12);
   Event one;
   AddHit(g, &one, 1, 1, 0);
-  BuildLayerProfile(one, g, &p);
+  BuildLayerProfile(one, nullptr, g, &p);
   EXPECT_FALSE(FitIncomingDirection(p, g, 10).ok);
 }
 
@@ -63,7 +63,7 @@ TEST(Observables, LayerProfileIsThePlainSumInInputOrder) {
       sy[h.k] += g.Y(h.j);
     }
     LayerProfile p;
-    BuildLayerProfile(e, g, &p);
+    BuildLayerProfile(e, nullptr, g, &p);
     ASSERT_EQ(p.hits, hits) << "trial " << trial;
     ASSERT_EQ(p.sum_x_cm, sx) << "trial " << trial;
     ASSERT_EQ(p.sum_y_cm, sy) << "trial " << trial;
@@ -75,12 +75,12 @@ TEST(Observables, ShowerStartIsTheFirstOfThreeBusyLayers) {
   Event e;
   AddTrack(g, &e, 30, 30, 0, 0);  // a MIP: 1-2 hits per layer
   LayerProfile p;
-  BuildLayerProfile(e, g, &p);
+  BuildLayerProfile(e, nullptr, g, &p);
   EXPECT_EQ(ShowerStart(p, ObservablesConfig()), -1);
   for (int k : {5, 9, 10, 11, 12}) {
     for (int i = 0; i < 4; ++i) AddHit(g, &e, 60 + i, 60, k);
   }
-  BuildLayerProfile(e, g, &p);
+  BuildLayerProfile(e, nullptr, g, &p);
   EXPECT_EQ(ShowerStart(p, ObservablesConfig()), 9);
 }
 

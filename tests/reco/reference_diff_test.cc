@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <algorithm>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -164,6 +166,33 @@ TEST_P(ReferenceDiff, RawDaqRun) {
                         2000),
             1527);
   EXPECT_GE(tracks_, 6);
+}
+
+// The reconstruction depends on the set of an event's hits, not on the order a file lists
+// them in (reco/hits_by_layer.h): shuffled hits give the same features and tracks to the last
+// bit, at the active level and in the reference.
+TEST(HitOrder, ShuffledHitsGiveTheSameReconstruction) {
+  const Geometry g;
+  RecoConfig config;
+  ValidateRecoConfig(config, g);
+  RecoScratch scratch;
+  EventReco sorted, shuffled, reference_shuffled;
+  std::mt19937_64 rng(35);
+  int tracks = 0;
+  const int events = testing::ForEachSimulatedEvent(
+      g, {{"pi-", 10}, {"pi-", 80}, {"e-", 30}, {"mu-", 40}}, 35, 60,
+      [&](const Event& event, const std::string& label) {
+        Event copy = event;
+        std::shuffle(copy.hits.begin(), copy.hits.end(), rng);
+        ReconstructEvent(event, g, config, &scratch, &sorted);
+        ReconstructEvent(copy, g, config, &scratch, &shuffled);
+        reference::ReconstructEvent(copy, g, config, &reference_shuffled);
+        tracks += static_cast<int>(sorted.tracks.size());
+        ASSERT_TRUE(ExpectSameReco(shuffled, sorted, label + " shuffled"));
+        ASSERT_TRUE(ExpectSameReco(reference_shuffled, sorted, label + " shuffled, reference"));
+      });
+  EXPECT_EQ(events, 240);
+  EXPECT_GT(tracks, 300);
 }
 
 INSTANTIATE_TEST_SUITE_P(Levels, ReferenceDiff,
