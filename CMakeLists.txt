@@ -49,7 +49,7 @@ find_package(ZLIB REQUIRED)
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 
 # One library per folder; a folder is added once it has a CMakeLists.txt.
-foreach(lib core io reco sim fit calib analysis plot report)
+foreach(lib core io reco sim fit calib analysis plot report app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
     add_subdirectory(${lib})
   endif()

@@ -14,7 +14,7 @@ else()
 endif()
 function(sdhcal_test_settings target)
   target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main)
-  foreach(lib core io reco sim fit calib analysis plot report)
+  foreach(lib core io reco sim fit calib analysis plot report app)
     if(TARGET ${lib})
       target_link_libraries(${target} PRIVATE ${lib})
     endif()
@@ -44,7 +44,7 @@ target_precompile_headers(sdhcal_test_pch PRIVATE
   <algorithm> <cmath> <cstdint> <cstdio> <cstring> <filesystem> <fstream> <functional>
   <map> <random> <set> <sstream> <stdexcept> <string> <vector>)
 
-foreach(dir core io reco sim fit calib analysis plot report tools robustness)
+foreach(dir core io reco sim fit calib analysis plot report app tools robustness)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cc)
   foreach(src ${tests})
     get_filename_component(name ${src} NAME_WE)

@@ -5,7 +5,7 @@ add_library(sdhcal_tools OBJECT ${TOOL_SOURCES})
 target_link_libraries(sdhcal_tools PUBLIC core io reco gflags glog::glog)
 # log_lines.cc tells the toolkit's own log lines from a library's by this prefix of __FILE__.
 target_compile_definitions(sdhcal_tools PRIVATE SDHCAL_SOURCE_ROOT="${CMAKE_SOURCE_DIR}/")
-foreach(lib sim fit calib analysis plot report)
+foreach(lib sim fit calib analysis plot report app)
   if(TARGET ${lib})
     target_link_libraries(sdhcal_tools PUBLIC ${lib})
   endif()

@@ -9,14 +9,14 @@
 
 #include "core/printable.h"
 #include "tools/command.h"
-#include "tools/steps.h"
+#include "app/steps.h"
 
 namespace {
 const sdhcal::Geometry kGeometry;  // the defaults of the geometry flags
 const std::string kThresholds = sdhcal::FormatThresholds(kGeometry);
 const sdhcal::HitReaderOptions kReader;
-const sdhcal::tools::RecoOptions kReco;
-const sdhcal::tools::SimulateOptions kSimulate;
+const sdhcal::app::RecoOptions kReco;
+const sdhcal::app::SimulateOptions kSimulate;
 }  // namespace
 
 DEFINE_int32(layers, kGeometry.n_layers, "Number of active layers (SPEC §2)");
@@ -112,30 +112,6 @@ ProgressOptions ProgressOptionsFromFlags() {
   return options;
 }
 
-uint64_t CheapEventTotal(const std::vector<std::string>& inputs, const Geometry& geometry,
-                         const HitReaderOptions& options, const Shard& shard) {
-  if (inputs.empty() || !std::all_of(inputs.begin(), inputs.end(), IsHdf5HitFile)) return 0;
-  uint64_t all = 0;
-  for (const uint64_t n : CountEvents(inputs, geometry, options)) all += n;
-  const auto [first, last] = shard.Range(all);
-  return last - first;
-}
-
-
-std::vector<std::string> SplitList(const std::string& text, char sep) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  while (start <= text.size()) {
-    size_t end = text.find(sep, start);
-    if (end == std::string::npos) end = text.size();
-    std::string item = text.substr(start, end - start);
-    const auto b = item.find_first_not_of(" \t");
-    const auto e = item.find_last_not_of(" \t");
-    if (b != std::string::npos) out.push_back(item.substr(b, e - b + 1));
-    start = end + 1;
-  }
-  return out;
-}
 
 std::vector<std::string> FileList(const std::string& flag, const std::string& value) {
   std::vector<std::string> files = SplitList(value);
@@ -168,10 +144,7 @@ HitReaderOptions HitReaderOptionsFromFlags() {
 }
 
 void ReportOutOfGeometry(const char* command, const HitReader& reader) {
-  if (reader.dropped_out_of_geometry() == 0 && FLAGS_out_of_geometry != "drop") return;
-  LOG(WARNING) << "sdhcal " << command << ": " << reader.path() << ": "
-               << reader.dropped_out_of_geometry()
-               << " hits outside the geometry dropped (--out_of_geometry=drop)";
+  app::ReportOutOfGeometry(command, reader, ParseOutOfGeometry(FLAGS_out_of_geometry));
 }
 
 void RequireFlag(const char* name, const std::string& value) {

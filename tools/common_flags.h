@@ -9,7 +9,9 @@
 #include "core/geometry.h"
 #include "core/shard.h"
 #include "io/hit_io.h"
-#include "tools/progress.h"
+#include "app/inputs.h"
+#include "app/progress.h"
+#include "app/steps.h"
 
 DECLARE_int32(layers);
 DECLARE_double(layer_pitch_cm);
@@ -39,6 +41,10 @@ DECLARE_int32(progress_seconds);
 
 namespace sdhcal::tools {
 
+// The tools are the application layer's command line: its options structs, runs and helpers
+// (app/) are used here by their plain names.
+using namespace ::sdhcal::app;  // NOLINT(build/namespaces)
+
 /// Geometry from the geometry flags (configs/sdhcal2012.flags). Throws std::invalid_argument
 /// on inconsistent values (non-positive sizes, > 255 pads or layers, unordered thresholds).
 Geometry GeometryFromFlags();
@@ -58,25 +64,15 @@ inline const std::vector<std::string> kProgressFlags = {"progress", "progress_se
 /// flag and its valid values. Call it before any work, so a bad value fails at once.
 ProgressOptions ProgressOptionsFromFlags();
 
-/// The number of events of `inputs` (within `shard`) when it is cheap to know: every input
-/// an HDF5 file, whose event index holds the count. Otherwise 0 (unknown): counting a CSV or
-/// LCIO file means reading it, and a progress total is not worth a second pass.
-uint64_t CheapEventTotal(const std::vector<std::string>& inputs, const Geometry& geometry,
-                         const HitReaderOptions& options, const Shard& shard);
-
 /// Reader options from --lcio_collection, --out_of_geometry and the raw DAQ flags
 /// (std::invalid_argument naming the flag for a bad value).
 HitReaderOptions HitReaderOptionsFromFlags();
 /// --shard (core/shard.h). Throws std::invalid_argument naming the flag and its range.
 Shard ShardFromFlags();
 
-/// Under --out_of_geometry=drop: the count of dropped hits of `path`, printed as
-/// "sdhcal COMMAND: PATH: N hits outside the geometry dropped (--out_of_geometry=drop)".
-/// Nothing is printed under error.
+/// app::ReportOutOfGeometry under the --out_of_geometry flag.
 void ReportOutOfGeometry(const char* command, const HitReader& reader);
 
-/// Splits "a,b,c" into trimmed non-empty items.
-std::vector<std::string> SplitList(const std::string& text, char sep = ',');
 /// A flag that lists files (--input, --features, ...): SplitList, and a list of no file
 /// (`--features=,`) is refused naming the flag (issue 35: merge wrote a 0-byte file).
 std::vector<std::string> FileList(const std::string& flag, const std::string& value);

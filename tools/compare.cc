@@ -10,7 +10,7 @@
 #include "report/compare_report.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
-#include "tools/steps.h"
+#include "app/steps.h"
 
 DEFINE_string(samples, "",
               "Samples to compare, the first is the reference. compare: "
@@ -51,23 +51,6 @@ CompareOptions CompareOptionsFromFlags() {
 }
 
 }  // namespace
-
-void Compare(const CompareOptions& o) {
-  const std::vector<report::CompareInput> inputs = report::ParseCompareInputs(o.samples);
-  const report::CompareResult r = report::ReadCompareSamples(inputs, o.config);
-  if (r.energies.empty()) {
-    throw std::invalid_argument("compare: no events in the samples" +
-                                (o.config.particle.empty()
-                                     ? std::string()
-                                     : " with particle '" + o.config.particle + "'"));
-  }
-  report::WriteCompareReport(r, o.output_dir);
-  std::printf("sdhcal compare: %zu samples, %zu beam energies (reference: %s)\n%s"
-              "report: %s/index.html\n",
-              r.labels.size(), r.energies.size(), r.labels[0].c_str(),
-              report::FormatCompareTable(r).c_str(), o.output_dir.c_str());
-}
-
 
 SDHCAL_REGISTER_COMMAND(Command{
     .name = "compare",

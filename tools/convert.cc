@@ -8,7 +8,7 @@
 #include "io/input_error.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
-#include "tools/progress.h"
+#include "app/progress.h"
 
 namespace sdhcal::tools {
 namespace {

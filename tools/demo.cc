@@ -17,8 +17,8 @@
 #include "sim/config_text.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
-#include "tools/progress.h"
-#include "tools/steps.h"
+#include "app/progress.h"
+#include "app/steps.h"
 
 namespace sdhcal::tools {
 namespace {

@@ -3,23 +3,15 @@
 #include <gflags/gflags.h>
 
 #include <charconv>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "reco/layer_efficiency.h"
-#include "core/event_numbers.h"
-#include "core/parallel.h"
-#include "io/input_error.h"
-#include "reco/reco_pipeline.h"
 #include "sim/config_text.h"
-#include "report/efficiency_report.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
-#include "tools/progress.h"
 #include "tools/reco_flags.h"
-#include "tools/steps.h"
 
 namespace {
 const sdhcal::EfficiencyConfig kEff;  // the defaults of the flags below
@@ -75,76 +67,7 @@ EffmapOptions EffmapOptionsFromFlags() {
   return o;
 }
 
-void PrintSummary(const EfficiencyMap& map, size_t events, double seconds,
-                  const std::string& output_dir) {
-  const EfficiencySummary s = Summarize(map);
-  std::printf(
-      "sdhcal effmap: %zu events, %lld high-quality tracks, %.1f s\n"
-      "  mean efficiency %.4f (RMS %.4f), mean multiplicity %.3f (RMS %.3f) over %d layers\n"
-      "  crossings not counted: %lld busy, %lld near the edge, %lld dead\n"
-      "  report: %s/index.html\n",
-      events, static_cast<long long>(map.tracks_used()), seconds, s.mean_efficiency,
-      s.rms_efficiency, s.mean_multiplicity, s.rms_multiplicity, s.layers,
-      static_cast<long long>(map.vetoed_busy()), static_cast<long long>(map.vetoed_edge()),
-      static_cast<long long>(map.vetoed_dead()), output_dir.c_str());
-}
-
-// Effmap with the progress display given (the command's flags, or the demo's default).
-void EffmapWithProgress(const EffmapOptions& o, const ProgressOptions& progress_options) {
-  o.geometry.Validate();
-  o.reco.Validate(o.geometry);
-  o.efficiency.Validate(o.geometry);
-  EfficiencyMap map(o.geometry, o.efficiency);
-  RecoPipelineOptions options;
-  options.threads = ResolveThreads(o.threads);
-  options.batch_events = static_cast<size_t>(std::max(1, o.batch_events));
-  options.reader = o.reader;
-  options.shard = o.shard;
-  // Crossings are measured on the workers, per slot, and added in file order.
-  std::vector<std::vector<LayerCrossing>> slots(options.batch_events);
-  std::vector<std::vector<int>> ids(options.batch_events);
-  Progress progress("sdhcal effmap", CheapEventTotal(o.inputs, o.geometry, o.reader, o.shard),
-                    progress_options);
-  size_t committed = 0;
-  RecoPipelineCallbacks callbacks;
-  callbacks.analyse = [&](size_t slot, const Event&, const EventReco& reco) {
-    map.Measure(reco, &ids[slot], &slots[slot]);
-  };
-  // An event read twice (inputs sharing (run, event)) would count its crossings twice: refused
-  // as reco refuses it (core/event_numbers.h).
-  EventNumbers numbers;
-  std::vector<std::string> opened;
-  callbacks.on_file = [&](const HitReader& reader) { opened.push_back(reader.path()); };
-  callbacks.commit = [&](size_t slot, const Event& event) {
-    const int first = numbers.Add(event.run, event.event, static_cast<int>(opened.size()) - 1);
-    if (first >= 0) {
-      throw InputError(opened.back() + ": event " + std::to_string(event.event) + " of run " +
-                       std::to_string(event.run) + " is already in " + opened[first] +
-                       " (an event may be read once: its crossings would be counted twice)");
-    }
-    map.Add(slots[slot]);
-    progress.Update(++committed);
-  };
-  EfficiencyRunInfo info;
-  info.inputs = o.inputs;
-  info.shard = o.shard;
-  info.out_of_geometry_drop = options.reader.out_of_geometry == OutOfGeometry::kDrop;
-  callbacks.on_file_done = [&](const HitReader& reader) {
-    info.out_of_geometry_dropped += reader.dropped_out_of_geometry();
-    ReportOutOfGeometry("effmap", reader);
-  };
-  const size_t events = RunRecoPipeline(o.inputs, o.geometry, o.reco, options, callbacks);
-  progress.Finish();
-  const double seconds = progress.Seconds();
-  info.events = events;
-  WriteEfficiencyReport(map, info, o.output_dir);
-  PrintSummary(map, events, seconds, o.output_dir);
-}
-
 }  // namespace
-
-void Effmap(const EffmapOptions& o) { EffmapWithProgress(o, InPlaceOnTerminal()); }
-
 
 SDHCAL_REGISTER_COMMAND(Command{
     .name = "effmap",
@@ -158,7 +81,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .run =
         [] {
           const ProgressOptions progress = ProgressOptionsFromFlags();
-          EffmapWithProgress(EffmapOptionsFromFlags(), progress);
+          Effmap(EffmapOptionsFromFlags(), progress);
           return 0;
         },
     .order = 60,

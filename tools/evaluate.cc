@@ -14,7 +14,7 @@
 #include "io/atomic_file.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
-#include "tools/progress.h"
+#include "app/progress.h"
 #include "tools/reco_flags.h"
 
 DEFINE_int32(eval_min_layers, sdhcal::analysis::EvaluationConfig{}.min_layers,

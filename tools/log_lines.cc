@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "core/printable.h"
-#include "tools/progress.h"
+#include "app/progress.h"
 
 namespace sdhcal::tools {
 namespace {
@@ -19,7 +19,7 @@ class PrintableLines : public google::LogSink {
     if (severity >= google::GLOG_FATAL) return;  // glog prints those itself, then aborts
     if (!FromThisProject(full_filename) && !VLOG_IS_ON(1)) return;
     const std::string line = MessageLine(std::string_view(message, message_len)) + "\n";
-    ClearProgressLineForMessage();  // else the message would land on the progress line
+    app::ClearProgressLineForMessage();  // else the message would land on the progress line
     std::fwrite(line.data(), 1, line.size(), stderr);
   }
 

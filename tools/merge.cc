@@ -17,7 +17,7 @@
 #include "report/efficiency_counts.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
-#include "tools/progress.h"
+#include "app/progress.h"
 
 DEFINE_string(effmap, "",
               "merge: effmap output folders (each with its counts.csv), comma-separated, in order");

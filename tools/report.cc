@@ -10,9 +10,9 @@
 #include "report/energy_report.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
-#include "tools/progress.h"
+#include "app/progress.h"
 #include "tools/selection_flags.h"
-#include "tools/steps.h"
+#include "app/steps.h"
 
 DEFINE_string(standard, "", "Constants JSON of the standard model (sdhcal calibrate --method=standard)");
 DEFINE_string(ht, "", "Constants JSON of the HT-weighted model (sdhcal calibrate --method=ht)");
@@ -34,7 +34,7 @@ DEFINE_bool(systematics, kReport.systematics.enabled,
             "Re-run the recipe under the documented variations (binning, fit window, first-fit "
             "range, selection cuts) and quote stat (+) syst (docs/CALIBRATION.md)");
 
-DEFINE_bool(linearity_correction, sdhcal::tools::ReportOptions{}.linearity_correction,
+DEFINE_bool(linearity_correction, sdhcal::app::ReportOptions{}.linearity_correction,
             "Apply the linearity correction the constants carry (calibrate --linearity_degree); "
             "false reports the models as they stand");
 
@@ -61,37 +61,7 @@ ReportOptions ReportOptionsFromFlags() {
   return o;
 }
 
-// Report with the progress display given (the command's flags, or the demo's default).
-report::EnergyReport ReportWithProgress(const ReportOptions& o,
-                                        const ProgressOptions& progress_options) {
-  o.config.Validate();  // before reading anything
-  calib::CalibrationConstants standard = calib::ReadConstantsJson(o.standard);
-  calib::CalibrationConstants ht = calib::ReadConstantsJson(o.ht);
-  if (!o.linearity_correction) standard.linearity = ht.linearity = {};
-  // In steps (the features read, the fits and their bootstrap, the files written): the
-  // loops are inside the report library, which does not report on them.
-  Progress progress("sdhcal report", 3, progress_options, "steps");
-  const calib::FeatureTable table = calib::ReadFeatureTable(o.features);
-  progress.Update(1);
-  WarnAboutRowsWithoutBeamEnergy("report", table, standard.selection);
-  report::EnergyReport r = report::ComputeEnergyReport(table, standard, ht, o.config);
-  progress.Update(2);
-  report::WriteReportFiles(r, table, standard, ht, o.config, o.output_dir);
-  progress.Update(3);
-  progress.Finish();
-  std::printf("%s", report::FormatSummaryTable(r).c_str());
-  std::printf("report: %s/index.html (%lld events evaluated, %s event numbers)\n",
-              o.output_dir.c_str(), static_cast<long long>(r.events_evaluated),
-              r.evaluation_half.c_str());
-  return r;
-}
-
 }  // namespace
-
-report::EnergyReport Report(const ReportOptions& o) {
-  return ReportWithProgress(o, InPlaceOnTerminal());
-}
-
 
 SDHCAL_REGISTER_COMMAND(Command{
     .name = "report",
@@ -104,7 +74,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .run =
         [] {
           const ProgressOptions progress = ProgressOptionsFromFlags();
-          ReportWithProgress(ReportOptionsFromFlags(), progress);
+          Report(ReportOptionsFromFlags(), progress);
           return 0;
         },
     .order = 60,

@@ -89,14 +89,4 @@ calib::EventSelection OverrideSelectionFromFlags(calib::EventSelection recorded,
   return recorded;
 }
 
-void WarnAboutRowsWithoutBeamEnergy(const std::string& command, const calib::FeatureTable& table,
-                                    const calib::EventSelection& selection) {
-  for (const auto& c : calib::FindRowsWithoutBeamEnergy(table, selection.min_energy_gev)) {
-    LOG(WARNING) << "sdhcal " << command << ": warning: " << c.file << ": " << c.without_energy
-                 << " of " << c.rows << " events have energy_gev <= "
-                 << FormatDouble(selection.min_energy_gev)
-                 << " (no beam energy) and are not used";
-  }
-}
-
 }  // namespace sdhcal::tools

@@ -28,9 +28,4 @@ calib::EventSelection SelectionFromFlags();
 calib::EventSelection OverrideSelectionFromFlags(calib::EventSelection recorded,
                                                  std::vector<std::string>* given = nullptr);
 
-/// Warns, per file, about the rows the selection drops for holding no beam energy
-/// ("sdhcal COMMAND: warning: f.csv: 500 of 500 events have energy_gev <= 0 ...").
-void WarnAboutRowsWithoutBeamEnergy(const std::string& command, const calib::FeatureTable& table,
-                                    const calib::EventSelection& selection);
-
 }  // namespace sdhcal::tools

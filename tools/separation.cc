@@ -14,7 +14,7 @@
 #include "report/separation_report.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
-#include "tools/steps.h"
+#include "app/steps.h"
 
 namespace {
 const sdhcal::report::SeparationConfig kSeparation;  // the defaults of the flags below
@@ -48,33 +48,6 @@ SeparationOptions SeparationOptionsFromFlags() {
 }
 
 }  // namespace
-
-void Separation(const SeparationOptions& o) {
-  if (o.config.min_tracks < 1) throw std::invalid_argument("--min_tracks must be >= 1");
-  if (o.features.empty()) throw std::invalid_argument("--features lists no file");
-  const calib::FeatureTable table = calib::ReadFeatureTable(o.features);
-  size_t row = 0;
-  for (size_t f = 0; f < table.files.size(); ++f) {
-    for (size_t n = 1; n <= table.file_rows[f]; ++n, ++row) {
-      const std::string problem = report::SeparationRowProblem(table.rows[row]);
-      if (!problem.empty()) {
-        throw InputError(table.files[f] + ": data row " + std::to_string(n) + ": " + problem);
-      }
-    }
-  }
-  const std::vector<EventFeatures>& features = table.rows;
-  const report::SeparationResult r =
-      report::WriteSeparationReport(features, o.config, o.output_dir);
-  if (r.points.empty()) {
-    LOG(WARNING) << "sdhcal separation: warning: no beam energy has both " << o.config.electron
-                 << " and " << o.config.hadron << " events";
-  }
-  std::printf("sdhcal separation: %zu events, selection >= %d HT track(s)\n%s"
-              "report: %s/index.html\n",
-              features.size(), r.min_tracks, report::FormatSeparationTable(r, o.config).c_str(),
-              o.output_dir.c_str());
-}
-
 
 SDHCAL_REGISTER_COMMAND(Command{
     .name = "separation",

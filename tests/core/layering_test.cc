@@ -1,5 +1,5 @@
 // The folders are the architecture (SPEC §1, docs/ARCHITECTURE.md): includes run only down
-// the floors core → io → {reco, sim, fit} → {calib, analysis} → {plot, report} → tools
+// the floors core → io → {reco, sim, fit} → {calib, analysis} → {plot, report} → app → tools
 // (analysis may use calib; plot needs only core), and no library file exceeds 400 lines.
 #include <gtest/gtest.h>
 
@@ -27,7 +27,9 @@ const std::map<std::string, std::set<std::string>>& Allowed() {
       {"analysis", {"core", "io", "reco", "sim", "fit", "calib"}},
       {"plot", {"core"}},
       {"report", {"core", "io", "reco", "sim", "fit", "calib", "analysis", "plot"}},
-      {"tools", {"core", "io", "reco", "sim", "fit", "calib", "analysis", "plot", "report"}},
+      {"app", {"core", "io", "reco", "sim", "fit", "calib", "analysis", "plot", "report"}},
+      {"tools",
+       {"core", "io", "reco", "sim", "fit", "calib", "analysis", "plot", "report", "app"}},
   };
   return allowed;
 }

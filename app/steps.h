@@ -1,18 +1,24 @@
-// The typed entry point of each sub-command the demo chains: an options struct and one
-// function. A sub-command's flags fill its options struct (tools/<name>.cc); the demo fills
-// the same structs directly, so no command rewrites global flags to call another. Each
-// function prints what the command prints (its summary on stdout, notes and warnings
-// through glog on stderr) and throws on bad input.
+// The application layer: the typed entry point of each sub-command, an options struct and
+// one function (app/<name>.cc) that runs it: reads, computes through the libraries, writes,
+// and prints what the command prints (its summary on stdout, notes and warnings through glog
+// on stderr); it throws on bad input. A sub-command's flags fill its options struct
+// (tools/<name>.cc); the demo (app/demo.cc) fills the same structs directly, so no command
+// rewrites global flags to call another. Nothing here reads a flag. A run that shows its
+// progress takes the display (--progress, or the default on a terminal).
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "analysis/energy_report.h"
+#include "app/progress.h"
+#include "analysis/apply_constants.h"
 #include "analysis/compare.h"
 #include "analysis/separation.h"
 #include "calib/calibrator.h"
+#include "calib/selection.h"
 #include "core/geometry.h"
 #include "core/shard.h"
 #include "io/hit_io.h"
@@ -21,7 +27,7 @@
 #include "reco/reco_config.h"
 #include "sim/simulator.h"
 
-namespace sdhcal::tools {
+namespace sdhcal::app {
 
 /// Runs one step of a chain (the demo) with its outputs committed together: all of them, or
 /// none if the step throws (io/output_transaction.h). A command run from the command line is
@@ -43,7 +49,7 @@ struct SimulateOptions {
   std::string truth;         ///< optional truth-segment CSV
   int threads = 0;           ///< 0 = all cores
 };
-void Simulate(const SimulateOptions& options);
+void Simulate(const SimulateOptions& options, const ProgressOptions& progress = InPlaceOnTerminal());
 
 /// `sdhcal reco`.
 struct RecoOptions {
@@ -66,7 +72,7 @@ struct RecoOptions {
   /// (reco/kernels/simd_level.h).
   std::string simd = "auto";
 };
-void Reco(const RecoOptions& options);
+void Reco(const RecoOptions& options, const ProgressOptions& progress = InPlaceOnTerminal());
 
 /// `sdhcal effmap`.
 struct EffmapOptions {
@@ -80,7 +86,7 @@ struct EffmapOptions {
   int batch_events = 2048;
   Shard shard;  ///< only this shard of the inputs; counts.csv records it
 };
-void Effmap(const EffmapOptions& options);
+void Effmap(const EffmapOptions& options, const ProgressOptions& progress = InPlaceOnTerminal());
 
 /// `sdhcal calibrate`.
 struct CalibrateOptions {
@@ -100,7 +106,8 @@ struct ReportOptions {
   report::ReportConfig config;
 };
 /// Returns the report it wrote (the demo's headline comes from it).
-report::EnergyReport Report(const ReportOptions& options);
+report::EnergyReport Report(const ReportOptions& options,
+                            const ProgressOptions& progress = InPlaceOnTerminal());
 
 /// `sdhcal separation`.
 struct SeparationOptions {
@@ -129,4 +136,29 @@ struct DisplayOptions {
 };
 void Display(const DisplayOptions& options);
 
-}  // namespace sdhcal::tools
+/// `sdhcal energy`.
+struct EnergyOptions {
+  std::vector<std::string> constants, features;
+  std::string output;  ///< energies CSV; the counts go to CountsPath(output)
+  report::EvaluationEvents evaluate = report::EvaluationEvents::kAll;
+  bool linearity_correction = true;
+  /// The selection applied, from the constants' recorded one; the names of the settings it
+  /// replaced are appended to `given` (the counts file records them). Empty: the recorded one.
+  std::function<calib::EventSelection(calib::EventSelection recorded,
+                                      std::vector<std::string>* given)>
+      selection;
+};
+void Energy(const EnergyOptions& options);
+
+/// `sdhcal rawdump`.
+struct RawdumpOptions {
+  std::vector<std::string> inputs;  ///< raw DAQ files, each summarised in turn
+  std::string hit_maps;             ///< optional SVG of the built events' hits per pad
+  Geometry geometry;
+  HitReaderOptions reader;
+};
+void Rawdump(const RawdumpOptions& options);
+
+
+
+}  // namespace sdhcal::app

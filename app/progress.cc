@@ -1,4 +1,4 @@
-#include "tools/progress.h"
+#include "app/progress.h"
 
 #include <unistd.h>
 
@@ -12,7 +12,7 @@
 
 #include "core/printable.h"
 
-namespace sdhcal::tools {
+namespace sdhcal::app {
 namespace {
 
 // In place: redraws per second a person can read, and few enough not to cost anything.
@@ -216,4 +216,4 @@ void Progress::Finish() {
   Write(line);
 }
 
-}  // namespace sdhcal::tools
+}  // namespace sdhcal::app

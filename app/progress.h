@@ -14,7 +14,7 @@
 #include <string>
 #include <string_view>
 
-namespace sdhcal::tools {
+namespace sdhcal::app {
 
 /// The --progress setting.
 enum class ProgressMode { kAuto, kAlways, kNever };
@@ -121,4 +121,4 @@ class Progress {
   bool finished_ = false;
 };
 
-}  // namespace sdhcal::tools
+}  // namespace sdhcal::app

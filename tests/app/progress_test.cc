@@ -1,4 +1,4 @@
-// tools/progress.h: the line's fields, the ETA from the current rate, the heartbeat of plain
+// app/progress.h: the line's fields, the ETA from the current rate, the heartbeat of plain
 // lines, and the absence of escape codes in a log. The clock is injected, so nothing sleeps.
 #include <gtest/gtest.h>
 
@@ -8,9 +8,9 @@
 
 // The tests link the libraries, not the tools' object library (tests/CMakeLists.txt); the
 // one file under test is compiled here. It depends on core/ only.
-#include "tools/progress.cc"  // NOLINT(build/include)
+#include "app/progress.cc"  // NOLINT(build/include)
 
-namespace sdhcal::tools {
+namespace sdhcal::app {
 namespace {
 
 // A clock advanced by hand and the text written, each piece with the time it was written.
@@ -256,4 +256,4 @@ TEST(ProgressTest, AMessageClearsTheInPlaceLineOnStderrFirst) {
 }
 
 }  // namespace
-}  // namespace sdhcal::tools
+}  // namespace sdhcal::app
