@@ -22,7 +22,7 @@ struct Command {
   std::function<int()> run;        ///< runs after flags are parsed; returns the exit code
   /// The command's outputs are one OutputTransaction: renamed into place together when run
   /// returns 0, removed otherwise. false for chains that read their own outputs (the demo
-  /// commits each step with AllOrNothing, tools/steps.h).
+  /// commits each step with AllOrNothing, app/steps.h).
   bool all_or_nothing = true;
   int order = 100;                 ///< position in `sdhcal help` (SPEC §8 order)
 };

@@ -62,6 +62,24 @@ TEST(LayeringTest, IncludesRunDownTheFloors) {
   EXPECT_GT(files, 50);
 }
 
+// Only tools/ reads gflags (docs/ARCHITECTURE.md): the libraries and app/ take plain structs.
+TEST(LayeringTest, OnlyToolsIncludeGflags) {
+  const fs::path root = SDHCAL_SOURCE_DIR;
+  const std::regex gflags(R"(^\s*#\s*include\s+<gflags/)");
+  for (const auto& [folder, allowed] : Allowed()) {
+    if (folder == "tools" || !fs::exists(root / folder)) continue;
+    for (const auto& entry : fs::recursive_directory_iterator(root / folder)) {
+      const std::string ext = entry.path().extension().string();
+      if (ext != ".cc" && ext != ".h") continue;
+      std::ifstream in(entry.path());
+      std::string line;
+      while (std::getline(in, line)) {
+        EXPECT_FALSE(std::regex_search(line, gflags)) << entry.path().string() << ": " << line;
+      }
+    }
+  }
+}
+
 TEST(LayeringTest, NoLibraryFileOver400Lines) {
   const fs::path root = SDHCAL_SOURCE_DIR;
   for (const auto& [folder, allowed] : Allowed()) {
