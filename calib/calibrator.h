@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "calib/constants.h"
+#include "calib/fit_choice.h"
 #include "calib/energy_model.h"
 #include "calib/feature_table.h"
 #include "calib/inverse_response.h"
