@@ -6,7 +6,7 @@
 
 #include "core/event.h"
 #include "core/printable.h"
-#include "sim/config_text.h"
+#include "core/config_text.h"
 
 namespace sdhcal::app {
 namespace {

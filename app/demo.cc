@@ -18,7 +18,7 @@
 #include "core/event.h"
 #include "io/atomic_file.h"
 #include "plot/html_page.h"
-#include "sim/config_text.h"
+#include "core/config_text.h"
 
 namespace sdhcal::app {
 namespace {

@@ -14,7 +14,7 @@
 #include "io/input_error.h"
 #include "io/line_reader.h"
 #include "io/provenance_csv.h"
-#include "sim/config_text.h"
+#include "core/config_text.h"
 
 namespace sdhcal {
 namespace {

@@ -5,7 +5,7 @@
 
 #include "core/config_check.h"
 #include "sim/cascade.h"
-#include "sim/config_text.h"
+#include "core/config_text.h"
 #include "sim/digitizer.h"
 
 namespace sdhcal {

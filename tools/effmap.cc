@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "reco/layer_efficiency.h"
-#include "sim/config_text.h"
+#include "core/config_text.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
 #include "tools/reco_flags.h"

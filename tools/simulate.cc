@@ -4,7 +4,7 @@
 // byte-identical for any --threads.
 #include <gflags/gflags.h>
 
-#include "sim/config_text.h"
+#include "core/config_text.h"
 #include "sim/simulator.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/config_text.h"
+#include "core/config_text.h"
 
 namespace sdhcal::app {
 namespace {

@@ -1,5 +1,6 @@
-// Text forms of the simulation's list settings, shared by the command line and the run
-// metadata: "K:E,..." per-layer efficiencies and "K:A,..." dead ASICs.
+// Text forms of the per-layer list settings, shared by the command lines, the run metadata
+// and the efficiency counts: "K:E,..." per-layer efficiencies (sim) and "K:A,..." dead ASICs
+// (sim, reco's efficiency maps, report).
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-#include "sim/config_text.h"
+#include "core/config_text.h"
 
 #include <charconv>
 #include <stdexcept>
