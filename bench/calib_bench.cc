@@ -5,7 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "calib/calibrator.h"
-#include "tests/calib/synthetic_features.h"
+#include "calib/synthetic_features.h"
 
 namespace sdhcal::calib {
 namespace {

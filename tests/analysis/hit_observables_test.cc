@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "tests/sample_rng.h"
+#include "core/sample_rng.h"
 
 namespace sdhcal::report {
 namespace {

@@ -9,7 +9,7 @@
 #include <set>
 
 #include "tests/report/toy_constants.h"
-#include "tests/sample_rng.h"
+#include "core/sample_rng.h"
 
 namespace sdhcal::report {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "tests/calib/synthetic_features.h"
+#include "calib/synthetic_features.h"
 
 namespace sdhcal::calib {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "calib/calibrator.h"
 #include "io/input_error.h"
-#include "tests/calib/synthetic_features.h"
+#include "calib/synthetic_features.h"
 
 namespace sdhcal::calib {
 namespace {

@@ -13,8 +13,8 @@
 #include "calib/constants.h"
 #include "fit/two_step_gaussian.h"
 #include "io/input_error.h"
-#include "tests/calib/synthetic_features.h"
-#include "tests/sample_rng.h"
+#include "calib/synthetic_features.h"
+#include "core/sample_rng.h"
 
 namespace sdhcal::calib {
 namespace {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "calib/constants.h"
-#include "tests/sample_rng.h"
+#include "core/sample_rng.h"
 #include "fit/two_step_gaussian.h"
 #include "io/input_error.h"
 

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "tests/sample_rng.h"
+#include "core/sample_rng.h"
 #include "fit/two_step_gaussian.h"
 
 namespace sdhcal::fit {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "tests/sample_rng.h"
+#include "core/sample_rng.h"
 
 namespace sdhcal::fit {
 namespace {

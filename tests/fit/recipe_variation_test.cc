@@ -8,7 +8,7 @@
 
 #include "fit/histogram.h"
 #include "fit/two_step_gaussian.h"
-#include "tests/sample_rng.h"
+#include "core/sample_rng.h"
 
 namespace sdhcal::fit {
 namespace {

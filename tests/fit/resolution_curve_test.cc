@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "tests/sample_rng.h"
+#include "core/sample_rng.h"
 
 namespace sdhcal::fit {
 namespace {

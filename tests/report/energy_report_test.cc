@@ -9,10 +9,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "tests/sample_rng.h"
+#include "core/sample_rng.h"
 #include "report/energy_chain.h"
 #include "report/report_tables.h"
-#include "tests/calib/synthetic_features.h"
+#include "calib/synthetic_features.h"
 #include "tests/report/toy_constants.h"
 
 namespace sdhcal::report {

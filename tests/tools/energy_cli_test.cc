@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/features_csv.h"
-#include "tests/sample_rng.h"
+#include "core/sample_rng.h"
 #include "tests/test_files.h"
 #include "tests/tools/cli_helpers.h"
 

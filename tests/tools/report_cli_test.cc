@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "calib/constants.h"
-#include "tests/sample_rng.h"
+#include "core/sample_rng.h"
 #include "io/features_csv.h"
 #include "tests/test_files.h"
 

@@ -1,7 +1,9 @@
-// The random samples of the calibration, fit and report tests: the toolkit's one generator
-// (core/random.h) seeded with a raw SplitMix64 state, with the Box–Muller normal and the
-// 1 − U exponential the tests' known samples were drawn with (before the generators of fit/
-// and sim/ became one). Keeps those samples, and so the tests' tolerances, exactly as they were.
+// The random samples of the calibration, fit and report tests and of the calibration
+// benchmark (calib/synthetic_features.h): the toolkit's one generator (core/random.h) seeded
+// with a raw SplitMix64 state, with the Box–Muller normal and the 1 − U exponential the
+// tests' known samples were drawn with (before the generators of fit/ and sim/ became one).
+// Keeps those samples, and so the tests' tolerances, exactly as they were. Not for physics:
+// the simulation draws from Rng itself.
 #pragma once
 
 #include <cmath>

@@ -1,13 +1,15 @@
-// Synthetic features for calibration tests: hit counts that grow with the energy, and a beam
-// energy drawn around a known model's prediction, so that a fit must return the model.
+// Synthetic features with a known answer, for the calibration tests and bench/calib_bench:
+// hit counts that grow with the energy, and a beam energy drawn around a known model's
+// prediction, so that a fit must return the model.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "calib/energy_model.h"
 #include "calib/feature_table.h"
-#include "tests/sample_rng.h"
+#include "core/sample_rng.h"
 
 namespace sdhcal::calib::testing {
 
