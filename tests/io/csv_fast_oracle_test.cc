@@ -10,9 +10,9 @@
 
 #include "io/csv_fast_row.h"
 #include "io/csv_hits.h"
-#include "io/csv_hits_reference.h"
 #include "io/input_error.h"
 #include "sim/simulator.h"
+#include "tests/io/csv_hits_reference.h"
 #include "tests/test_files.h"
 
 namespace sdhcal {
