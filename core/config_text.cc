@@ -48,6 +48,19 @@ std::vector<std::pair<int, V>> ParsePairs(const std::string& text, const char* w
   return out;
 }
 
+// "K:V,K:V,...", each value written by `text`.
+template <typename V, typename Text>
+std::string FormatPairs(const std::vector<std::pair<int, V>>& list, Text text) {
+  std::string out;
+  for (const auto& [k, v] : list) {
+    if (!out.empty()) out += ',';
+    out += std::to_string(k);
+    out += ':';
+    out += text(v);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::pair<int, double>> ParseLayerEfficiencies(const std::string& text) {
@@ -59,25 +72,11 @@ std::vector<std::pair<int, int>> ParseDeadAsics(const std::string& text) {
 }
 
 std::string FormatLayerEfficiencies(const std::vector<std::pair<int, double>>& list) {
-  std::string out;
-  for (const auto& [k, e] : list) {
-    if (!out.empty()) out += ',';
-    out += std::to_string(k);
-    out += ':';
-    out += FormatDouble(e);
-  }
-  return out;
+  return FormatPairs(list, [](double e) { return FormatDouble(e); });
 }
 
 std::string FormatDeadAsics(const std::vector<std::pair<int, int>>& list) {
-  std::string out;
-  for (const auto& [k, a] : list) {
-    if (!out.empty()) out += ',';
-    out += std::to_string(k);
-    out += ':';
-    out += std::to_string(a);
-  }
-  return out;
+  return FormatPairs(list, [](int a) { return std::to_string(a); });
 }
 
 }  // namespace sdhcal
