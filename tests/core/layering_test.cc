@@ -1,5 +1,5 @@
 // The folders are the architecture (SPEC §1, docs/ARCHITECTURE.md): includes run only down
-// the floors core → io → {reco, sim, fit} → {calib, analysis} → {plot, report} → tools
+// the floors core → io → {reco, sim, fit} → {calib, analysis} → {plot, report} → app → tools
 // (analysis may use calib; plot needs only core), and no library file exceeds 400 lines.
 #include <gtest/gtest.h>
 
@@ -27,7 +27,9 @@ const std::map<std::string, std::set<std::string>>& Allowed() {
       {"analysis", {"core", "io", "reco", "sim", "fit", "calib"}},
       {"plot", {"core"}},
       {"report", {"core", "io", "reco", "sim", "fit", "calib", "analysis", "plot"}},
-      {"tools", {"core", "io", "reco", "sim", "fit", "calib", "analysis", "plot", "report"}},
+      {"app", {"core", "io", "reco", "sim", "fit", "calib", "analysis", "plot", "report"}},
+      {"tools",
+       {"core", "io", "reco", "sim", "fit", "calib", "analysis", "plot", "report", "app"}},
   };
   return allowed;
 }
@@ -58,6 +60,24 @@ TEST(LayeringTest, IncludesRunDownTheFloors) {
     }
   }
   EXPECT_GT(files, 50);
+}
+
+// Only tools/ reads gflags (docs/ARCHITECTURE.md): the libraries and app/ take plain structs.
+TEST(LayeringTest, OnlyToolsIncludeGflags) {
+  const fs::path root = SDHCAL_SOURCE_DIR;
+  const std::regex gflags(R"(^\s*#\s*include\s+<gflags/)");
+  for (const auto& [folder, allowed] : Allowed()) {
+    if (folder == "tools" || !fs::exists(root / folder)) continue;
+    for (const auto& entry : fs::recursive_directory_iterator(root / folder)) {
+      const std::string ext = entry.path().extension().string();
+      if (ext != ".cc" && ext != ".h") continue;
+      std::ifstream in(entry.path());
+      std::string line;
+      while (std::getline(in, line)) {
+        EXPECT_FALSE(std::regex_search(line, gflags)) << entry.path().string() << ": " << line;
+      }
+    }
+  }
 }
 
 TEST(LayeringTest, NoLibraryFileOver400Lines) {
