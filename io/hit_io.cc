@@ -81,6 +81,14 @@ std::unique_ptr<HitWriter> CreateHitWriter(const std::string& path,
   // The run's metadata, then how this file was made (core/provenance.h; nothing in library
   // use). Readers skip the provenance keys, so a file read and written again carries the
   // provenance of the command that wrote it last.
+  // A run's own key that looks like a provenance key would be dropped by every reader: the
+  // round trip of docs/FORMAT.md would lose it, so it is refused here.
+  for (const auto& [key, value] : run_metadata.entries()) {
+    if (IsProvenanceKey(key)) {
+      throw OutputError(path + ": metadata: key '" + key +
+                        "' is reserved for how the file was made (keys starting with sdhcal_)");
+    }
+  }
   RunMetadata metadata = run_metadata;
   for (const auto& [key, value] : ProvenanceEntries(ProcessProvenance())) metadata.Set(key, value);
   switch (FormatOf(path)) {

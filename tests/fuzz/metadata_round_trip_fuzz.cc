@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/provenance.h"
 #include "io/hit_io.h"
 #include "io/input_error.h"
 #include "io/lcio_hits.h"
@@ -37,6 +38,7 @@ sdhcal::RunMetadata Decode(const uint8_t* data, size_t size) {
 bool MustRefuse(const sdhcal::RunMetadata& m, std::string_view ext) {
   for (const auto& [k, v] : m.entries()) {
     if (!sdhcal::MetadataEntryProblem(k, v).empty()) return true;
+    if (sdhcal::IsProvenanceKey(k)) return true;  // reserved for the provenance
     if (ext == ".h5" && (k == "format" || k == "version")) return true;
     if (ext == ".slcio" && k == sdhcal::kLcioSegmentParameter) return true;
   }

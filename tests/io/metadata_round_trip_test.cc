@@ -117,6 +117,10 @@ TEST_P(WriterReaderTest, RefusesWhatItsReaderCannotReadBack) {
       {"value too long", "note", std::string(kMaxMetadataValueBytes + 1, 'v')},
       {"run not an integer", "run", "12abc"},
       {"run beyond 64 bits", "run", "18446744073709551615"},
+      // Readers skip the provenance keys (core/provenance.h); found by the fuzzer
+      // metadata_round_trip_fuzz (a key "sdhcal_..." written, then lost on reading).
+      {"a provenance key", "sdhcal_note", "x"},
+      {"a provenance key, empty value", "sdhcal_", ""},
   };
   for (const Bad& b : bad) {
     SCOPED_TRACE(b.what);
