@@ -38,6 +38,9 @@ void CountingSort(const Event& event, int n_layers, HitsByLayer* s) {
   for (int h = 0; h < n; ++h) order[count[hits[h].k + 1]++] = h;
 }
 
+// A hit's pad within its layer, in (j, i) order.
+int PadKey(const Hit& h) { return h.j << 8 | h.i; }
+
 // Within each layer, hits in (j, i) order, ties in input order: what the reconstruction
 // computes then depends on the set of hits only, not on the order a file lists them in (the
 // clusters' members and numbering, hence the fits' sums, follow this order).
@@ -45,9 +48,8 @@ void SortWithinLayers(const Event& event, int n_layers, HitsByLayer* s) {
   const Hit* hits = event.hits.data();
   int* order = s->order.data();
   for (int k = 0; k < n_layers; ++k) {
-    std::stable_sort(order + s->start[k], order + s->start[k + 1], [hits](int a, int b) {
-      return (hits[a].j << 8 | hits[a].i) < (hits[b].j << 8 | hits[b].i);
-    });
+    std::stable_sort(order + s->start[k], order + s->start[k + 1],
+                     [hits](int a, int b) { return PadKey(hits[a]) < PadKey(hits[b]); });
   }
 }
 
@@ -55,10 +57,7 @@ void SortWithinLayers(const Event& event, int n_layers, HitsByLayer* s) {
 bool SortedWithinLayers(const Event& event) {
   const Hit* hits = event.hits.data();
   for (size_t h = 1; h < event.hits.size(); ++h) {
-    if (hits[h].k == hits[h - 1].k &&
-        (hits[h].j << 8 | hits[h].i) < (hits[h - 1].j << 8 | hits[h - 1].i)) {
-      return false;
-    }
+    if (hits[h].k == hits[h - 1].k && PadKey(hits[h]) < PadKey(hits[h - 1])) return false;
   }
   return true;
 }

@@ -121,21 +121,18 @@ void Cascade::FollowCharged(const Particle& p, bool primary_here, Rng& rng,
                                              std::max(std::fabs(p.dir.z), 0.2))});
     draft.first_layer = draft.last_layer = k0;
   }
-  // Inelastic and elastic collisions share one exponential path (λ_tot = λ_in / (1 + σ_el /
-  // σ_in)); an elastic one turns the particle and it goes on as the same segment.
-  const double elastic_ratio =
+  // Three channels share one exponential path: coherent elastic (σ_el − σ_qe), quasi-elastic
+  // (σ_qe) and inelastic (σ_in, whose length is ctx.lambda_cm), the rates in units of σ_in.
+  // The first two turn the particle, which goes on as the same segment.
+  const double elastic =
       muon ? 0.0
            : (p.species == Species::kProton ? model_.nucleon_elastic_ratio
                                             : model_.pion_elastic_ratio);
-  // Three channels share one exponential path: coherent elastic (σ_el − σ_qe), quasi-elastic
-  // (σ_qe) and inelastic (σ_in, whose length is ctx.lambda_cm). The first two turn the
-  // particle, which goes on as the same segment.
-  const double qe_ratio = muon ? 0.0 : model_.quasi_elastic_probability;
-  const double coh_ratio = std::max(0.0, elastic_ratio - qe_ratio);
-  const double lambda_inel = ctx.lambda_cm;
-  if (lambda_inel > 0) ctx.lambda_cm = lambda_inel / (1.0 + coh_ratio + qe_ratio);
-  const double p_coh = coh_ratio / (1.0 + coh_ratio + qe_ratio);
-  const double p_qe = qe_ratio / (1.0 + coh_ratio + qe_ratio);
+  const double quasi = muon ? 0.0 : model_.quasi_elastic_probability;
+  const double coherent = std::max(0.0, elastic - quasi);
+  const double total = 1.0 + coherent + quasi;
+  if (ctx.lambda_cm > 0) ctx.lambda_cm /= total;
+  const double p_coh = coherent / total, p_turn = p_coh + quasi / total;
   Vec3 leg_pos = p.pos, leg_dir = p.dir;
   double leg_t = p.kinetic_gev;
   TransportResult r;
@@ -147,9 +144,9 @@ void Cascade::FollowCharged(const Particle& p, bool primary_here, Rng& rng,
       draft.last_layer = std::max(draft.last_layer, r.last_layer);
     }
     // Without elastic channels no number is drawn: the events are those of the model before.
-    if (r.fate != Fate::kInteracted || !(p_coh + p_qe > 0)) break;
+    if (r.fate != Fate::kInteracted || !(p_turn > 0)) break;
     const double u = rng.Uniform();
-    if (u >= p_coh + p_qe) break;  // inelastic
+    if (u >= p_turn) break;  // inelastic
     leg_pos = r.end;
     leg_dir = r.dir;
     leg_t = r.kinetic_gev;

@@ -223,20 +223,17 @@ void Digitizer::Avalanche(const GapCrossing& c, Rng& rng, DigitizerScratch* scra
   const int n_cells = config_.table_cells;
   const double u = c.x_cm * inv_pitch_, v = c.y_cm * inv_pitch_;
   const double fi = std::floor(u), fj = std::floor(v);
-  double factor = 1.0;
-  if (pad_gain_.empty()) {
-    if (rng.Uniform() >= avalanche_prob_[c.layer]) return;  // inefficient
-    if (fi < -1 || fj < -1 || fi > nx || fj > ny) return;
-  } else {
-    // Under the beam the charge is smaller and the avalanche more likely, so that a crossing
-    // is detected with the layer's efficiency wherever it is.
+  // Under the beam the charge is smaller and the avalanche more likely, so that a crossing is
+  // detected with the layer's efficiency on average over a pad wherever it is.
+  double factor = 1.0, p_avalanche = avalanche_prob_[c.layer];
+  if (!pad_gain_.empty()) {
     const size_t pad = static_cast<size_t>(std::clamp(fj, 0.0, ny - 1.0)) * nx +
                        static_cast<size_t>(std::clamp(fi, 0.0, nx - 1.0));
-    const double p = std::min(1.0, layer_eff_[c.layer] / std::max(1e-9, double{pad_detect_[pad]}));
-    if (rng.Uniform() >= p) return;  // inefficient
-    if (fi < -1 || fj < -1 || fi > nx || fj > ny) return;
     factor = pad_gain_[pad];
+    p_avalanche = std::min(1.0, layer_eff_[c.layer] / std::max(1e-9, double{pad_detect_[pad]}));
   }
+  if (rng.Uniform() >= p_avalanche) return;  // inefficient
+  if (fi < -1 || fj < -1 || fi > nx || fj > ny) return;
   const int i = static_cast<int>(fi), j = static_cast<int>(fj);
   const int cx = std::min(n_cells - 1, static_cast<int>((u - fi) * n_cells));
   const int cy = std::min(n_cells - 1, static_cast<int>((v - fj) * n_cells));
