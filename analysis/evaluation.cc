@@ -76,6 +76,8 @@ SampleEvaluation EvaluateSample(const std::string& hits_path, const std::string&
   out.by_length.assign(config.LengthClasses(), 0);
   out.by_length_matched.assign(config.LengthClasses(), 0);
   std::vector<EventTruth> slots(options.batch_events);
+  std::vector<LossBreakdown> breakdowns(config.breakdown ? options.batch_events : 0);
+  out.breakdown.Resize(config.LengthClasses());
   RecoPipelineCallbacks cb;
   cb.on_file = [&](const HitReader& r) {
     if (!r.has_segment()) {
@@ -90,8 +92,16 @@ SampleEvaluation EvaluateSample(const std::string& hits_path, const std::string&
   };
   cb.analyse = [&](size_t slot, const Event& event, const EventReco& event_reco) {
     const auto it = truth.find(event.event);
-    MatchEventTruth(event, event_reco, it == truth.end() ? nullptr : &it->second, config,
-                    &slots[slot]);
+    const std::vector<TruthSegment>* segments = it == truth.end() ? nullptr : &it->second;
+    MatchEventTruth(event, event_reco, segments, config, &slots[slot]);
+    if (config.breakdown) {
+      // The same reconstruction again, with its peak traces (deterministic: the same tracks).
+      thread_local RecoScratch scratch;
+      thread_local EventReco traced;
+      thread_local RecoDiagnostics diagnostics;
+      ReconstructEvent(event, geometry, reco, &scratch, &traced, &diagnostics);
+      BreakDownEvent(event, traced, diagnostics, segments, reco, config, &breakdowns[slot]);
+    }
   };
   cb.commit = [&](size_t slot, const Event& event) {
     const auto it = truth.find(event.event);
@@ -101,6 +111,7 @@ SampleEvaluation EvaluateSample(const std::string& hits_path, const std::string&
                        ": " + truth_path + " is not the truth of this sample");
     }
     out.Add(slots[slot]);
+    if (config.breakdown) out.breakdown.Add(breakdowns[slot]);
     if (on_event_done) on_event_done();
   };
   RunRecoPipeline({hits_path}, geometry, reco, options, cb);
@@ -177,6 +188,35 @@ EvaluationResult EvaluateTruth(const std::vector<std::string>& inputs,
 
 namespace {
 
+nlohmann::json BreakdownJson(const LossBreakdown& b, const EvaluationConfig& config) {
+  nlohmann::json j;
+  nlohmann::json classes = nlohmann::json::object();
+  for (size_t l = 0; l < b.by_length.size(); ++l) {
+    nlohmann::json row = nlohmann::json::object();
+    for (int s = 0; s < kLossStages; ++s) {
+      row[LossStageName(static_cast<LossStage>(s))] = b.by_length[l][s];
+    }
+    classes[config.LengthClassName(static_cast<int>(l))] = row;
+  }
+  j["visible_by_layers_with_hits"] = classes;
+  j["events"] = b.events;
+  j["events_with_visible"] = b.events_with_visible;
+  j["events_with_findable"] = b.events_with_findable;
+  j["events_with_found"] = b.events_with_found;
+  j["ceiling"] = Fraction(b.events_with_findable, b.events);
+  nlohmann::json fakes = nlohmann::json::object(), grown = nlohmann::json::object();
+  for (int r = 0; r < kFakeReasons; ++r) {
+    fakes[FakeReasonName(static_cast<FakeReason>(r))] = b.fakes[r];
+    grown[FakeReasonName(static_cast<FakeReason>(r))] = b.fakes_made_by_growth[r];
+  }
+  j["fakes"] = fakes;
+  j["fakes_matched_before_growth"] = grown;
+  j["matched_track_hits"] = b.matched_hits;
+  j["foreign_hits_at_peak"] = b.foreign_hits_at_peak;
+  j["foreign_hits_from_growth"] = b.foreign_hits_from_growth;
+  return j;
+}
+
 nlohmann::json SampleJson(const SampleEvaluation& e, const EvaluationConfig& config) {
   nlohmann::json j;
   j["input"] = e.input;
@@ -211,13 +251,15 @@ nlohmann::json SampleJson(const SampleEvaluation& e, const EvaluationConfig& con
   j["angle_residual_deg"] = ToJson(Summarise(e.angles_deg));
   j["slope_x_residual"] = ToJson(Summarise(e.dslope_x));
   j["slope_y_residual"] = ToJson(Summarise(e.dslope_y));
+  if (config.breakdown) j["breakdown"] = BreakdownJson(e.breakdown, config);
   return j;
 }
 
 nlohmann::json Definitions(const EvaluationConfig& c) {
   return {
       {"findable", "charged hadron or muon segment (pdg not 22/11) with isolated clusters "
-                   "(majority of hits) in >= " + std::to_string(c.min_layers) + " layers"},
+                   "(majority of hits; the paper's isolation, whatever the reconstruction's) "
+                   "in >= " + std::to_string(c.min_layers) + " layers"},
       {"match", "a track matches the segment giving >= " + FormatDouble(c.match_fraction) +
                     " of its hits"},
       {"efficiency", "matched findable segments / findable segments"},
@@ -264,6 +306,14 @@ std::string FormatEvaluationTable(const EvaluationResult& result) {
                   Fraction(e.findable_chain_matched, e.findable),
                   Fraction(e.chain_purity_sum, e.matched_tracks));
     out += line;
+  }
+  if (result.config.breakdown) {
+    for (const SampleEvaluation& e : result.samples) {
+      char label[64];
+      std::snprintf(label, sizeof label, "%s %g", e.particle.c_str(), e.energy_gev);
+      out += '\n';
+      out += FormatBreakdown(label, e.breakdown, result.config);
+    }
   }
   return out;
 }

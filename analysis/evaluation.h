@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/loss_breakdown.h"
 #include "analysis/truth_matching.h"
 #include "core/geometry.h"
 #include "reco/reco_config.h"
@@ -38,6 +39,7 @@ struct SampleEvaluation {
   std::vector<uint64_t> by_length, by_length_matched;  ///< per length class
   double purity_sum = 0, chain_purity_sum = 0;         ///< over matched tracks
   std::vector<double> angles_deg, dslope_x, dslope_y;  ///< per matched track
+  LossBreakdown breakdown;  ///< summed when EvaluationConfig::breakdown
 
   /// Adds one event.
   void Add(const EventTruth& event);
@@ -64,7 +66,8 @@ EvaluationResult EvaluateTruth(const std::vector<std::string>& inputs,
 /// The evaluation JSON document (definitions, grow, one object per sample).
 nlohmann::json EvaluationJson(const EvaluationResult& result);
 
-/// The terminal table: a header line and one line per sample.
+/// The terminal table: a header line and one line per sample (and each sample's loss
+/// breakdown when the evaluation made one).
 std::string FormatEvaluationTable(const EvaluationResult& result);
 
 }  // namespace sdhcal::analysis

@@ -10,43 +10,6 @@ namespace sdhcal::analysis {
 namespace {
 
 // EM pseudo-segments (π0 photons, electron showers, sparse neutron crossings) are not tracks.
-bool IsTrackLike(int pdg) { return pdg != 22 && std::abs(pdg) != 11; }
-
-// Segment ids of the hits, with a per-segment hit counter: count[s + 1] for segment s,
-// count[0] for hits of no (or an unknown) segment.
-struct SegmentCounter {
-  const Event& event;
-  const EventReco& reco;
-  int n_seg;
-  std::vector<int> count;
-
-  int SegmentOfHit(int hit) const {
-    const int s = event.hits[hit].segment;
-    return (s >= 0 && s < n_seg) ? s : -1;
-  }
-  void Clear() { std::fill(count.begin(), count.end(), 0); }
-  // Adds the hits of cluster c; returns how many.
-  int AddCluster(int c) {
-    const Cluster& cl = reco.clusters[c];
-    for (int h = cl.hit_begin; h < cl.hit_end; ++h) {
-      ++count[SegmentOfHit(reco.clusters.hit_index[h]) + 1];
-    }
-    return cl.hit_end - cl.hit_begin;
-  }
-  // The segment with most counted hits (−1: none beats the unassigned hits), and that count.
-  int Majority(int* most_hits) const {
-    int best = -1, most = count[0];
-    for (int s = 0; s < n_seg; ++s) {
-      if (count[s + 1] > most) {
-        most = count[s + 1];
-        best = s;
-      }
-    }
-    *most_hits = most;
-    return best;
-  }
-};
-
 // Residuals of a track against the direction of its matched segment.
 void DirectionResiduals(const Track& track, const TruthSegment& seg, TrackTruth& tt) {
   const double dx = seg.x1_cm - seg.x0_cm, dy = seg.y1_cm - seg.y0_cm, dz = seg.z1_cm - seg.z0_cm;
@@ -65,6 +28,29 @@ void DirectionResiduals(const Track& track, const TruthSegment& seg, TrackTruth&
 }
 
 }  // namespace
+
+bool IsTrackLike(int pdg) { return pdg != 22 && std::abs(pdg) != 11; }
+
+int SegmentCounter::AddCluster(int c) {
+  const Cluster& cl = reco.clusters[c];
+  for (int h = cl.hit_begin; h < cl.hit_end; ++h) {
+    const int s = event.hits[reco.clusters.hit_index[h]].segment;
+    ++count[(s >= 0 && s < n_seg ? s : -1) + 1];
+  }
+  return cl.hit_end - cl.hit_begin;
+}
+
+int SegmentCounter::Majority(int* most_hits) const {
+  int best = -1, most = count[0];
+  for (int s = 0; s < n_seg; ++s) {
+    if (count[s + 1] > most) {
+      most = count[s + 1];
+      best = s;
+    }
+  }
+  *most_hits = most;
+  return best;
+}
 
 void EvaluationConfig::Validate() const {
   if (min_layers < 1) throw std::invalid_argument("--eval_min_layers must be >= 1");
@@ -143,10 +129,13 @@ void MatchEventTruth(const Event& event, const EventReco& reco,
   out->by_length_matched.assign(config.LengthClasses(), 0);
   out->tracks.assign(reco.tracks.size(), TrackTruth());
   const int n_seg = segs ? static_cast<int>(segs->size()) : 0;
-  SegmentCounter counter{event, reco, n_seg, std::vector<int>(n_seg + 1)};
-  // Findable: layers with an isolated cluster whose hits are mostly from the segment.
+  SegmentCounter counter(event, reco, n_seg);
+  // Findable: layers with an isolated cluster (by the paper's isolation) whose hits are mostly
+  // from the segment.
   std::vector<std::bitset<256>> layers(n_seg);
-  for (const int c : reco.candidates) {
+  thread_local std::vector<int> isolated;
+  SelectIsolated(reco.clusters, config.findable_isolation, &isolated);
+  for (const int c : isolated) {
     counter.Clear();
     counter.AddCluster(c);
     int hits = 0;

@@ -4,12 +4,14 @@
 // the events of a sample.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "core/event.h"
 #include "core/truth.h"
+#include "reco/isolation.h"
 #include "reco/reconstruct_event.h"
 
 namespace sdhcal::analysis {
@@ -20,6 +22,9 @@ struct EvaluationConfig {
   /// leaves isolated clusters (MIP candidates, SPEC §3.2) holding mostly its hits in at least
   /// this many layers: the 7 clusters a track needs to survive cleaning (SPEC §3.6). ≥ 1.
   int min_layers = 7;
+  /// The isolation that decides findability: the paper's (§2.2), whatever the reconstruction
+  /// under test uses, so that a finder's settings cannot move the denominator.
+  IsolationConfig findable_isolation;
   /// A track matches the segment that gave most of its hits when that segment gave at least
   /// this fraction of them. In (0, 1].
   double match_fraction = 0.5;
@@ -31,6 +36,9 @@ struct EvaluationConfig {
   /// [min_layers, e0), [e0, e1), …, [e_last, ∞): 7–9, 10–12, 13–19 and ≥ 20 layers.
   /// Ascending, each above min_layers.
   std::vector<int> length_class_edges = {10, 13, 20};
+  /// Also break the losses down by stage (loss_breakdown.h; reconstructs each event a second
+  /// time with the peak traces on).
+  bool breakdown = false;
 
   /// Throws std::invalid_argument naming the flag of the first bad field.
   void Validate() const;
@@ -59,6 +67,27 @@ struct EventTruth {
   int findable_chain_matched = 0;  ///< … whose chain has a matched segment
   std::vector<int> by_length, by_length_matched;  ///< per length class
   std::vector<TrackTruth> tracks;                 ///< one per reconstructed track
+};
+
+/// Charged hadrons and muons: not a photon or an electron (EM pseudo-segments — π0 photons,
+/// electron showers, sparse neutron crossings — are not tracks).
+bool IsTrackLike(int pdg);
+
+/// Hits per truth segment of a set of clusters of one event: count[s + 1] for segment s,
+/// count[0] for hits of no (or an unknown) segment.
+struct SegmentCounter {
+  const Event& event;
+  const EventReco& reco;
+  int n_seg;
+  std::vector<int> count;
+
+  SegmentCounter(const Event& e, const EventReco& r, int segments)
+      : event(e), reco(r), n_seg(segments), count(segments + 1) {}
+  void Clear() { std::fill(count.begin(), count.end(), 0); }
+  /// Adds the hits of cluster c; returns how many.
+  int AddCluster(int c);
+  /// The segment with most counted hits (−1: none beats the unassigned hits), and that count.
+  int Majority(int* most_hits) const;
 };
 
 /// The chain id of each segment (the id of one member): hadron/muon segments are linked when

@@ -105,6 +105,8 @@ void RecoConfigFlags(const RecoConfig& c, Flags& f) {
       .IfChanged("ht_clean_min_neighbours", c.cleaning.min_neighbours, d.cleaning.min_neighbours)
       .IfChanged("ht_clean_same_layer", c.cleaning.count_same_layer, d.cleaning.count_same_layer)
       .IfChanged("ht_min_clusters", c.cleaning.min_clusters, d.cleaning.min_clusters)
+      .IfChanged("ht_split", c.split.enabled, d.split.enabled)
+      .IfChanged("ht_split_max_gap_layers", c.split.max_gap_layers, d.split.max_gap_layers)
       .IfChanged("ht_grow", c.growth.enabled, d.growth.enabled)
       .IfChanged("ht_grow_max_cluster_hits", c.growth.max_cluster_hits, d.growth.max_cluster_hits)
       .IfChanged("ht_grow_distance_cm", c.growth.max_distance_cm, d.growth.max_distance_cm)

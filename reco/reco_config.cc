@@ -47,6 +47,7 @@ void RecoConfig::Validate(const Geometry& g) const {
   r.Int(c.cleaning.min_neighbours, 0, 100000,
         "cleaning.min_neighbours (--ht_clean_min_neighbours)");
   r.Int(c.cleaning.min_clusters, 2, 10000, "cleaning.min_clusters (--ht_min_clusters)");
+  r.Int(c.split.max_gap_layers, 0, layers, "split.max_gap_layers (--ht_split_max_gap_layers)");
   r.Int(c.growth.max_cluster_hits, 1, 10000,
         "growth.max_cluster_hits (--ht_grow_max_cluster_hits)");
   r.Closed(c.growth.max_distance_cm, 0, 1000, "growth.max_distance_cm (--ht_grow_distance_cm)");

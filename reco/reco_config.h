@@ -8,6 +8,7 @@
 #include "reco/hough_config.h"
 #include "reco/isolation.h"
 #include "reco/observables.h"
+#include "reco/split.h"
 #include "reco/trim.h"
 
 namespace sdhcal {
@@ -22,6 +23,7 @@ struct RecoConfig {
   IsolationConfig isolation;
   HoughConfig hough;
   CleaningConfig cleaning;
+  SplitConfig split;  ///< off in the paper
   GrowthConfig growth;
   TrimConfig trim;  ///< off by default (not in the paper)
   FitConfig fit;

@@ -1,9 +1,12 @@
 #include "reco/reconstruct_event.h"
 
+#include <algorithm>
+
 #include "reco/cleaning.h"
 #include "reco/event_features.h"
 #include "reco/growth.h"
 #include "reco/isolation.h"
+#include "reco/split.h"
 #include "reco/track_fit.h"
 #include "reco/trim.h"
 
@@ -126,37 +129,69 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
   clock.Enter(Stage::kZyIndex);
   BuildZyIndex(*s->zy_binning, s->z, s->y, hough.min_votes, &s->zy_index);
   s->used.assign(out->candidates.size(), 0);
+  if (diagnostics) diagnostics->peak_traces.clear();
+  // Studies only: records where the peak stopped (a null diagnostics costs one test).
+  auto trace = [&](const HoughPeak& peak, PeakOutcome outcome, const std::vector<int>* cleaned) {
+    if (!diagnostics) return;
+    PeakTrace& t = diagnostics->peak_traces.emplace_back();
+    t.peak = peak;
+    t.outcome = outcome;
+    for (const int p : s->points) t.points.push_back(out->candidates[p]);
+    std::sort(t.points.begin(), t.points.end());
+    if (cleaned) t.cleaned = *cleaned;
+    if (outcome == PeakOutcome::kAccepted) t.track = static_cast<int>(out->tracks.size()) - 1;
+  };
 
   for (const HoughPeak& peak : s->peaks) {
     // Unused candidates within ±1 ρ bin of the peak.
     clock.Enter(Stage::kPeakPoints);
     CollectPeakPoints(s->first, *s->zx_binning, s->z, s->x, peak, hough.collect_rho_bins,
                       s->used.data(), &s->points);
-    if (static_cast<int>(s->points.size()) < hough.min_votes) continue;
+    if (static_cast<int>(s->points.size()) < hough.min_votes) {
+      trace(peak, PeakOutcome::kFewPoints, nullptr);
+      continue;
+    }
     // 5. (z, y) transform of the peak's clusters (ConfirmInZY's result, via the index).
     clock.Enter(Stage::kConfirm);
     HoughPeak peak_zy;
-    if (!ConfirmInZYIndexed(s->zy_index, hough, &s->points, &s->second, &peak_zy)) continue;
-    s->track.clear();
-    for (const int p : s->points) s->track.push_back(out->candidates[p]);
-    // 6. Topological cleaning.
-    clock.Enter(Stage::kCleanAndFit);
-    if (!CleanTrack(clusters, config.cleaning, &s->track)) continue;
-    // 7. Fit; 6b. growth (refits as it adds clusters).
-    TrackFit fit = FitTrack(clusters, s->track, geometry.pad_pitch_cm);
-    if (!fit.ok()) continue;
-    clock.Enter(Stage::kGrowth);
-    GrowTrack(clusters, config.growth, geometry.pad_pitch_cm, out->owner, &s->track, &fit);
-    // 6c. Optional outlier trimming (off by default); the track must stay a track.
-    if (TrimTrack(clusters, config.trim, geometry.pad_pitch_cm, &s->track, &fit) > 0 &&
-        (static_cast<int>(s->track.size()) < config.cleaning.min_clusters || !fit.ok())) {
+    if (!ConfirmInZYIndexed(s->zy_index, hough, &s->points, &s->second, &peak_zy)) {
+      trace(peak, PeakOutcome::kNotConfirmed, nullptr);
       continue;
     }
-
-    // Accept: record the track (8. with its observables) and take its clusters out of
-    // later peaks.
-    clock.Enter(Stage::kAccept);
-    AcceptTrack(peak, peak_zy, fit, geometry, config, s, out);
+    s->track.clear();
+    for (const int p : s->points) s->track.push_back(out->candidates[p]);
+    // 6. Topological cleaning; 6a. optional gap splitting (off in the paper): each piece goes
+    // on as a candidate of its own.
+    clock.Enter(Stage::kCleanAndFit);
+    if (!CleanTrack(clusters, config.cleaning, &s->track)) {
+      trace(peak, PeakOutcome::kCleanedAway, nullptr);
+      continue;
+    }
+    SplitAtGaps(clusters, config.split, config.cleaning.min_clusters, &s->track, &s->pieces);
+    if (s->pieces.empty()) trace(peak, PeakOutcome::kCleanedAway, nullptr);
+    for (std::vector<int>& piece : s->pieces) {
+      s->track.swap(piece);
+      // 7. Fit; 6b. growth (refits as it adds clusters).
+      TrackFit fit = FitTrack(clusters, s->track, geometry.pad_pitch_cm);
+      if (!fit.ok()) {
+        trace(peak, PeakOutcome::kFitFailed, &s->track);
+        continue;
+      }
+      if (diagnostics) s->cleaned = s->track;
+      clock.Enter(Stage::kGrowth);
+      GrowTrack(clusters, config.growth, geometry.pad_pitch_cm, out->owner, &s->track, &fit);
+      // 6c. Optional outlier trimming (off by default); the track must stay a track.
+      if (TrimTrack(clusters, config.trim, geometry.pad_pitch_cm, &s->track, &fit) > 0 &&
+          (static_cast<int>(s->track.size()) < config.cleaning.min_clusters || !fit.ok())) {
+        trace(peak, PeakOutcome::kTrimmedAway, &s->cleaned);
+        continue;
+      }
+      // Accept: record the track (8. with its observables) and take its clusters out of
+      // later peaks.
+      clock.Enter(Stage::kAccept);
+      AcceptTrack(peak, peak_zy, fit, geometry, config, s, out);
+      trace(peak, PeakOutcome::kAccepted, &s->cleaned);
+    }
   }
 
   // 9. Per-event features.

@@ -45,6 +45,30 @@ struct EventReco {
   void Clear();
 };
 
+/// How far a peak of the first transform went through steps 5–7 (the first that stopped it,
+/// or kAccepted). `sdhcal evaluate --breakdown` reads it to say where a segment was lost.
+enum class PeakOutcome : uint8_t {
+  kFewPoints,     ///< fewer than min_votes unused candidates within ±collect_rho_bins
+  kNotConfirmed,  ///< no (z, y) peak among its clusters (step 5)
+  kCleanedAway,   ///< topological cleaning left fewer than min_clusters (step 6)
+  kFitFailed,     ///< the straight-line fit failed (step 7)
+  kTrimmedAway,   ///< the optional trimming left too few clusters or no fit (step 6c)
+  kAccepted,      ///< became EventReco::tracks[track]
+};
+
+/// One peak's passage through steps 5–7, for studies (RecoDiagnostics::peak_traces).
+struct PeakTrace {
+  HoughPeak peak;
+  PeakOutcome outcome = PeakOutcome::kFewPoints;
+  /// Clusters collected at the peak (cluster indices, ascending; after the (z, y) selection
+  /// when it passed).
+  std::vector<int> points;
+  /// The candidate (a piece of it when split) after cleaning, before growth (empty when
+  /// stopped before it). A split peak has one trace per piece.
+  std::vector<int> cleaned;
+  int track = -1;            ///< index into EventReco::tracks when accepted
+};
+
 /// Optional outputs of ReconstructEvent for displays and studies, filled only when asked
 /// for (a null RecoDiagnostics* costs nothing).
 struct RecoDiagnostics {
@@ -54,6 +78,8 @@ struct RecoDiagnostics {
   std::optional<HoughBinning> zx_binning;
   /// The candidate peaks found in it, in decreasing votes (before any track is accepted).
   std::vector<HoughPeak> zx_peaks;
+  /// Every peak of zx_peaks in the order tried, with where it stopped.
+  std::vector<PeakTrace> peak_traces;
 };
 
 /// Per-thread buffers: internal to ReconstructEvent, not outputs (see RecoDiagnostics).
@@ -67,6 +93,8 @@ struct RecoScratch {
   std::vector<HoughPeak> peaks;
   std::vector<int> points;
   std::vector<int> track;
+  std::vector<std::vector<int>> pieces;  ///< the cleaned candidate's pieces (SplitAtGaps)
+  std::vector<int> cleaned;              ///< a piece before growth (kept for diagnostics)
   std::vector<uint8_t> used;
   /// Binnings built for the last config/geometry seen (rebuilt when those change).
   std::unique_ptr<HoughBinning> zx_binning, zy_binning;

@@ -25,6 +25,10 @@ DEFINE_double(eval_kink_deg, sdhcal::analysis::EvaluationConfig{}.kink_deg,
               "Diagnostic only: hadron/muon segments where one starts at the end of another "
               "and turns by at most this angle (degrees) form one chain for the chain_* figures");
 
+DEFINE_bool(breakdown, sdhcal::analysis::EvaluationConfig{}.breakdown,
+            "Also say where each visible segment was lost (the first stage) and why each fake "
+            "passed, per segment length; printed and in the JSON's 'breakdown'");
+
 namespace sdhcal::tools {
 namespace {
 
@@ -33,6 +37,7 @@ analysis::EvaluationConfig EvaluationConfigFromFlags() {
   c.min_layers = FLAGS_eval_min_layers;
   c.match_fraction = FLAGS_eval_match_fraction;
   c.kink_deg = FLAGS_eval_kink_deg;
+  c.breakdown = FLAGS_breakdown;
   return c;
 }
 
@@ -73,7 +78,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .name = "evaluate",
     .summary = "compare Hough-transform tracks with the simulation truth (JSON)",
     .usage = "sdhcal evaluate --input=HITS[,HITS...] --truth=SEGMENTS.csv[,...] --output=EVAL.json",
-    .flags = Flags({{"input", "truth", "output", "eval_min_layers", "eval_match_fraction", "eval_kink_deg",
+    .flags = Flags({{"input", "truth", "output", "eval_min_layers", "eval_match_fraction", "eval_kink_deg", "breakdown",
                      "batch_events", "threads", "shard"},
                     kHitReaderFlags, kGeometryFlags, RecoFlagNames(), kProgressFlags}),
     .run = RunEvaluate,

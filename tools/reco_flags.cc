@@ -26,6 +26,9 @@ DEFINE_int32(ht_clean_layers, kReco.cleaning.layer_window, "Cleaning window: +-N
 DEFINE_int32(ht_clean_min_neighbours, kReco.cleaning.min_neighbours, "Cleaning: keep clusters with at least N others in the window (paper: 2)");
 DEFINE_bool(ht_clean_same_layer, kReco.cleaning.count_same_layer, "Cleaning: count clusters of the same layer as neighbours");
 DEFINE_int32(ht_min_clusters, kReco.cleaning.min_clusters, "Drop tracks with fewer clusters after cleaning (SPEC 3.6: 7)");
+// Not in the paper (issue 32, docs/RECO.md): gap splitting after cleaning.
+DEFINE_bool(ht_split, kReco.split.enabled, "Split a cleaned track where more than --ht_split_max_gap_layers layers in a row have no cluster (false: the paper)");
+DEFINE_int32(ht_split_max_gap_layers, kReco.split.max_gap_layers, "Split: the longest run of layers without a cluster kept inside one track");
 // SPEC §3.6b (growth).
 DEFINE_bool(ht_grow, kReco.growth.enabled, "Grow tracks with nearby unassigned clusters (false: the paper's literal algorithm)");
 DEFINE_int32(ht_grow_max_cluster_hits, kReco.growth.max_cluster_hits, "Growth: add clusters with at most this many hits");
@@ -62,6 +65,8 @@ RecoConfig RecoConfigFromFlags() {
   c.cleaning.min_neighbours = FLAGS_ht_clean_min_neighbours;
   c.cleaning.count_same_layer = FLAGS_ht_clean_same_layer;
   c.cleaning.min_clusters = FLAGS_ht_min_clusters;
+  c.split.enabled = FLAGS_ht_split;
+  c.split.max_gap_layers = FLAGS_ht_split_max_gap_layers;
   c.growth.enabled = FLAGS_ht_grow;
   c.growth.max_cluster_hits = FLAGS_ht_grow_max_cluster_hits;
   c.growth.max_distance_cm = FLAGS_ht_grow_distance_cm;

@@ -19,6 +19,7 @@ inline const std::vector<std::string> kRecoFlags = {
     "ht_rho_min_cm",            "ht_rho_max_cm",               "ht_min_votes",
     "ht_collect_rho_bins",      "ht_in_layer_veto",            "ht_clean_layers",
     "ht_clean_min_neighbours",  "ht_clean_same_layer",         "ht_min_clusters",
+    "ht_split",                 "ht_split_max_gap_layers",
     "ht_grow",                  "ht_grow_max_cluster_hits",    "ht_grow_distance_cm",
     "ht_grow_layer_margin",     "ht_grow_max_iterations",      "ht_trim_distance_cm",
     "ht_quality_max_chi2ndf",

@@ -9,6 +9,7 @@
 #include "reco/observables.h"
 #include "reco/reference/clustering.h"
 #include "reco/reference/hough.h"
+#include "reco/split.h"
 #include "reco/track_fit.h"
 #include "reco/trim.h"
 
@@ -97,31 +98,36 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
     for (const int p : points) track.push_back(out->candidates[p]);
     // 6. Cleaning; 7. fit; 6b. growth; 6c. optional trimming (the track must stay a track).
     if (!CleanTrack(clusters, config.cleaning, &track)) continue;
-    TrackFit fit = FitTrack(clusters, track, geometry.pad_pitch_cm);
-    if (!fit.ok()) continue;
-    GrowTrack(clusters, config.growth, geometry.pad_pitch_cm, out->owner, &track, &fit);
-    if (TrimTrack(clusters, config.trim, geometry.pad_pitch_cm, &track, &fit) > 0 &&
-        (static_cast<int>(track.size()) < config.cleaning.min_clusters || !fit.ok())) {
-      continue;
-    }
-    // Accept: the track with its peaks, quality and observables (8.); its clusters leave the
-    // later peaks.
-    Track t;
-    t.theta = zx.Theta(peak.theta_index);
-    t.rho_cm = zx.RhoCentre(peak.rho_bin);
-    t.theta_p = zy.Theta(peak_zy.theta_index);
-    t.rho_p_cm = zy.RhoCentre(peak_zy.rho_bin);
-    t.fit = fit;
-    t.quality = fit.x.Chi2PerNdf() < config.fit.max_chi2ndf &&
-                fit.y.Chi2PerNdf() < config.fit.max_chi2ndf;
-    t.cluster_begin = static_cast<int>(out->track_clusters.size());
-    out->track_clusters.insert(out->track_clusters.end(), track.begin(), track.end());
-    t.cluster_end = static_cast<int>(out->track_clusters.size());
-    ComputeTrackObservables(clusters, track, out->incoming, geometry, config.observables, &t);
-    for (const int c : track) out->owner[c] = static_cast<int>(out->tracks.size());
-    out->tracks.push_back(t);
-    for (size_t p = 0; p < out->candidates.size(); ++p) {
-      if (out->owner[out->candidates[p]] >= 0) used[p] = 1;
+    // 6a. Optional gap splitting: each piece goes on alone.
+    std::vector<std::vector<int>> pieces;
+    SplitAtGaps(clusters, config.split, config.cleaning.min_clusters, &track, &pieces);
+    for (std::vector<int>& track : pieces) {
+      TrackFit fit = FitTrack(clusters, track, geometry.pad_pitch_cm);
+      if (!fit.ok()) continue;
+      GrowTrack(clusters, config.growth, geometry.pad_pitch_cm, out->owner, &track, &fit);
+      if (TrimTrack(clusters, config.trim, geometry.pad_pitch_cm, &track, &fit) > 0 &&
+          (static_cast<int>(track.size()) < config.cleaning.min_clusters || !fit.ok())) {
+        continue;
+      }
+      // Accept: the track with its peaks, quality and observables (8.); its clusters leave the
+      // later peaks.
+      Track t;
+      t.theta = zx.Theta(peak.theta_index);
+      t.rho_cm = zx.RhoCentre(peak.rho_bin);
+      t.theta_p = zy.Theta(peak_zy.theta_index);
+      t.rho_p_cm = zy.RhoCentre(peak_zy.rho_bin);
+      t.fit = fit;
+      t.quality = fit.x.Chi2PerNdf() < config.fit.max_chi2ndf &&
+                  fit.y.Chi2PerNdf() < config.fit.max_chi2ndf;
+      t.cluster_begin = static_cast<int>(out->track_clusters.size());
+      out->track_clusters.insert(out->track_clusters.end(), track.begin(), track.end());
+      t.cluster_end = static_cast<int>(out->track_clusters.size());
+      ComputeTrackObservables(clusters, track, out->incoming, geometry, config.observables, &t);
+      for (const int c : track) out->owner[c] = static_cast<int>(out->tracks.size());
+      out->tracks.push_back(t);
+      for (size_t p = 0; p < out->candidates.size(); ++p) {
+        if (out->owner[out->candidates[p]] >= 0) used[p] = 1;
+      }
     }
   }
   // 9. Per-event features.

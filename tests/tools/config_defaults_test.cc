@@ -55,6 +55,8 @@ std::map<std::string, Values> StructDefaults() {
       {"ht_clean_min_neighbours", {double(r.cleaning.min_neighbours)}},
       {"ht_clean_same_layer", {double(r.cleaning.count_same_layer)}},
       {"ht_min_clusters", {double(r.cleaning.min_clusters)}},
+      {"ht_split", {double(r.split.enabled)}},
+      {"ht_split_max_gap_layers", {double(r.split.max_gap_layers)}},
       {"ht_grow", {double(r.growth.enabled)}},
       {"ht_grow_max_cluster_hits", {double(r.growth.max_cluster_hits)}},
       {"ht_grow_distance_cm", {r.growth.max_distance_cm}},
