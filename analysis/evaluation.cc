@@ -214,6 +214,9 @@ nlohmann::json BreakdownJson(const LossBreakdown& b, const EvaluationConfig& con
   j["matched_track_hits"] = b.matched_hits;
   j["foreign_hits_at_peak"] = b.foreign_hits_at_peak;
   j["foreign_hits_from_growth"] = b.foreign_hits_from_growth;
+  j["foreign_hits_in_own_clusters"] = b.foreign_in_own_clusters;
+  j["foreign_hits_in_chain_clusters"] = b.foreign_in_chain_clusters;
+  j["foreign_hits_in_other_clusters"] = b.foreign_in_other;
   return j;
 }
 

@@ -75,6 +75,9 @@ void LossBreakdown::Add(const LossBreakdown& o) {
   matched_hits += o.matched_hits;
   foreign_hits_at_peak += o.foreign_hits_at_peak;
   foreign_hits_from_growth += o.foreign_hits_from_growth;
+  foreign_in_own_clusters += o.foreign_in_own_clusters;
+  foreign_in_chain_clusters += o.foreign_in_chain_clusters;
+  foreign_in_other += o.foreign_in_other;
 }
 
 uint64_t LossBreakdown::Total(LossStage stage) const {
@@ -98,6 +101,7 @@ void BreakDownEvent(const Event& event, const EventReco& reco, const RecoDiagnos
   out->events = 1;
   out->events_with_visible = out->events_with_findable = out->events_with_found = 0;
   out->matched_hits = out->foreign_hits_at_peak = out->foreign_hits_from_growth = 0;
+  out->foreign_in_own_clusters = out->foreign_in_chain_clusters = out->foreign_in_other = 0;
   const int n_seg = segs ? static_cast<int>(segs->size()) : 0;
   SegmentCounter counter(event, reco, n_seg);
   const int min_votes = reco_config.hough.min_votes;
@@ -159,6 +163,14 @@ void BreakDownEvent(const Event& event, const EventReco& reco, const RecoDiagnos
         counter.Clear();
         const int hits = counter.AddCluster(c);
         const int foreign = hits - counter.count[after.segment + 1];
+        const int holder = majority[c];
+        if (holder == after.segment) {
+          out->foreign_in_own_clusters += foreign;
+        } else if (holder >= 0 && chain[holder] == chain[after.segment]) {
+          out->foreign_in_chain_clusters += foreign;
+        } else {
+          out->foreign_in_other += foreign;
+        }
         if (std::binary_search(cleaned.begin(), cleaned.end(), c)) {
           out->foreign_hits_at_peak += foreign;
         } else {
@@ -305,11 +317,15 @@ std::string FormatBreakdown(const std::string& label, const LossBreakdown& b,
     out += std::string(" ") + FakeReasonName(static_cast<FakeReason>(r)) + " " +
            std::to_string(b.fakes[r]);
   }
-  out += " (made by growth " + std::to_string(grown) + ")\n";
+  out += " (matched after cleaning, spoilt by growth or trimming: " + std::to_string(grown) + ")\n";
   const double mh = b.matched_hits ? static_cast<double>(b.matched_hits) : 1.0;
   std::snprintf(cell, sizeof cell, "%.2f %% at the peak, %.2f %% from growth",
                 100 * b.foreign_hits_at_peak / mh, 100 * b.foreign_hits_from_growth / mh);
-  out += "foreign hits of matched tracks: " + std::string(cell) + "\n";
+  out += "foreign hits of matched tracks: " + std::string(cell);
+  std::snprintf(cell, sizeof cell, "; %.2f / %.2f / %.2f %%", 100 * b.foreign_in_own_clusters / mh,
+                100 * b.foreign_in_chain_clusters / mh, 100 * b.foreign_in_other / mh);
+  out += cell;
+  out += " in its own / its chain's / other clusters\n";
   return out;
 }
 

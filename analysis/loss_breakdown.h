@@ -57,8 +57,13 @@ struct LossBreakdown {
   std::array<uint64_t, kFakeReasons> fakes_made_by_growth{};  ///< matched before growth
   uint64_t events = 0;
   uint64_t events_with_visible = 0, events_with_findable = 0, events_with_found = 0;
-  /// Hits of matched tracks not from the matched segment, split by where they came in.
+  /// Hits of matched tracks not from the matched segment, split by where they came in
+  /// (with the peak's cleaned clusters, or added by growth) …
   uint64_t matched_hits = 0, foreign_hits_at_peak = 0, foreign_hits_from_growth = 0;
+  /// … and by the cluster holding them: one mostly of the matched segment (a pad shared
+  /// with another particle), one mostly of a segment of its chain (the track runs on past an
+  /// interaction), any other cluster.
+  uint64_t foreign_in_own_clusters = 0, foreign_in_chain_clusters = 0, foreign_in_other = 0;
 
   void Resize(int length_classes);
   void Add(const LossBreakdown& other);

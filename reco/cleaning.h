@@ -15,7 +15,10 @@ struct CleaningConfig {
   /// adjacent layers located before and after", i.e. not its own layer (default false);
   /// true gives SPEC §3.6's literal |Δk| ≤ 3.
   bool count_same_layer = false;
-  int min_clusters = 7;      ///< drop the track when ≤ 6 clusters remain (SPEC §3.6)
+  /// Drop the track when fewer remain. SPEC §3.6 and the paper: 7; the default 6 (issue 32,
+  /// docs/RECO.md "The finder"): with gap splitting and trimming, a 7-layer segment that
+  /// misses one layer still makes its track, at 99 %+ of the paper's purity.
+  int min_clusters = 6;
 };
 
 /// Removes from *track (cluster indices into `clusters`) every cluster with fewer than

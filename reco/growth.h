@@ -14,7 +14,12 @@ namespace sdhcal {
 struct GrowthConfig {
   bool enabled = true;             ///< --ht_grow (SPEC §3.6b)
   int max_cluster_hits = 4;        ///< only clusters of fewer than 5 hits are added
-  double max_distance_cm = 2.0;    ///< 3D distance from the cluster barycentre to the line
+  /// 3D distance from the cluster barycentre to the line. The original code's 2 cm
+  /// (configs/hough_paper.flags) took clusters of other particles: a third of the foreign
+  /// hits of matched tracks and clusters of segments found later (`evaluate --breakdown`);
+  /// the default 0.75 cm, the trimming distance, only gives back the clusters of a long line
+  /// whose votes drifted out of the ±1 ρ bins of its peak (issue 32).
+  double max_distance_cm = 0.75;
   int layer_margin = 2;            ///< layers within ±2 of the track's ends, or inside it
   int max_iterations = 20;         ///< safety bound on add-and-refit passes
 };

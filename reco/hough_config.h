@@ -17,7 +17,10 @@ struct HoughConfig {
   double rho_min_cm = -150.0;
   double rho_max_cm = 170.0;
   /// A bin is a candidate with at least this many entries (§2.2: "more than 6 entries").
-  int min_votes = 7;
+  /// The paper's is 7 (configs/hough_paper.flags); the default 6 (issue 32) finds the short
+  /// segments whose votes spread over two ρ bins, the trimming and (z, y) confirmation
+  /// keeping the fakes down (docs/RECO.md, "The finder").
+  int min_votes = 6;
   /// Clusters of a peak are those within ±collect_rho_bins ρ bins of it at the peak's θ
   /// (SPEC §3.4; barycentres scatter by half a pad).
   int collect_rho_bins = 1;

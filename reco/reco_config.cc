@@ -20,6 +20,17 @@ void Require(bool ok, const std::string& what) {
 
 // The ranges are wide (a reconstruction may want odd settings), but every value is finite and
 // small enough that no index, product or loop bound derived from it can overflow.
+RecoConfig RecoConfig::Paper() {
+  RecoConfig c;
+  c.hough.min_votes = 7;
+  c.cleaning.min_clusters = 7;
+  c.split.enabled = false;
+  c.growth.max_distance_cm = 2.0;
+  c.trim.max_distance_cm = 0;
+  c.trim.end_max_hits = 0;
+  return c;
+}
+
 void RecoConfig::Validate(const Geometry& g) const {
   const RecoConfig& c = *this;
   const RangeCheck r("reconstruction settings");
@@ -48,6 +59,8 @@ void RecoConfig::Validate(const Geometry& g) const {
         "cleaning.min_neighbours (--ht_clean_min_neighbours)");
   r.Int(c.cleaning.min_clusters, 2, 10000, "cleaning.min_clusters (--ht_min_clusters)");
   r.Int(c.split.max_gap_layers, 0, layers, "split.max_gap_layers (--ht_split_max_gap_layers)");
+  r.Closed(c.split.activity_radius_cm, 0, 1000,
+           "split.activity_radius_cm (--ht_split_activity_cm)");
   r.Int(c.growth.max_cluster_hits, 1, 10000,
         "growth.max_cluster_hits (--ht_grow_max_cluster_hits)");
   r.Closed(c.growth.max_distance_cm, 0, 1000, "growth.max_distance_cm (--ht_grow_distance_cm)");
@@ -55,6 +68,8 @@ void RecoConfig::Validate(const Geometry& g) const {
   r.Int(c.growth.max_iterations, 1, 10000, "growth.max_iterations (--ht_grow_max_iterations)");
   r.Closed(c.trim.max_distance_cm, 0, 1000, "trim.max_distance_cm (--ht_trim_distance_cm, 0: off)");
   r.Int(c.trim.max_iterations, 1, 10000, "trim.max_iterations");
+  r.Int(c.trim.end_max_hits, 0, 10000, "trim.end_max_hits (--ht_trim_end_max_hits, 0: off)");
+  r.Int(c.trim.end_max_clusters, 0, 10000, "trim.end_max_clusters (--ht_trim_end_clusters)");
   r.AboveUpTo(c.fit.max_chi2ndf, 0, 1e6, "fit.max_chi2ndf (--ht_quality_max_chi2ndf)");
   r.Int(c.observables.incoming_fit_layers, 2, layers,
         "observables.incoming_fit_layers (--ht_incoming_fit_layers)");

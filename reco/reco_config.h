@@ -1,5 +1,7 @@
 // All settings of the Hough-transform reconstruction (paper §2.2, SPEC §3). The defaults are
-// the paper's values; configs/hough_paper.flags holds the same values as flags.
+// the paper's values except where the finder of issue 32 changed them (minimum votes and
+// clusters 6, gap splitting and trimming on, growth within 0.75 cm; each field says why, docs/RECO.md
+// "The finder" measures it); configs/hough_paper.flags holds the paper's recipe as flags.
 #pragma once
 
 #include "reco/cleaning.h"
@@ -28,6 +30,11 @@ struct RecoConfig {
   TrimConfig trim;  ///< off by default (not in the paper)
   FitConfig fit;
   ObservablesConfig observables;
+
+  /// The paper's recipe with the original code's growth (the finder before issue 32; the
+  /// same settings as configs/hough_paper.flags): 7 votes and clusters, no gap splitting,
+  /// no trimming, growth within 2 cm.
+  static RecoConfig Paper();
 
   /// Throws std::invalid_argument naming the setting (field and --ht_* flag) and its valid
   /// range when the config is unusable with `geometry`: non-positive sizes or counts, or a

@@ -101,7 +101,8 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
   clock.Enter(Stage::kProfile);
   // Hits already in (k, j, i) order are summed directly (the identity order, no look-up).
   const HitsByLayer& by_layer = s->cluster.by_layer;
-  BuildLayerProfile(event, by_layer.ordered == by_layer.identity.data() ? nullptr : by_layer.ordered,
+  BuildLayerProfile(event,
+                    by_layer.ordered == by_layer.identity.data() ? nullptr : by_layer.ordered,
                     geometry, &s->profile);
   out->incoming =
       FitIncomingDirection(s->profile, geometry, config.observables.incoming_fit_layers);
@@ -181,7 +182,8 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
       clock.Enter(Stage::kGrowth);
       GrowTrack(clusters, config.growth, geometry.pad_pitch_cm, out->owner, &s->track, &fit);
       // 6c. Optional outlier trimming (off by default); the track must stay a track.
-      if (TrimTrack(clusters, config.trim, geometry.pad_pitch_cm, &s->track, &fit) > 0 &&
+      if (TrimTrack(clusters, config.trim, geometry.pad_pitch_cm, &s->track, &fit,
+                    config.cleaning.min_clusters, geometry.n_layers - 1) > 0 &&
           (static_cast<int>(s->track.size()) < config.cleaning.min_clusters || !fit.ok())) {
         trace(peak, PeakOutcome::kTrimmedAway, &s->cleaned);
         continue;

@@ -27,8 +27,9 @@ DEFINE_int32(ht_clean_min_neighbours, kReco.cleaning.min_neighbours, "Cleaning: 
 DEFINE_bool(ht_clean_same_layer, kReco.cleaning.count_same_layer, "Cleaning: count clusters of the same layer as neighbours");
 DEFINE_int32(ht_min_clusters, kReco.cleaning.min_clusters, "Drop tracks with fewer clusters after cleaning (SPEC 3.6: 7)");
 // Not in the paper (issue 32, docs/RECO.md): gap splitting after cleaning.
-DEFINE_bool(ht_split, kReco.split.enabled, "Split a cleaned track where more than --ht_split_max_gap_layers layers in a row have no cluster (false: the paper)");
-DEFINE_int32(ht_split_max_gap_layers, kReco.split.max_gap_layers, "Split: the longest run of layers without a cluster kept inside one track");
+DEFINE_bool(ht_split, kReco.split.enabled, "Split a cleaned track at gaps that look like a vertex (false: the paper)");
+DEFINE_int32(ht_split_max_gap_layers, kReco.split.max_gap_layers, "Split: a longer run of layers without a track cluster always splits");
+DEFINE_double(ht_split_activity_cm, kReco.split.activity_radius_cm, "Split: a shorter gap splits when a cluster of its layers lies within this distance of the line across it, cm");
 // SPEC §3.6b (growth).
 DEFINE_bool(ht_grow, kReco.growth.enabled, "Grow tracks with nearby unassigned clusters (false: the paper's literal algorithm)");
 DEFINE_int32(ht_grow_max_cluster_hits, kReco.growth.max_cluster_hits, "Growth: add clusters with at most this many hits");
@@ -37,6 +38,8 @@ DEFINE_int32(ht_grow_layer_margin, kReco.growth.layer_margin, "Growth: layers be
 DEFINE_int32(ht_grow_max_iterations, kReco.growth.max_iterations, "Growth: maximum add-and-refit passes");
 // Not in the paper (docs/RECO.md): outlier trimming after growth.
 DEFINE_double(ht_trim_distance_cm, kReco.trim.max_distance_cm, "Trim: drop track clusters farther than this from the fitted line and refit, cm (0: off, the paper)");
+DEFINE_int32(ht_trim_end_max_hits, kReco.trim.end_max_hits, "End trimming: drop a track's end clusters with more hits than this (0: off, the paper)");
+DEFINE_int32(ht_trim_end_clusters, kReco.trim.end_max_clusters, "End trimming: at most this many clusters dropped at each end");
 // Paper §3.1 (quality).
 DEFINE_double(ht_quality_max_chi2ndf, kReco.fit.max_chi2ndf, "High-quality tracks: chi2/ndf below this in both views (paper: 1)");
 // Paper §4 and SPEC §3.8 (observables).
@@ -67,12 +70,15 @@ RecoConfig RecoConfigFromFlags() {
   c.cleaning.min_clusters = FLAGS_ht_min_clusters;
   c.split.enabled = FLAGS_ht_split;
   c.split.max_gap_layers = FLAGS_ht_split_max_gap_layers;
+  c.split.activity_radius_cm = FLAGS_ht_split_activity_cm;
   c.growth.enabled = FLAGS_ht_grow;
   c.growth.max_cluster_hits = FLAGS_ht_grow_max_cluster_hits;
   c.growth.max_distance_cm = FLAGS_ht_grow_distance_cm;
   c.growth.layer_margin = FLAGS_ht_grow_layer_margin;
   c.growth.max_iterations = FLAGS_ht_grow_max_iterations;
   c.trim.max_distance_cm = FLAGS_ht_trim_distance_cm;
+  c.trim.end_max_hits = FLAGS_ht_trim_end_max_hits;
+  c.trim.end_max_clusters = FLAGS_ht_trim_end_clusters;
   c.fit.max_chi2ndf = FLAGS_ht_quality_max_chi2ndf;
   c.observables.incoming_fit_layers = FLAGS_ht_incoming_fit_layers;
   c.observables.incoming_max_first_layer = FLAGS_ht_incoming_max_first_layer;

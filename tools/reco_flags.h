@@ -19,9 +19,10 @@ inline const std::vector<std::string> kRecoFlags = {
     "ht_rho_min_cm",            "ht_rho_max_cm",               "ht_min_votes",
     "ht_collect_rho_bins",      "ht_in_layer_veto",            "ht_clean_layers",
     "ht_clean_min_neighbours",  "ht_clean_same_layer",         "ht_min_clusters",
-    "ht_split",                 "ht_split_max_gap_layers",
+    "ht_split",                 "ht_split_max_gap_layers",     "ht_split_activity_cm",
     "ht_grow",                  "ht_grow_max_cluster_hits",    "ht_grow_distance_cm",
     "ht_grow_layer_margin",     "ht_grow_max_iterations",      "ht_trim_distance_cm",
+    "ht_trim_end_max_hits",     "ht_trim_end_clusters",
     "ht_quality_max_chi2ndf",
     "ht_incoming_fit_layers",   "ht_incoming_max_first_layer", "ht_incoming_max_angle_deg",
     "ht_shower_start_min_hits", "ht_shower_start_layers"};

@@ -105,7 +105,8 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
       TrackFit fit = FitTrack(clusters, track, geometry.pad_pitch_cm);
       if (!fit.ok()) continue;
       GrowTrack(clusters, config.growth, geometry.pad_pitch_cm, out->owner, &track, &fit);
-      if (TrimTrack(clusters, config.trim, geometry.pad_pitch_cm, &track, &fit) > 0 &&
+      if (TrimTrack(clusters, config.trim, geometry.pad_pitch_cm, &track, &fit,
+                    config.cleaning.min_clusters, geometry.n_layers - 1) > 0 &&
           (static_cast<int>(track.size()) < config.cleaning.min_clusters || !fit.ok())) {
         continue;
       }

@@ -52,7 +52,13 @@ TEST(Cleaning, RepeatsUntilStable) {
 TEST(Cleaning, TooFewClustersLeftDropsTheTrack) {
   const Clusters c = OnePerLayer({0, 1, 2, 3, 4, 5, 30, 40});
   std::vector<int> track = {0, 1, 2, 3, 4, 5, 6, 7};
-  EXPECT_FALSE(CleanTrack(c, CleaningConfig(), &track));
+  CleaningConfig paper;  // SPEC §3.6: at least 7 clusters
+  paper.min_clusters = 7;
+  EXPECT_FALSE(CleanTrack(c, paper, &track));
+  EXPECT_EQ(track.size(), 6u);
+  // The default (issue 32) keeps a track of 6.
+  track = {0, 1, 2, 3, 4, 5, 6, 7};
+  EXPECT_TRUE(CleanTrack(c, CleaningConfig(), &track));
   EXPECT_EQ(track.size(), 6u);
 }
 

@@ -11,9 +11,11 @@ namespace {
 using sdhcal::testing::AddHit;
 using sdhcal::testing::AddTrack;
 
-// Reconstructs `event` and adds it to `map`.
+// Reconstructs `event` and adds it to `map`. The paper's finder: these tests are of the map, on
+// whole hand-made tracks (the default finder trims the ends of a track that stops inside the
+// detector when its end clusters are large, as AddTrack's 2-pad layers are).
 void Add(const Event& event, EfficiencyMap* map) {
-  static const RecoConfig config;
+  static const RecoConfig config = RecoConfig::Paper();
   RecoScratch scratch;
   EventReco reco;
   ReconstructEvent(event, map->geometry(), config, &scratch, &reco);

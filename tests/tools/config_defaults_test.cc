@@ -22,10 +22,10 @@ namespace {
 
 using Values = std::vector<double>;
 
-// Every flag a flagfile or the README table may set, with its struct default.
-std::map<std::string, Values> StructDefaults() {
+// Every flag a flagfile or the README table may set, with its struct default (the
+// reconstruction's from `r`: the defaults, or the paper's recipe).
+std::map<std::string, Values> StructDefaults(const RecoConfig& r = RecoConfig()) {
   const Geometry g;
-  const RecoConfig r;
   const EfficiencyConfig e;
   const report::ReportConfig rep;
   const double deg = 180 / std::numbers::pi;
@@ -57,12 +57,15 @@ std::map<std::string, Values> StructDefaults() {
       {"ht_min_clusters", {double(r.cleaning.min_clusters)}},
       {"ht_split", {double(r.split.enabled)}},
       {"ht_split_max_gap_layers", {double(r.split.max_gap_layers)}},
+      {"ht_split_activity_cm", {r.split.activity_radius_cm}},
       {"ht_grow", {double(r.growth.enabled)}},
       {"ht_grow_max_cluster_hits", {double(r.growth.max_cluster_hits)}},
       {"ht_grow_distance_cm", {r.growth.max_distance_cm}},
       {"ht_grow_layer_margin", {double(r.growth.layer_margin)}},
       {"ht_grow_max_iterations", {double(r.growth.max_iterations)}},
       {"ht_trim_distance_cm", {r.trim.max_distance_cm}},
+      {"ht_trim_end_max_hits", {double(r.trim.end_max_hits)}},
+      {"ht_trim_end_clusters", {double(r.trim.end_max_clusters)}},
       {"ht_quality_max_chi2ndf", {r.fit.max_chi2ndf}},
       {"ht_incoming_fit_layers", {double(r.observables.incoming_fit_layers)}},
       {"ht_incoming_max_first_layer", {double(r.observables.incoming_max_first_layer)}},
@@ -90,12 +93,13 @@ Values ParseValues(const std::string& text) {
 }
 
 // Checks one "--name=value" setting found at `where` against the struct defaults.
-void CheckSetting(const std::string& setting, const std::string& where) {
+void CheckSetting(const std::string& setting, const std::string& where,
+                  const RecoConfig& reco = RecoConfig()) {
   ASSERT_EQ(setting.rfind("--", 0), 0u) << where << ": " << setting;
   const size_t eq = setting.find('=');
   ASSERT_NE(eq, std::string::npos) << where << ": " << setting << " has no value";
   const std::string name = setting.substr(2, eq - 2);
-  const auto defaults = StructDefaults();
+  const auto defaults = StructDefaults(reco);
   const auto it = defaults.find(name);
   ASSERT_NE(it, defaults.end()) << where << ": --" << name
                                 << " is not known to this test; add its struct default";
@@ -126,8 +130,12 @@ TEST(ConfigDefaults, FlagfilesMatchTheStructs) {
       const size_t b = line.find_first_not_of(" \t\r");
       if (b == std::string::npos || line[b] == '#') continue;
       const size_t e = line.find_last_not_of(" \t\r");
+      // configs/hough_paper.flags is the paper's recipe (RecoConfig::Paper()), not the
+      // defaults (issue 32's finder, docs/RECO.md "The finder").
+      const bool paper = entry.path().filename() == "hough_paper.flags";
       CheckSetting(line.substr(b, e + 1 - b),
-                   entry.path().filename().string() + ":" + std::to_string(line_no));
+                   entry.path().filename().string() + ":" + std::to_string(line_no),
+                   paper ? RecoConfig::Paper() : RecoConfig());
       ++settings;
     }
   }
@@ -174,7 +182,7 @@ TEST(ConfigDefaults, ReadmeTableMatchesTheStructs) {
     for (size_t a = line.find("`--"); a != std::string::npos; a = line.find("`--", a + 1)) {
       const size_t b = line.find('`', a + 1);
       ASSERT_NE(b, std::string::npos) << "README.md: unclosed ` in: " << line;
-      CheckSetting(line.substr(a + 1, b - a - 1), "README.md table");
+      CheckSetting(line.substr(a + 1, b - a - 1), "README.md table", RecoConfig::Paper());
       ++settings;
       a = b;
     }
