@@ -61,7 +61,7 @@ TEST_F(ProvenanceCliTest, RecoTablesNameVersionAndHoughSettings) {
     EXPECT_EQ(c[0], "# sdhcal_version=" + Version());
     EXPECT_EQ(c[1], "# sdhcal_command=reco");
     EXPECT_EQ(c[2].rfind("# sdhcal_settings=--", 0), 0u) << c[2];
-    for (const char* setting : {" --ht_min_votes=7 ", " --ht_theta_bins=100 ", " --ht_grow=true ",
+    for (const char* setting : {" --ht_min_votes=6 ", " --ht_theta_bins=100 ", " --ht_grow=true ",
                                 " --ht_rho_bin_cm=1 ", " --layers=48 "}) {
       EXPECT_NE(c[2].find(setting), std::string::npos) << setting << " in " << c[2];
     }
