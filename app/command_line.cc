@@ -82,7 +82,15 @@ void ReaderFlags(const HitReaderOptions& r, Flags& f) {
       .IfChanged("raw_check_run", r.raw.check_run, d.raw.check_run)
       .IfChanged("raw_time_window", r.raw.events.time_window, d.raw.events.time_window)
       .IfChanged("raw_noise_cut", r.raw.events.noise_cut, d.raw.events.noise_cut)
-      .IfChanged("raw_layer_cut", r.raw.events.layer_cut, d.raw.events.layer_cut);
+      .IfChanged("raw_layer_cut", r.raw.events.layer_cut, d.raw.events.layer_cut)
+      .IfChanged("mask", r.mask, d.mask)
+      .IfChanged("raw_builder", std::string(RawBuilderName(r.raw.builder)),
+                 std::string(RawBuilderName(d.raw.builder)))
+      .IfChanged("trivent_time_win", r.raw.trivent.time_win, d.raw.trivent.time_win)
+      .IfChanged("trivent_noise_cut", r.raw.trivent.noise_cut, d.raw.trivent.noise_cut)
+      .IfChanged("trivent_layer_cut", r.raw.trivent.layer_cut, d.raw.trivent.layer_cut)
+      .IfChanged("trivent_trigger_time", r.raw.trivent.trigger_time,
+                 d.raw.trivent.trigger_time);
 }
 
 void RecoConfigFlags(const RecoConfig& c, Flags& f) {

@@ -3,6 +3,7 @@
 #include <glog/logging.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "core/event.h"
 
@@ -18,6 +19,11 @@ uint64_t CheapEventTotal(const std::vector<std::string>& inputs, const Geometry&
 }
 
 void ReportOutOfGeometry(const char* command, const HitReader& reader, OutOfGeometry policy) {
+  // Masked hits are a result of the run (stdout, with the summary), not a warning.
+  if (reader.masked_hits() > 0) {
+    std::printf("sdhcal %s: %s: %llu hits on masked pads or ASICs dropped (--mask)\n", command,
+                reader.path().c_str(), static_cast<unsigned long long>(reader.masked_hits()));
+  }
   if (reader.dropped_out_of_geometry() == 0 && policy != OutOfGeometry::kDrop) return;
   LOG(WARNING) << "sdhcal " << command << ": " << reader.path() << ": "
                << reader.dropped_out_of_geometry()

@@ -23,7 +23,8 @@ uint64_t CheapEventTotal(const std::vector<std::string>& inputs, const Geometry&
 
 /// Under --out_of_geometry=drop (`policy`): the count of dropped hits of `path`, printed as
 /// "sdhcal COMMAND: PATH: N hits outside the geometry dropped (--out_of_geometry=drop)".
-/// Nothing is printed under error.
+/// Nothing is printed under error. Hits dropped by a mask (--mask) are printed on stdout:
+/// "sdhcal COMMAND: PATH: N hits on masked pads or ASICs dropped (--mask)".
 void ReportOutOfGeometry(const char* command, const HitReader& reader, OutOfGeometry policy);
 
 /// Warns, per file, about the rows the selection drops for holding no beam energy

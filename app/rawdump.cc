@@ -1,5 +1,6 @@
 // `sdhcal rawdump`'s run (app/steps.h): every hit and built event of a raw DAQ file counted,
 // the largest events listed, and optionally the per-layer hit maps drawn.
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <map>
@@ -11,7 +12,11 @@
 #include <vector>
 
 #include "app/steps.h"
+#include "core/config_text.h"
+#include "core/provenance.h"
 #include "io/atomic_file.h"
+#include "io/hit_mask.h"
+#include "io/provenance_csv.h"
 #include "io/raw_hits.h"
 #include "plot/plot.h"
 #include "report/figure_file.h"
@@ -55,10 +60,33 @@ void WriteHitMaps(const std::string& output, const std::string& path, const Geom
                                           grid, 6, "Hits of the built events per pad, " + path)));
 }
 
-void Dump(const std::string& path, const std::string& hit_maps, const Geometry& geometry,
-          HitReaderOptions options) {
+// The noise map CSV: the mask format (io/hit_mask.h), with the run's readout time and cuts.
+void WriteNoiseMap(const std::string& output, const std::string& path, const std::string& run,
+                   const raw::NoiseCounts& counts, const std::vector<raw::NoisyChannel>& noisy,
+                   const raw::NoiseMapConfig& cuts) {
+  std::string out = ProvenanceCsvComment(ProcessProvenance());
+  out += "# noise map of " + path + " (run " + run + "): hits outside the built events over " +
+         FormatDouble(counts.Seconds()) + " s of readouts (" + std::to_string(counts.readouts) +
+         " readouts); pads above " + FormatDouble(cuts.pad_hz) + " Hz, ASICs above " +
+         FormatDouble(cuts.asic_hz) + " Hz\n";
+  out += std::string(kMaskHeader) + "\n";
+  for (const raw::NoisyChannel& c : noisy) {
+    out += c.asic ? "asic," + std::to_string(c.k) + ",,,"
+                  : "pad," + std::to_string(c.k) + "," + std::to_string(c.i) + "," +
+                        std::to_string(c.j) + ",";
+    out += std::to_string(c.asic_index) + "," + std::to_string(c.hits) + "," +
+           FormatDouble(c.rate_hz) + "\n";
+  }
+  WriteFileAtomically(output, out);
+}
+
+void Dump(const std::string& path, const RawdumpOptions& o) {
+  const std::string& hit_maps = o.hit_maps;
+  const Geometry& geometry = o.geometry;
+  HitReaderOptions options = o.reader;
   // Every hit is counted, so pads outside the geometry are counted, not refused.
   options.out_of_geometry = OutOfGeometry::kDrop;
+  options.raw.require_events = false;  // a run without events is shown, with its counts
   const std::unique_ptr<RawHitReader> reader = OpenRawHitReader(path, geometry, options);
   // The largest events (most hits, then the earlier), listed in event order: the ones to
   // display first.
@@ -95,6 +123,14 @@ void Dump(const std::string& path, const std::string& hit_maps, const Geometry& 
   if (!hit_maps.empty()) WriteHitMaps(hit_maps, path, geometry, maps);
   const RawCounts& c = reader->counts();
   const raw::RawEventConfig& e = options.raw.events;
+  const raw::TriventConfig& t = options.raw.trivent;
+  const std::string builder =
+      options.raw.builder == RawBuilder::kPeak
+          ? "peak: time window " + std::to_string(e.time_window) + ", noise cut " +
+                std::to_string(e.noise_cut) + ", layer cut " + std::to_string(e.layer_cut)
+          : "trivent: timeWin " + std::to_string(t.time_win) + ", noiseCut " +
+                std::to_string(t.noise_cut) + ", LayerCut " + std::to_string(t.layer_cut) +
+                ", TriggerTime " + std::to_string(t.trigger_time);
   std::string unmapped;
   for (int d = 0; d < 256; ++d) {
     if (!c.unmapped_difs.test(d)) continue;
@@ -121,8 +157,10 @@ void Dump(const std::string& path, const std::string& hit_maps, const Geometry& 
               static_cast<unsigned long long>(c.unmapped_buffers),
               static_cast<unsigned long long>(c.unmapped_hits),
               unmapped.empty() ? "none" : unmapped.c_str());
-  std::printf("  events built         %llu (time window %d, noise cut %d, layer cut %d)\n",
-              static_cast<unsigned long long>(c.events), e.time_window, e.noise_cut, e.layer_cut);
+  std::printf("  events built         %llu (%s)\n", static_cast<unsigned long long>(c.events),
+              builder.c_str());
+  std::printf("  hits as built        %llu (one per frame, before merging pads)\n",
+              static_cast<unsigned long long>(c.built_hits));
   std::printf("  hits in events       %llu (%s)\n",
               static_cast<unsigned long long>(c.hits_in_events),
               ByThreshold(c.event_hits_by_threshold).c_str());
@@ -131,6 +169,24 @@ void Dump(const std::string& path, const std::string& hit_maps, const Geometry& 
               static_cast<unsigned long long>(reader->dropped_out_of_geometry()), geometry.n_layers,
               options.raw.layer_offset);
   std::printf("  hits per layer k     %s\n", layers.empty() ? "none" : layers.c_str());
+  const raw::NoiseCounts& noise = reader->noise();
+  const std::vector<raw::NoisyChannel> noisy = raw::FindNoisy(noise, geometry, o.noise);
+  uint64_t outside = 0;
+  for (const auto& [pad, n] : noise.pads) outside += n;
+  const auto n_asics = std::count_if(noisy.begin(), noisy.end(),
+                                     [](const raw::NoisyChannel& c) { return c.asic; });
+  std::printf("  noise                %llu hits outside events over %s s of readouts; %lld pads "
+              "above %s Hz, %lld ASICs above %s Hz\n",
+              static_cast<unsigned long long>(outside), FormatDouble(noise.Seconds()).c_str(),
+              static_cast<long long>(noisy.size() - n_asics), FormatDouble(o.noise.pad_hz).c_str(),
+              static_cast<long long>(n_asics), FormatDouble(o.noise.asic_hz).c_str());
+  if (!o.noise_map.empty()) {
+    WriteNoiseMap(o.noise_map, path, reader->metadata().Get("run"), noise, noisy, o.noise);
+  }
+  if (c.events == 0) {
+    std::printf("  events               none\n");
+    return;
+  }
   std::printf("  %s:\n%s", c.events > kListedEvents ? "the largest events" : "events",
               listed.c_str());
 }
@@ -141,7 +197,11 @@ void Rawdump(const RawdumpOptions& o) {
   if (!o.hit_maps.empty() && o.inputs.size() != 1) {
     throw std::invalid_argument("--hit_maps draws one file: give one --input");
   }
-  for (const std::string& path : o.inputs) Dump(path, o.hit_maps, o.geometry, o.reader);
+  if (!o.noise_map.empty() && o.inputs.size() != 1) {
+    throw std::invalid_argument("--noise_map maps one run: give one --input");
+  }
+  o.noise.Validate();
+  for (const std::string& path : o.inputs) Dump(path, o);
 }
 
 }  // namespace sdhcal::app

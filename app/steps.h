@@ -23,6 +23,7 @@
 #include "core/shard.h"
 #include "io/hit_io.h"
 #include "io/output_transaction.h"
+#include "io/raw_noise.h"
 #include "reco/layer_efficiency.h"
 #include "reco/reco_config.h"
 #include "sim/simulator.h"
@@ -154,6 +155,9 @@ void Energy(const EnergyOptions& options);
 struct RawdumpOptions {
   std::vector<std::string> inputs;  ///< raw DAQ files, each summarised in turn
   std::string hit_maps;             ///< optional SVG of the built events' hits per pad
+  /// Optional noise map CSV (io/hit_mask.h, a --mask input): pads and ASICs above the cuts.
+  std::string noise_map;
+  raw::NoiseMapConfig noise;  ///< its rate cuts
   Geometry geometry;
   HitReaderOptions reader;
 };

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/provenance.h"
+#include "io/hit_mask.h"
 
 #include "io/csv_hits.h"
 #include "io/hdf5_hits.h"
@@ -59,8 +60,10 @@ uint64_t CountOutOfGeometry(const std::string& path, const Geometry& geometry,
   return dropped;
 }
 
-std::unique_ptr<HitReader> OpenHitReader(const std::string& path, const Geometry& geometry,
-                                         const HitReaderOptions& options) {
+namespace {
+
+std::unique_ptr<HitReader> OpenByFormat(const std::string& path, const Geometry& geometry,
+                                        const HitReaderOptions& options) {
   switch (FormatOf(path)) {
     case HitFormat::kCsv:
       return OpenCsvHitReader(path, geometry, options.out_of_geometry);
@@ -74,6 +77,16 @@ std::unique_ptr<HitReader> OpenHitReader(const std::string& path, const Geometry
       break;
   }
   throw InputError(path + ": unknown hit file extension (expected .csv, .h5 or .slcio)");
+}
+
+}  // namespace
+
+std::unique_ptr<HitReader> OpenHitReader(const std::string& path, const Geometry& geometry,
+                                         const HitReaderOptions& options) {
+  std::unique_ptr<HitReader> reader = OpenByFormat(path, geometry, options);
+  if (options.mask.empty()) return reader;
+  return MaskHitReader(std::move(reader),
+                       std::make_shared<const HitMask>(HitMask::Load(options.mask, geometry)));
 }
 
 std::unique_ptr<HitWriter> CreateHitWriter(const std::string& path,

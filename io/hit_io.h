@@ -42,6 +42,11 @@ class HitReader {
   const std::string& path() const { return path_; }
   /// Hits skipped so far because their pad lies outside the geometry (OutOfGeometry::kDrop).
   uint64_t dropped_out_of_geometry() const { return dropped_; }
+  /// The reader of the file itself (this one, or the one a mask wraps), e.g. for the counts
+  /// of a RawHitReader.
+  virtual const HitReader& source() const { return *this; }
+  /// Hits dropped so far because their pad or ASIC is masked (HitReaderOptions::mask).
+  uint64_t masked_hits() const { return masked_; }
 
  protected:
   HitReader(std::string path, OutOfGeometry policy)
@@ -59,6 +64,7 @@ class HitReader {
   std::string path_;
   OutOfGeometry out_of_geometry_;
   uint64_t dropped_ = 0;
+  uint64_t masked_ = 0;
 };
 
 /// Writes events to a temporary file; Close() renames it into place. Destroying a writer
@@ -77,6 +83,9 @@ struct HitReaderOptions {
   std::string lcio_collection = "SDHCAL_HIT";  ///< collection read from .slcio files
   OutOfGeometry out_of_geometry = OutOfGeometry::kError;  ///< hits on pads outside the geometry
   RawOptions raw;  ///< raw DAQ readouts: .slcio inputs are read as such when raw.geometry is set
+  /// Mask CSV (--mask, io/hit_mask.h): hits on its pads and ASICs are dropped and counted;
+  /// "" = none.
+  std::string mask;
 };
 
 /// Reads every event of `path` once and returns the number of hits outside the geometry

@@ -11,6 +11,8 @@ std::string Hex(unsigned v) {
   return std::string("0x") + digits[(v >> 4) & 15] + digits[v & 15];
 }
 
+std::string Hex16(unsigned v) { return Hex(v >> 8) + Hex(v).substr(2); }
+
 uint32_t BigEndian(const uint8_t* p, int n) {
   uint32_t v = 0;
   for (int b = 0; b < n; ++b) v = v << 8 | p[b];
@@ -74,6 +76,17 @@ const char* DaqLayoutName(DaqLayout layout) {
   return layout == DaqLayout::kXdaq ? "xdaq" : "dimdaq";
 }
 
+uint16_t DifCrc(const uint8_t* data, size_t size) {
+  uint16_t crc = 0xFFFF;
+  for (size_t n = 0; n < size; ++n) {
+    crc ^= static_cast<uint16_t>(data[n] << 8);
+    for (int bit = 0; bit < 8; ++bit) {
+      crc = static_cast<uint16_t>(crc & 0x8000 ? (crc << 1) ^ 0x1021 : crc << 1);
+    }
+  }
+  return crc;
+}
+
 uint32_t GrayToBinary(uint32_t gray) {
   uint32_t b = gray;
   for (uint32_t s = gray >> 1; s != 0; s >>= 1) b ^= s;
@@ -88,7 +101,26 @@ DaqLayout DetectLayout(const uint8_t* data, size_t size) {
   return DaqLayout::kXdaq;
 }
 
-void DecodeDif(const uint8_t* data, size_t size, DaqLayout layout, DecodedDif* out) {
+DaqLayout DetectLayout(const std::vector<std::vector<uint8_t>>& buffers, size_t n_buffers) {
+  size_t dimdaq = 0, xdaq = 0;
+  for (size_t n = 0; n < n_buffers && n < buffers.size(); ++n) {
+    const std::vector<uint8_t>& b = buffers[n];
+    if (DetectLayout(b.data(), b.size()) == DaqLayout::kDimDaq) {
+      ++dimdaq;
+      continue;
+    }
+    for (size_t p = kXdaqFirstStart; p <= kXdaqLastStart && p < b.size(); ++p) {
+      if (IsStart(b[p])) {
+        ++xdaq;
+        break;
+      }
+    }
+  }
+  return dimdaq > xdaq ? DaqLayout::kDimDaq : DaqLayout::kXdaq;
+}
+
+void DecodeDif(const uint8_t* data, size_t size, DaqLayout layout, DecodedDif* out,
+               bool check_crc) {
   out->hits.clear();
   out->frames = 0;
   // The prefix's DIF word as read (all 32 bits): a word >= 256 is no DIF id of the one-byte
@@ -158,9 +190,16 @@ void DecodeDif(const uint8_t* data, size_t size, DaqLayout layout, DecodedDif* o
     ++q;  // past 0xA3
   }
   if (size - q < 3) fail(q, "the 0xA0 trailer lacks its 2 CRC bytes");
+  out->crc = static_cast<uint16_t>(data[q + 1] << 8 | data[q + 2]);
+  out->computed_crc = DifCrc(data + h.start, q + 1 - h.start);
   if (layout == DaqLayout::kDimDaq && prefix_bytes != q + 3) {
     fail(20, "the DimDaq prefix counts " + std::to_string(prefix_bytes) +
                  " bytes to the end of the CRC, the data " + std::to_string(q + 3));
+  }
+  if (check_crc && out->crc != out->computed_crc) {
+    fail(q + 1, "CRC " + Hex16(out->crc) + " after the trailer, " + Hex16(out->computed_crc) +
+                    " computed over bytes " + std::to_string(h.start) + "-" +
+                    std::to_string(q) + ": the buffer is corrupt");
   }
 }
 

@@ -74,21 +74,36 @@ struct ChannelHit {
 struct DecodedDif {
   DifHeader header;
   uint32_t frames = 0;
+  uint16_t crc = 0;           ///< the 2 bytes after the 0xA0 trailer, big-endian
+  uint16_t computed_crc = 0;  ///< DifCrc of the start byte through the 0xA0 trailer
   std::vector<ChannelHit> hits;  ///< frame order, then channel order
 };
 
-/// The layout of a file, from its first object: DimDaq when prefix word 4 (little-endian)
-/// names the DIF id found after a start byte at byte 24, XDAQ otherwise.
+/// The layout one buffer looks like: DimDaq when prefix word 4 (little-endian) names the DIF
+/// id found after a start byte at byte 24, XDAQ otherwise.
 DaqLayout DetectLayout(const uint8_t* data, size_t size);
+
+/// The layout of a readout's buffers, by vote (issue 33: one corrupt first buffer switched
+/// a DimDaq file to XDAQ, and every buffer was then skipped): DimDaq when more buffers have
+/// the DimDaq shape than have a start byte at bytes 92 … 94 (XDAQ), XDAQ otherwise.
+DaqLayout DetectLayout(const std::vector<std::vector<uint8_t>>& buffers, size_t n_buffers);
+
+/// The DIF's CRC: CRC-16/CCITT (polynomial 0x1021, initial value 0xFFFF, most significant bit
+/// first, no final xor), as the DIF readout software computes it (SDHCAL_Readout,
+/// DIFReadout.cc), over the bytes from the start byte through the 0xA0 trailer (verified on
+/// all 627 DIF buffers of the three SPS files). The check value of "123456789" is 0x29B1.
+uint16_t DifCrc(const uint8_t* data, size_t size);
 
 /// Gray code to binary (24-bit BCIDs).
 uint32_t GrayToBinary(uint32_t gray);
 
 /// Decodes one buffer into *out (its storage reused). Throws DifError for a missing or bad
 /// start byte, a truncated header or frame, an ASIC id outside 1 … 48, a byte that is neither
-/// a block nor the trailer, a missing 0xA0 trailer or CRC, and (DimDaq) a prefix whose DIF id
-/// or byte count disagrees with the data. Bytes after the CRC (slow control, padding) are
+/// a block nor the trailer, a missing 0xA0 trailer or CRC, a CRC that disagrees with the data
+/// (when `check_crc`), and (DimDaq) a prefix whose DIF id or byte count disagrees with the
+/// data. Bytes after the CRC (slow control, padding) are
 /// ignored. The hits hold at most 64 per frame, so their memory is bounded by `size`.
-void DecodeDif(const uint8_t* data, size_t size, DaqLayout layout, DecodedDif* out);
+void DecodeDif(const uint8_t* data, size_t size, DaqLayout layout, DecodedDif* out,
+               bool check_crc = true);
 
 }  // namespace sdhcal::raw

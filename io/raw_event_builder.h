@@ -27,6 +27,9 @@ struct RawPadHit {
   uint8_t plate = 0;      ///< K of the tables, 1-based
   uint8_t threshold = 0;  ///< 1, 2 or 3
   uint8_t dif = 0;        ///< DIF id
+  /// The frame's BCID is after the DIF's (time > DIF BCID): the DAQ's signed time, DIF BCID
+  /// − frame BCID, is negative (Trivent refuses such readouts, io/trivent_builder.h).
+  bool frame_after_dif = false;
 };
 
 /// One built event: the peak's time and the indices of its hits (increasing).

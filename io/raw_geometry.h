@@ -44,6 +44,15 @@ class RawGeometry {
     const auto& [si, sj] = asics_[asic];
     return RawPad{1 + mi + si + d.dif_x, 32 - (mj + sj) + d.dif_y, d.plate};
   }
+  /// The highest plate of a pad DIF (1-based; 0 when the table has no pad DIF): the layers
+  /// a run of this table needs (issue 33: run 726353's table has 55).
+  int last_pad_plate() const {
+    int last = 0;
+    for (const DifPlacement& d : difs_) {
+      if (d.pad && d.plate > last) last = d.plate;
+    }
+    return last;
+  }
   /// The run range of the geometry table (its first line).
   int64_t first_run() const { return first_run_; }
   int64_t last_run() const { return last_run_; }

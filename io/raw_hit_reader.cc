@@ -7,7 +7,9 @@
 #include "io/raw_event_builder.h"
 #include "io/raw_geometry.h"
 #include "io/raw_hits.h"
+#include "io/raw_noise.h"
 #include "io/raw_readout.h"
+#include "io/trivent_builder.h"
 
 namespace sdhcal {
 namespace {
@@ -26,11 +28,9 @@ class RawReader final : public RawHitReader {
         readouts_(path, raw_.collection) {
     pending_ = readouts_.Next(&readout_);
     if (pending_ && readout_.n_objects > 0) {
-      const std::vector<uint8_t>& first = readout_.objects[0];
-      layout_ = raw_.layout == RawLayoutChoice::kXdaq ? raw::DaqLayout::kXdaq
-                : raw_.layout == RawLayoutChoice::kDimDaq
-                    ? raw::DaqLayout::kDimDaq
-                    : raw::DetectLayout(first.data(), first.size());
+      layout_ = raw_.layout == RawLayoutChoice::kXdaq     ? raw::DaqLayout::kXdaq
+                : raw_.layout == RawLayoutChoice::kDimDaq ? raw::DaqLayout::kDimDaq
+                    : raw::DetectLayout(readout_.objects, readout_.n_objects);
     }
     run_ = readouts_.run();
     if (raw_.check_run && (run_ < tables_.first_run() || run_ > tables_.last_run())) {
@@ -44,9 +44,17 @@ class RawReader final : public RawHitReader {
     metadata_.Set("raw_geometry", std::filesystem::path(raw_.geometry).filename().string());
     metadata_.Set("raw_daq", raw::DaqLayoutName(layout_));
     metadata_.Set("raw_layer_offset", std::to_string(raw_.layer_offset));
-    metadata_.Set("raw_time_window", std::to_string(raw_.events.time_window));
-    metadata_.Set("raw_noise_cut", std::to_string(raw_.events.noise_cut));
-    metadata_.Set("raw_layer_cut", std::to_string(raw_.events.layer_cut));
+    metadata_.Set("raw_builder", RawBuilderName(raw_.builder));
+    if (raw_.builder == RawBuilder::kPeak) {
+      metadata_.Set("raw_time_window", std::to_string(raw_.events.time_window));
+      metadata_.Set("raw_noise_cut", std::to_string(raw_.events.noise_cut));
+      metadata_.Set("raw_layer_cut", std::to_string(raw_.events.layer_cut));
+    } else {
+      metadata_.Set("trivent_time_win", std::to_string(raw_.trivent.time_win));
+      metadata_.Set("trivent_noise_cut", std::to_string(raw_.trivent.noise_cut));
+      metadata_.Set("trivent_layer_cut", std::to_string(raw_.trivent.layer_cut));
+      metadata_.Set("trivent_trigger_time", std::to_string(raw_.trivent.trigger_time));
+    }
   }
 
   const RunMetadata& metadata() const override { return metadata_; }
@@ -54,7 +62,12 @@ class RawReader final : public RawHitReader {
 
   bool Next(Event* event) override {
     while (next_event_ == built_.size()) {
-      if (!pending_ && !readouts_.Next(&readout_)) return false;
+      if (!pending_ && !readouts_.Next(&readout_)) {
+        if (counts_.events == 0 && raw_.require_events) {
+          throw InputError(path_ + ": " + NoEvent());
+        }
+        return false;
+      }
       pending_ = false;
       ProcessReadout();
     }
@@ -68,6 +81,18 @@ class RawReader final : public RawHitReader {
     w += dif >= 0 ? "DIF " + std::to_string(dif)
                   : "object " + std::to_string(object) + " (DIF unknown)";
     return w + ", byte " + std::to_string(byte);
+  }
+
+  // Why a run gave no event (issue 33: a run whose buffers were all skipped ended with exit
+  // status 0 and an empty output).
+  std::string NoEvent() const {
+    std::string why = "no event built from its " + std::to_string(counts_.readouts) +
+                      " readouts (" + std::to_string(counts_.dif_buffers) + " DIF buffers, " +
+                      std::to_string(counts_.corrupt_buffers) + " corrupt and skipped, " +
+                      std::to_string(counts_.unmapped_buffers) + " of unmapped DIFs; " +
+                      std::to_string(counts_.hits - counts_.unmapped_hits) + " mapped hits)";
+    if (counts_.corrupt_buffers > 0) why += "; first corrupt buffer: " + first_corrupt_;
+    return why;
   }
 
   void ProcessReadout() {
@@ -87,7 +112,10 @@ class RawReader final : public RawHitReader {
       }
       AddDif(n);
     }
-    const std::vector<raw::BuiltEvent> events = raw::BuildEvents(pad_hits_, raw_.events);
+    const std::vector<raw::BuiltEvent> events =
+        raw_.builder == RawBuilder::kPeak ? raw::BuildEvents(pad_hits_, raw_.events)
+                                          : raw::BuildTriventEvents(pad_hits_, raw_.trivent);
+    raw::CountOutsideEvents(pad_hits_, events, raw_.layer_offset, geometry_, &noise_);
     built_.resize(events.size());
     next_event_ = 0;
     for (size_t e = 0; e < events.size(); ++e) ToEvent(events[e], &built_[e]);
@@ -120,6 +148,7 @@ class RawReader final : public RawHitReader {
       p.plate = static_cast<uint8_t>(pad.plate);
       p.threshold = h.threshold;
       p.dif = static_cast<uint8_t>(id);
+      p.frame_after_dif = h.time > dif_.header.dif_bcid;
       pad_hits_.push_back(p);
     }
   }
@@ -128,6 +157,7 @@ class RawReader final : public RawHitReader {
     event->run = run_;
     event->event = static_cast<uint64_t>(readout_.event) * kRawEventsPerReadout + built.time;
     event->hits.clear();
+    counts_.built_hits += built.hits.size();
     for (const uint32_t index : built.hits) {
       const raw::RawPadHit& p = pad_hits_[index];
       const long i = p.i - 1, j = p.j - 1, k = long{p.plate} - 1 + raw_.layer_offset;

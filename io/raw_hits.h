@@ -11,6 +11,7 @@
 
 #include "io/hit_io.h"
 #include "io/raw_daq_decode.h"
+#include "io/raw_noise.h"
 
 namespace sdhcal {
 
@@ -26,7 +27,8 @@ struct RawCounts {
   std::bitset<256> unmapped_difs;  ///< their DIF ids
   uint64_t corrupt_buffers = 0;    ///< skipped under skip_corrupt_dif
   uint64_t events = 0;             ///< built events
-  uint64_t hits_in_events = 0;     ///< hits of the built events, as returned
+  uint64_t built_hits = 0;         ///< hits the builder put in events, one per frame (Trivent's count)
+  uint64_t hits_in_events = 0;     ///< hits of the built events, as returned (pads merged)
   std::array<uint64_t, 3> event_hits_by_threshold{};
   uint64_t duplicate_pads = 0;  ///< a pad fired twice within one event: merged, highest kept
 };
@@ -36,6 +38,8 @@ class RawHitReader : public HitReader {
  public:
   const RawCounts& counts() const { return counts_; }
   raw::DaqLayout layout() const { return layout_; }
+  /// The hits outside the built events so far, per pad, and the readout time (noise map).
+  const raw::NoiseCounts& noise() const { return noise_; }
   /// The message of the first corrupt buffer skipped ("" when none).
   const std::string& first_corrupt() const { return first_corrupt_; }
 
@@ -44,6 +48,7 @@ class RawHitReader : public HitReader {
   RawCounts counts_;
   raw::DaqLayout layout_ = raw::DaqLayout::kDimDaq;
   std::string first_corrupt_;
+  raw::NoiseCounts noise_;
 };
 
 /// Event numbers of built events: readout event number × 2^24 + the peak's time (ticks).

@@ -39,6 +39,7 @@ void RawOptions::Validate() const {
   table(asic_shift, "asic_shift (--raw_asic_shift)");
   r.Int(layer_offset, -255, 255, "layer_offset (--raw_layer_offset)");
   if (collection.empty()) r.Fail("collection (--raw_collection) is empty");
+  trivent.Validate();
   events.Validate();
 }
 
@@ -59,6 +60,16 @@ const char* RawLayoutChoiceName(RawLayoutChoice choice) {
       break;
   }
   return "auto";
+}
+
+RawBuilder ParseRawBuilder(const std::string& text) {
+  if (text == "trivent") return RawBuilder::kTrivent;
+  if (text == "peak") return RawBuilder::kPeak;
+  throw std::invalid_argument("--raw_builder='" + Printable(text) + "': expected trivent or peak");
+}
+
+const char* RawBuilderName(RawBuilder builder) {
+  return builder == RawBuilder::kPeak ? "peak" : "trivent";
 }
 
 }  // namespace sdhcal

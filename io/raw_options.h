@@ -5,11 +5,18 @@
 #include <string>
 
 #include "io/raw_event_builder.h"
+#include "io/trivent_builder.h"
 
 namespace sdhcal {
 
 /// How the layout before the DIF data is chosen.
 enum class RawLayoutChoice { kAuto, kXdaq, kDimDaq };
+
+/// Which rule builds the events of a readout (--raw_builder).
+enum class RawBuilder {
+  kTrivent,  ///< the collaboration's Trivent selection (io/trivent_builder.h)
+  kPeak,     ///< the toolkit's own: largest peak first (io/raw_event_builder.h)
+};
 
 struct RawOptions {
   /// The run period's DIF geometry CSV (--raw_geometry). Non-empty: .slcio inputs are read
@@ -28,7 +35,12 @@ struct RawOptions {
   bool skip_corrupt_dif = false;
   /// Refuse a run outside the geometry table's run range (--raw_check_run); false accepts it.
   bool check_run = true;
-  raw::RawEventConfig events;  ///< time clustering
+  /// A run from which no event is built is an InputError at its end (issue 33: it gave an
+  /// empty output and exit status 0); rawdump turns it off to print the counts.
+  bool require_events = true;
+  RawBuilder builder = RawBuilder::kTrivent;  ///< --raw_builder=trivent|peak
+  raw::TriventConfig trivent;  ///< settings of the Trivent builder (--trivent_*)
+  raw::RawEventConfig events;  ///< settings of the peak builder (--raw_time_window, …)
 
   /// The pad map and ASIC shift paths after the defaults beside `geometry`.
   std::string PadMapPath() const;
@@ -42,5 +54,9 @@ struct RawOptions {
 RawLayoutChoice ParseRawLayout(const std::string& text);
 /// "auto", "xdaq" or "dimdaq".
 const char* RawLayoutChoiceName(RawLayoutChoice choice);
+/// Parses trivent or peak; throws std::invalid_argument naming --raw_builder otherwise.
+RawBuilder ParseRawBuilder(const std::string& text);
+/// "trivent" or "peak".
+const char* RawBuilderName(RawBuilder builder);
 
 }  // namespace sdhcal

@@ -65,25 +65,43 @@ void RecoConfig::Validate(const Geometry& g) const {
         "observables.shower_start_min_hits (--ht_shower_start_min_hits)");
   r.Int(c.observables.shower_start_layers, 1, layers,
         "observables.shower_start_layers (--ht_shower_start_layers)");
+  const RhoSpan span = DetectorRhoSpan(g, c.hough.n_theta);
+  Require(c.hough.rho_min_cm <= span.lo && c.hough.rho_max_cm > span.hi,
+          "the rho axis (--ht_rho_min_cm, --ht_rho_max_cm) [" + FormatDouble(c.hough.rho_min_cm) +
+              ", " + FormatDouble(c.hough.rho_max_cm) + ") cm does not cover the detector's [" +
+              FormatDouble(std::floor(span.lo)) + ", " + FormatDouble(std::ceil(span.hi)) +
+              "] cm");
+}
+
+RhoSpan DetectorRhoSpan(const Geometry& g, int n_theta) {
   // Every line through the detector box z ∈ [0, z_max], u ∈ [0, W] must have its ρ on the
   // axis. ρ is linear in (z, u), so the corners bound it.
   const double z_max = g.Z(g.n_layers - 1);
+  RhoSpan span;
   for (const double width : {g.WidthX(), g.WidthY()}) {
-    double lo = 0, hi = 0;
-    for (int i = 0; i < c.hough.n_theta; ++i) {
-      const double t = i * std::numbers::pi / c.hough.n_theta;
+    for (int i = 0; i < n_theta; ++i) {
+      const double t = i * std::numbers::pi / n_theta;
       for (const double z : {0.0, z_max}) {
         for (const double u : {0.0, width}) {
           const double rho = z * std::cos(t) + u * std::sin(t);
-          lo = std::min(lo, rho);
-          hi = std::max(hi, rho);
+          span.lo = std::min(span.lo, rho);
+          span.hi = std::max(span.hi, rho);
         }
       }
     }
-    Require(c.hough.rho_min_cm <= lo && c.hough.rho_max_cm > hi,
-            "the rho axis (--ht_rho_min_cm, --ht_rho_max_cm) [" + FormatDouble(c.hough.rho_min_cm) +
-                ", " + FormatDouble(c.hough.rho_max_cm) + ") cm does not cover the detector's [" +
-                FormatDouble(std::floor(lo)) + ", " + FormatDouble(std::ceil(hi)) + "] cm");
+  }
+  return span;
+}
+
+void CoverDetector(const Geometry& g, HoughConfig* hough) {
+  const RhoSpan span = DetectorRhoSpan(g, hough->n_theta);
+  const double bin = hough->rho_bin_cm;
+  // Whole bins added to the ends, so the bins of the narrower axis stay bins of this one.
+  if (hough->rho_min_cm > span.lo) {
+    hough->rho_min_cm -= std::ceil((hough->rho_min_cm - span.lo) / bin) * bin;
+  }
+  if (hough->rho_max_cm <= span.hi) {
+    hough->rho_max_cm += (std::floor((span.hi - hough->rho_max_cm) / bin) + 1) * bin;
   }
 }
 

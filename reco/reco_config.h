@@ -34,6 +34,18 @@ struct RecoConfig {
   void Validate(const Geometry& geometry) const;
 };
 
+/// The ρ range (cm) of every line through the detector box (z ∈ [0, Z(n_layers − 1)],
+/// u ∈ [0, width]) at the n_theta samples θ_i = i·π/n_theta, both views: an axis covers
+/// the detector when it starts at or below `lo` and ends above `hi`.
+struct RhoSpan {
+  double lo = 0, hi = 0;
+};
+RhoSpan DetectorRhoSpan(const Geometry& geometry, int n_theta);
+
+/// Widens hough's ρ axis by whole bins (rho_bin_cm > 0) until it covers the detector; an
+/// axis that covers it is left as it is (issue 33: 55 layers need more than the default).
+void CoverDetector(const Geometry& geometry, HoughConfig* hough);
+
 /// The same as config.Validate(geometry).
 inline void ValidateRecoConfig(const RecoConfig& config, const Geometry& geometry) {
   config.Validate(geometry);

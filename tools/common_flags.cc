@@ -8,8 +8,10 @@
 #include <stdexcept>
 
 #include "core/printable.h"
+#include "io/raw_geometry.h"
 #include "tools/command.h"
 #include "app/steps.h"
+#include "tools/reco_flags.h"
 
 namespace {
 const sdhcal::Geometry kGeometry;  // the defaults of the geometry flags
@@ -60,6 +62,23 @@ DEFINE_int32(raw_noise_cut, kReader.raw.events.noise_cut,
              "Event building: time bins with fewer hits are not peaks");
 DEFINE_int32(raw_layer_cut, kReader.raw.events.layer_cut,
              "Event building: a peak is an event when its hits span at least this many plates");
+DEFINE_string(raw_builder, sdhcal::RawBuilderName(kReader.raw.builder),
+              "Event building of raw files: trivent (the collaboration's Trivent selection, "
+              "--trivent_* settings) or peak (largest peak first, --raw_time_window, "
+              "--raw_noise_cut, --raw_layer_cut); docs/RAW_DAQ.md compares them");
+DEFINE_int32(trivent_time_win, kReader.raw.trivent.time_win,
+             "Trivent timeWin: neighbouring time bins and an event's hits within +- this many "
+             "clock ticks");
+DEFINE_int32(trivent_noise_cut, kReader.raw.trivent.noise_cut,
+             "Trivent noiseCut: a time bin with fewer hits is no event (xml/Trivent.xml: 3)");
+DEFINE_int32(trivent_layer_cut, kReader.raw.trivent.layer_cut,
+             "Trivent LayerCut: an event needs hits on at least this many plates");
+DEFINE_int32(trivent_trigger_time, kReader.raw.trivent.trigger_time,
+             "Trivent TriggerTime: 0 = triggerless; else hits later than this many ticks are "
+             "not built");
+DEFINE_string(mask, kReader.mask.c_str(),
+              "Mask CSV (sdhcal rawdump --noise_map writes one): hits on its pads and ASICs are "
+              "dropped and counted; effmap also excludes its ASICs from the maps, as dead ones");
 // Flags of several commands: one definition, so each has one meaning and one default.
 DEFINE_string(input, "",
               "Input hit file(s), comma-separated (.csv, .h5 or .slcio)");
@@ -136,10 +155,16 @@ HitReaderOptions HitReaderOptionsFromFlags() {
   raw.layer_offset = FLAGS_raw_layer_offset;
   raw.skip_corrupt_dif = FLAGS_skip_corrupt_dif;
   raw.check_run = FLAGS_raw_check_run;
+  raw.builder = ParseRawBuilder(FLAGS_raw_builder);
+  raw.trivent.time_win = FLAGS_trivent_time_win;
+  raw.trivent.noise_cut = FLAGS_trivent_noise_cut;
+  raw.trivent.layer_cut = FLAGS_trivent_layer_cut;
+  raw.trivent.trigger_time = FLAGS_trivent_trigger_time;
   raw.events.time_window = FLAGS_raw_time_window;
   raw.events.noise_cut = FLAGS_raw_noise_cut;
   raw.events.layer_cut = FLAGS_raw_layer_cut;
   raw.Validate();
+  options.mask = FLAGS_mask;
   return options;
 }
 
@@ -195,6 +220,34 @@ Geometry GeometryFromFlags() {
   }
   g.Validate();
   return g;
+}
+
+void DeriveGeometryDefaults() {
+  const auto given = [](const char* flag) {
+    gflags::CommandLineFlagInfo info;
+    return gflags::GetCommandLineFlagInfo(flag, &info) && !info.is_default;
+  };
+  const auto set_default = [](const char* flag, const std::string& value) {
+    gflags::SetCommandLineOptionWithMode(flag, value.c_str(), gflags::SET_FLAGS_DEFAULT);
+  };
+  // A table of fewer plates keeps the default (the prototype's 48: fewer would refuse default
+  // settings such as --ht_incoming_fit_layers=10).
+  if (FLAGS_raw_geometry.empty()) return;  // the defaults are the prototype's
+  if (!given("layers")) {
+    const RawOptions raw = HitReaderOptionsFromFlags().raw;
+    const int needed = raw::RawGeometry::Load(raw.geometry, raw.PadMapPath(), raw.AsicShiftPath())
+                           .last_pad_plate() +
+                       raw.layer_offset;
+    if (needed > FLAGS_layers) set_default("layers", std::to_string(needed));
+  }
+  if (!given("ht_rho_min_cm") && !given("ht_rho_max_cm")) {
+    RecoConfig config = RecoConfigFromFlags();
+    if (config.hough.rho_bin_cm > 0 && config.hough.n_theta > 0) {
+      CoverDetector(GeometryFromFlags(), &config.hough);
+      set_default("ht_rho_min_cm", FormatDouble(config.hough.rho_min_cm));
+      set_default("ht_rho_max_cm", FormatDouble(config.hough.rho_max_cm));
+    }
+  }
 }
 
 }  // namespace sdhcal::tools

@@ -27,6 +27,7 @@ DECLARE_int32(threads);
 DECLARE_string(lcio_collection);
 DECLARE_string(out_of_geometry);
 DECLARE_string(raw_geometry);
+DECLARE_string(mask);
 DECLARE_string(input);
 DECLARE_string(output);
 DECLARE_string(output_dir);
@@ -45,6 +46,14 @@ namespace sdhcal::tools {
 // (app/) are used here by their plain names.
 using namespace ::sdhcal::app;  // NOLINT(build/namespaces)
 
+/// Defaults that follow from the inputs (issue 33), set before anything reads the flags, so
+/// that the outputs' provenance records the values used. With --raw_geometry: without
+/// --layers, the layers grow to the table's highest pad plate (+ --raw_layer_offset); with
+/// neither --ht_rho_min_cm nor --ht_rho_max_cm, the rho axis is widened by whole bins to
+/// cover the detector (CoverDetector; the default axis covers 48 layers unchanged). A flag
+/// given explicitly wins. Throws InputError or std::invalid_argument for a bad table or flag.
+void DeriveGeometryDefaults();
+
 /// Geometry from the geometry flags (configs/sdhcal2012.flags). Throws std::invalid_argument
 /// on inconsistent values (non-positive sizes, > 255 pads or layers, unordered thresholds).
 Geometry GeometryFromFlags();
@@ -54,7 +63,8 @@ inline const std::vector<std::string> kHitReaderFlags = {
     "lcio_collection",  "out_of_geometry", "raw_geometry",    "raw_pad_map",
     "raw_asic_shift",   "raw_collection",  "raw_daq",         "raw_layer_offset",
     "skip_corrupt_dif", "raw_check_run",   "raw_time_window", "raw_noise_cut",
-    "raw_layer_cut"};
+    "raw_layer_cut",    "raw_builder",     "trivent_time_win", "trivent_noise_cut",
+    "trivent_layer_cut", "trivent_trigger_time"};
 
 /// The flags of every long command: --progress and --progress_seconds.
 inline const std::vector<std::string> kProgressFlags = {"progress", "progress_seconds"};

@@ -6,6 +6,7 @@
 
 #include "io/hit_io.h"
 #include "io/input_error.h"
+#include "io/raw_hits.h"
 #include "tools/command.h"
 #include "tools/common_flags.h"
 #include "app/progress.h"
@@ -60,6 +61,13 @@ int RunConvert() {
   std::printf("sdhcal convert: %llu events, %llu hits: %s -> %s\n",
               static_cast<unsigned long long>(events), static_cast<unsigned long long>(hits),
               FLAGS_input.c_str(), FLAGS_output.c_str());
+  // Raw runs: the DIF buffers skipped as corrupt (--skip_corrupt_dif) are part of the result.
+  if (const auto* raw = dynamic_cast<const RawHitReader*>(&reader->source());
+      raw && options.raw.skip_corrupt_dif) {
+    std::printf("sdhcal convert: %llu corrupt DIF buffers skipped (--skip_corrupt_dif)%s%s\n",
+                static_cast<unsigned long long>(raw->counts().corrupt_buffers),
+                raw->first_corrupt().empty() ? "" : "; first: ", raw->first_corrupt().c_str());
+  }
   if (csv_output && empty > 0) {
     LOG(WARNING) << "sdhcal convert: note: " << empty << " of the " << events
                  << " events have no hits; a CSV has one row per hit, so they are not in "
@@ -74,7 +82,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .name = "convert",
     .summary = "convert hit files between .csv, .h5 and .slcio (LCIO)",
     .usage = "sdhcal convert --input=A.csv|A.h5|A.slcio --output=B.csv|B.h5|B.slcio",
-    .flags = Flags({{"input", "output"}, kHitReaderFlags, kGeometryFlags, kProgressFlags}),
+    .flags = Flags({{"input", "output", "mask"}, kHitReaderFlags, kGeometryFlags, kProgressFlags}),
     .run = RunConvert,
     .order = 20,
 });

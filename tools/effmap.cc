@@ -2,11 +2,13 @@
 // tracks (paper §3.1, SPEC §4), on any mix of runs.
 #include <gflags/gflags.h>
 
+#include <algorithm>
 #include <charconv>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "io/hit_mask.h"
 #include "reco/layer_efficiency.h"
 #include "core/config_text.h"
 #include "tools/command.h"
@@ -61,6 +63,16 @@ EffmapOptions EffmapOptionsFromFlags() {
     config.dead_layers.push_back(layer);
   }
   o.reader = HitReaderOptionsFromFlags();
+  // A masked ASIC (--mask) is excluded from the maps as a dead one is; its hits are dropped.
+  if (!o.reader.mask.empty()) {
+    const HitMask mask = HitMask::Load(o.reader.mask, o.geometry);
+    for (const auto& asic : mask.asics()) {
+      if (std::find(config.dead_asics.begin(), config.dead_asics.end(), asic) ==
+          config.dead_asics.end()) {
+        config.dead_asics.push_back(asic);
+      }
+    }
+  }
   o.threads = FLAGS_threads;
   o.batch_events = FLAGS_batch_events;
   o.shard = ShardFromFlags();
@@ -74,7 +86,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .summary = "per-layer and per-ASIC efficiency and multiplicity maps from HT tracks",
     .usage = "sdhcal effmap --input=F[,F...] --output_dir=DIR [--dead_asics=K:A,...] "
              "[--dead_layers=K,...]",
-    .flags = Flags({{"input", "output_dir", "dead_asics", "dead_layers", "eff_radius_cm",
+    .flags = Flags({{"input", "output_dir", "dead_asics", "dead_layers", "mask", "eff_radius_cm",
                      "eff_edge_margin_cm", "eff_busy_radius_cm", "eff_busy_max_hits", "eff_min_layers_each_side", "eff_asic_margin_cm", "threads",
                      "batch_events", "shard"},
                     kHitReaderFlags, kGeometryFlags, kRecoFlags, kProgressFlags}),

@@ -21,6 +21,7 @@
 #include "io/input_trace.h"
 #include "io/output_transaction.h"
 #include "tools/command.h"
+#include "tools/common_flags.h"
 #include "tools/log_lines.h"
 
 namespace sdhcal::tools {
@@ -285,6 +286,12 @@ int Main(int argc, char** argv) {
   // Messages for the user (notes, warnings, skipped events, dropped hits) go through glog to
   // stderr as plain lines: --minloglevel=1 hides the notes, =2 the warnings too, and
   // --v=1 adds the detail of VLOG(1). Results go to files and stdout.
+  try {
+    DeriveGeometryDefaults();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sdhcal %s: error: %s\n", name.c_str(), MessageLine(e.what()).c_str());
+    return 1;
+  }
   SetProcessProvenance(RunProvenance(*command));
   google::InitGoogleLogging(program.c_str());
   RouteLogLines();

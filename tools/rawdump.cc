@@ -11,6 +11,15 @@ DEFINE_string(hit_maps, "",
               "rawdump: also write the per-layer hit maps of the built events (hits per pad, "
               "i along x, j along y) to this SVG file");
 
+DEFINE_string(noise_map, "",
+              "rawdump: write the pads and ASICs whose hits outside the built events exceed "
+              "--noise_pad_hz / --noise_asic_hz to this CSV (a --mask file for reco, effmap, "
+              "convert)");
+DEFINE_double(noise_pad_hz, sdhcal::raw::NoiseMapConfig{}.pad_hz,
+              "Noise map: a pad is noisy above this rate of hits outside events, Hz");
+DEFINE_double(noise_asic_hz, sdhcal::raw::NoiseMapConfig{}.asic_hz,
+              "Noise map: an ASIC (64 pads) is noisy above this rate of hits outside events, Hz");
+
 namespace sdhcal::tools {
 namespace {
 
@@ -22,6 +31,9 @@ int RunRawdump() {
   o.reader = HitReaderOptionsFromFlags();
   o.inputs = FileList("input", FLAGS_input);
   o.hit_maps = FLAGS_hit_maps;
+  o.noise_map = FLAGS_noise_map;
+  o.noise.pad_hz = FLAGS_noise_pad_hz;
+  o.noise.asic_hz = FLAGS_noise_asic_hz;
   Rawdump(o);
   return 0;
 }
@@ -32,8 +44,9 @@ SDHCAL_REGISTER_COMMAND(Command{
     .name = "rawdump",
     .summary = "summarise raw DAQ files: readouts, DIF buffers, frames, hits, built events",
     .usage = "sdhcal rawdump --input=RUN.slcio[,...] --raw_geometry=dif_geometry_X.csv "
-             "[--hit_maps=MAPS.svg]",
-    .flags = Flags({{"input", "hit_maps"}, kHitReaderFlags, kGeometryFlags}),
+             "[--hit_maps=MAPS.svg] [--noise_map=MASK.csv]",
+    .flags = Flags({{"input", "hit_maps", "noise_map", "noise_pad_hz", "noise_asic_hz"},
+                    kHitReaderFlags, kGeometryFlags}),
     .run = RunRawdump,
     .order = 25,
 });

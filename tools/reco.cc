@@ -54,7 +54,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .usage = "sdhcal reco --input=F[,F...] --features=OUT.csv [--tracks=OUT.csv] [--threads=N]\n"
              "  [--simd=auto|plain|sse2|avx512]\n"
              "  [--flagfile=configs/hough_paper.flags]",
-    .flags = Flags({{"input", "features", "tracks", "batch_events", "max_event_hits", "threads", "shard",
+    .flags = Flags({{"input", "features", "tracks", "mask", "batch_events", "max_event_hits", "threads", "shard",
                      "simd", "logbook_energy", "logbook_particle"},
                     kHitReaderFlags, kGeometryFlags, RecoFlagNames(), kProgressFlags}),
     .run =

@@ -30,7 +30,7 @@ inline uint32_t BinaryToGray(uint32_t b) { return b ^ (b >> 1); }
 
 /// One DIF buffer: the layout's prefix, the header (DIF id, DTC 7, GTC 9, absolute BCID
 /// 2^24 + dif_bcid), one ASIC block per ASIC with one frame per (ASIC, BCID) in order of
-/// first appearance, the trailer, 2 CRC bytes, padded to whole 32-bit words.
+/// first appearance, the trailer, its CRC (2 bytes), padded to whole 32-bit words.
 inline std::vector<uint8_t> EncodeDif(raw::DaqLayout layout, int dif, uint32_t dif_bcid,
                                       const std::vector<EncodedHit>& hits) {
   std::vector<uint8_t> b(layout == raw::DaqLayout::kXdaq ? 94 : 24, 0);
@@ -74,8 +74,11 @@ inline std::vector<uint8_t> EncodeDif(raw::DaqLayout layout, int dif, uint32_t d
     b.push_back(raw::kAsicBlockEnd);
   }
   b.push_back(raw::kDifEnd);
-  b.push_back(0x12);  // CRC (not checked)
-  b.push_back(0x34);
+  // The CRC of the start byte through the trailer, big-endian (raw::DifCrc).
+  const size_t start = layout == raw::DaqLayout::kXdaq ? 94 : 24;
+  const uint16_t crc = raw::DifCrc(b.data() + start, b.size() - start);
+  b.push_back(static_cast<uint8_t>(crc >> 8));
+  b.push_back(static_cast<uint8_t>(crc & 0xFF));
   const uint32_t to_crc = static_cast<uint32_t>(b.size());
   if (layout == raw::DaqLayout::kDimDaq) {
     const uint32_t words[6] = {0x6064d498u, 1, 1, 1, static_cast<uint32_t>(dif), to_crc};

@@ -3,6 +3,7 @@
 // the file with its one-line message, refused or skipped and counted.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <set>
 
 #include "io/hit_io.h"
@@ -78,6 +79,42 @@ TEST(RawHitReader, Run728753HasTheIssuesCounts) {
   EXPECT_EQ(f.events, f.counts.events);
 }
 
+// Issue 33's figures: Trivent's rules give 184 events of 2744 hits (one per frame, as
+// Trivent writes them; 2720 once the 24 pads that fired twice in an event are merged), the
+// peak builder its 196 events of 2855 hits (after merging), as before.
+TEST(RawHitReader, Run728753BothBuilders) {
+  HitReaderOptions o = RawOptionsFor(kRawDir + "dif_geometry_2015-06-period1.csv");
+  const std::string path = kRawDir + "SPS_2015_CMS_DHCAL_728753_I0_0_4readouts.slcio";
+  ASSERT_EQ(o.raw.builder, RawBuilder::kTrivent);  // the default
+  FileCounts f = ReadAll(path, o);
+  EXPECT_EQ(f.counts.events, 184u);
+  EXPECT_EQ(f.counts.built_hits, 2744u);
+  EXPECT_EQ(f.counts.hits_in_events, 2720u);
+  EXPECT_EQ(f.counts.duplicate_pads, 24u);
+  o.raw.builder = RawBuilder::kPeak;
+  f = ReadAll(path, o);
+  EXPECT_EQ(f.counts.events, 196u);
+  EXPECT_EQ(f.counts.hits_in_events, 2855u);
+  EXPECT_EQ(f.counts.built_hits, 2879u);
+}
+
+// Every DIF buffer of the three files passes its CRC (the reader checks each one and would
+// refuse the file): 28 + 152 + 447 buffers.
+TEST(RawHitReader, EveryBufferOfTheThreeFilesPassesItsCrc) {
+  HitReaderOptions o = RawOptionsFor(kRawDir + "dif_geometry_2015-06-period1.csv");
+  EXPECT_EQ(ReadAll(kRawDir + "SPS_2015_CMS_DHCAL_728753_I0_0_4readouts.slcio", o)
+                .counts.dif_buffers,
+            28u);
+  o = RawOptionsFor(kRawDir + "dif_geometry_2014-12.csv");
+  EXPECT_EQ(ReadAll(kRawDir + "SPS_Dec2014_DHCAL_726353_I0_0_1event.slcio", o).counts.dif_buffers,
+            152u);
+  o = RawOptionsFor(kRawDir + "dif_geometry_2012-08.csv");
+  o.raw.builder = RawBuilder::kPeak;  // Trivent builds no event from this run
+  const FileCounts f = ReadAll(kRawDir + "SPS_May2012_DHCAL_714402_I0_0_3events.slcio", o);
+  EXPECT_EQ(f.counts.dif_buffers, 447u);
+  EXPECT_EQ(f.counts.corrupt_buffers, 0u);
+}
+
 // Counts of the other two files, as the reader first printed them (a Python prototype
 // written from the issue's description gave the same readouts, buffers, frames and hits).
 TEST(RawHitReader, Run726353AndRun714402Decode) {
@@ -88,8 +125,9 @@ TEST(RawHitReader, Run726353AndRun714402Decode) {
   EXPECT_EQ(f.counts.dif_buffers, 152u);
   EXPECT_EQ(f.counts.frames, 41483u);
   EXPECT_EQ(f.counts.hits, 57843u);
-  f = ReadAll(kRawDir + "SPS_May2012_DHCAL_714402_I0_0_3events.slcio",
-              RawOptionsFor(kRawDir + "dif_geometry_2012-08.csv"));
+  HitReaderOptions o2012 = RawOptionsFor(kRawDir + "dif_geometry_2012-08.csv");
+  o2012.raw.require_events = false;  // Trivent builds none: most frames follow the DIF BCID
+  f = ReadAll(kRawDir + "SPS_May2012_DHCAL_714402_I0_0_3events.slcio", o2012);
   EXPECT_EQ(f.layout, DaqLayout::kXdaq);
   EXPECT_EQ(f.counts.readouts, 3u);
   EXPECT_EQ(f.counts.dif_buffers, 447u);  // 150 objects a readout, the first holds no DIF
@@ -108,6 +146,10 @@ TEST(RawHitReader, WithoutRawGeometryARawFileNamesTheFlag) {
     EXPECT_NE(std::string(e.what()).find("--raw_geometry="), std::string::npos) << e.what();
   }
 }
+
+// The synthetic readouts hold one time bin, which Trivent leaves out of its own event (the
+// earliest bin, TriventBuilder.EarliestBinIsLeftOut): the decoding tests build with peak.
+constexpr RawBuilder kSyntheticBuilder = RawBuilder::kPeak;
 
 // A synthetic run 150: readout 4 with DIFs 10, 11, 12 (plates 1-3) firing together at tick
 // 1000 (BCID 4000, DIF BCID 5000) and the scintillator DIF 3.
@@ -140,6 +182,7 @@ TEST(RawHitReader, SyntheticHitsLandOnTheTablesPads) {
   const Synthetic s = WriteSynthetic(GoodObjects());
   HitReaderOptions o;
   o.raw.geometry = s.geometry;
+  o.raw.builder = kSyntheticBuilder;
   auto reader = OpenRawHitReader(s.file, Geometry{}, o);
   EXPECT_EQ(reader->metadata().Get("run"), "150");
   Event event;
@@ -165,6 +208,7 @@ TEST(RawHitReader, LayerOffsetMovesPlates) {
   const Synthetic s = WriteSynthetic(GoodObjects());
   HitReaderOptions o;
   o.raw.geometry = s.geometry;
+  o.raw.builder = kSyntheticBuilder;
   o.raw.layer_offset = 10;
   auto reader = OpenRawHitReader(s.file, Geometry{}, o);
   Event event;
@@ -178,6 +222,7 @@ TEST(RawHitReader, RunOutsideTheTableIsRefusedUnlessAllowed) {
   const Synthetic s = WriteSynthetic(GoodObjects(), 99);
   HitReaderOptions o;
   o.raw.geometry = s.geometry;
+  o.raw.builder = kSyntheticBuilder;
   EXPECT_EQ(ReadError(s.file, o), s.file + ": run 99 is outside the runs 100-200 of " + s.geometry +
                                       " (--raw_check_run=false reads it with this table "
                                       "anyway)");
@@ -192,6 +237,7 @@ TEST(RawHitReader, PadsOutsideTheGeometryFollowThePolicy) {
   const Synthetic s = WriteSynthetic(objects);
   HitReaderOptions o;
   o.raw.geometry = s.geometry;
+  o.raw.builder = kSyntheticBuilder;
   EXPECT_EQ(ReadError(s.file, o),
             s.file +
                 ": readout 0, DIF 13, byte 49: pad (i=179, j=30, k=3) is outside the "
@@ -212,11 +258,18 @@ void ExpectCorrupt(std::vector<uint8_t> bad, const std::string& where_and_why) {
   const Synthetic s = WriteSynthetic(objects);
   HitReaderOptions o;
   o.raw.geometry = s.geometry;
+  o.raw.builder = kSyntheticBuilder;
   EXPECT_EQ(ReadError(s.file, o), s.file + ": " + where_and_why);
   o.raw.skip_corrupt_dif = true;
+  // Without DIF 11 the hits of DIFs 10 and 12 span 2 plates: below the layer cut, and a run
+  // left with no event is an error naming the skipped buffer.
+  EXPECT_EQ(ReadError(s.file, o),
+            s.file + ": no event built from its 1 readouts (4 DIF buffers, 1 corrupt and "
+                     "skipped, 1 of unmapped DIFs; 3 mapped hits); first corrupt buffer: " +
+                s.file + ": " + where_and_why);
+  o.raw.require_events = false;
   auto reader = OpenRawHitReader(s.file, Geometry{}, o);
   Event event;
-  // Without DIF 11 the hits of DIFs 10 and 12 span 2 plates: below the layer cut.
   EXPECT_FALSE(reader->Next(&event));
   EXPECT_EQ(reader->counts().corrupt_buffers, 1u);
   EXPECT_EQ(reader->counts().dif_buffers, 4u);
@@ -258,6 +311,44 @@ TEST(RawHitReader, CorruptMissingTrailer) {
                 "(0xA0) was expected");
 }
 
+std::string Hex4(unsigned v) {
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "%04X", v & 0xFFFF);
+  return hex;
+}
+
+TEST(RawHitReader, CorruptCrc) {
+  std::vector<uint8_t> b = Dif11();
+  b[60] ^= 0x01;  // one data bit of the frame: the structure is intact, the CRC is not
+  const unsigned stored = b[71] << 8 | b[72];
+  ExpectCorrupt(b, "readout 0, DIF 11, byte 71: CRC 0x" + Hex4(stored) + " after the trailer, 0x" +
+                       Hex4(raw::DifCrc(b.data() + 24, 47)) +
+                       " computed over bytes 24-70: the buffer is corrupt");
+}
+
+TEST(RawHitReader, CrcIsCrc16Ccitt) {
+  const std::string check = "123456789";
+  EXPECT_EQ(raw::DifCrc(reinterpret_cast<const uint8_t*>(check.data()), check.size()), 0x29B1);
+  EXPECT_EQ(raw::DifCrc(nullptr, 0), 0xFFFF);
+}
+
+// Issue 33: a corrupt first buffer switched the layout to XDAQ and every buffer was then
+// skipped. The layout is voted over the readout's buffers; the corrupt one alone is skipped.
+TEST(RawHitReader, CorruptFirstBufferKeepsTheLayout) {
+  std::vector<std::vector<uint8_t>> objects = GoodObjects();
+  objects[0][24] = 0x00;  // DIF 10's start byte
+  objects.push_back(EncodeDif(DaqLayout::kDimDaq, 13, 5000, {{1, 0, 1, 4000}}));  // plate 4
+  const Synthetic s = WriteSynthetic(objects);
+  HitReaderOptions o;
+  o.raw.geometry = s.geometry;
+  o.raw.builder = kSyntheticBuilder;
+  o.raw.skip_corrupt_dif = true;
+  const FileCounts f = ReadAll(s.file, o);
+  EXPECT_EQ(f.layout, DaqLayout::kDimDaq);
+  EXPECT_EQ(f.counts.corrupt_buffers, 1u);
+  EXPECT_EQ(f.events, 1u);  // DIFs 11, 12, 13: three plates
+}
+
 TEST(RawHitReader, CorruptXdaqStartWithUnknownDif) {
   // An XDAQ file: object 0 is the DAQ's own, object 2 lacks its start byte.
   std::vector<std::vector<uint8_t>> objects(1, std::vector<uint8_t>(224, 0));
@@ -268,6 +359,7 @@ TEST(RawHitReader, CorruptXdaqStartWithUnknownDif) {
   const Synthetic s = WriteSynthetic(objects);
   HitReaderOptions o;
   o.raw.geometry = s.geometry;
+  o.raw.builder = kSyntheticBuilder;
   EXPECT_EQ(ReadError(s.file, o),
             s.file +
                 ": readout 0, object 2 (DIF unknown), byte 92: 0x00 is not a DIF start "
