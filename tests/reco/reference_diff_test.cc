@@ -153,7 +153,8 @@ TEST_P(ReferenceDiff, Geant4ReferenceSample) {
 }
 
 TEST_P(ReferenceDiff, RawDaqRun) {
-  // docs/RAW_DAQ.md, "Real events through reco and display": 55 layers, ρ axis to 180 cm.
+  // docs/RAW_DAQ.md, "Real events through reco and display": 55 layers (from its table), a ρ
+  // axis to 180 cm, the default Trivent builder (1461 events).
   Geometry g;
   g.n_layers = 55;
   RecoConfig config;
@@ -164,7 +165,7 @@ TEST_P(ReferenceDiff, RawDaqRun) {
   options.raw.geometry = raw + "dif_geometry_2014-12.csv";
   EXPECT_EQ(CompareFile(raw + "SPS_Dec2014_DHCAL_726353_I0_0_1event.slcio", g, config, options,
                         2000),
-            1527);
+            1461);
   EXPECT_GE(tracks_, 6);
 }
 

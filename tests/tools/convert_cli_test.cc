@@ -210,15 +210,16 @@ TEST_F(ConvertDropTest, ReferenceLcioFiles) {
   }
 }
 
-// Run 726353 has 55 plates: with the default 48 layers, the hits of plates 49-55 are outside
-// (docs/RAW_DAQ.md: 1252 hits, as rawdump counts them). The count is of the decoded hits, so a
-// pad read twice in one event (merged into one hit) counts twice: it is above the 1235 pads at
-// k >= 48 of the 55-layer conversion. The hits kept must be exactly that conversion's hits
-// at k < 48.
+// Run 726353 has 55 plates: with 48 layers (given: its table alone gives 55), the hits of
+// plates 49-55 are outside (1211 hits under the default Trivent builder, as rawdump counts
+// them). The count is of the decoded hits, so a pad read twice in one event (merged into one
+// hit) counts twice: it is above the 1196 pads at k >= 48 of the 55-layer conversion. The hits
+// kept must be exactly that conversion's hits at k < 48.
 TEST_F(ConvertDropTest, RawReadout) {
-  constexpr uint64_t kOutside = 1252;
-  const std::string csv = ConvertDropping(kRun726353, kGeometry2014, At("run726353.csv"), kOutside);
-  const CliRun wide = Sdhcal("convert " + kGeometry2014 + " --layers=55 --input=" + kRun726353 +
+  constexpr uint64_t kOutside = 1211;
+  const std::string csv =
+      ConvertDropping(kRun726353, kGeometry2014 + " --layers=48", At("run726353.csv"), kOutside);
+  const CliRun wide = Sdhcal("convert " + kGeometry2014 + " --input=" + kRun726353 +
                              " --output=" + At("run726353_55.csv"));
   ASSERT_EQ(wide.code, 0) << wide.output;
   std::vector<std::string> inside;
@@ -230,12 +231,12 @@ TEST_F(ConvertDropTest, RawReadout) {
       ++pads_outside;
     }
   }
-  EXPECT_EQ(pads_outside, 1235u);
+  EXPECT_EQ(pads_outside, 1196u);
   EXPECT_GE(kOutside, pads_outside);
   EXPECT_EQ(CsvRows(csv), inside);
-  EXPECT_EQ(inside.size(), 7822u);  // docs/RAW_DAQ.md, "hits in events" with 48 layers
+  EXPECT_EQ(inside.size(), 7471u);  // rawdump's "hits in events" with 48 layers
   // rawdump counts the same hits (it always drops and counts).
-  const CliRun dump = Sdhcal("rawdump --input=" + kRun726353 + " " + kGeometry2014);
+  const CliRun dump = Sdhcal("rawdump --layers=48 --input=" + kRun726353 + " " + kGeometry2014);
   ASSERT_EQ(dump.code, 0) << dump.output;
   EXPECT_NE(dump.output.find("  outside the geometry " + std::to_string(kOutside) + " hits"),
             std::string::npos)
@@ -249,12 +250,12 @@ TEST_F(ConvertDropTest, RawRunsShareTheirTables) {
   const std::string copy = At("copy.slcio");
   cli_fs::copy_file(kRun726353, copy);
   // A copy holds the same (run, event) numbers, which reco refuses (issue 35): shard 1 of 3
-  // reads the second third of the 3054 events, the end of the run and the start of the copy,
+  // reads the second third of the 2922 events, the end of the run and the start of the copy,
   // so both readers open the tables and no event number is read twice.
   CliRun r = Sdhcal("reco " + kGeometry2014 + " --out_of_geometry=drop --input=" + kRun726353 +
                     "," + copy + " --shard=1/3 --features=" + At("f.csv"));
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("1018 events read = 1018 reconstructed"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("974 events read = 974 reconstructed"), std::string::npos) << r.output;
   const std::string table = At("table.csv");
   cli_fs::copy_file(kShared + "/raw-daq/dif_geometry_2014-12.csv", table);
   r = Sdhcal("convert --raw_geometry=" + table + " --raw_pad_map=" + kShared +
