@@ -30,6 +30,9 @@ struct RawPadHit {
   /// The frame's BCID is after the DIF's (time > DIF BCID): the DAQ's signed time, DIF BCID
   /// − frame BCID, is negative (Trivent refuses such readouts, io/trivent_builder.h).
   bool frame_after_dif = false;
+  /// False for a hit of a DIF that is in the table but not on pads (a Cherenkov counter): the
+  /// Trivent builder counts it, with its plate, as Trivent does; it is in no event's pads.
+  bool on_pad = true;
 };
 
 /// One built event: the peak's time and the indices of its hits (increasing).

@@ -154,8 +154,8 @@ RawGeometry RawGeometry::Load(const std::string& geometry, const std::string& pa
                  "' is 'pad' with spaces or in another case: write 'pad' (any other type is "
                  "not read as pads)";
         }
-        d = DifPlacement{true, f[4] == "pad", static_cast<int>(v[1]), static_cast<int>(v[2]),
-                         static_cast<int>(v[3])};
+        d = DifPlacement{true, f[4] == "pad", f[4] == "scintillator", static_cast<int>(v[1]),
+                         static_cast<int>(v[2]), static_cast<int>(v[3])};
         return std::string();
       },
       &first_line);

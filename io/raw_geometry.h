@@ -15,6 +15,7 @@ namespace sdhcal::raw {
 struct DifPlacement {
   bool present = false;  ///< the DIF is in the table
   bool pad = false;      ///< its type is "pad" (others: Cherenkov, scintillator, …)
+  bool scintillator = false;  ///< its type is "scintillator" (Trivent ignores only these)
   int plate = 0;
   int dif_x = 0, dif_y = 0;
 };

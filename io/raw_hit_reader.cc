@@ -131,7 +131,9 @@ class RawReader final : public RawHitReader {
       ++counts_.unmapped_buffers;
       counts_.unmapped_hits += dif_.hits.size();
       counts_.unmapped_difs.set(id);
-      return;
+      // Trivent takes every DIF of its geometry but the scintillators into its time bins and
+      // plate count (a Cherenkov DIF's hits included); they are on no pad.
+      if (raw_.builder != RawBuilder::kTrivent || !place.present || place.scintillator) return;
     }
     if (pad_hits_.size() + dif_.hits.size() > kMaxReadoutHits) {
       throw InputError::At(path_, Where(object, id, 0),
@@ -139,13 +141,16 @@ class RawReader final : public RawHitReader {
                                " hits (the reader's limit)");
     }
     for (const raw::ChannelHit& h : dif_.hits) {
-      const raw::RawPad pad = tables_.Pad(id, h.asic, h.channel);
       raw::RawPadHit p;
       p.time = h.time;
       p.byte = h.byte;
-      p.i = static_cast<uint16_t>(pad.i);
-      p.j = static_cast<uint16_t>(pad.j);
-      p.plate = static_cast<uint8_t>(pad.plate);
+      if (place.pad) {
+        const raw::RawPad pad = tables_.Pad(id, h.asic, h.channel);
+        p.i = static_cast<uint16_t>(pad.i);
+        p.j = static_cast<uint16_t>(pad.j);
+      }
+      p.on_pad = place.pad;
+      p.plate = static_cast<uint8_t>(place.plate);
       p.threshold = h.threshold;
       p.dif = static_cast<uint8_t>(id);
       p.frame_after_dif = h.time > dif_.header.dif_bcid;
@@ -160,6 +165,7 @@ class RawReader final : public RawHitReader {
     counts_.built_hits += built.hits.size();
     for (const uint32_t index : built.hits) {
       const raw::RawPadHit& p = pad_hits_[index];
+      if (!p.on_pad) continue;
       const long i = p.i - 1, j = p.j - 1, k = long{p.plate} - 1 + raw_.layer_offset;
       if (!geometry_.Contains(i, j, k)) {
         if (DropOutOfGeometry()) continue;

@@ -20,7 +20,7 @@ void CountOutsideEvents(const std::vector<RawPadHit>& hits, const std::vector<Bu
       latest = std::max<uint64_t>(latest, h.time);
       any = true;
     }
-    if (in_event[n]) continue;
+    if (in_event[n] || !h.on_pad) continue;
     const int i = h.i - 1, j = h.j - 1, k = h.plate - 1 + layer_offset;
     if (!geometry.Contains(i, j, k)) continue;
     ++counts->pads[{k, i, j}];

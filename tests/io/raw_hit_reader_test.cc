@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
 #include <set>
 
 #include "io/hit_io.h"
@@ -347,6 +348,32 @@ TEST(RawHitReader, CorruptFirstBufferKeepsTheLayout) {
   EXPECT_EQ(f.layout, DaqLayout::kDimDaq);
   EXPECT_EQ(f.counts.corrupt_buffers, 1u);
   EXPECT_EQ(f.events, 1u);  // DIFs 11, 12, 13: three plates
+}
+
+// Trivent bins and counts the hits of every DIF of its geometry but the scintillators: a
+// Cherenkov DIF's plate makes the third plate of an event whose pads lie on two layers. The
+// peak builder sees pads only.
+TEST(RawHitReader, TriventCountsACherenkovDifAsAPlate) {
+  const Synthetic s = WriteSynthetic(
+      {EncodeDif(DaqLayout::kDimDaq, 10, 5000, {{1, 0, 1, 4000}, {2, 0, 1, 4900}}),
+       EncodeDif(DaqLayout::kDimDaq, 11, 5000, {{1, 0, 1, 4000}}),
+       EncodeDif(DaqLayout::kDimDaq, 4, 5000, {{1, 3, 1, 4000}})});
+  {
+    std::ofstream table(s.geometry, std::ios::app);
+    table << "4,8,0,0,tcherenkov\n";
+  }
+  HitReaderOptions o;
+  o.raw.geometry = s.geometry;
+  auto reader = OpenRawHitReader(s.file, Geometry{}, o);
+  Event event;
+  ASSERT_TRUE(reader->Next(&event));
+  EXPECT_EQ(event.hits.size(), 2u);  // the pads of plates 1 and 2
+  EXPECT_FALSE(reader->Next(&event));
+  EXPECT_EQ(reader->counts().built_hits, 3u);  // with the Cherenkov hit, as Trivent writes it
+  EXPECT_EQ(reader->counts().unmapped_hits, 1u);
+  o.raw.builder = RawBuilder::kPeak;
+  o.raw.require_events = false;
+  EXPECT_EQ(ReadAll(s.file, o).events, 0u);  // two plates of pads: below the layer cut
 }
 
 TEST(RawHitReader, CorruptXdaqStartWithUnknownDif) {
