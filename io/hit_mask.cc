@@ -1,7 +1,7 @@
 #include "io/hit_mask.h"
 
 #include <algorithm>
-#include <charconv>
+#include <cstdint>
 #include <string_view>
 
 #include "core/printable.h"
@@ -15,10 +15,12 @@ namespace {
 
 constexpr size_t kMaxMaskLineBytes = 4096;
 
+// A 0-based index field; false when it is not an integer in 0 … 2^31 − 1.
 bool ParseIndex(std::string_view text, int* v) {
-  const char* end = text.data() + text.size();
-  const auto [p, ec] = std::from_chars(text.data(), end, *v);
-  return ec == std::errc() && p == end && !text.empty();
+  int64_t wide = 0;
+  if (!ParseCsvInteger(text, &wide) || wide < 0 || wide > INT32_MAX) return false;
+  *v = static_cast<int>(wide);
+  return true;
 }
 
 class MaskedReader final : public HitReader {

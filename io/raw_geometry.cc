@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cctype>
-#include <charconv>
 #include <string_view>
 #include <vector>
 
@@ -17,12 +16,6 @@ namespace {
 
 // The tables are tiny; a longer line is not one of them.
 constexpr size_t kMaxTableLineBytes = 4096;
-
-bool ParseInt(std::string_view text, int64_t* v) {
-  const char* end = text.data() + text.size();
-  const auto [p, ec] = std::from_chars(text.data(), end, *v);
-  return ec == std::errc() && p == end && !text.empty();
-}
 
 // Reads the data rows of a table with header `header` (after '#' comments and blank lines),
 // passing `row` the first `int_fields` fields as integers and all fields as text; `row`
@@ -60,7 +53,7 @@ void ReadTable(const std::string& path, const char* what, std::string_view heade
     }
     values.assign(int_fields, 0);
     for (size_t f = 0; f < int_fields; ++f) {
-      if (!ParseInt(fields[f], &values[f]) || values[f] < -100000 || values[f] > 100000) {
+      if (!ParseCsvInteger(fields[f], &values[f]) || values[f] < -100000 || values[f] > 100000) {
         throw InputError::AtLine(path, in.line(),
                                  std::string(names[f]) + " '" + Printable(fields[f]) +
                                      "' is not an integer in -100000 … 100000");
@@ -166,8 +159,8 @@ RawGeometry RawGeometry::Load(const std::string& geometry, const std::string& pa
   size_t end = rest.find_first_of(" \t(", prefix.size());
   if (end == std::string_view::npos) end = rest.size();
   if (rest.substr(0, prefix.size()) != prefix || dash == std::string_view::npos || dash > end ||
-      !ParseInt(rest.substr(prefix.size(), dash - prefix.size()), &g.first_run_) ||
-      !ParseInt(rest.substr(dash + 1, end - dash - 1), &g.last_run_) ||
+      !ParseCsvInteger(rest.substr(prefix.size(), dash - prefix.size()), &g.first_run_) ||
+      !ParseCsvInteger(rest.substr(dash + 1, end - dash - 1), &g.last_run_) ||
       g.first_run_ > g.last_run_) {
     throw InputError::AtLine(
         geometry, 1,

@@ -5,6 +5,8 @@
 
 #include <stdexcept>
 
+#include "tests/io/raw_pad_hits.h"
+
 namespace sdhcal {
 namespace {
 
@@ -12,16 +14,7 @@ using raw::BuildEvents;
 using raw::RawEventConfig;
 using raw::RawPadHit;
 
-// `n` hits at tick `time`, on plates first, first + 1, … (cycling through `plates` plates).
-void AddHits(std::vector<RawPadHit>* hits, uint32_t time, int n, int plates, int first = 1) {
-  for (int h = 0; h < n; ++h) {
-    RawPadHit p;
-    p.time = time;
-    p.plate = static_cast<uint8_t>(first + h % plates);
-    p.threshold = 1;
-    hits->push_back(p);
-  }
-}
+using testing::AddHits;
 
 TEST(RawEventBuilder, OnePeakTakesTheHitsWithinTheWindow) {
   std::vector<RawPadHit> hits;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "io/raw_daq_decode.h"
+#include "tests/io/raw_pad_hits.h"
 
 namespace sdhcal {
 namespace {
@@ -18,16 +19,7 @@ using raw::RawEventConfig;
 using raw::RawPadHit;
 using raw::TriventConfig;
 
-// `n` hits at tick `time` on plates first, first + 1, … (cycling through `plates` plates).
-void AddHits(std::vector<RawPadHit>* hits, uint32_t time, int n, int plates, int first = 1) {
-  for (int h = 0; h < n; ++h) {
-    RawPadHit p;
-    p.time = time;
-    p.plate = static_cast<uint8_t>(first + h % plates);
-    p.threshold = 1;
-    hits->push_back(p);
-  }
-}
+using testing::AddHits;
 
 // An early noise hit, so that the earliest bin is not the one an event starts from (Trivent
 // leaves the earliest bin out of the window that reaches it; see EarliestBinIsLeftOut).
