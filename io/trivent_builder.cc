@@ -113,6 +113,10 @@ std::vector<BuiltEvent> BuildTriventEvents(const std::vector<RawPadHit>& hits,
     std::sort(event.hits.begin(), event.hits.end());
     events.push_back(std::move(event));
   }
+  // A bin at −1 tick (time 2^24 − 1) is built first but numbered last: the events go out in
+  // increasing time, as event numbers must increase.
+  std::stable_sort(events.begin(), events.end(),
+                   [](const BuiltEvent& a, const BuiltEvent& b) { return a.time < b.time; });
   return events;
 }
 

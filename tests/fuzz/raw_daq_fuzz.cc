@@ -1,14 +1,18 @@
 // Fuzzes the raw DAQ decoder (io/raw_daq_decode.h) and the event builder on what it decodes.
-// The first byte picks the layout (bit 0: DimDaq), the rest is one DIF buffer. Any input
+// The first byte picks the layout (bit 0: DimDaq) and whether the CRC is checked (bit 1 set:
+// not, so that mutated buffers still reach the frames and the builders), the rest is one DIF
+// buffer. Any input
 // either decodes or throws DifError with a printable message and a byte inside the buffer;
 // decoded hits keep their ranges and no hit lands in two events. Anything else (another
 // exception, a crash, a sanitizer report) is a bug. Seeds in tests/fuzz/corpus/raw_daq/ are
 // small DIF buffers of the three SPS files of ../shared/data/raw-daq/.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
 #include "io/raw_daq_decode.h"
 #include "io/raw_event_builder.h"
+#include "io/trivent_builder.h"
 #include "tests/fuzz/fuzz_file.h"
 
 namespace {
@@ -22,12 +26,13 @@ void Check(bool ok) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace sdhcal::raw;
   if (size == 0) return 0;
-  const DaqLayout layout = data[0] & 1 ? DaqLayout::kDimDaq : DaqLayout::kXdaq;
+  const uint8_t flags = data[0];
+  const DaqLayout layout = flags & 1 ? DaqLayout::kDimDaq : DaqLayout::kXdaq;
   ++data;
   --size;
   static DecodedDif dif;
   try {
-    DecodeDif(data, size, layout, &dif);
+    DecodeDif(data, size, layout, &dif, (flags & 2) == 0);
   } catch (const DifError& e) {
     sdhcal::fuzz::RequirePrintableMessage(e);
     Check(e.offset() <= size && e.dif() >= -1 && e.dif() < 256);
@@ -56,6 +61,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       used[h] = true;
       const int64_t dt = int64_t{hits[h].time} - e.time;
       Check(dt >= -config.time_window && dt <= config.time_window);
+    }
+  }
+  // The Trivent builder on the same hits: the same invariants.
+  TriventConfig trivent;
+  trivent.layer_cut = 2;
+  std::fill(used.begin(), used.end(), false);
+  previous = 0;
+  for (const BuiltEvent& e : BuildTriventEvents(hits, trivent)) {
+    Check(e.time >= previous && !e.hits.empty());
+    previous = e.time;
+    for (const uint32_t h : e.hits) {
+      Check(h < hits.size() && !used[h]);
+      used[h] = true;
+      const int64_t dt = int64_t{hits[h].time} - e.time;
+      Check(dt >= -trivent.time_win && dt <= trivent.time_win);
     }
   }
   return 0;
