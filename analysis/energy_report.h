@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
@@ -16,6 +17,7 @@
 #include "analysis/systematics_config.h"
 #include "calib/constants.h"
 #include "calib/feature_table.h"
+#include "calib/time_correction.h"
 #include "fit/resolution_curve.h"
 #include "fit/two_step_gaussian.h"
 
@@ -40,6 +42,12 @@ struct ReportConfig {
   /// (runs that were not in the training set, e.g. other beam energies; `--evaluate=all`).
   EvaluationEvents evaluate = EvaluationEvents::kComplement;
   SystematicsConfig systematics;  ///< variations of the recipe and of the selection
+  /// The time-in-spill correction that the table's counts carry (calib/time_correction.h;
+  /// fit_max_s the end of the range fitted, not 0), or none. Its variations are the
+  /// systematic source "time_correction" (SystematicsConfig), each refitted on
+  /// `time_uncorrected` (the rows as read, which must then be set) and applied to them.
+  std::optional<calib::TimeCorrectionConfig> time_correction;
+  const calib::FeatureTable* time_uncorrected = nullptr;
 
   /// Throws std::invalid_argument naming the field, its flag and the valid range:
   /// window_sigmas (--fit_window_sigmas) in (0, 10], first_fit_tail in [0, 0.25), bootstrap

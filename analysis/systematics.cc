@@ -17,7 +17,7 @@ void AddSelectionVariations(const SystematicsConfig& c, const calib::EventSelect
                             bool fiducial_applied, const fit::TwoStepConfig& recipe,
                             std::vector<Variation>& out) {
   const auto add = [&](const std::string& source, const std::string& name, auto change) {
-    Variation v{source, name, recipe, nominal, true};
+    Variation v{source, name, recipe, nominal, true, std::nullopt};
     change(v.selection);
     out.push_back(std::move(v));
   };
@@ -80,6 +80,9 @@ void SystematicsConfig::Validate() const {
           "fiducial_step_cm must be in [0, 100]");
   require(shower_start_step >= 0 && shower_start_step <= 1000,
           "shower_start_step must be in 0 … 1000");
+  require(time_degree_step >= 0 && time_degree_step <= 6, "time_degree_step must be in 0 … 6");
+  require(std::isfinite(time_range_trim) && time_range_trim >= 0 && time_range_trim < 0.5,
+          "time_range_trim must be in [0, 0.5)");
 }
 
 std::vector<Variation> BuildVariations(const SystematicsConfig& c,
@@ -88,7 +91,7 @@ std::vector<Variation> BuildVariations(const SystematicsConfig& c,
                                        bool fiducial_applied) {
   std::vector<Variation> out;
   const auto recipe = [&](const std::string& source, const std::string& name, auto change) {
-    Variation v{source, name, nominal, selection, false};
+    Variation v{source, name, nominal, selection, false, std::nullopt};
     change(v.two_step);
     out.push_back(std::move(v));
   };
@@ -119,6 +122,33 @@ std::vector<Variation> BuildVariations(const SystematicsConfig& c,
   return out;
 }
 
+std::vector<Variation> BuildTimeCorrectionVariations(const SystematicsConfig& c,
+                                                     const calib::TimeCorrectionConfig& nominal,
+                                                     const fit::TwoStepConfig& recipe,
+                                                     const calib::EventSelection& selection) {
+  std::vector<Variation> out;
+  const auto add = [&](const std::string& name, const calib::TimeCorrectionConfig& t) {
+    Variation v{"time_correction", name, recipe, selection, true, t};
+    out.push_back(std::move(v));
+  };
+  for (int sign : {-1, +1}) {
+    const int d = nominal.degree + sign * c.time_degree_step;
+    if (c.time_degree_step == 0 || d < 1 || d > 6) continue;
+    calib::TimeCorrectionConfig t = nominal;
+    t.degree = d;
+    add("pol" + std::to_string(d), t);
+  }
+  const double span = nominal.fit_max_s - nominal.fit_min_s;
+  if (c.time_range_trim > 0 && span > 0) {
+    calib::TimeCorrectionConfig late = nominal, early = nominal;
+    late.fit_min_s = nominal.fit_min_s + c.time_range_trim * span;
+    early.fit_max_s = nominal.fit_max_s - 2 * c.time_range_trim * span;
+    add("fit " + Num(late.fit_min_s) + ".." + Num(late.fit_max_s) + " s", late);
+    add("fit " + Num(early.fit_min_s) + ".." + Num(early.fit_max_s) + " s", early);
+  }
+  return out;
+}
+
 PointQuantityArray CombineShifts(const std::vector<const VariationRow*>& rows) {
   std::map<std::string, PointQuantityArray> largest;
   for (const VariationRow* r : rows) {
@@ -141,13 +171,30 @@ void AddSystematics(const calib::FeatureTable& table, const calib::CalibrationCo
                     const calib::CalibrationConstants& ht, const ReportConfig& config,
                     const EnergySamples& nominal, EnergyReport& report) {
   config.systematics.Validate();
-  const std::vector<Variation> variations = BuildVariations(
+  std::vector<Variation> variations = BuildVariations(
       config.systematics, config.two_step, standard.selection, report.fiducial_applied);
+  if (config.time_correction) {
+    if (!config.time_uncorrected) {
+      throw std::invalid_argument("report: time_correction set without time_uncorrected rows");
+    }
+    for (Variation& v : BuildTimeCorrectionVariations(config.systematics, *config.time_correction,
+                                                      config.two_step, standard.selection)) {
+      variations.push_back(std::move(v));
+    }
+  }
   // Reselected samples: the same constants on the events that pass the moved cut.
   const calib::CalibrationConstants* both[] = {&standard, &ht};
   std::vector<EnergySamples> reselected(variations.size());
   for (size_t v = 0; v < variations.size(); ++v) {
     if (!variations[v].reselect) continue;
+    if (variations[v].time_correction) {  // the rows as read, corrected with refitted curves
+      calib::FeatureTable corrected = *config.time_uncorrected;
+      calib::ApplyTimeCorrection(
+          calib::FitTimeCorrection(corrected, *variations[v].time_correction), corrected);
+      reselected[v] = GroupByBeamEnergy(
+          ApplyConstants(corrected, both, variations[v].selection, config.evaluate));
+      continue;
+    }
     reselected[v] = GroupByBeamEnergy(
         ApplyConstants(table, both, variations[v].selection, config.evaluate));
   }

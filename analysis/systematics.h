@@ -4,12 +4,14 @@
 // sources add in quadrature. docs/CALIBRATION.md documents the variations and the rule.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "analysis/apply_constants.h"
 #include "analysis/energy_report.h"
 #include "calib/selection.h"
+#include "calib/time_correction.h"
 #include "fit/two_step_gaussian.h"
 
 namespace sdhcal::report {
@@ -21,6 +23,8 @@ struct Variation {
   fit::TwoStepConfig two_step;
   calib::EventSelection selection;
   bool reselect = false;  ///< the selection differs from the nominal one
+  /// A refitted time-in-spill correction (source "time_correction"), or none.
+  std::optional<calib::TimeCorrectionConfig> time_correction;
 };
 
 /// The variations of SystematicsConfig around a nominal recipe and selection. Selection cuts
@@ -30,6 +34,15 @@ std::vector<Variation> BuildVariations(const SystematicsConfig& config,
                                        const fit::TwoStepConfig& nominal,
                                        const calib::EventSelection& selection,
                                        bool fiducial_applied);
+
+/// The variations of source "time_correction" around the nominal correction `nominal`
+/// (fit_max_s set): degree ± time_degree_step within 1 … 6, the range without its first
+/// time_range_trim and without its last 2 × time_range_trim. Each has the nominal recipe and
+/// selection and is reselected (its table refitted and corrected).
+std::vector<Variation> BuildTimeCorrectionVariations(const SystematicsConfig& config,
+                                                     const calib::TimeCorrectionConfig& nominal,
+                                                     const fit::TwoStepConfig& recipe,
+                                                     const calib::EventSelection& selection);
 
 /// The combination rule at one energy: for each source, the largest |shift| of each quantity
 /// among its converged variations; then the quadratic sum over the sources. A quantity no

@@ -23,6 +23,11 @@ struct SystematicsConfig {
   double track_fraction_step = 0.1;   ///< "selection_track_fraction": max N_HT/Nhit ± 0.1
   double fiducial_step_cm = 5.0;      ///< "selection_fiducial": the square ± 5 cm per side
   int shower_start_step = 3;          ///< "selection_shower_start": max_shower_start ± 3 layers
+  /// Source "time_correction" (when the report's counts are corrected for the time in spill,
+  /// ReportConfig::time_correction): the fit degree ± this (within 1 … 6), and the fit range
+  /// without its first `time_range_trim` or its last 2 × `time_range_trim` (a fraction of it).
+  int time_degree_step = 1;
+  double time_range_trim = 0.1;
 
   /// Throws std::invalid_argument naming the field and its valid range.
   void Validate() const;

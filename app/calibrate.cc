@@ -37,7 +37,8 @@ void PrintConstants(const calib::CalibrationConstants& c) {
 
 void Calibrate(const CalibrateOptions& options) {
   options.config.Validate();
-  const calib::FeatureTable table = calib::ReadFeatureTable(options.features);
+  const calib::FeatureTable table =
+      ReadCorrectedFeatures("calibrate", options.features, options.time_correction);
   WarnAboutRowsWithoutBeamEnergy("calibrate", table, options.config.selection);
   const calib::CalibrationResult result = calib::Calibrate(table, options.config);
   calib::WriteConstantsJson(options.output, result.constants);

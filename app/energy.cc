@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "analysis/apply_constants.h"
+#include "app/inputs.h"
 #include "app/steps.h"
 #include "calib/constants.h"
 #include "calib/feature_table.h"
@@ -141,7 +142,8 @@ void Energy(const EnergyOptions& o) {
   const calib::EventSelection selection =
       o.selection ? o.selection(files.front().constants.selection, &overridden)
                   : files.front().constants.selection;
-  const calib::FeatureTable table = calib::ReadFeatureTable(o.features);
+  const calib::FeatureTable table =
+      ReadCorrectedFeatures("energy", o.features, o.time_correction);
   std::vector<const calib::CalibrationConstants*> constants;
   std::vector<std::string> columns;
   for (const ConstantsFile& f : files) {

@@ -24,6 +24,20 @@ void ReportOutOfGeometry(const char* command, const HitReader& reader, OutOfGeom
                << " hits outside the geometry dropped (--out_of_geometry=drop)";
 }
 
+calib::FeatureTable ReadCorrectedFeatures(const std::string& command,
+                                          const std::vector<std::string>& files,
+                                          const std::string& time_correction,
+                                          calib::TimeCorrection* applied) {
+  calib::FeatureTable table = calib::ReadFeatureTable(files);
+  if (time_correction.empty()) return table;
+  const calib::TimeCorrection correction = calib::ReadTimeCorrectionJson(time_correction);
+  calib::ApplyTimeCorrection(correction, table);
+  LOG(INFO) << "sdhcal " << command << ": N1, N2, N3 corrected for the time in spill ("
+            << time_correction << ", pol" << correction.config.degree << ")";
+  if (applied) *applied = correction;
+  return table;
+}
+
 void WarnAboutRowsWithoutBeamEnergy(const std::string& command, const calib::FeatureTable& table,
                                     const calib::EventSelection& selection) {
   for (const auto& c : calib::FindRowsWithoutBeamEnergy(table, selection.min_energy_gev)) {

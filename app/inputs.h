@@ -9,6 +9,7 @@
 
 #include "calib/feature_table.h"
 #include "calib/selection.h"
+#include "calib/time_correction.h"
 #include "core/geometry.h"
 #include "core/shard.h"
 #include "io/hit_io.h"
@@ -30,6 +31,14 @@ void ReportOutOfGeometry(const char* command, const HitReader& reader, OutOfGeom
 /// ("sdhcal COMMAND: warning: f.csv: 500 of 500 events have energy_gev <= 0 ...").
 void WarnAboutRowsWithoutBeamEnergy(const std::string& command, const calib::FeatureTable& table,
                                     const calib::EventSelection& selection);
+
+/// The features of `files`, with the time-in-spill correction of `time_correction` (a JSON of
+/// `sdhcal timecorrect`, calib/time_correction.h) applied when it is not empty; the
+/// correction read is returned in *applied when given. Prints a note on stderr saying so.
+calib::FeatureTable ReadCorrectedFeatures(const std::string& command,
+                                          const std::vector<std::string>& files,
+                                          const std::string& time_correction,
+                                          calib::TimeCorrection* applied = nullptr);
 
 /// Splits "a,b,c" into trimmed non-empty items.
 std::vector<std::string> SplitList(const std::string& text, char sep = ',');

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -17,9 +18,11 @@
 #include "core/parallel.h"
 #include "io/features_csv.h"
 #include "io/input_error.h"
+#include "io/output_transaction.h"
 #include "io/tracks_csv.h"
 #include "reco/kernels/simd_level.h"
 #include "reco/reco_pipeline.h"
+#include "reco/spill_clock.h"
 #include "reco/track_record.h"
 
 namespace sdhcal::app {
@@ -41,6 +44,36 @@ double BeamEnergy(const HitReader& reader) {
   return e;
 }
 
+// Whether the inputs carry event times (HitReader::has_time); all of them or none, since the
+// features file has the spill columns or not. Each file is opened (its header only) and
+// forgotten again, for the pass that reads it.
+bool InputsCarryTime(const RecoOptions& options) {
+  std::optional<bool> all;
+  std::string first;
+  for (const std::string& path : options.inputs) {
+    bool has = false;
+    {
+      const std::unique_ptr<HitReader> reader =
+          OpenHitReader(path, options.geometry, options.reader);
+      has = reader->has_time();
+    }
+    ForgetInput(path);
+    if (all && *all != has) {
+      throw InputError(path + ": " + (has ? "carries" : "carries no") + " event times, " + first +
+                       (has ? " does not" : " does") +
+                       ": the features file has the spill columns for all inputs or none");
+    }
+    if (!all) first = path;
+    all = has;
+  }
+  return all.value_or(false);
+}
+
+std::vector<std::string> SpillColumns(bool with_time) {
+  if (!with_time) return {};
+  return {kSpillColumn, kTimeInSpillColumn};
+}
+
 // Events of one input file, for the summary.
 struct FileCount {
   std::string path;
@@ -53,9 +86,11 @@ constexpr uint64_t kSkipsListed = 10;  // skipped events listed one by one on st
 class RecoRun {
  public:
   // `total`: the events to read when known cheaply, else 0 (CheapEventTotal).
-  RecoRun(const RecoOptions& options, uint64_t total, const ProgressOptions& progress)
+  RecoRun(const RecoOptions& options, uint64_t total, bool with_time,
+          const ProgressOptions& progress)
       : options_(options),
-        features_(options.features),
+        with_time_(with_time),
+        features_(options.features, SpillColumns(with_time)),
         slot_features_(options.batch_events),
         slot_tracks_(options.batch_events),
         progress_("sdhcal reco", total, progress) {
@@ -94,10 +129,12 @@ class RecoRun {
   RecoPipelineCallbacks Callbacks();
   void OnFile(const HitReader& reader);
   void Skip(const Event& event);
-  void Commit(size_t slot);
+  void Commit(size_t slot, const Event& event);
   void CheckUnique(const Event& event);
 
   const RecoOptions& options_;
+  bool with_time_;
+  SpillClock clock_;  // of the current file
   FeaturesWriter features_;
   std::optional<TracksWriter> tracks_;
   std::vector<EventFeatures> slot_features_;
@@ -124,6 +161,11 @@ void RecoRun::OnFile(const HitReader& reader) {
   CheckLastFile();
   VLOG(1) << "sdhcal reco: reading " << reader.path();
   files_.push_back({reader.path()});
+  clock_.Reset();  // spills are counted from 0 in each file
+  if (reader.has_time() != with_time_) {
+    throw InputError(reader.path() + ": event times appeared or vanished since the inputs were "
+                     "opened");
+  }
   particle_ = reader.metadata().particle();
   energy_gev_ = BeamEnergy(reader);
   // The logbook fills in what the file does not record, and must agree with what it does.
@@ -160,8 +202,12 @@ void RecoRun::Skip(const Event& event) {
   }
 }
 
-void RecoRun::Commit(size_t slot) {
+void RecoRun::Commit(size_t slot, const Event& event) {
   ++files_.back().read;
+  if (with_time_) {  // in event order: a spill is known from the events before
+    const SpillPosition p = clock_.Next(*event.time_ns);
+    slot_features_[slot].extra = {static_cast<double>(p.spill), p.time_in_spill_s};
+  }
   features_.Write(slot_features_[slot]);
   n_tracks_ += slot_features_[slot].ntracks;
   if (tracks_) {
@@ -191,7 +237,7 @@ RecoPipelineCallbacks RecoRun::Callbacks() {
   callbacks.skip = [this](const Event& event, SkipReason) { Skip(event); };
   callbacks.commit = [this](size_t slot, const Event& event) {
     CheckUnique(event);
-    Commit(slot);
+    Commit(slot, event);
   };
   return callbacks;
 }
@@ -250,9 +296,15 @@ void Reco(const RecoOptions& options, const ProgressOptions& progress) {
   pipeline.reader = options.reader;
   pipeline.max_event_hits = static_cast<size_t>(options.max_event_hits);
   pipeline.shard = options.shard;
-  RecoRun run(options, CheapEventTotal(options.inputs, options.geometry, options.reader,
-                                       options.shard),
-              progress);
+  const bool with_time = InputsCarryTime(options);
+  if (with_time && !options.shard.whole()) {
+    LOG(WARNING) << "sdhcal reco: --shard=" << options.shard.ToString()
+                 << ": the spill in progress at the shard's first event is timed from that "
+                    "event (time_in_spill_s of a whole run needs the spill's first event)";
+  }
+  RecoRun run(options,
+              CheapEventTotal(options.inputs, options.geometry, options.reader, options.shard),
+              with_time, progress);
   const size_t total = run.Run(pipeline);
   run.PrintSummary(total, pipeline.threads);
 }

@@ -30,7 +30,8 @@ void Simulate(const SimulateOptions& options, const ProgressOptions& progress_op
   metadata.Set("events", std::to_string(options.events));
   metadata.Set("first_event", std::to_string(options.first_event));
 
-  auto writer = CreateHitWriter(options.output, metadata, /*with_segment=*/true);
+  auto writer = CreateHitWriter(options.output, metadata, /*with_segment=*/true,
+                                /*with_time=*/options.sim.spill.enabled());
   std::unique_ptr<TruthWriter> truth;
   if (!options.truth.empty()) truth = std::make_unique<TruthWriter>(options.truth);
 

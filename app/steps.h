@@ -19,6 +19,7 @@
 #include "analysis/separation.h"
 #include "calib/calibrator.h"
 #include "calib/selection.h"
+#include "calib/time_correction.h"
 #include "core/geometry.h"
 #include "core/shard.h"
 #include "io/hit_io.h"
@@ -92,6 +93,7 @@ void Effmap(const EffmapOptions& options, const ProgressOptions& progress = InPl
 struct CalibrateOptions {
   std::vector<std::string> features;
   std::string output;  ///< constants JSON
+  std::string time_correction;  ///< `sdhcal timecorrect` JSON applied to the features ("" = none)
   calib::CalibConfig config;
   bool full_report = false;  ///< print Ceres' FullReport instead of the BriefReport
 };
@@ -103,6 +105,9 @@ struct ReportOptions {
   std::string standard, ht;  ///< constants JSON of each model
   std::string output_dir;
   bool linearity_correction = true;  ///< apply the correction the constants carry
+  /// `sdhcal timecorrect` JSON applied to the features ("" = none); its degree and fit
+  /// range are varied for the systematics (source "time_correction").
+  std::string time_correction;
   report::ReportConfig config;
 };
 /// Returns the report it wrote (the demo's headline comes from it).
@@ -142,6 +147,7 @@ struct EnergyOptions {
   std::string output;  ///< energies CSV; the counts go to CountsPath(output)
   report::EvaluationEvents evaluate = report::EvaluationEvents::kAll;
   bool linearity_correction = true;
+  std::string time_correction;  ///< `sdhcal timecorrect` JSON applied to the features ("" = none)
   /// The selection applied, from the constants' recorded one; the names of the settings it
   /// replaced are appended to `given` (the counts file records them). Empty: the recorded one.
   std::function<calib::EventSelection(calib::EventSelection recorded,
@@ -158,6 +164,17 @@ struct RawdumpOptions {
   HitReaderOptions reader;
 };
 void Rawdump(const RawdumpOptions& options);
+
+/// `sdhcal timecorrect`: fits the time-in-spill curves of every run of `features`
+/// (calib/time_correction.h), writes them as JSON and their figure as SVG.
+struct TimecorrectOptions {
+  std::vector<std::string> features;
+  std::string output;  ///< curves JSON (required)
+  std::string figure;  ///< SVG of the Nhit profiles before and after ("" = none)
+  std::string label;   ///< what the figure was measured on ("" = the files' names)
+  calib::TimeCorrectionConfig config;
+};
+void Timecorrect(const TimecorrectOptions& options);
 
 
 

@@ -12,6 +12,7 @@
 #include "io/input_error.h"
 #include "io/output_transaction.h"
 #include "io/provenance_json.h"
+#include "calib/json_read.h"
 
 namespace sdhcal::calib {
 
@@ -28,46 +29,14 @@ namespace {
 constexpr const char* kFormat = "sdhcal-calibration";
 constexpr int kVersion = 1;
 constexpr size_t kMaxConstantsBytes = 16 << 20;  // a constants file is a few kB
-constexpr double kMaxMagnitude = 1e30;  // |any number|, covariance 1e60: else energies overflow
-constexpr const char* kTooLarge = "must be within ±1e30 (an energy computed with it overflows)";
 
-// Locates a failure inside the document: "file: /pointer: reason".
-[[noreturn]] void Fail(const std::string& path, const std::string& pointer,
-                       const std::string& reason) {
-  throw InputError::At(path, pointer.empty() ? "/" : pointer, reason);
-}
-
-const Json& Field(const Json& j, const std::string& pointer, const char* key,
-                  const std::string& path) {
-  if (!j.is_object()) Fail(path, pointer, "expected an object");
-  auto it = j.find(key);
-  if (it == j.end()) Fail(path, pointer + "/" + key, "missing");
-  return *it;
-}
-
-double Number(const Json& j, const std::string& pointer, const char* key,
-              const std::string& path) {
-  const Json& v = Field(j, pointer, key, path);
-  if (!v.is_number()) Fail(path, pointer + "/" + key, "expected a number");
-  const double d = v.get<double>();
-  if (!std::isfinite(d)) Fail(path, pointer + "/" + key, "must be finite");
-  if (std::fabs(d) > kMaxMagnitude) Fail(path, pointer + "/" + key, kTooLarge);
-  return d;
-}
-
-int64_t Integer(const Json& j, const std::string& pointer, const char* key,
-                const std::string& path) {
-  const Json& v = Field(j, pointer, key, path);
-  if (!v.is_number_integer()) Fail(path, pointer + "/" + key, "expected an integer");
-  return v.get<int64_t>();
-}
-
-std::string Text(const Json& j, const std::string& pointer, const char* key,
-                 const std::string& path) {
-  const Json& v = Field(j, pointer, key, path);
-  if (!v.is_string()) Fail(path, pointer + "/" + key, "expected a string");
-  return v.get<std::string>();
-}
+using json_read::kMaxMagnitude;
+using json_read::kTooLarge;
+using json_read::Fail;
+using json_read::Field;
+using json_read::Integer;
+using json_read::Number;
+using json_read::Text;
 
 }  // namespace
 
@@ -143,35 +112,6 @@ void WriteConstantsJson(const std::string& path, const CalibrationConstants& c) 
   WriteFileAtomically(path, ConstantsToJsonText(c));
 }
 namespace {
-
-// Parses `text`, turning nlohmann's errors into InputError with the file and line.
-Json ParseConstantsText(const std::string& text, const std::string& path) {
-  try {
-    return Json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    const size_t byte = std::min<size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    long line = 1;
-    for (size_t b = 0; b < byte; ++b) line += text[b] == '\n';
-    std::string reason = e.what();
-    const auto colon = reason.find(": ");  // drop nlohmann's "[json.exception...] parse error at ...:"
-    if (colon != std::string::npos) reason = reason.substr(colon + 2);
-    throw InputError::AtLine(path, line, "invalid JSON: " + reason);
-  } catch (const nlohmann::json::exception& e) {
-    // E.g. out_of_range 406 "number overflow parsing '1e999'": no byte offset is given, so
-    // locate the quoted token in the text.
-    std::string reason = e.what();
-    const auto bracket = reason.find("] ");
-    if (bracket != std::string::npos) reason = reason.substr(bracket + 2);
-    long line = 0;
-    const size_t q0 = reason.find('\''), q1 = reason.rfind('\'');
-    if (q0 != std::string::npos && q1 > q0 + 1) {
-      const size_t at = text.find(reason.substr(q0 + 1, q1 - q0 - 1));
-      if (at != std::string::npos) line = 1 + std::count(text.begin(), text.begin() + at, '\n');
-    }
-    if (line > 0) throw InputError::AtLine(path, line, "invalid JSON: " + reason);
-    throw InputError(path + ": invalid JSON: " + reason);
-  }
-}
 
 // format, version, model, n_scale and the parameter names.
 void ReadModel(const Json& j, const std::string& path, CalibrationConstants* out) {
@@ -344,7 +284,7 @@ void ReadLinearity(const Json& j, const std::string& path, CalibrationConstants*
 }  // namespace
 
 CalibrationConstants ConstantsFromJsonText(const std::string& text, const std::string& path) {
-  const Json j = ParseConstantsText(text, path);
+  const Json j = json_read::ParseJsonText(text, path);
   CalibrationConstants c;
   ReadModel(j, path, &c);
   ReadParameters(j, path, &c);
@@ -354,20 +294,8 @@ CalibrationConstants ConstantsFromJsonText(const std::string& text, const std::s
 }
 
 CalibrationConstants ReadConstantsJson(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open constants file");
-  RegisterInput(path);
-  // The whole file is parsed in memory: refuse anything far larger than a constants file.
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size > static_cast<std::streamoff>(kMaxConstantsBytes)) {
-    throw InputError(path + ": " + std::to_string(size) + " bytes: far larger than a constants "
-                     "file (limit " + std::to_string(kMaxConstantsBytes) + " bytes)");
-  }
-  in.seekg(0, std::ios::beg);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return ConstantsFromJsonText(buffer.str(), path);
+  return ConstantsFromJsonText(json_read::ReadJsonFile(path, "constants", kMaxConstantsBytes),
+                               path);
 }
 
 }  // namespace sdhcal::calib

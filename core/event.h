@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -31,6 +32,10 @@ struct Event {
   int64_t run = 0;
   uint64_t event = 0;  ///< event number, strictly increasing within a file
   std::vector<Hit> hits;
+  /// Absolute trigger time, ns from the run's clock origin (the raw DIF's absolute BCID ×
+  /// 200 ns plus the event's ticks; the simulation's spill clock); unset when the file carries
+  /// none. Every hit format stores it as an optional column (docs/FORMAT.md, "Event time").
+  std::optional<int64_t> time_ns;
 };
 
 /// Largest event number: 2^63 − 1.

@@ -31,8 +31,9 @@ static_assert(offsetof(Hit, i) == 0 && offsetof(Hit, j) == 1 && offsetof(Hit, k)
                   sizeof(Hit) == 8 && std::is_trivially_copyable_v<Hit>,
               "AddFastRows writes a Hit as i, j, k, threshold and segment in 8 bytes");
 
-enum Column { kEvent, kI, kJ, kK, kThreshold, kSegment, kNumColumns };
-constexpr const char* kColumnNames[kNumColumns] = {"event", "i", "j", "k", "threshold", "segment"};
+enum Column { kEvent, kI, kJ, kK, kThreshold, kSegment, kTime, kNumColumns };
+constexpr const char* kColumnNames[kNumColumns] = {"event", "i",       "j",      "k",
+                                                   "threshold", "segment", "time_ns"};
 
 // One parsed CSV row, before it is turned into a Hit.
 struct Row {
@@ -57,6 +58,7 @@ class CsvHitReader final : public HitReader {
 
   const RunMetadata& metadata() const override { return metadata_; }
   bool has_segment() const override { return has_segment_; }
+  bool has_time() const override { return has_time_; }
 
   bool Next(Event* event) override {
     event->run = run_;
@@ -74,6 +76,11 @@ class CsvHitReader final : public HitReader {
                                    std::to_string(previous_event_) +
                                    ": event numbers must increase and each event's rows "
                                    "must be contiguous");
+    }
+    if (has_time_) {
+      event->time_ns = pending_.v[kTime];
+    } else {
+      event->time_ns.reset();
     }
     AddReference(pending_, event);
     Row row;
@@ -132,7 +139,8 @@ class CsvHitReader final : public HitReader {
       if (c == kNumColumns) {
         throw InputError::AtLine(
             path_, lines_.line(),
-            "unknown column '" + Printable(name) + "' (expected event,i,j,k,threshold[,segment])");
+            "unknown column '" + Printable(name) +
+                "' (expected event,i,j,k,threshold[,segment][,time_ns])");
       }
       if (seen[c]) {
         throw InputError::AtLine(path_, lines_.line(),
@@ -149,7 +157,9 @@ class CsvHitReader final : public HitReader {
       }
     }
     has_segment_ = seen[kSegment];
-    fast_columns_ = csv_fast::Available();  // and only the writers' column order
+    has_time_ = seen[kTime];
+    // The fast path knows the 4- and 5-field rows only; a file with times goes the plain way.
+    fast_columns_ = csv_fast::Available() && !has_time_;  // and only the writers' column order
     // The rows are expected to end as the header does (the line reader keeps what follows
     // the view, "\n" or "\r\n"); a row that ends otherwise goes the plain way.
     crlf_ = line.data()[line.size()] == '\r';
@@ -327,6 +337,12 @@ class CsvHitReader final : public HitReader {
       throw InputError::AtLine(path_, row.line,
                                "threshold=" + std::to_string(t) + " is outside 1 … 3");
     }
+    if (has_time_ && row.v[kTime] != *event->time_ns) {
+      throw InputError::AtLine(path_, row.line,
+                               "time_ns=" + std::to_string(row.v[kTime]) + " differs from " +
+                                   std::to_string(*event->time_ns) + " on the event's first row: "
+                                   "an event has one time");
+    }
     Hit h;
     h.i = static_cast<uint8_t>(i);
     h.j = static_cast<uint8_t>(j);
@@ -357,6 +373,7 @@ class CsvHitReader final : public HitReader {
   int64_t run_ = 0;
   std::vector<Column> order_;
   bool has_segment_ = false;
+  bool has_time_ = false;
   Row pending_;
   bool has_pending_ = false;
   uint64_t previous_event_ = 0;

@@ -30,15 +30,18 @@ char* WriteInt(char* p, int64_t v) {
 
 class CsvHitWriter final : public HitWriter {
  public:
-  CsvHitWriter(const std::string& path, const RunMetadata& metadata, bool with_segment)
+  CsvHitWriter(const std::string& path, const RunMetadata& metadata, bool with_segment,
+               bool with_time)
       : out_(path),
         with_segment_(with_segment),
-        checks_(path, with_segment, CheckMetadataForWriting(path, metadata, {})) {
+        with_time_(with_time),
+        checks_(path, with_segment, CheckMetadataForWriting(path, metadata, {}), with_time) {
     std::string head;
     for (const auto& [k, v] : metadata.entries()) {
       head += "# " + EscapeMetadata(k, true) + "=" + EscapeMetadata(v, false) + "\n";
     }
-    head += with_segment ? "event,i,j,k,threshold,segment\n" : "event,i,j,k,threshold\n";
+    head += with_segment ? "event,i,j,k,threshold,segment" : "event,i,j,k,threshold";
+    head += with_time ? ",time_ns\n" : "\n";
     out_.Write(head);
     buffer_.reserve(kFlushBytes + 256);
   }
@@ -64,6 +67,10 @@ class CsvHitWriter final : public HitWriter {
         *p++ = ',';
         p = WriteInt(p, h.segment);
       }
+      if (with_time_) {
+        *p++ = ',';
+        p = WriteInt(p, *event.time_ns);
+      }
       *p++ = '\n';
       buffer_.append(line, p - line);
     }
@@ -83,6 +90,7 @@ class CsvHitWriter final : public HitWriter {
   }
   AtomicFile out_;
   bool with_segment_;
+  bool with_time_;
   WrittenEventChecks checks_;
   std::string buffer_;
 };
@@ -90,8 +98,8 @@ class CsvHitWriter final : public HitWriter {
 }  // namespace
 
 std::unique_ptr<HitWriter> CreateCsvHitWriter(const std::string& path, const RunMetadata& metadata,
-                                              bool with_segment) {
-  return std::make_unique<CsvHitWriter>(path, metadata, with_segment);
+                                              bool with_segment, bool with_time) {
+  return std::make_unique<CsvHitWriter>(path, metadata, with_segment, with_time);
 }
 
 }  // namespace sdhcal

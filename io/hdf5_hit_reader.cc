@@ -53,6 +53,10 @@ class Hdf5HitReader final : public HitReader {
     }
     events_ = OpenColumn("/events/event", 8, false);
     first_hit_ = OpenColumn("/events/first_hit", 8, false);
+    if (H5Lexists(file_.get(), "/events/time_ns", H5P_DEFAULT) > 0) {
+      time_ = OpenColumn("/events/time_ns", 8, true);
+      has_time_ = true;
+    }
     n_hits_ = hits_[0].size;
     for (int c = 1; c < 4; ++c) {
       if (hits_[c].size != n_hits_) SizeMismatch(kHitColumns[c], hits_[c].size, n_hits_);
@@ -67,10 +71,16 @@ class Hdf5HitReader final : public HitReader {
                                " offsets, expected n_events + 1 = " +
                                std::to_string(n_events_ + 1));
     }
+    if (has_time_ && time_.size != n_events_) {
+      throw InputError::At(path_, "dataset /events/time_ns",
+                           "has " + std::to_string(time_.size) + " entries, /events/event has " +
+                               std::to_string(n_events_));
+    }
   }
 
   const RunMetadata& metadata() const override { return metadata_; }
   bool has_segment() const override { return has_segment_; }
+  bool has_time() const override { return has_time_; }
   std::optional<uint64_t> KnownEventCount() const override { return n_events_; }
 
   bool Next(Event* event) override {
@@ -78,6 +88,11 @@ class Hdf5HitReader final : public HitReader {
     const size_t e = batch_pos_++;
     event->run = run_;
     event->event = batch_events_[e];
+    if (has_time_) {
+      event->time_ns = batch_times_[e];
+    } else {
+      event->time_ns.reset();
+    }
     const size_t begin = batch_offsets_[e] - batch_offsets_[0];
     const size_t end = batch_offsets_[e + 1] - batch_offsets_[0];
     event->hits.resize(end - begin);
@@ -270,6 +285,11 @@ class Hdf5HitReader final : public HitReader {
       }
       previous_event_ = ev;
     }
+    if (has_time_) {
+      batch_times_.resize(take);
+      ReadRange(time_, "/events/time_ns", H5T_NATIVE_INT64, next_event_, take,
+                batch_times_.data());
+    }
     const hsize_t h0 = batch_offsets_[0], nh = batch_offsets_[take] - h0;
     for (int c = 0; c < 4; ++c) {
       col_[c].resize(nh);
@@ -326,11 +346,13 @@ class Hdf5HitReader final : public HitReader {
   RunMetadata metadata_;
   int64_t run_ = 0;
   std::array<Column1D, 4> hits_;
-  Column1D segment_, events_, first_hit_;
+  Column1D segment_, events_, first_hit_, time_;
   bool has_segment_ = false;
+  bool has_time_ = false;
   hsize_t n_hits_ = 0, n_events_ = 0, next_event_ = 0;
   uint64_t previous_event_ = 0;
   std::vector<uint64_t> batch_offsets_, batch_events_;
+  std::vector<int64_t> batch_times_;
   size_t batch_pos_ = 0;
   std::array<std::vector<uint8_t>, 4> col_;
   std::vector<int32_t> seg_;

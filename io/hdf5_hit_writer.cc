@@ -76,11 +76,13 @@ class AppendColumn {
 
 class Hdf5HitWriter final : public HitWriter {
  public:
-  Hdf5HitWriter(const std::string& path, const RunMetadata& metadata, bool with_segment)
+  Hdf5HitWriter(const std::string& path, const RunMetadata& metadata, bool with_segment,
+                bool with_time)
       : final_path_(path),
         temp_path_(MakeTempPath(path)),
         with_segment_(with_segment),
-        checks_(path, with_segment, Checked(path, metadata)) {
+        with_time_(with_time),
+        checks_(path, with_segment, Checked(path, metadata), with_time) {
     SilenceHdf5();
     try {
       Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
@@ -119,6 +121,10 @@ class Hdf5HitWriter final : public HitWriter {
       first_hit_ = AppendColumn<uint64_t>(file_.get(), "/events/first_hit", H5T_STD_U64LE,
                                           H5T_NATIVE_UINT64, kEventChunk, path);
       first_hit_.Push(0);
+      if (with_time_) {
+        time_ = AppendColumn<int64_t>(file_.get(), "/events/time_ns", H5T_STD_I64LE,
+                                      H5T_NATIVE_INT64, kEventChunk, path);
+      }
     } catch (...) {
       Abandon();
       throw;
@@ -141,6 +147,7 @@ class Hdf5HitWriter final : public HitWriter {
     n_hits_ += event.hits.size();
     events_.Push(event.event);
     first_hit_.Push(n_hits_);
+    if (with_time_) time_.Push(*event.time_ns);
   }
 
   void Close() override {
@@ -148,10 +155,12 @@ class Hdf5HitWriter final : public HitWriter {
     if (with_segment_) segment_.Flush();
     events_.Flush();
     first_hit_.Flush();
+    if (with_time_) time_.Flush();
     for (auto& c : cols_) c.Close();
     segment_.Close();
     events_.Close();
     first_hit_.Close();
+    time_.Close();
     errno = 0;
     if (H5Fclose(file_.Release()) < 0) {
       // The file stays open in HDF5 (its flush failed): not closed again, here or at exit
@@ -198,17 +207,20 @@ class Hdf5HitWriter final : public HitWriter {
     segment_.Close();
     events_.Close();
     first_hit_.Close();
+    time_.Close();
     file_.Reset();
     DiscardTempPath(temp_path_);
   }
 
   std::string final_path_, temp_path_;
   bool with_segment_;
+  bool with_time_;
   WrittenEventChecks checks_;
   Handle file_;
   std::array<AppendColumn<uint8_t>, 4> cols_;
   AppendColumn<int32_t> segment_;
   AppendColumn<uint64_t> events_, first_hit_;
+  AppendColumn<int64_t> time_;
   uint64_t n_hits_ = 0;
   bool closed_ = false;
 };
@@ -217,8 +229,9 @@ class Hdf5HitWriter final : public HitWriter {
 }  // namespace
 
 std::unique_ptr<HitWriter> CreateHdf5HitWriter(const std::string& path,
-                                               const RunMetadata& metadata, bool with_segment) {
-  return std::make_unique<Hdf5HitWriter>(path, metadata, with_segment);
+                                               const RunMetadata& metadata, bool with_segment,
+                                               bool with_time) {
+  return std::make_unique<Hdf5HitWriter>(path, metadata, with_segment, with_time);
 }
 
 }  // namespace sdhcal

@@ -34,8 +34,8 @@ int64_t CheckMetadataForWriting(const std::string& path, const RunMetadata& meta
 }
 
 WrittenEventChecks::WrittenEventChecks(std::string path, bool with_segment,
-                                       std::optional<int64_t> run)
-    : path_(std::move(path)), with_segment_(with_segment), run_(run) {}
+                                       std::optional<int64_t> run, bool with_time)
+    : path_(std::move(path)), with_segment_(with_segment), with_time_(with_time), run_(run) {}
 
 void WrittenEventChecks::Fail(const Event& event, const std::string& reason) const {
   throw OutputError(path_ + ": event " + std::to_string(event.event) + ": " + reason);
@@ -51,6 +51,7 @@ void WrittenEventChecks::Check(const Event& event) {
     Fail(event, "run " + std::to_string(event.run) + ", but the file holds run " +
                     std::to_string(*run_) + " (its metadata) only");
   }
+  if (with_time_ && !event.time_ns) Fail(event, "has no time, but the file is written with times");
   if (pads_.empty() && event.hits.size() > 1) pads_.assign((1u << 24) / 64, 0);  // 2 MiB, once
   size_t n = 0;
   std::string reason;

@@ -25,11 +25,14 @@ class WrittenEventChecks {
  public:
   /// `run`: the run every event must carry (formats that store one run per file), or nullopt
   /// (LCIO stores it per event).
-  WrittenEventChecks(std::string path, bool with_segment, std::optional<int64_t> run);
+  /// `with_time`: the file has the event-time column, so every event must carry a time.
+  WrittenEventChecks(std::string path, bool with_segment, std::optional<int64_t> run,
+                     bool with_time = false);
 
   /// Throws OutputError "PATH: event E: reason" for an event number beyond kMaxEventNumber
   /// or not after the previous one, a threshold outside 1 … 3, a segment below -1 (when
-  /// segments are written), the same pad twice, or another run.
+  /// segments are written), the same pad twice, another run, or no time (when times are
+  /// written).
   void Check(const Event& event);
 
  private:
@@ -37,6 +40,7 @@ class WrittenEventChecks {
 
   std::string path_;
   bool with_segment_;
+  bool with_time_;
   std::optional<int64_t> run_;
   bool have_previous_ = false;
   uint64_t previous_ = 0;

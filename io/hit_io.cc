@@ -77,7 +77,8 @@ std::unique_ptr<HitReader> OpenHitReader(const std::string& path, const Geometry
 }
 
 std::unique_ptr<HitWriter> CreateHitWriter(const std::string& path,
-                                           const RunMetadata& run_metadata, bool with_segment) {
+                                           const RunMetadata& run_metadata, bool with_segment,
+                                           bool with_time) {
   // The run's metadata, then how this file was made (core/provenance.h; nothing in library
   // use). Readers skip the provenance keys, so a file read and written again carries the
   // provenance of the command that wrote it last.
@@ -93,11 +94,11 @@ std::unique_ptr<HitWriter> CreateHitWriter(const std::string& path,
   for (const auto& [key, value] : ProvenanceEntries(ProcessProvenance())) metadata.Set(key, value);
   switch (FormatOf(path)) {
     case HitFormat::kCsv:
-      return CreateCsvHitWriter(path, metadata, with_segment);
+      return CreateCsvHitWriter(path, metadata, with_segment, with_time);
     case HitFormat::kHdf5:
-      return CreateHdf5HitWriter(path, metadata, with_segment);
+      return CreateHdf5HitWriter(path, metadata, with_segment, with_time);
     case HitFormat::kLcio:
-      return CreateLcioHitWriter(path, metadata, with_segment);
+      return CreateLcioHitWriter(path, metadata, with_segment, with_time);
     case HitFormat::kUnknown:
       break;
   }

@@ -33,6 +33,9 @@ class HitReader {
   virtual const RunMetadata& metadata() const = 0;
   /// True when the file carries the per-hit truth `segment`.
   virtual bool has_segment() const = 0;
+  /// True when the file carries the per-event absolute time (Event::time_ns); every event
+  /// read then has it set.
+  virtual bool has_time() const { return false; }
   /// Reads the next event into *event (reusing its storage). Returns false at the end.
   /// Throws InputError naming the file and location on malformed input.
   virtual bool Next(Event* event) = 0;
@@ -101,9 +104,11 @@ std::vector<uint64_t> CountEvents(const std::vector<std::string>& paths, const G
                                   const HitReaderOptions& options = {});
 
 /// Creates a writer for `path` by extension (.csv, .h5, .slcio). `with_segment` adds the truth
-/// column. The process's provenance (core/provenance.h), when set, is added to the metadata.
+/// column; `with_time` the per-event time (docs/FORMAT.md, "Event time"), which every event
+/// written must then carry (OutputError otherwise); without it an event's time is not written.
+/// The process's provenance (core/provenance.h), when set, is added to the metadata.
 std::unique_ptr<HitWriter> CreateHitWriter(const std::string& path, const RunMetadata& metadata,
-                                           bool with_segment);
+                                           bool with_segment, bool with_time = false);
 
 /// True when `path` has an extension that OpenHitReader understands.
 bool IsHitFile(const std::string& path);

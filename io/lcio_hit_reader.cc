@@ -49,6 +49,7 @@ class LcioHitReader final : public HitReader {
 
   const RunMetadata& metadata() const override { return metadata_; }
   bool has_segment() const override { return has_segment_; }
+  bool has_time() const override { return has_time_; }
 
   bool Next(Event* event) override {
     event->hits.clear();
@@ -164,6 +165,10 @@ class LcioHitReader final : public HitReader {
         has_segment_ = !v.empty() && v.front() == "1";
         continue;
       }
+      if (k == kLcioTimeParameter) {
+        has_time_ = !v.empty() && v.front() == "1";
+        continue;
+      }
       add(k, Join(v));
     }
     for (const auto& [k, v] : h.parameters.ints) add(k, JoinNumbers(v));
@@ -204,6 +209,11 @@ class LcioHitReader final : public HitReader {
   void DecodeEvent(const SioRecord& record, Event* event) {
     event->run = header_.run;
     event->event = static_cast<uint64_t>(header_.event);
+    if (has_time_) {
+      event->time_ns = header_.timestamp;
+    } else {
+      event->time_ns.reset();
+    }
     previous_event_ = event->event;
     have_previous_ = true;
     std::vector<lcio::SioBlock> blocks = Blocks(record);
@@ -332,6 +342,7 @@ class LcioHitReader final : public HitReader {
   std::string collection_;
   RunMetadata metadata_;
   bool has_segment_ = false;
+  bool has_time_ = false;
   lcio::EventHeader header_;
   SioRecord header_record_;  // the current event header's record (without body)
   SioRecord event_record_;   // the current LCEvent record

@@ -20,19 +20,23 @@ constexpr const char* kDetectorName = "SDHCAL";
 class LcioHitWriter final : public HitWriter {
  public:
   LcioHitWriter(const std::string& path, const RunMetadata& metadata, bool with_segment,
-                std::string collection)
-      : out_(path), with_segment_(with_segment), collection_(std::move(collection)),
+                bool with_time, std::string collection)
+      : out_(path), with_segment_(with_segment), with_time_(with_time),
+        collection_(std::move(collection)),
         decoder_(lcio::CellIdEncoding::Parse(lcio::kSdhcalCellIdEncoding)),
-        checks_(path, with_segment, std::nullopt) {
+        checks_(path, with_segment, std::nullopt, with_time) {
     // Our reader takes the segment parameter as the format's own: a key of that name would
     // not come back as metadata.
-    const int64_t run = CheckMetadataForWriting(path, metadata, {kLcioSegmentParameter});
+    const int64_t run =
+        CheckMetadataForWriting(path, metadata, {kLcioSegmentParameter, kLcioTimeParameter});
     lcio::RunHeader h;
     h.run = CheckInt32(run, "run number");
     h.detector = kDetectorName;
     h.description = "sdhcal hits";
     for (const auto& [k, v] : metadata.entries()) h.parameters.strings.push_back({k, {v}});
     h.parameters.strings.push_back({kLcioSegmentParameter, {with_segment ? "1" : "0"}});
+    // Only when times are written, so that files without them keep their bytes.
+    if (with_time) h.parameters.strings.push_back({kLcioTimeParameter, {"1"}});
     body_.BeginBlock(lcio::kRunBlock, kLcioWriteVersion);
     lcio::WriteRunHeader(h, kLcioWriteVersion, &body_);
     body_.EndBlock();
@@ -53,6 +57,7 @@ class LcioHitWriter final : public HitWriter {
     lcio::EventHeader h;
     h.run = run;
     h.event = number;
+    if (with_time_) h.timestamp = *event.time_ns;
     h.detector = kDetectorName;
     h.collections.push_back({collection_, lcio::kCalorimeterHitType});
     body_.BeginBlock(lcio::kEventHeaderBlock, kLcioWriteVersion);
@@ -178,6 +183,7 @@ class LcioHitWriter final : public HitWriter {
 
   AtomicFile out_;
   bool with_segment_;
+  bool with_time_;
   std::string collection_;
   lcio::PadDecoder decoder_;
   lcio::SioWriter body_;
@@ -192,8 +198,9 @@ class LcioHitWriter final : public HitWriter {
 
 std::unique_ptr<HitWriter> CreateLcioHitWriter(const std::string& path,
                                                const RunMetadata& metadata, bool with_segment,
+                                               bool with_time,
                                                const std::string& collection) {
-  return std::make_unique<LcioHitWriter>(path, metadata, with_segment, collection);
+  return std::make_unique<LcioHitWriter>(path, metadata, with_segment, with_time, collection);
 }
 
 }  // namespace sdhcal

@@ -23,9 +23,11 @@ std::unique_ptr<HitReader> OpenLcioHitReader(const std::string& path, const Geom
 /// parameters), then per event an LCEventHeader and an LCEvent record holding one
 /// CalorimeterHit collection named `collection` (zlib-compressed), and at the end the
 /// uncompressed LCIOIndex and LCIORandomAccess records. With `with_segment` the truth segment
-/// is stored in each hit's type word.
+/// is stored in each hit's type word; with `with_time` the event time in the event header's
+/// timeStamp (ns), and kLcioTimeParameter=1 in the run header says so.
 std::unique_ptr<HitWriter> CreateLcioHitWriter(const std::string& path,
                                                const RunMetadata& metadata, bool with_segment,
+                                               bool with_time = false,
                                                const std::string& collection = "SDHCAL_HIT");
 
 /// LCIO version written in the block headers (2.13: readable by LCIO 2.x old and new).
@@ -34,5 +36,9 @@ inline constexpr uint32_t kLcioWriteVersion = 2u << 16 | 13u;
 /// the truth segment, "0" otherwise. Its presence also marks a file whose string parameters
 /// are exactly our run metadata (the reader then adds nothing).
 inline constexpr const char* kLcioSegmentParameter = "SDHCAL_SEGMENT_IN_TYPE";
+/// Run-header string parameter written by our writer when the event headers' timeStamp holds
+/// the event time (Event::time_ns): "1". Absent otherwise (other files' timeStamps are a
+/// wall clock, not our trigger time, and are not read as one).
+inline constexpr const char* kLcioTimeParameter = "SDHCAL_TIME_IN_TIMESTAMP";
 
 }  // namespace sdhcal

@@ -1,6 +1,7 @@
 // The raw DAQ hit reader (io/raw_hits.h): readouts -> DIF buffers -> pads -> built events.
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <utility>
 
 #include "io/input_error.h"
@@ -51,6 +52,8 @@ class RawReader final : public RawHitReader {
 
   const RunMetadata& metadata() const override { return metadata_; }
   bool has_segment() const override { return false; }
+  /// Every built event has a time: its readout's absolute BCID less the peak's ticks.
+  bool has_time() const override { return true; }
 
   bool Next(Event* event) override {
     while (next_event_ == built_.size()) {
@@ -73,6 +76,7 @@ class RawReader final : public RawHitReader {
   void ProcessReadout() {
     ++counts_.readouts;
     pad_hits_.clear();
+    readout_bcid_.reset();
     for (size_t n = 0; n < readout_.n_objects; ++n) {
       if (layout_ == raw::DaqLayout::kXdaq && n == 0) continue;  // the XDAQ's own header
       ++counts_.dif_buffers;
@@ -85,6 +89,8 @@ class RawReader final : public RawHitReader {
         if (counts_.corrupt_buffers++ == 0) first_corrupt_ = error.what();
         continue;
       }
+      // The DIFs of a readout share the trigger's clock; the first decoded one gives it.
+      if (!readout_bcid_) readout_bcid_ = dif_.header.absolute_bcid;
       AddDif(n);
     }
     const std::vector<raw::BuiltEvent> events = raw::BuildEvents(pad_hits_, raw_.events);
@@ -127,6 +133,11 @@ class RawReader final : public RawHitReader {
   void ToEvent(const raw::BuiltEvent& built, Event* event) {
     event->run = run_;
     event->event = static_cast<uint64_t>(readout_.event) * kRawEventsPerReadout + built.time;
+    // The peak lies built.time ticks before the readout (io/raw_event_builder.h); one tick is
+    // one 200 ns bunch crossing of the DAQ clock.
+    event->time_ns = readout_bcid_ ? (static_cast<int64_t>(*readout_bcid_) -
+                                      static_cast<int64_t>(built.time)) * kRawTickNs
+                                   : int64_t{0};
     event->hits.clear();
     for (const uint32_t index : built.hits) {
       const raw::RawPadHit& p = pad_hits_[index];
@@ -176,6 +187,7 @@ class RawReader final : public RawHitReader {
   raw::Readout readout_;
   bool pending_ = false;  // readout_ read (by the constructor), not yet processed
   raw::DecodedDif dif_;
+  std::optional<uint64_t> readout_bcid_;  // absolute BCID of the readout being built
   std::vector<raw::RawPadHit> pad_hits_;
   std::vector<Event> built_;
   size_t next_event_ = 0;

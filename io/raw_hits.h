@@ -48,6 +48,9 @@ class RawHitReader : public HitReader {
 
 /// Event numbers of built events: readout event number × 2^24 + the peak's time (ticks).
 inline constexpr uint64_t kRawEventsPerReadout = uint64_t{1} << 24;
+/// One DAQ clock tick (a BCID step), ns: built events' Event::time_ns = (the readout's
+/// absolute BCID − the peak's ticks) × kRawTickNs.
+inline constexpr int64_t kRawTickNs = 200;
 
 /// Opens a raw file with options.raw (geometry required). Each event has run = the run
 /// header's (else the first event header's) run and event = readout event × 2^24 + peak

@@ -183,7 +183,8 @@ void DigitizerScratch::Touch(int32_t index) {
 }
 
 void Digitizer::Digitize(const std::vector<GapCrossing>& crossings, Rng& rng,
-                         DigitizerScratch* scratch, std::vector<Hit>* hits) const {
+                         DigitizerScratch* scratch, std::vector<Hit>* hits,
+                         double efficiency_factor) const {
   const Geometry& g = geometry_;
   if (scratch->pads.size() != static_cast<size_t>(g.NumPads())) {
     scratch->pads.assign(g.NumPads(), DigitizerScratch::Pad{});
@@ -192,7 +193,9 @@ void Digitizer::Digitize(const std::vector<GapCrossing>& crossings, Rng& rng,
   scratch->lo_word = INT32_MAX;
   scratch->hi_word = -1;
   OrderByLayer(crossings, scratch);
-  for (const int32_t n : scratch->order) Avalanche(crossings[n], rng, scratch);
+  for (const int32_t n : scratch->order) {
+    Avalanche(crossings[n], efficiency_factor, rng, scratch);
+  }
   AddNoise(rng, scratch);
   CollectHits(scratch, hits);
 }
@@ -217,7 +220,8 @@ void Digitizer::OrderByLayer(const std::vector<GapCrossing>& crossings,
   }
 }
 
-void Digitizer::Avalanche(const GapCrossing& c, Rng& rng, DigitizerScratch* scratch) const {
+void Digitizer::Avalanche(const GapCrossing& c, double efficiency_factor, Rng& rng,
+                          DigitizerScratch* scratch) const {
   const Geometry& g = geometry_;
   const int nx = g.n_pads_x, ny = g.n_pads_y;
   const int n_cells = config_.table_cells;
@@ -232,7 +236,8 @@ void Digitizer::Avalanche(const GapCrossing& c, Rng& rng, DigitizerScratch* scra
     factor = pad_gain_[pad];
     p_avalanche = std::min(1.0, layer_eff_[c.layer] / std::max(1e-9, double{pad_detect_[pad]}));
   }
-  if (rng.Uniform() >= p_avalanche) return;  // inefficient
+  // × 1.0 is exact: without a spill loss the comparison, hence the events, are unchanged.
+  if (rng.Uniform() >= p_avalanche * efficiency_factor) return;  // inefficient
   if (fi < -1 || fj < -1 || fi > nx || fj > ny) return;
   const int i = static_cast<int>(fi), j = static_cast<int>(fj);
   const int cx = std::min(n_cells - 1, static_cast<int>((u - fi) * n_cells));

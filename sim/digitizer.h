@@ -96,8 +96,10 @@ class Digitizer {
   /// Turns the crossings of one event into hits sorted by (k, j, i), unique per pad.
   /// Crossings must be grouped by segment (all of one segment's crossings contiguous) for
   /// the per-pad "segment with most charge" to be exact. Appends nothing for dead ASICs.
+  /// `efficiency_factor` (0 … 1) multiplies every avalanche's probability: the loss during a
+  /// spill (sim/spill.h); 1 leaves the events bit for bit as without it.
   void Digitize(const std::vector<GapCrossing>& crossings, Rng& rng, DigitizerScratch* scratch,
-                std::vector<Hit>* hits) const;
+                std::vector<Hit>* hits, double efficiency_factor = 1.0) const;
 
   /// Induction profile parameter d (cm): the fraction of charge on a pad is the integral of
   /// d / (2π (r² + d²)^{3/2}) over its area.
@@ -123,7 +125,8 @@ class Digitizer {
   // The steps of Digitize: crossings in layer order, one avalanche induced on the pads,
   // random noise pads, then the touched pads turned into hits (and reset).
   void OrderByLayer(const std::vector<GapCrossing>& crossings, DigitizerScratch* scratch) const;
-  void Avalanche(const GapCrossing& crossing, Rng& rng, DigitizerScratch* scratch) const;
+  void Avalanche(const GapCrossing& crossing, double efficiency_factor, Rng& rng,
+                 DigitizerScratch* scratch) const;
   void AddNoise(Rng& rng, DigitizerScratch* scratch) const;
   void CollectHits(DigitizerScratch* scratch, std::vector<Hit>* hits) const;
 

@@ -112,6 +112,7 @@ void SimConfig::Validate(const Geometry& geometry) const {
                 FormatDouble(e) + " needs a layer in 0 … " +
                 std::to_string(geometry.n_layers - 1) + " and an efficiency in [0, 1]");
   }
+  spill.Validate();
   for (const auto& [k, a] : d.dead_asics) {
     Require(k >= 0 && k < geometry.n_layers && a >= 0 && a < geometry.AsicsPerLayer(),
             "digitizer.dead_asics (--dead_asics): " + std::to_string(k) + ":" +
@@ -193,7 +194,15 @@ void Simulator::Generate(uint64_t event_number, SimEvent* out, SimScratch* scrat
 
   out->event.run = config_.run;
   out->event.event = event_number;
-  digitizer_->Digitize(crossings, rng, scratch->digitizer.get(), &out->event.hits);
+  double efficiency_factor = 1.0;
+  out->event.time_ns.reset();
+  if (config_.spill.enabled()) {
+    const sim::SpillTime t = sim::SpillTimeOf(config_.spill, config_.seed, event_number);
+    out->event.time_ns = t.time_ns;
+    efficiency_factor = sim::SpillEfficiencyFactor(config_.spill, t.time_in_spill_s);
+  }
+  digitizer_->Digitize(crossings, rng, scratch->digitizer.get(), &out->event.hits,
+                       efficiency_factor);
   out->em_energy_gev = stats.em_energy_gev;
   out->first_interaction_z_cm = stats.first_interaction_z_cm;
   out->photonuclear_interactions = stats.photonuclear;
@@ -232,6 +241,13 @@ RunMetadata Simulator::Metadata() const {
   m.Set("em_track_length_scale", FormatDouble(c.cascade.em_track_length_scale));
   m.Set("em_moliere_scale", FormatDouble(c.cascade.em_moliere_scale));
   m.Set("photonuclear", c.cascade.photonuclear ? "true" : "false");
+  if (c.spill.enabled()) {  // absent otherwise, so that runs without spills keep their bytes
+    m.Set("spill_length_s", FormatDouble(c.spill.length_s));
+    m.Set("spill_particles", std::to_string(c.spill.particles));
+    m.Set("spill_gap_s", FormatDouble(c.spill.gap_s));
+    m.Set("spill_efficiency_loss", FormatDouble(c.spill.efficiency_loss));
+    m.Set("spill_loss_time_s", FormatDouble(c.spill.loss_time_s));
+  }
   m.Set("induction_width_cm", FormatDouble(digitizer_->induction_width_cm()));
   m.Set("layers", std::to_string(g.n_layers));
   m.Set("layer_pitch_cm", FormatDouble(g.layer_pitch_cm));

@@ -13,6 +13,7 @@
 #include "core/geometry.h"
 #include "core/truth.h"
 #include "sim/digitizer.h"
+#include "sim/spill.h"
 
 namespace sdhcal {
 
@@ -63,6 +64,7 @@ struct SimConfig {
   BeamConfig beam;
   sim::DigitizerConfig digitizer;  ///< GRPC digitisation (SPEC §6)
   CascadeTuning cascade;
+  sim::SpillConfig spill;  ///< off by default: events without times, efficiency constant
   uint64_t seed = 1;  ///< run seed; event n is seeded from (seed, n)
   int64_t run = 1;    ///< run number written to the events and the metadata
 

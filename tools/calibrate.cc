@@ -78,6 +78,7 @@ CalibrateOptions CalibrateOptionsFromFlags() {
   RequireFlag("output", FLAGS_output);
   CalibrateOptions o;
   o.features = FileList("features", FLAGS_features);
+  o.time_correction = FLAGS_time_correction;
   o.output = FLAGS_output;
   calib::CalibConfig& config = o.config;
   config.model = calib::ParseModelName(FLAGS_method);
@@ -102,9 +103,10 @@ SDHCAL_REGISTER_COMMAND(Command{
     .usage = "sdhcal calibrate --features=F[,F...] --method=standard|ht --output=CONSTANTS.json\n"
              "         [--train=even|odd|all] [--loss=none|huber|cauchy] [--start=...] "
              "[--linearity_degree=N] [--select_*=...]",
-    .flags = Flags({{"features", "output", "method", "train", "loss", "loss_scale", "start",
+    .flags = Flags({{"time_correction", "features", "output", "method", "train", "loss", "loss_scale", "start",
                      "n_scale", "chunk_events", "linearity_degree", "objective", "full_report"},
                     kSelectionFlags}),
+    .recorded_when_given = {"time_correction"},
     .run = [] { Calibrate(CalibrateOptionsFromFlags()); return 0; },
     .order = 50,
 });

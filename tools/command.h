@@ -19,6 +19,9 @@ struct Command {
   /// so the help shows them and gflags' is_default still means "not given". "= {}": the
   /// commands that leave it out do not trip -Wmissing-field-initializers.
   std::vector<std::pair<std::string, std::string>> defaults = {};
+  /// Flags of `flags` that the provenance records only when given: an option that is off by
+  /// default then leaves the outputs of the runs without it as they were, byte for byte.
+  std::vector<std::string> recorded_when_given = {};
   std::function<int()> run;        ///< runs after flags are parsed; returns the exit code
   /// The command's outputs are one OutputTransaction: renamed into place together when run
   /// returns 0, removed otherwise. false for chains that read their own outputs (the demo

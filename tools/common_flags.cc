@@ -68,6 +68,9 @@ DEFINE_string(output, "",
               "JSON for calibrate and evaluate, CSV for energy, SVG for display");
 DEFINE_string(output_dir, "",
               "Output folder (created if needed)");
+DEFINE_string(time_correction, "",
+              "Time-in-spill curves (JSON of sdhcal timecorrect) applied to the features' N1, N2, "
+              "N3 before anything else (docs/CALIBRATION.md, \"Time in spill\"); empty = none");
 DEFINE_string(features, "",
               "Features CSV (one row per event, SPEC §7): written by reco; read by calibrate, "
               "energy, report and separation (comma-separated list)");

@@ -31,6 +31,7 @@ DECLARE_string(input);
 DECLARE_string(output);
 DECLARE_string(output_dir);
 DECLARE_string(features);
+DECLARE_string(time_correction);
 DECLARE_string(truth);
 DECLARE_int32(batch_events);
 DECLARE_int64(events);

@@ -32,7 +32,7 @@ int RunConvert() {
     metadata.Set("out_of_geometry", "drop");
     metadata.Set("out_of_geometry_dropped", std::to_string(expected_drops));
   }
-  auto writer = CreateHitWriter(FLAGS_output, metadata, reader->has_segment());
+  auto writer = CreateHitWriter(FLAGS_output, metadata, reader->has_segment(), reader->has_time());
   // A CSV has one row per hit, so an event without hits cannot be stored in it: count them
   // and say so rather than lose them silently.
   const bool csv_output = FLAGS_output.size() >= 4 &&

@@ -31,6 +31,7 @@ EnergyOptions EnergyOptionsFromFlags() {
   EnergyOptions o;
   o.constants = FileList("constants", FLAGS_constants);
   o.features = FileList("features", FLAGS_features);
+  o.time_correction = FLAGS_time_correction;
   if (o.constants.empty()) throw std::invalid_argument("--constants names no file");
   if (o.features.empty()) throw std::invalid_argument("--features names no file");
   o.output = FLAGS_output;
@@ -48,9 +49,10 @@ SDHCAL_REGISTER_COMMAND(Command{
     .usage = "sdhcal energy --constants=C.json[,C2.json] --features=F[,F...] --output=E.csv\n"
              "         [--evaluate=all|complement] [--linearity_correction=false] "
              "[--select_*=... (replace the constants' recorded selection)]",
-    .flags = Flags({{"constants", "features", "output", "evaluate", "linearity_correction"},
+    .flags = Flags({{"time_correction", "constants", "features", "output", "evaluate", "linearity_correction"},
                     kSelectionFlags}),
     .defaults = {{"evaluate", "all"}},
+    .recorded_when_given = {"time_correction"},
     .run = [] { Energy(EnergyOptionsFromFlags()); return 0; },
     .order = 62,
 });

@@ -127,7 +127,7 @@ const std::vector<std::string> kNotResultFlags = {
     "input",    "output",   "output_dir", "features",     "tracks",           "truth",
     "standard", "ht",       "constants",  "samples",      "effmap",           "hit_maps",
     "threads",  "batch_events", "shard",  "simd",         "progress",         "progress_seconds",
-    "full_report", "flagfile"};
+    "full_report", "flagfile", "figure"};
 
 // The provenance of this run: the command and the value of every flag that can change its
 // result, after parsing (command line, flagfiles and the command's defaults alike).
@@ -141,6 +141,11 @@ Provenance RunProvenance(const Command& command) {
     }
     gflags::CommandLineFlagInfo info;
     if (!gflags::GetCommandLineFlagInfo(flag.c_str(), &info)) continue;
+    if (info.is_default && std::find(command.recorded_when_given.begin(),
+                                     command.recorded_when_given.end(),
+                                     flag) != command.recorded_when_given.end()) {
+      continue;
+    }
     // gflags prints doubles with 17 digits (0.10000000000000001): the shortest exact text.
     std::string value = info.current_value;
     if (info.type == "double") value = FormatDouble(std::stod(value));

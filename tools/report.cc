@@ -48,6 +48,7 @@ ReportOptions ReportOptionsFromFlags() {
   RequireFlag("output_dir", FLAGS_output_dir);
   ReportOptions o;
   o.features = FileList("features", FLAGS_features);
+  o.time_correction = FLAGS_time_correction;
   o.standard = FLAGS_standard;
   o.ht = FLAGS_ht;
   o.output_dir = FLAGS_output_dir;
@@ -67,10 +68,11 @@ SDHCAL_REGISTER_COMMAND(Command{
     .name = "report",
     .summary = "linearity and resolution of the standard and HT-weighted energies (HTML, SVG, CSV)",
     .usage = "sdhcal report --features=F[,F...] --standard=C.json --ht=C.json --output_dir=DIR",
-    .flags = Flags({{"features", "standard", "ht", "output_dir", "bootstrap", "bootstrap_seed",
+    .flags = Flags({{"time_correction", "features", "standard", "ht", "output_dir", "bootstrap", "bootstrap_seed",
                      "fit_window_sigmas", "evaluate", "systematics", "linearity_correction",
                      "threads"},
                     kProgressFlags}),
+    .recorded_when_given = {"time_correction"},
     .run =
         [] {
           const ProgressOptions progress = ProgressOptionsFromFlags();

@@ -56,6 +56,15 @@ DEFINE_double(em_scale, kSim.cascade.em_track_length_scale,
               "Charged track length of EM showers, in units of E/E_c X0");
 DEFINE_double(em_moliere_scale, kSim.cascade.em_moliere_scale,
               "Molière radius of the EM showers' lateral profile, in units of iron's (0 ... 10)");
+DEFINE_double(spill_length_s, kSim.spill.length_s,
+              "Simulate the run as beam spills of this length, s (0 = no spills: events carry no "
+              "time; docs/SIMULATION.md, \"Spills\")");
+DEFINE_int64(spill_particles, kSim.spill.particles, "Triggers per spill (with --spill_length_s)");
+DEFINE_double(spill_gap_s, kSim.spill.gap_s, "Beam-off time between spills, s (> 5)");
+DEFINE_double(spill_efficiency_loss, kSim.spill.efficiency_loss,
+              "Relative loss of the pad efficiency at the end of a spill (0 ... 0.9)");
+DEFINE_double(spill_loss_time_s, kSim.spill.loss_time_s,
+              "Time constant of a saturating efficiency loss, s (0 = linear in the time in spill)");
 DEFINE_bool(photonuclear, kSim.cascade.photonuclear,
             "Photonuclear interactions of the EM showers' photons (hadrons, hence track "
             "segments, in electron showers; docs/SIMULATION.md); false gives the events of "
@@ -99,6 +108,11 @@ SimConfig SimConfigFromFlags() {
   model_setting("em_scale", FLAGS_em_scale, &c.cascade.em_track_length_scale);
   model_setting("em_moliere_scale", FLAGS_em_moliere_scale, &c.cascade.em_moliere_scale);
   c.cascade.photonuclear = FLAGS_photonuclear;
+  c.spill.length_s = FLAGS_spill_length_s;
+  c.spill.particles = FLAGS_spill_particles;
+  c.spill.gap_s = FLAGS_spill_gap_s;
+  c.spill.efficiency_loss = FLAGS_spill_efficiency_loss;
+  c.spill.loss_time_s = FLAGS_spill_loss_time_s;
   c.seed = FLAGS_seed;
   c.run = FLAGS_run;
   return c;
@@ -125,13 +139,18 @@ SDHCAL_REGISTER_COMMAND(Command{
     .usage = "sdhcal simulate --particle=pi-|e-|mu- --energy=GEV --events=N --seed=S "
              "--output=FILE(.csv|.h5)\n    [--truth=SEGMENTS.csv] [--efficiency=0.96] "
              "[--layer_efficiency=K:E,...] [--dead_asics=K:A,...]\n    [--beam_x=CM --beam_y=CM "
-             "--beam_sigma=CM] [--beam_theta_deg=D --beam_phi_deg=D] [--model=NAME] [--photonuclear=false]\n    [--threads=N]",
+             "--beam_sigma=CM] [--beam_theta_deg=D --beam_phi_deg=D] [--model=NAME] [--photonuclear=false]\n    "
+             "[--spill_length_s=S --spill_particles=N --spill_gap_s=S --spill_efficiency_loss=L]"
+             " [--threads=N]",
     .flags = Flags({{"particle", "energy", "events", "first_event", "seed", "run", "output",
                      "truth", "efficiency", "layer_efficiency", "dead_asics", "beam_x", "beam_y",
                      "beam_sigma", "beam_theta_deg", "beam_phi_deg", "front_absorber_layers", "model", "mip_multiplicity",
                      "noise_hits", "charge_mean_pc", "polya_shape", "beam_gain_loss", "beam_gain_radius_cm", "multiplicity_scale",
-                     "pt_scale", "elastic_scale", "em_scale", "em_moliere_scale", "photonuclear", "threads"},
+                     "pt_scale", "elastic_scale", "em_scale", "em_moliere_scale", "photonuclear", "spill_length_s", "spill_particles",
+                     "spill_gap_s", "spill_efficiency_loss", "spill_loss_time_s", "threads"},
                     kGeometryFlags, kProgressFlags}),
+    .recorded_when_given = {"spill_length_s", "spill_particles", "spill_gap_s",
+                            "spill_efficiency_loss", "spill_loss_time_s"},
     .run =
         [] {
           const ProgressOptions progress = ProgressOptionsFromFlags();
