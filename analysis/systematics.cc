@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <stdexcept>
 
@@ -143,8 +144,13 @@ std::vector<Variation> BuildTimeCorrectionVariations(const SystematicsConfig& c,
     calib::TimeCorrectionConfig late = nominal, early = nominal;
     late.fit_min_s = nominal.fit_min_s + c.time_range_trim * span;
     early.fit_max_s = nominal.fit_max_s - 2 * c.time_range_trim * span;
-    add("fit " + Num(late.fit_min_s) + ".." + Num(late.fit_max_s) + " s", late);
-    add("fit " + Num(early.fit_min_s) + ".." + Num(early.fit_max_s) + " s", early);
+    const auto range = [](double lo, double hi) {
+      char text[64];
+      std::snprintf(text, sizeof text, "fit %.2f..%.2f s", lo, hi);
+      return std::string(text);
+    };
+    add(range(late.fit_min_s, late.fit_max_s), late);
+    add(range(early.fit_min_s, early.fit_max_s), early);
   }
   return out;
 }

@@ -28,11 +28,9 @@ plot::Graph ProfileGraph(const std::vector<fit::ProfilePoint>& points, const std
 
 plot::Figure TimeCorrectionFigure(const calib::TimeCorrection& tc, const std::string& measured_on) {
   const int panels = static_cast<int>(tc.runs.size());
-  plot::Figure fig("Mean Nhit against the time in spill, before and after the pol" +
-                       std::to_string(tc.config.degree) + " " +
-                       calib::TimeCorrectionFormName(tc.config.form) + " correction, on " +
-                       measured_on,
-                   720, 120 + 260 * std::max(1, panels));
+  plot::Figure fig("Time-in-spill correction (pol" + std::to_string(tc.config.degree) + ", " +
+                       calib::TimeCorrectionFormName(tc.config.form) + ") on " + measured_on,
+                   900, 120 + 280 * std::max(1, panels));
   for (const calib::RunTimeCurves& r : tc.runs) {
     plot::Panel& p = fig.AddPanel();
     p.x.label = "time in spill [s]";
@@ -62,6 +60,20 @@ plot::Figure TimeCorrectionFigure(const calib::TimeCorrection& tc, const std::st
                   r.flat_ndf);
     p.notes.push_back(line);
     p.legend = plot::LegendPosition::kBottomLeft;
+    // Room above the points for the three lines of notes, below them for the legend.
+    double lo = 0, hi = 0;
+    bool any = false;
+    for (const plot::Graph& g : p.graphs) {
+      for (size_t i = 0; i < g.y.size(); ++i) {
+        lo = any ? std::min(lo, g.y[i] - g.y_err[i]) : g.y[i] - g.y_err[i];
+        hi = any ? std::max(hi, g.y[i] + g.y_err[i]) : g.y[i] + g.y_err[i];
+        any = true;
+      }
+    }
+    if (any && hi > lo) {
+      p.y.min = lo - 0.35 * (hi - lo);
+      p.y.max = hi + 0.45 * (hi - lo);
+    }
   }
   return fig;
 }
