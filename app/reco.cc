@@ -18,7 +18,6 @@
 #include "core/parallel.h"
 #include "io/features_csv.h"
 #include "io/input_error.h"
-#include "io/output_transaction.h"
 #include "io/tracks_csv.h"
 #include "reco/kernels/simd_level.h"
 #include "reco/reco_pipeline.h"
@@ -44,31 +43,6 @@ double BeamEnergy(const HitReader& reader) {
   return e;
 }
 
-// Whether the inputs carry event times (HitReader::has_time); all of them or none, since the
-// features file has the spill columns or not. Each file is opened (its header only) and
-// forgotten again, for the pass that reads it.
-bool InputsCarryTime(const RecoOptions& options) {
-  std::optional<bool> all;
-  std::string first;
-  for (const std::string& path : options.inputs) {
-    bool has = false;
-    {
-      const std::unique_ptr<HitReader> reader =
-          OpenHitReader(path, options.geometry, options.reader);
-      has = reader->has_time();
-    }
-    ForgetInput(path);
-    if (all && *all != has) {
-      throw InputError(path + ": " + (has ? "carries" : "carries no") + " event times, " + first +
-                       (has ? " does not" : " does") +
-                       ": the features file has the spill columns for all inputs or none");
-    }
-    if (!all) first = path;
-    all = has;
-  }
-  return all.value_or(false);
-}
-
 std::vector<std::string> SpillColumns(bool with_time) {
   if (!with_time) return {};
   return {kSpillColumn, kTimeInSpillColumn};
@@ -86,11 +60,9 @@ constexpr uint64_t kSkipsListed = 10;  // skipped events listed one by one on st
 class RecoRun {
  public:
   // `total`: the events to read when known cheaply, else 0 (CheapEventTotal).
-  RecoRun(const RecoOptions& options, uint64_t total, bool with_time,
-          const ProgressOptions& progress)
+  RecoRun(const RecoOptions& options, uint64_t total, const ProgressOptions& progress)
       : options_(options),
-        with_time_(with_time),
-        features_(options.features, SpillColumns(with_time)),
+        features_(options.features),
         slot_features_(options.batch_events),
         slot_tracks_(options.batch_events),
         progress_("sdhcal reco", total, progress) {
@@ -133,9 +105,12 @@ class RecoRun {
   void CheckUnique(const Event& event);
 
   const RecoOptions& options_;
-  bool with_time_;
-  SpillClock clock_;  // of the current file
+  // The features file has the spill columns when the inputs carry event times: known when
+  // the first input is open (an input is read once: it may be a pipe), before any row.
   FeaturesWriter features_;
+  bool first_file_ = true;
+  bool with_time_ = false;
+  SpillClock clock_;  // of the current file
   std::optional<TracksWriter> tracks_;
   std::vector<EventFeatures> slot_features_;
   std::vector<std::vector<TrackRecord>> slot_tracks_;
@@ -162,9 +137,19 @@ void RecoRun::OnFile(const HitReader& reader) {
   VLOG(1) << "sdhcal reco: reading " << reader.path();
   files_.push_back({reader.path()});
   clock_.Reset();  // spills are counted from 0 in each file
-  if (reader.has_time() != with_time_) {
-    throw InputError(reader.path() + ": event times appeared or vanished since the inputs were "
-                     "opened");
+  if (first_file_) {
+    first_file_ = false;
+    with_time_ = reader.has_time();
+    features_.SetExtraColumns(SpillColumns(with_time_));
+    if (with_time_ && !options_.shard.whole()) {
+      LOG(WARNING) << "sdhcal reco: --shard=" << options_.shard.ToString()
+                   << ": the spill in progress at the shard's first event is timed from that "
+                      "event (time_in_spill_s of a whole run needs the spill's first event)";
+    }
+  } else if (reader.has_time() != with_time_) {
+    throw InputError(reader.path() + ": " + (with_time_ ? "carries no" : "carries") +
+                     " event times, the first input " + (with_time_ ? "does" : "does not") +
+                     ": the features file has the spill columns for all inputs or none");
   }
   particle_ = reader.metadata().particle();
   energy_gev_ = BeamEnergy(reader);
@@ -296,15 +281,9 @@ void Reco(const RecoOptions& options, const ProgressOptions& progress) {
   pipeline.reader = options.reader;
   pipeline.max_event_hits = static_cast<size_t>(options.max_event_hits);
   pipeline.shard = options.shard;
-  const bool with_time = InputsCarryTime(options);
-  if (with_time && !options.shard.whole()) {
-    LOG(WARNING) << "sdhcal reco: --shard=" << options.shard.ToString()
-                 << ": the spill in progress at the shard's first event is timed from that "
-                    "event (time_in_spill_s of a whole run needs the spill's first event)";
-  }
   RecoRun run(options,
               CheapEventTotal(options.inputs, options.geometry, options.reader, options.shard),
-              with_time, progress);
+              progress);
   const size_t total = run.Run(pipeline);
   run.PrintSummary(total, pipeline.threads);
 }

@@ -177,6 +177,11 @@ void ApplyTimeCorrection(const TimeCorrection& correction, FeatureTable& table) 
                        "on this run's features)");
     }
     const double t = f.extra[column];
+    if (!std::isfinite(t)) {
+      throw InputError((table.files.empty() ? std::string("features") : table.files.front()) +
+                       ": run " + std::to_string(f.run) + " event " + std::to_string(f.event) +
+                       ": time_in_spill_s is not a finite number");
+    }
     const auto corrected = [&](int count, int threshold, int floor) {
       const double v = std::round(c->Corrected(threshold, count, t));
       return static_cast<int>(std::max<double>(floor, v));

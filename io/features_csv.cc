@@ -182,31 +182,44 @@ struct FeaturesWriter::Impl {
   AtomicFile file;
   std::vector<std::string> extra_columns;
   std::string buffer;
+  bool rows_written = false;
   explicit Impl(const std::string& path) : file(path) {}
   void Flush() {
     file.Write(buffer);
     buffer.clear();
+  }
+  // The provenance and the header line, in the empty buffer.
+  void Header() {
+    std::string& b = buffer;
+    b = ProvenanceCsvComment(ProcessProvenance());  // "# sdhcal_version=..." lines, or nothing
+    const auto& fixed = FeatureColumns();
+    for (size_t c = 0; c < fixed.size(); ++c) {
+      if (c) b += ',';
+      b += fixed[c];
+    }
+    for (const auto& name : extra_columns) {
+      if (name.empty() || name.find_first_of(",\n\r") != std::string::npos) {
+        throw std::invalid_argument("FeaturesWriter: bad extra column name '" + name + "'");
+      }
+      b += ',';
+      b += name;
+    }
+    b += '\n';
   }
 };
 
 FeaturesWriter::FeaturesWriter(const std::string& path, std::vector<std::string> extra_columns)
     : impl_(std::make_unique<Impl>(path)) {
   impl_->extra_columns = std::move(extra_columns);
-  std::string& b = impl_->buffer;
-  b = ProvenanceCsvComment(ProcessProvenance());  // "# sdhcal_version=..." lines, or nothing
-  const auto& fixed = FeatureColumns();
-  for (size_t c = 0; c < fixed.size(); ++c) {
-    if (c) b += ',';
-    b += fixed[c];
+  impl_->Header();
+}
+
+void FeaturesWriter::SetExtraColumns(std::vector<std::string> extra_columns) {
+  if (!impl_ || impl_->rows_written) {
+    throw std::logic_error("FeaturesWriter::SetExtraColumns after a row or Close");
   }
-  for (const auto& name : impl_->extra_columns) {
-    if (name.empty() || name.find_first_of(",\n\r") != std::string::npos) {
-      throw std::invalid_argument("FeaturesWriter: bad extra column name '" + name + "'");
-    }
-    b += ',';
-    b += name;
-  }
-  b += '\n';
+  impl_->extra_columns = std::move(extra_columns);
+  impl_->Header();
 }
 
 FeaturesWriter::~FeaturesWriter() = default;
@@ -224,6 +237,7 @@ void FeaturesWriter::Write(const EventFeatures& row) {
   if (row.particle.find_first_of(",\n\r") != std::string::npos) {
     throw std::invalid_argument("FeaturesWriter: particle name contains a separator");
   }
+  impl_->rows_written = true;
   std::string& b = impl_->buffer;
   AppendInt(b, row.run);
   b += ',';

@@ -16,6 +16,9 @@ class FeaturesWriter {
  public:
   FeaturesWriter(const std::string& path, std::vector<std::string> extra_columns = {});
   ~FeaturesWriter();
+  /// Replaces the extra columns before the first row (the header is written with the rows):
+  /// for a writer that learns them from its first input. Throws std::logic_error after a row.
+  void SetExtraColumns(std::vector<std::string> extra_columns);
   void Write(const EventFeatures& row);
   void Close();
 

@@ -54,14 +54,17 @@ std::map<std::string, std::string> CsvMetadata(const std::string& csv) {
   return out;
 }
 
-// The data rows of a hits CSV ("event,i,j,k,threshold"), in file order.
-std::vector<std::string> CsvRows(const std::string& csv) {
+// The data rows of a hits CSV (with `header`), in file order. Raw readouts carry the event
+// time (docs/FORMAT.md, "Event time"): kTimedHeader.
+constexpr const char* kTimedHeader = "event,i,j,k,threshold,time_ns";
+std::vector<std::string> CsvRows(const std::string& csv,
+                                 const std::string& header_line = "event,i,j,k,threshold") {
   std::vector<std::string> rows;
   bool header = true;
   for (const std::string& line : Lines(csv)) {
     if (!line.empty() && line[0] == '#') continue;
     if (header) {
-      EXPECT_EQ(line, "event,i,j,k,threshold");
+      EXPECT_EQ(line, header_line);
       header = false;
       continue;
     }
@@ -223,7 +226,7 @@ TEST_F(ConvertDropTest, RawReadout) {
   ASSERT_EQ(wide.code, 0) << wide.output;
   std::vector<std::string> inside;
   uint64_t pads_outside = 0;
-  for (const std::string& row : CsvRows(ReadText(At("run726353_55.csv")))) {
+  for (const std::string& row : CsvRows(ReadText(At("run726353_55.csv")), kTimedHeader)) {
     if (std::stoi(Cells(row)[3]) < kLayers) {
       inside.push_back(row);
     } else {
@@ -232,7 +235,7 @@ TEST_F(ConvertDropTest, RawReadout) {
   }
   EXPECT_EQ(pads_outside, 1235u);
   EXPECT_GE(kOutside, pads_outside);
-  EXPECT_EQ(CsvRows(csv), inside);
+  EXPECT_EQ(CsvRows(csv, kTimedHeader), inside);
   EXPECT_EQ(inside.size(), 7822u);  // docs/RAW_DAQ.md, "hits in events" with 48 layers
   // rawdump counts the same hits (it always drops and counts).
   const CliRun dump = Sdhcal("rawdump --input=" + kRun726353 + " " + kGeometry2014);

@@ -72,6 +72,14 @@ TEST(TimecorrectCliTest, SpillsToCorrectedReport) {
 
   // Features without times: calibrate reads them as before, --time_correction names the file.
   ASSERT_EQ(Sdhcal("reco --input=" + d + "plain.csv --features=" + d + "plain_f.csv").code, 0);
+  // One features file has the spill columns for all its inputs or none.
+  const auto mixed = Sdhcal("reco --input=" + d + "plain.csv," + d + "s20.h5 --features=" + d +
+                            "mixed.csv");
+  EXPECT_NE(mixed.code, 0);
+  EXPECT_NE(mixed.output.find("s20.h5: carries event times, the first input does not"),
+            std::string::npos)
+      << mixed.output;
+  EXPECT_FALSE(std::filesystem::exists(d + "mixed.csv"));
   const auto bad = Sdhcal("timecorrect --features=" + d + "plain_f.csv --output=" + d + "x.json");
   EXPECT_NE(bad.code, 0);
   EXPECT_NE(bad.output.find("plain_f.csv: no time_in_spill_s column"), std::string::npos)
