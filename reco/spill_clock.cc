@@ -15,10 +15,12 @@ void SpillClockConfig::Validate() const {
 }
 
 SpillPosition SpillClock::Next(int64_t time_ns) {
-  // Differences in double seconds: exact enough (ns over 10^5 s) and free of overflow.
-  const bool fresh = !previous_ns_ || time_ns < *previous_ns_ ||
-                     1e-9 * (static_cast<double>(time_ns) - static_cast<double>(*previous_ns_)) >
-                         config_.new_spill_gap_s;
+  // Differences in double seconds: exact enough (ns over 10^5 s) and free of overflow. A
+  // raw readout's events come latest first (their numbers grow with the ticks before the
+  // readout), so a step back shorter than the gap stays in the spill.
+  const double step_s =
+      previous_ns_ ? (static_cast<double>(time_ns) - static_cast<double>(*previous_ns_)) / 1e9 : 0;
+  const bool fresh = !previous_ns_ || std::abs(step_s) > config_.new_spill_gap_s;
   if (!previous_ns_) spill_ = -1;
   if (fresh) {
     ++spill_;

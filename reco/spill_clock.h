@@ -23,7 +23,9 @@ struct SpillClockConfig {
 /// One event's place in its spill.
 struct SpillPosition {
   int64_t spill = 0;           ///< 0-based, counted from the first event fed
-  double time_in_spill_s = 0;  ///< since the spill's first event, s (>= 0)
+  /// Since the spill's first event, s. Slightly negative (by up to a readout's span, a few
+  /// ms) for the events of a raw spill's first readout that precede the one read first.
+  double time_in_spill_s = 0;
 };
 
 /// Feeds events in their order (stateful; one per input file).
@@ -31,8 +33,9 @@ class SpillClock {
  public:
   explicit SpillClock(SpillClockConfig config = {}) : config_(config) {}
 
-  /// The next event's position from its absolute time (ns). A time earlier than the previous
-  /// event's (a clock reset) also starts a new spill.
+  /// The next event's position from its absolute time (ns). A step back from the previous
+  /// event's time longer than the gap (a clock reset) also starts a spill; a shorter one (a
+  /// raw readout's events, latest first) does not.
   SpillPosition Next(int64_t time_ns);
   /// Forgets every event fed (the next one opens spill 0).
   void Reset() { previous_ns_.reset(); }

@@ -1,5 +1,6 @@
 // reco/spill_clock.h: a gap between triggers above 5 s starts a spill, the time in spill is
-// counted from the spill's first event, and a clock that goes back also starts a spill.
+// counted from the spill's first event, a short step back (a raw readout's events, latest
+// first) stays in the spill and a clock that goes back by more starts one.
 #include "reco/spill_clock.h"
 
 #include <gtest/gtest.h>
@@ -23,7 +24,9 @@ TEST(SpillClockTest, GapsAboveFiveSecondsStartSpills) {
       {113 * kSecond, 0, 13.0},                       // exactly 5 s: not above
       {118 * kSecond + 1, 1, 0.0},                    // 5 s and 1 ns: a new spill
       {119 * kSecond + 1, 1, 1.0},
-      {10 * kSecond, 2, 0.0},                         // the clock went back
+      {119 * kSecond - 2000000 + 1, 1, 0.998},        // 2 ms back: a raw readout's earlier event
+      {118 * kSecond + 1 - 1000000, 1, -0.001},       // before the spill's first event read
+      {10 * kSecond, 2, 0.0},                         // the clock went back 108 s
   };
   for (const auto& c : cases) {
     const SpillPosition p = clock.Next(c.time_ns);
