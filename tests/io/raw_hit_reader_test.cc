@@ -3,6 +3,8 @@
 // the file with its one-line message, refused or skipped and counted.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <optional>
 #include <set>
 
 #include "io/hit_io.h"
@@ -149,6 +151,9 @@ TEST(RawHitReader, SyntheticHitsLandOnTheTablesPads) {
   const std::vector<Hit> expected = {
       {1, 30, 0, 1, -1}, {8, 31, 0, 3, -1}, {1, 30, 1, 2, -1}, {1, 30, 2, 3, -1}};
   EXPECT_EQ(event.hits, expected);
+  // The event time: (absolute BCID 2^24 + 5000 − the peak's 1000 ticks) × 200 ns.
+  EXPECT_TRUE(reader->has_time());
+  EXPECT_EQ(event.time_ns, std::optional<int64_t>(((int64_t{1} << 24) + 4000) * kRawTickNs));
   EXPECT_FALSE(reader->Next(&event));
   const RawCounts& c = reader->counts();
   EXPECT_EQ(c.dif_buffers, 4u);
@@ -159,6 +164,35 @@ TEST(RawHitReader, SyntheticHitsLandOnTheTablesPads) {
   EXPECT_EQ(c.events, 1u);
   EXPECT_EQ(c.hits_in_events, 4u);
   EXPECT_EQ(c.hits_by_threshold, (std::array<uint64_t, 3>{2, 1, 2}));
+}
+
+TEST(RawHitReader, EventTimesOfRun728753) {
+  // Within a readout an event's time is its readout's less its peak's ticks (events come
+  // latest first, docs/FORMAT.md "Event time"); the 4 readouts follow each other within 0.2 s.
+  HitReaderOptions o = RawOptionsFor(kRawDir + "dif_geometry_2015-06-period1.csv");
+  auto reader = OpenRawHitReader(kRawDir + "SPS_2015_CMS_DHCAL_728753_I0_0_4readouts.slcio",
+                                 Geometry{}, o);
+  Event e;
+  ASSERT_TRUE(reader->Next(&e));
+  ASSERT_TRUE(e.time_ns.has_value());
+  const int64_t first = *e.time_ns;
+  int64_t lo = first, hi = first;
+  uint64_t previous = e.event;
+  int64_t previous_time = first;
+  while (reader->Next(&e)) {
+    ASSERT_TRUE(e.time_ns.has_value());
+    if (e.event / kRawEventsPerReadout == previous / kRawEventsPerReadout) {
+      EXPECT_EQ(previous_time - *e.time_ns,
+                static_cast<int64_t>(e.event - previous) * kRawTickNs);
+    }
+    lo = std::min(lo, *e.time_ns);
+    hi = std::max(hi, *e.time_ns);
+    previous = e.event;
+    previous_time = *e.time_ns;
+  }
+  EXPECT_EQ(reader->counts().events, 196u);
+  EXPECT_LT(hi - lo, 200000000);  // 0.2 s
+  EXPECT_GT(hi - lo, 100000000);  // 0.1 s: four readouts, not one
 }
 
 TEST(RawHitReader, LayerOffsetMovesPlates) {
