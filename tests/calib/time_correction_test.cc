@@ -57,6 +57,13 @@ double MeanNhit(const FeatureTable& t) {
   return s / t.rows.size();
 }
 
+double RmsNhit(const FeatureTable& t) {
+  const double mean = MeanNhit(t);
+  double s = 0;
+  for (const EventFeatures& f : t.rows) s += (f.nhit - mean) * (f.nhit - mean);
+  return std::sqrt(s / t.rows.size());
+}
+
 TEST(TimeCorrectionTest, ClosureOnSimulatedSpills) {
   // 3 spills of 1000 20 GeV π−, the efficiency 10 % lower at the end of each: about 3000
   // events, so that the slopes are measured to a few percent, not to seed luck.
@@ -86,6 +93,28 @@ TEST(TimeCorrectionTest, ClosureOnSimulatedSpills) {
   EXPECT_LT(before, reference - 5 * error);
   EXPECT_NEAR(after, reference, 3 * error) << "before " << before << ", error " << error;
   for (const EventFeatures& f : lossy.rows) EXPECT_EQ(f.nhit, f.n1 + f.n2 + f.n3);
+}
+
+TEST(TimeCorrectionTest, RatioKeepsTheSpreadDifferenceNarrowsIt) {
+  // docs/CALIBRATION.md, "Forms": the loss takes a fraction of each shower's hits, so the
+  // difference form (the same hits added to every event at a time) narrows the Nhit
+  // distribution by about the mean loss (5 % here), the ratio form restores it. The same
+  // showers with and without the loss.
+  const FeatureTable lossy = SimulatedRun(0.10, 3000, 11);
+  const double flat = RmsNhit(SimulatedRun(0.0, 3000, 11));
+  double rms[2] = {};
+  for (int form = 0; form < 2; ++form) {
+    TimeCorrectionConfig config;
+    config.form = form == 0 ? TimeCorrectionForm::kDifference : TimeCorrectionForm::kRatio;
+    FeatureTable t = lossy;
+    ApplyTimeCorrection(FitTimeCorrection(t, config), t);
+    rms[form] = RmsNhit(t) / flat;
+  }
+  // Measured (seed 11): 0.966 and 1.013. The samples share their showers, not their
+  // digitisation: about 1 % of noise between them.
+  EXPECT_NEAR(rms[1], 1.0, 0.025) << "ratio";
+  EXPECT_LT(rms[0], rms[1] - 0.025) << "difference";
+  EXPECT_GT(rms[0], 0.93) << "difference";
 }
 
 TEST(TimeCorrectionTest, JsonRoundTripAndRefusals) {
