@@ -117,6 +117,13 @@ std::string IndexHtml(const EnergyReport& report, const calib::CalibrationConsta
        F("%g", config.two_step.window_sigmas) +
        " σ). Errors: fit errors for E, R, R/E; bootstrap over events (" +
        std::to_string(config.bootstrap) + " replicas) for ΔE/E and ΔR/R.</p>\n";
+  if (config.time_correction) {  // the counts are not the features' as read: say so
+    const calib::TimeCorrectionConfig& t = *config.time_correction;
+    s += "<p class=\"small\">N1, N2, N3 corrected for the time in spill (beam intensity): pol" +
+         std::to_string(t.degree) + ", " + calib::TimeCorrectionFormName(t.form) + " form, fitted over " +
+         F("%.2f", t.fit_min_s) + "–" + F("%.2f", t.fit_max_s) +
+         " s (docs/CALIBRATION.md, \"Time in spill\"); source time_correction below.</p>\n";
+  }
 
   s += "<h2>Summary per beam energy</h2>\n<table>\n<tr><th>E_beam [GeV]</th><th>events</th>"
        "<th>E_std [GeV]</th><th>R_std/E [%]</th><th>linearity std [%]</th>"

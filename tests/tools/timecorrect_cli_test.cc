@@ -66,6 +66,8 @@ TEST(TimecorrectCliTest, SpillsToCorrectedReport) {
   EXPECT_NE(syst.find(",time_correction,pol3,"), std::string::npos);
   EXPECT_NE(ReadText(d + "rep/index.html").find("time_correction: pol1, pol3, fit"),
             std::string::npos);
+  EXPECT_NE(ReadText(d + "rep/index.html").find("N1, N2, N3 corrected for the time in spill"),
+            std::string::npos);
   const auto en = Sdhcal("energy --constants=" + d + "standard.json --features=" + f +
                          " --time_correction=" + d + "tc.json --output=" + d + "e.csv");
   EXPECT_EQ(en.code, 0) << en.output;
