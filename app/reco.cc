@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -20,6 +21,7 @@
 #include "io/tracks_csv.h"
 #include "reco/kernels/simd_level.h"
 #include "reco/reco_pipeline.h"
+#include "reco/spill_clock.h"
 #include "reco/track_record.h"
 
 namespace sdhcal::app {
@@ -39,6 +41,11 @@ double BeamEnergy(const HitReader& reader) {
                      reader.metadata().Get("energy_gev") + " is not a finite energy >= 0");
   }
   return e;
+}
+
+std::vector<std::string> SpillColumns(bool with_time) {
+  if (!with_time) return {};
+  return {kSpillColumn, kTimeInSpillColumn};
 }
 
 // Events of one input file, for the summary.
@@ -94,11 +101,16 @@ class RecoRun {
   RecoPipelineCallbacks Callbacks();
   void OnFile(const HitReader& reader);
   void Skip(const Event& event);
-  void Commit(size_t slot);
+  void Commit(size_t slot, const Event& event);
   void CheckUnique(const Event& event);
 
   const RecoOptions& options_;
+  // The features file has the spill columns when the inputs carry event times: known when
+  // the first input is open (an input is read once: it may be a pipe), before any row.
   FeaturesWriter features_;
+  bool first_file_ = true;
+  bool with_time_ = false;
+  SpillClock clock_;  // of the current file
   std::optional<TracksWriter> tracks_;
   std::vector<EventFeatures> slot_features_;
   std::vector<std::vector<TrackRecord>> slot_tracks_;
@@ -124,6 +136,21 @@ void RecoRun::OnFile(const HitReader& reader) {
   CheckLastFile();
   VLOG(1) << "sdhcal reco: reading " << reader.path();
   files_.push_back({reader.path()});
+  clock_.Reset();  // spills are counted from 0 in each file
+  if (first_file_) {
+    first_file_ = false;
+    with_time_ = reader.has_time();
+    features_.SetExtraColumns(SpillColumns(with_time_));
+    if (with_time_ && !options_.shard.whole()) {
+      LOG(WARNING) << "sdhcal reco: --shard=" << options_.shard.ToString()
+                   << ": the spill in progress at the shard's first event is timed from that "
+                      "event (time_in_spill_s of a whole run needs the spill's first event)";
+    }
+  } else if (reader.has_time() != with_time_) {
+    throw InputError(reader.path() + ": " + (with_time_ ? "carries no" : "carries") +
+                     " event times, the first input " + (with_time_ ? "does" : "does not") +
+                     ": the features file has the spill columns for all inputs or none");
+  }
   particle_ = reader.metadata().particle();
   energy_gev_ = BeamEnergy(reader);
   // The logbook fills in what the file does not record, and must agree with what it does.
@@ -160,8 +187,12 @@ void RecoRun::Skip(const Event& event) {
   }
 }
 
-void RecoRun::Commit(size_t slot) {
+void RecoRun::Commit(size_t slot, const Event& event) {
   ++files_.back().read;
+  if (with_time_) {  // in event order: a spill is known from the events before
+    const SpillPosition p = clock_.Next(*event.time_ns);
+    slot_features_[slot].extra = {static_cast<double>(p.spill), p.time_in_spill_s};
+  }
   features_.Write(slot_features_[slot]);
   n_tracks_ += slot_features_[slot].ntracks;
   if (tracks_) {
@@ -191,7 +222,7 @@ RecoPipelineCallbacks RecoRun::Callbacks() {
   callbacks.skip = [this](const Event& event, SkipReason) { Skip(event); };
   callbacks.commit = [this](size_t slot, const Event& event) {
     CheckUnique(event);
-    Commit(slot);
+    Commit(slot, event);
   };
   return callbacks;
 }
@@ -250,8 +281,8 @@ void Reco(const RecoOptions& options, const ProgressOptions& progress) {
   pipeline.reader = options.reader;
   pipeline.max_event_hits = static_cast<size_t>(options.max_event_hits);
   pipeline.shard = options.shard;
-  RecoRun run(options, CheapEventTotal(options.inputs, options.geometry, options.reader,
-                                       options.shard),
+  RecoRun run(options,
+              CheapEventTotal(options.inputs, options.geometry, options.reader, options.shard),
               progress);
   const size_t total = run.Run(pipeline);
   run.PrintSummary(total, pipeline.threads);
