@@ -87,6 +87,17 @@ if(Python3_Interpreter_FOUND AND NOT SDHCAL_SANITIZE)
     PASS_REGULAR_EXPRESSION "FAILED: [^\n]*failing.md:6 [(]the block at line 3[)]: exit code 1\n  command: [$]B reco --input=no_such_file.h5[^\n]*\n  its stderr:\n    sdhcal reco: error: no_such_file.h5")
   set_tests_properties(docs.harness_lint PROPERTIES LABELS docs TIMEOUT 60
     PASS_REGULAR_EXPRESSION "lint.md:3: a code block without an info string.*lint.md:8: a bare `sdhcal` command.*lint.md:11: a bare `sdhcal` command in inline code.*3 problem")
+  # The browser tests (tests/browser/, issue 34): the demo's pages, a small campaign's and the
+  # committed reports of docs/img/, opened in headless Chromium and checked through the DOM
+  # (texts inside their figure and apart, legends and notes off the data, data inside the
+  # frames, images and links resolving). Skipped (exit 77) without /usr/bin/chromium.
+  foreach(what demo campaign docs_img)
+    add_test(NAME browser.${what}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/browser_test.py
+                     --what=${what} --build=${CMAKE_BINARY_DIR} --source=${CMAKE_SOURCE_DIR})
+    set_tests_properties(browser.${what} PROPERTIES LABELS browser TIMEOUT 900
+                                                   SKIP_RETURN_CODE 77)
+  endforeach()
 elseif(NOT Python3_Interpreter_FOUND)
   message(STATUS "python3 not found: the docs tests (tests/docs/run_docs.py) are not registered")
 endif()
