@@ -14,7 +14,7 @@ namespace {
 
 void PrintConstants(const calib::CalibrationConstants& c) {
   std::printf("model %s: %lld events read, %lld selected, %lld in the %s training half; "
-              "chi2/ndf = %.5g/%lld = %.4g GeV\n",
+              "chi2/ndf = %.5g/%lld = %.4g\n",
               calib::ModelName(c.model).c_str(), static_cast<long long>(c.events_read),
               static_cast<long long>(c.events_selected),
               static_cast<long long>(c.events_training), calib::SplitName(c.train).c_str(),

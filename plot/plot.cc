@@ -6,8 +6,10 @@
 #include <cstring>
 #include <string_view>
 
+#include "plot/layout.h"
 #include "plot/plot_axes.h"
 #include "plot/svg_elements.h"
+#include "plot/text_metrics.h"
 
 namespace sdhcal::plot {
 namespace {
@@ -16,8 +18,10 @@ using axes::Range;
 using svg::Num;
 using svg::Text;
 
-constexpr double kLeft = 74, kRightPlain = 22, kRightColorBar = 92, kTopTitle = 36,
-                 kTopPlain = 14, kBottom = 50, kGap = 8;
+constexpr double kLeft = 74, kRightPlain = 22, kRightColorBar = 92, kTopPlain = 14,
+                 kBottom = 50, kGap = 8;
+constexpr double kTitleFont = 15, kTitlePitch = 18;  ///< px: the title's size and line pitch
+constexpr int kMaxHeadroomSteps = 6;  ///< y headroom tries (each +15 % of the range)
 constexpr const char* kFont = "DejaVu Sans, Helvetica, Arial, sans-serif";
 constexpr const char* kIdPlaceholder = "@ID@";
 
@@ -40,20 +44,66 @@ std::string SvgOpen(int width, int height) {
 
 // One panel: the clipped data elements, then the colour bar, frame, ticks, notes, legend.
 void AppendPanel(std::string& s, const Panel& p, size_t index, const svg::PanelBox& box,
-                 const Axis& x, const std::string& x_title, bool bottom) {
+                 const Axis& x, const std::string& x_title, bool bottom,
+                 const svg::PanelBlocks& blocks, layout::Occupancy& taken) {
   const std::string clip = std::string("clip-") + kIdPlaceholder + "-" + std::to_string(index);
-  s += "<clipPath id=\"" + clip + "\"><rect x=\"" + Num(box.left) + "\" y=\"" + Num(box.top) +
-       "\" width=\"" + Num(box.width) + "\" height=\"" + Num(box.height) + "\"/></clipPath>\n";
+  const double m = svg::kClipMargin;
+  s += "<clipPath id=\"" + clip + "\"><rect x=\"" + Num(box.left - m) + "\" y=\"" +
+       Num(box.top - m) + "\" width=\"" + Num(box.width + 2 * m) + "\" height=\"" +
+       Num(box.height + 2 * m) + "\"/></clipPath>\n";
   s += "<g clip-path=\"url(#" + clip + ")\">\n";
   if (p.heatmap) svg::AppendHeatMapCells(s, *p.heatmap, box);
   svg::AppendHists(s, p.hists, box);
   svg::AppendCurves(s, p.curves, box);
   svg::AppendHLines(s, p.hlines, box);
-  svg::AppendGraphs(s, p.graphs, box);
+  svg::AppendGraphs(s, p.graphs, box,
+                    p.dodge ? layout::DodgeOffsets(p, box) : std::vector<double>{});
   s += "</g>\n";
-  if (p.heatmap) svg::AppendColorBar(s, *p.heatmap, box);
-  svg::AppendFrame(s, x, p.y, x_title, bottom, box);
-  svg::AppendNotesAndLegend(s, p, box);
+  if (p.heatmap) svg::AppendColorBar(s, *p.heatmap, box, taken);
+  svg::AppendFrame(s, x, p.y, x_title, bottom, box, taken);
+  svg::AppendNotesAndLegend(s, p, blocks, box.width - 12);
+}
+
+// Places the notes and the legend of `p` where they cover no data, raising an automatic
+// y maximum by steps of 15 % of the range while no place is free. Returns the blocks and
+// updates *box (its y range) to the one used.
+svg::PanelBlocks PlaceBlocks(const Panel& p, svg::PanelBox* box, const layout::Occupancy& taken) {
+  svg::PanelBlocks blocks;
+  const double max_w = box->width - 12;
+  const layout::Block notes{svg::NotesWidth(p, max_w), svg::NotesHeight(p)};
+  const bool want_legend = p.legend != LegendPosition::kNone && svg::LegendHeight(p) > 0;
+  const layout::Block legend{svg::LegendWidth(p, max_w), svg::LegendHeight(p)};
+  blocks.notes = !p.notes.empty();
+  blocks.legend = want_legend;
+  if (!blocks.notes && !blocks.legend) return blocks;
+  const bool can_grow = std::isnan(p.y.max) && !p.heatmap.has_value();
+  const svg::PanelBox start = *box;
+  for (int step = 0; step <= kMaxHeadroomSteps; ++step) {
+    svg::PanelBox b = start;
+    if (step > 0) {
+      const double f = 1 + 0.15 * step;
+      if (b.ty.log) {
+        const double l0 = std::log10(b.ty.lo), l1 = std::log10(b.ty.hi);
+        b.ty.hi = std::pow(10.0, l0 + f * (l1 - l0));
+      } else {
+        b.ty.hi = b.ty.lo + f * (b.ty.hi - b.ty.lo);
+      }
+      b.y_hi = b.ty.hi;
+    }
+    const std::vector<layout::Point> data = layout::DataPoints(p, b);
+    layout::Occupancy here = taken;
+    bool ok = true;
+    if (blocks.notes) {
+      ok &= layout::PlaceBlock(notes, LegendPosition::kTopLeft, b, data, here, &blocks.notes_box);
+      here.Take(blocks.notes_box);
+    }
+    if (blocks.legend) {
+      ok &= layout::PlaceBlock(legend, p.legend, b, data, here, &blocks.legend_box);
+    }
+    *box = b;
+    if (ok || !can_grow) break;
+  }
+  return blocks;
 }
 
 // Replaces the id placeholder by a hash of the document: unique, deterministic ids (figures
@@ -110,10 +160,21 @@ std::string Figure::ToSvg() const {
   const bool any_heatmap = std::any_of(panels_.begin(), panels_.end(),
                                        [](const Panel& p) { return p.heatmap.has_value(); });
   const double right = any_heatmap ? kRightColorBar : kRightPlain;
-  const double top = title_.empty() ? kTopPlain : kTopTitle;
-  const double plot_w = width_ - kLeft - right;
+  layout::Occupancy taken;
   std::string s = SvgOpen(width_, height_);
-  if (!title_.empty()) s += Text(width_ / 2.0, 22, title_, 15, "middle", " font-weight=\"bold\"");
+  // The title: bold, wrapped onto two lines (then shortened) to fit the width.
+  const std::vector<std::string> title_lines =
+      title_.empty() ? std::vector<std::string>{}
+                     : layout::WrapTitle(title_, width_ - 16, kTitleFont);
+  for (size_t k = 0; k < title_lines.size(); ++k) {
+    const double baseline = 22 + kTitlePitch * k;
+    taken.Take(TextBoxAt(width_ / 2.0, baseline, title_lines[k], kTitleFont, "middle", true));
+    s += Text(width_ / 2.0, baseline, title_lines[k], kTitleFont, "middle",
+              " font-weight=\"bold\"");
+  }
+  const double top =
+      title_lines.empty() ? kTopPlain : 22 + kTitlePitch * (title_lines.size() - 1) + 14;
+  const double plot_w = width_ - kLeft - right;
   if (panels_.empty()) return s + "</svg>\n";
 
   // Shared x range.
@@ -137,10 +198,13 @@ std::string Figure::ToSvg() const {
     Range ydata;
     axes::AddY(p, ydata, p.y.log);
     const auto [y_lo, y_hi] = axes::Resolve(p.y, ydata, p.heatmap.has_value());
-    const svg::PanelBox box{{x_lo, x_hi, kLeft, kLeft + plot_w, xspec.log},
-                            {y_lo, y_hi, y0 + ph, y0, p.y.log},
-                            kLeft, y0, plot_w, ph};
-    AppendPanel(s, p, pi, box, xspec, x_title, pi + 1 == panels_.size());
+    svg::PanelBox box{{x_lo, x_hi, kLeft, kLeft + plot_w, xspec.log},
+                      {y_lo, y_hi, y0 + ph, y0, p.y.log},
+                      kLeft, y0, plot_w, ph, y_lo, y_hi, p.y.log};
+    const svg::PanelBlocks blocks = PlaceBlocks(p, &box, taken);
+    if (blocks.notes) taken.Take(blocks.notes_box);
+    if (blocks.legend) taken.Take(blocks.legend_box);
+    AppendPanel(s, p, pi, box, xspec, x_title, pi + 1 == panels_.size(), blocks, taken);
     y0 += ph + kGap;
   }
   s += "</svg>\n";

@@ -2,9 +2,11 @@
 // comparisons) is a Figure of vertically stacked Panels sharing the x axis. A panel holds
 // histograms, graphs with error bars, sampled curves, reference lines, a legend, text notes,
 // or a heat map with its colour bar. One style: sans-serif text, the palette below, labelled
-// axes with units, 1-2-5 ticks thinned until their labels cannot collide. Output is
-// deterministic text (fixed 2-decimal coordinates). Each element has its renderer in
-// svg_elements.h; plot/ depends on the standard library only.
+// axes with units, 1-2-5 ticks thinned until their labels cannot collide. The layout
+// (plot/layout.h) places every text so that none touches another, titles wrapped to the
+// width, notes and legends where they cover no data; data are cut at the frame, an error bar
+// cut there ends in an arrow. Output is deterministic text (fixed 2-decimal coordinates).
+// Each element has its renderer in svg_elements.h; plot/ depends on the standard library only.
 #pragma once
 
 #include <cmath>
@@ -74,6 +76,7 @@ struct Hist {
   std::string label;
   std::string color = kBlack;
   bool filled = false;  ///< translucent fill under the outline
+  bool errors = false;  ///< Poisson error bars (√N per bin: counts are events)
 };
 
 /// A horizontal reference line at y (e.g. 0 in a relative-difference panel).
@@ -103,8 +106,16 @@ struct Panel {
   std::vector<Graph> graphs;
   std::vector<HLine> hlines;
   std::optional<HeatMap> heatmap;
-  std::vector<std::string> notes;  ///< text lines in the top-left corner (fit results, …)
+  /// Text lines (fit results, …) in a block placed, like the legend, where it covers no data
+  /// (top-left preferred).
+  std::vector<std::string> notes;
+  /// The preferred corner of the legend; it goes to another corner or side when that one
+  /// would cover data, and the y axis gets headroom (when automatic) when all would.
   LegendPosition legend = LegendPosition::kTopRight;
+  /// Offset graphs whose markers coincide (e.g. two methods at the same beam energies)
+  /// sideways by one marker size, so that neither hides the other. Off for maps, where a
+  /// marker's position is the measurement.
+  bool dodge = false;
   double height_weight = 1.0;  ///< share of the figure height among stacked panels
 };
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "plot/text_metrics.h"
+
 namespace sdhcal::plot {
 namespace axes {
 
@@ -36,7 +38,7 @@ void AddY(const Panel& p, Range& r, bool log) {
   };
   for (const auto& h : p.hists) {
     if (!log) add(0.0);
-    for (double c : h.counts) add(c);
+    for (double c : h.counts) add(h.errors && c > 0 ? c + std::sqrt(c) : c);
   }
   for (const auto& c : p.curves) {
     for (double v : c.y) add(v);
@@ -101,12 +103,7 @@ std::vector<double> AxisTicks(double lo, double hi, bool log, double* step) {
   return t;
 }
 
-double LabelWidth(const std::string& text, int font_px) {
-  // DejaVu Sans advance widths: digits 0.636 em, '.' 0.318 em, '-' 0.361 em, 'e' 0.615 em.
-  double em = 0;
-  for (char ch : text) em += (ch == '.' || ch == '-' || ch == '+') ? 0.37 : 0.64;
-  return em * font_px;
-}
+double LabelWidth(const std::string& text, int font_px) { return TextWidth(text, font_px); }
 
 bool LabelsCollide(const std::vector<double>& ticks, double step, double lo, double hi,
                    bool log, const LabelSpace& space) {
@@ -116,7 +113,7 @@ bool LabelsCollide(const std::vector<double>& ticks, double step, double lo, dou
     const double needed =
         space.horizontal ? 0.5 * (LabelWidth(TickLabel(ticks[i - 1], step), space.font_px) +
                                   LabelWidth(TickLabel(ticks[i], step), space.font_px)) + 2
-                         : space.font_px;
+                         : (kAscentEm + kDescentEm) * space.font_px + 1;
     if (distance < needed) return true;
   }
   return false;

@@ -56,12 +56,12 @@ struct LabelSpace {
   int font_px = 11;         ///< label font size
 };
 
-/// Estimated width in px of `text` in the figures' sans-serif font of `font_px`.
+/// Estimated width in px of `text` in the figures' font (TextWidth of plot/text_metrics.h).
 double LabelWidth(const std::string& text, int font_px);
 
 /// True if two neighbouring tick labels of `ticks` would touch or overlap: side by side, the
-/// gap between their estimated extents is under 2 px; stacked, their centres are closer than
-/// the font size.
+/// gap between their estimated extents is under 2 px; stacked, their boxes (ascent and
+/// descent) come closer than 1 px.
 bool LabelsCollide(const std::vector<double>& ticks, double step, double lo, double hi,
                    bool log, const LabelSpace& space);
 

@@ -4,13 +4,69 @@
 #include <cmath>
 #include <cstdio>
 
+#include "plot/layout.h"
+
 namespace sdhcal::plot::svg {
 namespace {
 
 constexpr int kTickFont = 11;      ///< px, axis tick labels
 constexpr int kColorBarFont = 10;  ///< px, colour-bar tick labels
+constexpr int kLegendFont = 11;    ///< px, legend entries and notes
 
 std::string Dash(bool dashed) { return dashed ? " stroke-dasharray=\"6,4\"" : ""; }
+
+double Bottom(const PanelBox& box) { return box.top + box.height; }
+double Right(const PanelBox& box) { return box.left + box.width; }
+
+// Cuts the segment (x0, y0)-(x1, y1) to the frame (Liang-Barsky); false when nothing is left.
+bool ClipSegment(const PanelBox& box, double& x0, double& y0, double& x1, double& y1) {
+  double t0 = 0, t1 = 1;
+  const double dx = x1 - x0, dy = y1 - y0;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {x0 - box.left, Right(box) - x0, y0 - box.top, Bottom(box) - y0};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0) {
+      if (q[k] < 0) return false;
+      continue;
+    }
+    const double t = q[k] / p[k];
+    if (p[k] < 0) {
+      t0 = std::max(t0, t);
+    } else {
+      t1 = std::min(t1, t);
+    }
+    if (t0 > t1) return false;
+  }
+  x1 = x0 + t1 * dx;
+  y1 = y0 + t1 * dy;
+  x0 += t0 * dx;
+  y0 += t0 * dy;
+  return true;
+}
+
+// A polyline through `pts` (px), cut at the frame: one subpath per visible run.
+std::string ClippedPath(const PanelBox& box, const std::vector<std::pair<double, double>>& pts) {
+  std::string d;
+  double last_x = NAN, last_y = NAN;
+  for (size_t i = 1; i < pts.size(); ++i) {
+    double x0 = pts[i - 1].first, y0 = pts[i - 1].second, x1 = pts[i].first, y1 = pts[i].second;
+    if (!std::isfinite(x0) || !std::isfinite(y0) || !std::isfinite(x1) || !std::isfinite(y1)) {
+      continue;
+    }
+    if (!ClipSegment(box, x0, y0, x1, y1)) continue;
+    if (!(x0 == last_x && y0 == last_y)) d += (d.empty() ? "M" : " M") + Num(x0) + "," + Num(y0);
+    d += " L" + Num(x1) + "," + Num(y1);
+    last_x = x1;
+    last_y = y1;
+  }
+  return d;
+}
+
+// A small filled arrow head at (x, y) pointing up (dir = -1) or down (+1), its tip there.
+std::string Arrow(double x, double y, int dir, const std::string& color) {
+  return "<path d=\"M" + Num(x) + "," + Num(y) + " L" + Num(x - 3.2) + "," + Num(y - dir * 6) +
+         " L" + Num(x + 3.2) + "," + Num(y - dir * 6) + " Z\" fill=\"" + color + "\"/>\n";
+}
 
 }  // namespace
 
@@ -85,7 +141,8 @@ void AppendHeatMapCells(std::string& s, const HeatMap& h, const PanelBox& box) {
   }
 }
 
-void AppendColorBar(std::string& s, const HeatMap& h, const PanelBox& box) {
+void AppendColorBar(std::string& s, const HeatMap& h, const PanelBox& box,
+                    layout::Occupancy& taken) {
   const auto [z_lo, z_hi] = ZRange(h);
   const double y0 = box.top, ph = box.height;
   const double bx = box.left + box.width + 14, bw = 14;
@@ -99,44 +156,80 @@ void AppendColorBar(std::string& s, const HeatMap& h, const PanelBox& box) {
   }
   double zstep = 0;
   const axes::LabelSpace space{ph, false, kColorBarFont};
+  double label_right = bx + bw + 6;
   for (double v : axes::LabelledTicks(z_lo, z_hi, false, space, &zstep)) {
     const double yy = y0 + ph * (1 - (v - z_lo) / (z_hi - z_lo));
     s += "<line x1=\"" + Num(bx + bw) + "\" y1=\"" + Num(yy) + "\" x2=\"" + Num(bx + bw + 4) +
          "\" y2=\"" + Num(yy) + "\" stroke=\"black\"/>\n";
-    s += Text(bx + bw + 6, yy + 4, TickLabel(v, zstep), kColorBarFont);
+    const std::string label = TickLabel(v, zstep);
+    const TextBox tb = TextBoxAt(bx + bw + 6, yy + 4, label, kColorBarFont);
+    if (!taken.TryTake(tb)) continue;
+    label_right = std::max(label_right, tb.right);
+    s += Text(bx + bw + 6, yy + 4, label, kColorBarFont);
   }
   s += "<rect x=\"" + Num(bx) + "\" y=\"" + Num(y0) + "\" width=\"" + Num(bw) + "\" height=\"" +
        Num(ph) + "\" fill=\"none\" stroke=\"black\"/>\n";
-  s += Text(bx + bw + 50, y0 + ph / 2, h.z_label, 12, "middle",
-            " transform=\"rotate(-90 " + Num(bx + bw + 50) + " " + Num(y0 + ph / 2) + ")\"");
+  // The label, rotated, right of the tick labels (its glyphs reach 0.93 em left of the
+  // baseline once rotated).
+  const double zx = std::max(bx + bw + 50, label_right + 3 + kAscentEm * 12);
+  const std::string z_label = ShortenToWidth(h.z_label, ph, 12);
+  const double zw = TextWidth(z_label, 12);
+  taken.Take({zx - kAscentEm * 12, y0 + ph / 2 - zw / 2, zx + kDescentEm * 12,
+              y0 + ph / 2 + zw / 2});
+  s += Text(zx, y0 + ph / 2, z_label, 12, "middle",
+            " transform=\"rotate(-90 " + Num(zx) + " " + Num(y0 + ph / 2) + ")\"");
 }
 
 void AppendHists(std::string& s, const std::vector<Hist>& hists, const PanelBox& box) {
-  const double y_lo = box.ty.lo;
+  const double top = box.top, bottom = Bottom(box);
+  const double x_lo = std::min(box.tx.lo, box.tx.hi), x_hi = std::max(box.tx.lo, box.tx.hi);
+  // y (data) to px, held inside the frame: a bin above the range is drawn flat on the frame.
+  auto py = [&](double v) {
+    if (box.ty.log && v <= 0) return bottom;
+    return std::clamp(box.ty(v), top, bottom);
+  };
   for (const auto& h : hists) {
     if (h.counts.empty()) continue;
     const double w = (h.hi - h.lo) / h.counts.size();
-    const double base = box.ty.log ? y_lo : std::max(0.0, y_lo);
-    std::string d = "M" + Num(box.tx(h.lo)) + "," + Num(box.ty(base));
+    const double base = box.ty.log ? bottom : py(0.0);
+    std::string d, bars;
     for (size_t b = 0; b < h.counts.size(); ++b) {
-      const double yv = box.ty.log ? std::max(h.counts[b], y_lo) : h.counts[b];
-      d += " L" + Num(box.tx(h.lo + b * w)) + "," + Num(box.ty(yv)) + " L" +
-           Num(box.tx(h.lo + (b + 1) * w)) + "," + Num(box.ty(yv));
+      const double lo = std::max(h.lo + b * w, x_lo), hi = std::min(h.lo + (b + 1) * w, x_hi);
+      if (!(hi > lo)) continue;  // the bin is outside the x range
+      const double yv = py(h.counts[b]);
+      d += (d.empty() ? "M" + Num(box.tx(lo)) + "," + Num(base) : std::string()) + " L" +
+           Num(box.tx(lo)) + "," + Num(yv) + " L" + Num(box.tx(hi)) + "," + Num(yv);
+      if (h.errors && h.counts[b] > 0) {
+        const double e = std::sqrt(h.counts[b]), xc = box.tx(h.lo + (b + 0.5) * w);
+        if (xc >= box.left && xc <= Right(box)) {
+          bars += "M" + Num(xc) + "," + Num(py(h.counts[b] - e)) + " L" + Num(xc) + "," +
+                  Num(py(h.counts[b] + e)) + " ";
+        }
+      }
     }
-    d += " L" + Num(box.tx(h.hi)) + "," + Num(box.ty(base));
+    if (d.empty()) continue;
+    d += " L" + Num(box.tx(std::min(h.hi, x_hi))) + "," + Num(base);
     s += "<path d=\"" + d + "\" fill=\"" + (h.filled ? h.color : std::string("none")) + "\"" +
          (h.filled ? " fill-opacity=\"0.25\"" : "") + " stroke=\"" + h.color +
          "\" stroke-width=\"1.3\"/>\n";
+    if (!bars.empty()) {
+      bars.pop_back();
+      s += "<path d=\"" + bars + "\" stroke=\"" + h.color + "\" stroke-width=\"1\"/>\n";
+    }
   }
 }
 
 void AppendCurves(std::string& s, const std::vector<Curve>& curves, const PanelBox& box) {
   for (const auto& c : curves) {
-    std::string d;
+    std::vector<std::pair<double, double>> pts;
     for (size_t i = 0; i < c.x.size() && i < c.y.size(); ++i) {
-      if (!std::isfinite(c.y[i]) || (box.ty.log && c.y[i] <= 0)) continue;
-      d += (d.empty() ? "M" : " L") + Num(box.tx(c.x[i])) + "," + Num(box.ty(c.y[i]));
+      if (!std::isfinite(c.y[i]) || (box.ty.log && c.y[i] <= 0)) {
+        pts.emplace_back(NAN, NAN);  // a gap
+        continue;
+      }
+      pts.emplace_back(box.tx(c.x[i]), box.ty(c.y[i]));
     }
+    const std::string d = ClippedPath(box, pts);
     if (d.empty()) continue;
     s += "<path d=\"" + d + "\" fill=\"none\" stroke=\"" + c.color + "\" stroke-width=\"" +
          Num(c.width) + "\"" + Dash(c.dashed) + "/>\n";
@@ -145,6 +238,8 @@ void AppendCurves(std::string& s, const std::vector<Curve>& curves, const PanelB
 
 void AppendHLines(std::string& s, const std::vector<HLine>& lines, const PanelBox& box) {
   for (const auto& l : lines) {
+    const double y = box.ty(l.y);
+    if (!(y >= box.top && y <= Bottom(box))) continue;
     s += "<line x1=\"" + Num(box.left) + "\" y1=\"" + Num(box.ty(l.y)) + "\" x2=\"" +
          Num(box.left + box.width) + "\" y2=\"" + Num(box.ty(l.y)) + "\" stroke=\"" + l.color +
          "\" stroke-width=\"1\"" + Dash(l.dashed) + "/>\n";
@@ -153,55 +248,83 @@ void AppendHLines(std::string& s, const std::vector<HLine>& lines, const PanelBo
 
 namespace {
 
-void AppendGraphLine(std::string& s, const Graph& g, const PanelBox& box) {
-  std::string d;
+void AppendGraphLine(std::string& s, const Graph& g, const PanelBox& box, double dx) {
+  std::vector<std::pair<double, double>> pts;
   for (size_t i = 0; i < g.x.size(); ++i) {
-    if (!std::isfinite(g.y[i])) continue;
-    d += (d.empty() ? "M" : " L") + Num(box.tx(g.x[i])) + "," + Num(box.ty(g.y[i]));
+    if (!std::isfinite(g.y[i])) continue;  // joined across a missing point, as before
+    pts.emplace_back(box.tx(g.x[i]) + dx, box.ty(g.y[i]));
   }
+  const std::string d = ClippedPath(box, pts);
   if (d.empty()) return;
   s += "<path d=\"" + d + "\" fill=\"none\" stroke=\"" + g.color + "\" stroke-width=\"1.3\"" +
        Dash(g.dashed) + "/>\n";
 }
 
-void AppendGraphPoint(std::string& s, const Graph& g, size_t i, const PanelBox& box) {
-  const double px = box.tx(g.x[i]), py = box.ty(g.y[i]);
+// One vertical error bar from value lo to hi (data) at px, caps `cap` px wide; an end cut by
+// the frame gets an arrow at the frame instead of its cap.
+void AppendYBar(std::string& s, const PanelBox& box, double px, double lo, double hi, double cap,
+                const std::string& color, const std::string& style) {
+  double a = box.ty(lo), b = box.ty(hi);  // a: lower end (larger px), b: upper end
+  if (a < b) std::swap(a, b);
+  const double top = box.top, bottom = Bottom(box);
+  if (b > bottom || a < top) return;  // entirely outside
+  const bool cut_low = a > bottom, cut_high = b < top;
+  a = std::min(a, bottom);
+  b = std::max(b, top);
+  std::string d = "M" + Num(px) + "," + Num(a) + " L" + Num(px) + "," + Num(b);
+  if (!cut_low) d += " M" + Num(px - cap) + "," + Num(a) + " L" + Num(px + cap) + "," + Num(a);
+  if (!cut_high) d += " M" + Num(px - cap) + "," + Num(b) + " L" + Num(px + cap) + "," + Num(b);
+  s += "<path d=\"" + d + "\" stroke=\"" + color + "\"" + style + "/>\n";
+  if (cut_low) s += Arrow(px, bottom, +1, color);
+  if (cut_high) s += Arrow(px, top, -1, color);
+}
+
+void AppendGraphPoint(std::string& s, const Graph& g, size_t i, const PanelBox& box, double dx) {
+  const double px = box.tx(g.x[i]) + dx, py = box.ty(g.y[i]);
+  if (px < box.left - 0.01 || px > Right(box) + 0.01) return;  // outside the x range
   if (i < g.y_err_outer.size() && g.y_err_outer[i] > 0 && std::isfinite(g.y_err_outer[i])) {
-    const double a = box.ty(g.y[i] - g.y_err_outer[i]), b = box.ty(g.y[i] + g.y_err_outer[i]);
-    s += "<path d=\"M" + Num(px) + "," + Num(a) + " L" + Num(px) + "," + Num(b) + " M" +
-         Num(px - 6) + "," + Num(a) + " L" + Num(px + 6) + "," + Num(a) + " M" + Num(px - 6) +
-         "," + Num(b) + " L" + Num(px + 6) + "," + Num(b) + "\" stroke=\"" + g.color +
-         "\" stroke-width=\"0.8\" opacity=\"0.7\"/>\n";
+    AppendYBar(s, box, px, g.y[i] - g.y_err_outer[i], g.y[i] + g.y_err_outer[i], 6, g.color,
+               " stroke-width=\"0.8\" opacity=\"0.7\"");
   }
-  if (i < g.y_err.size() && g.y_err[i] > 0) {
-    const double a = box.ty(g.y[i] - g.y_err[i]), b = box.ty(g.y[i] + g.y_err[i]);
-    s += "<path d=\"M" + Num(px) + "," + Num(a) + " L" + Num(px) + "," + Num(b) + " M" +
-         Num(px - 3) + "," + Num(a) + " L" + Num(px + 3) + "," + Num(a) + " M" + Num(px - 3) +
-         "," + Num(b) + " L" + Num(px + 3) + "," + Num(b) + "\" stroke=\"" + g.color +
-         "\" stroke-width=\"1.2\"/>\n";
+  if (i < g.y_err.size() && g.y_err[i] > 0 && std::isfinite(g.y_err[i])) {
+    AppendYBar(s, box, px, g.y[i] - g.y_err[i], g.y[i] + g.y_err[i], 3, g.color,
+               " stroke-width=\"1.2\"");
   }
-  if (i < g.x_err.size() && g.x_err[i] > 0) {
-    s += "<path d=\"M" + Num(box.tx(g.x[i] - g.x_err[i])) + "," + Num(py) + " L" +
-         Num(box.tx(g.x[i] + g.x_err[i])) + "," + Num(py) + "\" stroke=\"" + g.color +
-         "\" stroke-width=\"1.2\"/>\n";
+  if (py < box.top || py > Bottom(box)) {
+    // The point itself is beyond the y range: an arrow on the frame says where it went.
+    if (g.marker != Marker::kNone) {
+      s += py < box.top ? Arrow(px, box.top, -1, g.color) : Arrow(px, Bottom(box), +1, g.color);
+    }
+    return;
+  }
+  if (i < g.x_err.size() && g.x_err[i] > 0 && std::isfinite(g.x_err[i])) {
+    double x0 = box.tx(g.x[i] - g.x_err[i]) + dx, x1 = box.tx(g.x[i] + g.x_err[i]) + dx;
+    double y0 = py, y1 = py;
+    if (ClipSegment(box, x0, y0, x1, y1)) {
+      s += "<path d=\"M" + Num(x0) + "," + Num(y0) + " L" + Num(x1) + "," + Num(y1) +
+           "\" stroke=\"" + g.color + "\" stroke-width=\"1.2\"/>\n";
+    }
   }
   AppendMarker(s, g.marker, px, py, g.color, g.marker_size);
 }
 
 }  // namespace
 
-void AppendGraphs(std::string& s, const std::vector<Graph>& graphs, const PanelBox& box) {
-  for (const auto& g : graphs) {
-    if (g.line) AppendGraphLine(s, g, box);
+void AppendGraphs(std::string& s, const std::vector<Graph>& graphs, const PanelBox& box,
+                  const std::vector<double>& dx) {
+  for (size_t k = 0; k < graphs.size(); ++k) {
+    const Graph& g = graphs[k];
+    const double off = k < dx.size() ? dx[k] : 0.0;
+    if (g.line) AppendGraphLine(s, g, box, off);
     for (size_t i = 0; i < g.x.size(); ++i) {
       if (!std::isfinite(g.x[i]) || !std::isfinite(g.y[i])) continue;
-      AppendGraphPoint(s, g, i, box);
+      AppendGraphPoint(s, g, i, box, off);
     }
   }
 }
 
 void AppendFrame(std::string& s, const Axis& x, const Axis& y, const std::string& x_title,
-                 bool x_labels, const PanelBox& box) {
+                 bool x_labels, const PanelBox& box, layout::Occupancy& taken) {
   const double left = box.left, y0 = box.top, ph = box.height, plot_w = box.width;
   s += "<rect x=\"" + Num(left) + "\" y=\"" + Num(y0) + "\" width=\"" + Num(plot_w) +
        "\" height=\"" + Num(ph) + "\" fill=\"none\" stroke=\"black\" stroke-width=\"1\"/>\n";
@@ -211,19 +334,43 @@ void AppendFrame(std::string& s, const Axis& x, const Axis& y, const std::string
     const double px = box.tx(v);
     s += "<line x1=\"" + Num(px) + "\" y1=\"" + Num(y0 + ph) + "\" x2=\"" + Num(px) +
          "\" y2=\"" + Num(y0 + ph - 5) + "\" stroke=\"black\"/>\n";
-    if (x_labels) s += Text(px, y0 + ph + 16, TickLabel(v, xstep), kTickFont, "middle");
+    if (!x_labels) continue;
+    const std::string label = TickLabel(v, xstep);
+    if (taken.TryTake(TextBoxAt(px, y0 + ph + 16, label, kTickFont, "middle"))) {
+      s += Text(px, y0 + ph + 16, label, kTickFont, "middle");
+    }
   }
   double ystep = 0;
   const axes::LabelSpace y_space{ph, false, kTickFont};
+  double widest = 0;
   for (double v : axes::LabelledTicks(box.ty.lo, box.ty.hi, y.log, y_space, &ystep)) {
     const double py = box.ty(v);
     s += "<line x1=\"" + Num(left) + "\" y1=\"" + Num(py) + "\" x2=\"" + Num(left + 5) +
          "\" y2=\"" + Num(py) + "\" stroke=\"black\"/>\n";
-    s += Text(left - 6, py + 4, TickLabel(v, ystep), kTickFont, "end");
+    // A label of a stacked panel at its top or bottom edge may meet the neighbour's: the
+    // one placed later is left out.
+    const std::string label = TickLabel(v, ystep);
+    const TextBox tb = TextBoxAt(left - 6, py + 4, label, kTickFont, "end");
+    if (!taken.TryTake(tb)) continue;
+    widest = std::max(widest, tb.right - tb.left);
+    s += Text(left - 6, py + 4, label, kTickFont, "end");
   }
-  if (x_labels) s += Text(left + plot_w / 2, y0 + ph + 38, x_title, 13, "middle");
-  s += Text(18, y0 + ph / 2, y.label, 13, "middle",
-            " transform=\"rotate(-90 18 " + Num(y0 + ph / 2) + ")\"");
+  if (x_labels && !x_title.empty()) {
+    const std::string t = ShortenToWidth(x_title, plot_w, 13);
+    taken.Take(TextBoxAt(left + plot_w / 2, y0 + ph + 38, t, 13, "middle"));
+    s += Text(left + plot_w / 2, y0 + ph + 38, t, 13, "middle");
+  }
+  // The y title, rotated: its baseline is a vertical line at yx, the glyphs reach 0.93 em to
+  // its left and 0.24 em to its right. Smaller (down to 10 px), then shortened, to fit.
+  if (y.label.empty()) return;
+  int font = 13;
+  while (font > 10 && TextWidth(y.label, font) > ph - 2) --font;
+  const std::string label = ShortenToWidth(y.label, ph - 2, font);
+  const double yx = std::max(1 + kAscentEm * font, left - 6 - widest - 3 - kDescentEm * font);
+  const double w = TextWidth(label, font), yc = y0 + ph / 2;
+  taken.Take({yx - kAscentEm * font, yc - w / 2, yx + kDescentEm * font, yc + w / 2});
+  s += Text(yx, yc, label, font, "middle",
+            " transform=\"rotate(-90 " + Num(yx) + " " + Num(yc) + ")\"");
 }
 
 namespace {
@@ -251,7 +398,8 @@ std::vector<LegendEntry> LegendEntries(const Panel& p) {
   return entries;
 }
 
-void AppendLegendEntry(std::string& s, const LegendEntry& e, double lx, double yy) {
+void AppendLegendEntry(std::string& s, const LegendEntry& e, double lx, double yy,
+                       double max_label_px) {
   if (e.kind <= 1) {
     s += "<line x1=\"" + Num(lx + 6) + "\" y1=\"" + Num(yy - 4) + "\" x2=\"" + Num(lx + 26) +
          "\" y2=\"" + Num(yy - 4) + "\" stroke=\"" + e.color + "\" stroke-width=\"1.8\"" +
@@ -264,31 +412,62 @@ void AppendLegendEntry(std::string& s, const LegendEntry& e, double lx, double y
          "\" width=\"16\" height=\"10\" fill=\"" + e.color + "\" fill-opacity=\"0.25\" stroke=\"" +
          e.color + "\"/>\n";
   }
-  s += Text(lx + 32, yy, e.label, 11);
+  s += Text(lx + 32, yy, ShortenToWidth(e.label, max_label_px, kLegendFont), kLegendFont);
+}
+
+// Legend geometry (px): the sample column, the label's left, the line pitch.
+constexpr double kLegendLabelX = 32, kLegendPad = 6, kLegendPitch = 16, kNotesPitch = 15;
+
+double LabelsWidth(const std::vector<std::string>& lines, double max_px) {
+  double w = 0;
+  for (const std::string& l : lines) {
+    w = std::max(w, TextWidth(ShortenToWidth(l, max_px, kLegendFont), kLegendFont));
+  }
+  return w;
+}
+
+std::vector<std::string> LegendLabels(const Panel& p) {
+  std::vector<std::string> labels;
+  for (const LegendEntry& e : LegendEntries(p)) labels.push_back(e.label);
+  return labels;
 }
 
 }  // namespace
 
-void AppendNotesAndLegend(std::string& s, const Panel& p, const PanelBox& box) {
-  for (size_t n = 0; n < p.notes.size(); ++n) {
-    s += Text(box.left + 8, box.top + 16 + 15 * n, p.notes[n], 11);
+double NotesWidth(const Panel& p, double max_width_px) {
+  return p.notes.empty() ? 0.0 : LabelsWidth(p.notes, max_width_px - 4) + 4;
+}
+double NotesHeight(const Panel& p) {
+  return p.notes.empty() ? 0.0 : kNotesPitch * p.notes.size() + 2;
+}
+double LegendWidth(const Panel& p, double max_width_px) {
+  const std::vector<std::string> labels = LegendLabels(p);
+  if (labels.empty()) return 0.0;
+  return kLegendLabelX + LabelsWidth(labels, max_width_px - kLegendLabelX - kLegendPad) +
+         kLegendPad;
+}
+double LegendHeight(const Panel& p) {
+  const size_t n = LegendLabels(p).size();
+  return n == 0 ? 0.0 : 8 + kLegendPitch * n;
+}
+
+void AppendNotesAndLegend(std::string& s, const Panel& p, const PanelBlocks& blocks,
+                          double max_width_px) {
+  if (blocks.notes) {
+    for (size_t n = 0; n < p.notes.size(); ++n) {
+      s += Text(blocks.notes_box.left + 2, blocks.notes_box.top + 12 + kNotesPitch * n,
+                ShortenToWidth(p.notes[n], max_width_px - 4, kLegendFont), kLegendFont);
+    }
   }
+  if (!blocks.legend) return;
   const std::vector<LegendEntry> entries = LegendEntries(p);
-  if (entries.empty() || p.legend == LegendPosition::kNone) return;
-  size_t chars = 0;
-  for (const auto& e : entries) chars = std::max(chars, e.label.size());
-  const double lw = 36 + 6.4 * chars, lh = 8 + 16.0 * entries.size();
-  const bool leftside =
-      p.legend == LegendPosition::kTopLeft || p.legend == LegendPosition::kBottomLeft;
-  const bool topside =
-      p.legend == LegendPosition::kTopRight || p.legend == LegendPosition::kTopLeft;
-  const double lx = leftside ? box.left + 8 : box.left + box.width - lw - 8;
-  const double ly = topside ? box.top + 8 + (leftside ? 15.0 * p.notes.size() : 0.0)
-                            : box.top + box.height - lh - 8;
-  s += "<rect x=\"" + Num(lx) + "\" y=\"" + Num(ly) + "\" width=\"" + Num(lw) + "\" height=\"" +
-       Num(lh) + "\" fill=\"white\" fill-opacity=\"0.85\" stroke=\"#999999\"/>\n";
+  const TextBox& b = blocks.legend_box;
+  s += "<rect class=\"legend\" x=\"" + Num(b.left) + "\" y=\"" + Num(b.top) + "\" width=\"" +
+       Num(b.right - b.left) + "\" height=\"" + Num(b.bottom - b.top) +
+       "\" fill=\"white\" fill-opacity=\"0.85\" stroke=\"#999999\"/>\n";
   for (size_t k = 0; k < entries.size(); ++k) {
-    AppendLegendEntry(s, entries[k], lx, ly + 14 + 16.0 * k);
+    AppendLegendEntry(s, entries[k], b.left, b.top + 14 + kLegendPitch * k,
+                      max_width_px - kLegendLabelX - kLegendPad);
   }
 }
 

@@ -77,8 +77,9 @@ plot::Figure OverlayRatioFigure(const std::string& title, const plot::Axis& x,
   top.x = x;
   top.y = y;
   bottom.x = top.x;
-  bottom.y = {"ratio"};
-  if (!series.empty()) bottom.notes.push_back("sample / " + reference_name);
+  // The ratio's definition in its axis title: a note inside the fixed 0-3 range would sit
+  // on the points.
+  bottom.y = {series.empty() ? std::string("ratio") : "ratio to " + reference_name};
   bottom.hlines.push_back({1.0, plot::kGray, true});
   bottom.legend = plot::LegendPosition::kNone;
   const OverlaySeries* ref = series.empty() || series[0].values.empty() ? nullptr : &series[0];
@@ -104,6 +105,9 @@ plot::Figure OverlayRatioFigure(const std::string& title, const plot::Axis& x,
     const double ratio_shift =  // among the samples of the ratio panel (all but the first)
         n_samples > 2 ? 0.3 * ((s - 1.0) / (n_samples - 2) - 0.5) : 0.0;
     const double bins = static_cast<double>(in.values.size());
+    // Narrow bins: markers small enough that the ±15 % shifts keep them apart (a bin is
+    // about the frame's 504 px over the bins: the x range is the histograms').
+    ratio.marker_size = std::min(ratio.marker_size, 0.5 * 504 / std::max(bins, 1.0));
     for (size_t b = 0; b < in.values.size(); ++b) {
       const double bin_lo = in.lo + (in.hi - in.lo) * static_cast<double>(b) / bins;
       const double bin_hi = in.lo + (in.hi - in.lo) * static_cast<double>(b + 1) / bins;

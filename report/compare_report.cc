@@ -114,6 +114,7 @@ plot::Figure MeansFigure(const CompareResult& r, Observable o) {
   top.legend = o == Observable::kAngle ? plot::LegendPosition::kTopRight
                                        : plot::LegendPosition::kBottomRight;
   bottom.y = {"relative difference"};
+  top.dodge = bottom.dodge = true;  // the samples share the beam energies
   if (!r.labels.empty()) {
     bottom.notes.push_back("(mean \u2212 " + r.labels[0] + ") / " + r.labels[0]);
   }

@@ -76,11 +76,15 @@ std::string FormatSummaryTable(const EnergyReport& report) {
     out += line;
   }
   auto curve = [&](const char* name, const fit::ResolutionCurveFit& c) {
+    if (!c.ok) {  // in words: a failed fit has no values to print
+      out += std::string(name) + ": the resolution-curve fit failed" +
+             (c.message.empty() ? std::string() : " (" + c.message + ")") + "\n";
+      return;
+    }
     std::snprintf(line, sizeof line,
                   "%s: R/E = %.3f/sqrt(E) (+) %.4f (+) %.3f/E   (a +- %.3f, b +- %.4f, c +- %.3f, "
-                  "chi2/ndf = %.2f/%d)%s\n",
-                  name, c.a, c.b, c.c, c.a_error, c.b_error, c.c_error, c.chi2, c.ndf,
-                  c.ok ? "" : "  [fit failed]");
+                  "chi2/ndf = %.2f/%d)\n",
+                  name, c.a, c.b, c.c, c.a_error, c.b_error, c.c_error, c.chi2, c.ndf);
     out += line;
   };
   const bool syst = !report.systematics.empty();

@@ -68,11 +68,13 @@ plot::Figure LinearityFigure(const EnergyReport& report) {
   top.y.label = "E_reco [GeV]";
   top.y.include_zero = true;
   top.legend = plot::LegendPosition::kTopLeft;
+  top.dodge = true;  // both methods at every beam energy: side by side, neither hidden
   plot::Graph gs = MakeGraph("standard (eq. 3)", kStdColor, plot::Marker::kCircle);
   plot::Graph gh = MakeGraph("HT-weighted (eq. 2)", kHtColor, plot::Marker::kSquare);
   plot::Panel& lin = fig.AddPanel(1.0);
   lin.y.label = "(E − E_beam)/E_beam";  // short: the panel is low (definitions in the HTML)
   lin.legend = plot::LegendPosition::kNone;
+  lin.dodge = true;
   plot::Graph ls = MakeGraph("", kStdColor, plot::Marker::kCircle);
   plot::Graph lh = MakeGraph("", kHtColor, plot::Marker::kSquare);
   plot::Panel& diff = fig.AddPanel(1.0);
@@ -129,10 +131,12 @@ plot::Figure ResolutionFigure(const EnergyReport& report, const ReportConfig& co
   top.x.include_zero = true;
   top.y.label = "R/E_reco";
   top.y.include_zero = true;
+  top.dodge = true;
   plot::Graph gs = MakeGraph("standard", kStdColor, plot::Marker::kCircle);
   plot::Graph gh = MakeGraph("HT-weighted", kHtColor, plot::Marker::kSquare);
   plot::Panel& diff = fig.AddPanel(1.0);
-  diff.y.label = "ΔR/R (HT − std)/std";
+  // R, not R/E: the relative change of the fitted σ (the table's ΔR/R column).
+  diff.y.label = "ΔR/R = (R_HT − R_std)/R_std";
   plot::Graph dg = MakeGraph("", plot::kBlack, plot::Marker::kDiamond);
   double e_lo = 1e9, e_hi = 0;
   for (const auto& p : report.points) {
@@ -152,22 +156,30 @@ plot::Figure ResolutionFigure(const EnergyReport& report, const ReportConfig& co
     e_lo = std::min(e_lo, p.energy_gev);
     e_hi = std::max(e_hi, p.energy_gev);
   }
+  // The fitted curve with its parameters and errors, drawn over the measured energies only.
   auto curve = [&](const fit::ResolutionCurveFit& c, const char* color, const char* name) {
     plot::Curve k;
     k.color = color;
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "%s: %.2f/√E ⊕ %.3f ⊕ %.2f/E", name, c.a, c.b, c.c);
-    k.label = buf;
-    const double lo = std::max(0.5 * e_lo, 1.0), hi = 1.05 * e_hi;
+    k.label = std::string(name) + ": " + Fmt("(%.2f ± %.2f)/√E ⊕ ", c.a, c.a_error) +
+              Fmt("(%.3f ± %.3f) ⊕ ", c.b, c.b_error) + Fmt("(%.2f ± %.2f)/E", c.c, c.c_error);
     for (int i = 0; i <= 100; ++i) {
-      const double e = lo + (hi - lo) * i / 100;
+      const double e = e_lo + (e_hi - e_lo) * i / 100;
       k.x.push_back(e);
       k.y.push_back(fit::ResolutionCurve(c.a, c.b, c.c, e));
     }
     return k;
   };
-  if (report.curve_std.ok) top.curves.push_back(curve(report.curve_std, kStdColor, "std"));
-  if (report.curve_ht.ok) top.curves.push_back(curve(report.curve_ht, kHtColor, "HT"));
+  const fit::ResolutionCurveFit* fits[2] = {&report.curve_std, &report.curve_ht};
+  const char* fit_names[2] = {"std", "HT"};
+  const char* fit_colors[2] = {kStdColor, kHtColor};
+  for (int m = 0; m < 2; ++m) {
+    if (fits[m]->ok) {
+      top.curves.push_back(curve(*fits[m], fit_colors[m], fit_names[m]));
+    } else {
+      top.notes.push_back(std::string(fit_names[m]) + ": the curve fit failed" +
+                          (fits[m]->message.empty() ? "" : " (" + fits[m]->message + ")"));
+    }
+  }
   top.graphs = {gs, gh};
   if (!config.reference_resolution.empty()) {
     plot::Graph ref = MakeGraph(config.reference_label, plot::kBlack, plot::Marker::kTriangle);
@@ -242,29 +254,38 @@ plot::Figure EnergyDistributionFigure(const EnergyPoint& point) {
     const fit::TwoStepResult& r = *results[m];
     plot::Panel& p = fig.AddPanel();
     p.x.label = "E_reco [GeV]";
-    p.y.label = "events per bin";
+    const double bin = r.histogram.counts.empty()
+                           ? 0.0
+                           : (r.histogram.hi - r.histogram.lo) / r.histogram.counts.size();
+    p.y.label = Fmt("events / %.3g GeV", bin);
     plot::Hist h;
     h.lo = r.histogram.lo;
     h.hi = r.histogram.hi;
     h.counts = r.histogram.counts;
     h.color = colors[m];
     h.filled = true;
-    h.label = names[m];
+    h.errors = true;
+    h.label = std::string(names[m]) + " (bars: √N)";
     p.hists.push_back(h);
     if (r.first.ok || r.first.sigma > 0) {
       p.curves.push_back(
           GaussCurve(r.first, r.histogram.lo, r.histogram.hi, plot::kGray, true, "fit 1: full range"));
     }
-    if (r.ok) {
-      p.curves.push_back(GaussCurve(r.second, r.second.range_lo, r.second.range_hi, plot::kBlack,
-                                    false, "fit 2: ±1.5 σ"));
+    if (!r.ok) {
+      // In words: a failed fit has no result to show (its numbers would be the first fit's).
+      p.notes.push_back(std::string(names[m]) + ": the two-step fit failed" +
+                        (r.second.message.empty() && r.first.message.empty()
+                             ? std::string()
+                             : " (" + r.second.message + r.first.message + ")"));
+      continue;
     }
+    p.curves.push_back(GaussCurve(r.second, r.second.range_lo, r.second.range_hi, plot::kBlack,
+                                  false, "fit 2: ±1.5 σ"));
     p.notes.push_back(std::string(names[m]) + Fmt(": E = %.3f ± %.3f GeV", r.mean, r.mean_error));
     p.notes.push_back(Fmt("R = %.3f ± %.3f GeV, R/E = %.2f ± %.2f %%", r.sigma, r.sigma_error,
                           100 * r.relative, 100 * r.relative_error));
     p.notes.push_back(Fmt("fit 2: χ²/ndf = %.1f/%g", r.second.chi2,
                           static_cast<double>(r.second.ndf)));
-    if (!r.ok) p.notes.push_back("two-step fit FAILED: " + r.second.message + r.first.message);
   }
   return fig;
 }

@@ -106,6 +106,8 @@ std::string IndexHtml(const EnergyReport& report, const calib::CalibrationConsta
   page.heading = "SDHCAL energy reconstruction: standard vs HT-weighted";
   page.max_width_px = 1400;
   page.meta_self_closing = false;
+  // A value with its errors stays on one line; the wide table scrolls instead.
+  page.extra_css = "td{white-space:nowrap}.wide{overflow-x:auto}";
   std::string s = plot::HtmlPageStart(page);
   s += "<p>Standard estimate E = α(N)N1 + β(N)N2 + γ(N)N3 (paper eq. 3) and the HT-weighted "
        "estimate E = α′(N)N′1 + β′(N)N′2 + γ′(N)N′3 + c·N_HT (eq. 2), evaluated on the " +
@@ -118,10 +120,12 @@ std::string IndexHtml(const EnergyReport& report, const calib::CalibrationConsta
        " σ). Errors: fit errors for E, R, R/E; bootstrap over events (" +
        std::to_string(config.bootstrap) + " replicas) for ΔE/E and ΔR/R.</p>\n";
 
-  s += "<h2>Summary per beam energy</h2>\n<table>\n<tr><th>E_beam [GeV]</th><th>events</th>"
+  s += "<h2>Summary per beam energy</h2>\n<div class=\"wide\"><table>\n"
+       "<tr><th>E_beam [GeV]</th><th>events</th>"
        "<th>E_std [GeV]</th><th>R_std/E [%]</th><th>linearity std [%]</th>"
        "<th>E_HT [GeV]</th><th>R_HT/E [%]</th><th>linearity HT [%]</th>"
-       "<th>ΔE/E [%]</th><th>ΔR/R [%]</th><th>Δ(R/E)/(R/E) [%]</th></tr>\n";
+       "<th>ΔE/E [%]</th><th>ΔR/R [%]<br/>(of R)</th><th>Δ(R/E)/(R/E) [%]<br/>(of R/E)</th>"
+       "</tr>\n";
   for (const auto& p : report.points) {
     const PointQuantityArray v = p.Values(), st = p.StatErrors(), sy = p.syst;
     const auto cell = [&](int q, double scale, const char* format) {
@@ -134,9 +138,12 @@ std::string IndexHtml(const EnergyReport& report, const calib::CalibrationConsta
          cell(quantity::kDeltaE, 100, "%.2f") + cell(quantity::kDeltaR, 100, "%.2f") +
          cell(quantity::kDeltaRres, 100, "%.2f") + "</tr>\n";
   }
-  s += "</table>\n<p class=\"small\">Values ± stat" +
+  s += "</table></div>\n<p class=\"small\">Values ± stat" +
        std::string(report.systematics.empty() ? "" : " ± syst") +
-       ". Also in summary.csv, summary.json; per-event energies in energies.csv.</p>\n" +
+       ". Two different relative differences, HT against standard: ΔR/R = (R_HT − R_std)/R_std "
+       "compares the fitted widths R (in GeV); Δ(R/E)/(R/E) compares the resolutions R/E_reco, "
+       "so it also moves with E_reco (the demo's closing lines print this one). Also in "
+       "summary.csv, summary.json; per-event energies in energies.csv.</p>\n" +
        SystematicsSection(report);
 
   s += "<h2>Resolution curves R/E = a/√E ⊕ b ⊕ c/E</h2>\n<p class=\"small\">Fitted with " +
@@ -144,9 +151,15 @@ std::string IndexHtml(const EnergyReport& report, const calib::CalibrationConsta
        " errors.</p>\n<table><tr><th>method</th>"
        "<th>a [√GeV]</th><th>b</th><th>c [GeV]</th><th>χ²/ndf</th></tr>\n";
   auto curve_row = [&](const char* name, const fit::ResolutionCurveFit& c) {
+    if (!c.ok) {  // in words: a failed fit has no parameters
+      s += "<tr>" + Td(name) + "<td colspan=\"4\">the fit failed" +
+           (c.message.empty() ? std::string() : ": " + plot::EscapeXml(c.message)) +
+           "</td></tr>\n";
+      return;
+    }
     s += "<tr>" + Td(name) + Td(PlusMinus(c.a, c.a_error, "%.3f")) +
          Td(PlusMinus(c.b, c.b_error, "%.4f")) + Td(PlusMinus(c.c, c.c_error, "%.3f")) +
-         Td(F("%.2f", c.chi2) + "/" + std::to_string(c.ndf) + (c.ok ? "" : " (failed)")) +
+         Td(F("%.2f", c.chi2) + "/" + std::to_string(c.ndf)) +
          "</tr>\n";
   };
   curve_row("standard", report.curve_std);

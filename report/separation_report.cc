@@ -241,6 +241,7 @@ plot::Figure SelectionFigure(const SeparationResult& r, const SeparationConfig& 
   p.x = {"E_beam [GeV]"};
   p.x.include_zero = true;
   p.y = {"fraction"};
+  p.dodge = true;  // measured and paper points share the beam energies
   plot::Graph rej, eff;
   rej.label = ParticleLabel(c.electron) + " rejection (measured)";
   rej.color = plot::kVermillion;

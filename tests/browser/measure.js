@@ -154,9 +154,9 @@ function checkSvg(doc, svg, problems) {
                              ' sampled data points'});
     }
   }
-  // Markers of different colours and shapes on the same spot: one series hides another
-  // (markers of one shape and size, e.g. the hits of an event display's projection, tile a
-  // map and may coincide). Bucketed by position (a heat map has thousands of cells).
+  // Markers of different colours and shapes, of similar sizes, on the same spot: one series
+  // hides another (markers of one shape and size, e.g. the hits of an event display's
+  // projection, tile a map and may coincide). Bucketed by position (a heat map has thousands of cells).
   const buckets = new Map();
   for (const m of markers) {
     const key = Math.round(m.c[0] / 4) + ',' + Math.round(m.c[1] / 4);
@@ -169,6 +169,10 @@ function checkSvg(doc, svg, problems) {
       for (let dy = -1; dy <= 1; ++dy) {
         for (const b of buckets.get((bx + dx) + ',' + (by + dy)) || []) {
           if (b === a || a.fill === b.fill || a.fill > b.fill || a.shape === b.shape) continue;
+          // A marker of twice the area or more over a small one marks it (an accepted peak
+          // over a candidate): a highlight, not a second series.
+          const area = (m) => m.w * m.h;
+          if (Math.max(area(a), area(b)) >= 2 * Math.min(area(a), area(b))) continue;
           const d = Math.hypot(a.c[0] - b.c[0], a.c[1] - b.c[1]);
           if (d < 0.25 * Math.max(a.w, a.h, b.w, b.h)) {
             problems.push({kind: 'markers hide each other',
