@@ -9,6 +9,7 @@
 #include "plot/layout.h"
 #include "plot/plot_axes.h"
 #include "plot/svg_elements.h"
+#include "plot/svg_legend.h"
 #include "plot/text_metrics.h"
 
 namespace sdhcal::plot {

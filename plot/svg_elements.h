@@ -1,5 +1,6 @@
 // The SVG renderers of one element each (histogram, curve, graph, heat map, colour bar,
-// frame and ticks, notes, legend), used by Figure::ToSvg (plot/plot.h). Internal to plot/.
+// frame and ticks), used by Figure::ToSvg (plot/plot.h); notes and legend are in
+// svg_legend.h. Internal to plot/.
 #pragma once
 
 #include <string>
@@ -14,6 +15,8 @@ class Occupancy;
 
 namespace sdhcal::plot::svg {
 
+/// The stroke-dasharray attribute of a dashed line ("" when solid).
+std::string Dash(bool dashed);
 /// Fixed 2-decimal coordinate text.
 std::string Num(double v);
 /// Px the clip of a panel reaches beyond its frame: a marker on the frame is drawn whole.
@@ -57,19 +60,5 @@ void AppendGraphs(std::string& s, const std::vector<Graph>& graphs, const PanelB
 /// the widest y tick label, shrunk or shortened to the panel's height.
 void AppendFrame(std::string& s, const Axis& x, const Axis& y, const std::string& x_title,
                  bool x_labels, const PanelBox& box, layout::Occupancy& taken);
-
-/// The boxes of a panel's notes and legend, as placed (plot/layout.h).
-struct PanelBlocks {
-  bool notes = false, legend = false;
-  TextBox notes_box, legend_box;
-};
-/// Sizes (px) of the notes block and the legend of `p` whose lines fit `max_width_px`.
-double NotesWidth(const Panel& p, double max_width_px);
-double NotesHeight(const Panel& p);
-double LegendWidth(const Panel& p, double max_width_px);
-double LegendHeight(const Panel& p);
-/// The notes and the legend of the labelled hists, curves and graphs, in their boxes.
-void AppendNotesAndLegend(std::string& s, const Panel& p, const PanelBlocks& blocks,
-                          double max_width_px);
 
 }  // namespace sdhcal::plot::svg

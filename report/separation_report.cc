@@ -286,8 +286,7 @@ plot::Figure SelectionFigure(const SeparationResult& r, const SeparationConfig& 
     }
   }
   p.y.min = std::min(0.9, std::floor(lowest * 20 - 1) / 20);
-  p.y.max = 1.01;
-  p.hlines.push_back({1.0, plot::kGray, true});
+  p.y.max = 1.0;  // a fraction: the axis ends at 1 (markers on the frame are drawn whole)
   p.legend = plot::LegendPosition::kBottomRight;
   return fig;
 }
