@@ -98,6 +98,13 @@ if(Python3_Interpreter_FOUND AND NOT SDHCAL_SANITIZE)
     set_tests_properties(browser.${what} PROPERTIES LABELS browser TIMEOUT 900
                                                    SKIP_RETURN_CODE 77)
   endforeach()
+  # The checks themselves: a figure and a page with one of each problem, each found once.
+  add_test(NAME browser.harness
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_pages.py
+                   ${CMAKE_CURRENT_SOURCE_DIR}/browser/fixtures)
+  set_tests_properties(browser.harness PROPERTIES LABELS browser TIMEOUT 120
+    SKIP_REGULAR_EXPRESSION "Chromium not found"
+    PASS_REGULAR_EXPRESSION "2 pages and SVG files, 1 figures.* 1  data leaves its frame[^\n]*\n *1  image does not load\n *1  legend covers data\n *1  link does not resolve\n *1  link fragment missing\n *1  markers hide each other\n *1  table cell wraps\n *1  text covers data\n *1  text outside its SVG\n *1  texts overlap\ncheck_pages: FAILED, 10 problems")
 elseif(NOT Python3_Interpreter_FOUND)
   message(STATUS "python3 not found: the docs tests (tests/docs/run_docs.py) are not registered")
 endif()
