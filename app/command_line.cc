@@ -217,7 +217,7 @@ FlagList EffmapFlags(const EffmapOptions& o) {
       .IfChanged("eff_busy_max_hits", e.busy_max_hits, d.efficiency.busy_max_hits)
       .IfChanged("eff_min_layers_each_side", e.min_layers_each_side,
                  d.efficiency.min_layers_each_side)
-      .IfChanged("eff_asic_margin_cm", e.asic_margin_cm, d.efficiency.asic_margin_cm);
+      .IfChanged("eff_min_tracks", e.min_tracks, d.efficiency.min_tracks);
   ShardFlag(o.shard, f);
   GeometryFlags(o.geometry, f);
   ReaderFlags(o.reader, f);
@@ -303,6 +303,7 @@ FlagList DisplayFlags(const DisplayOptions& o) {
   f.Always("input", o.input)
       .Always("output", o.output)
       .IfChanged("event", o.event, d.event)
+      .IfChanged("events", o.events, d.events)
       .IfChanged("format", o.format, d.format);
   GeometryFlags(o.geometry, f);
   ReaderFlags(o.reader, f);

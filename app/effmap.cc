@@ -21,15 +21,25 @@ namespace {
 void PrintSummary(const EfficiencyMap& map, size_t events, double seconds,
                   const std::string& output_dir) {
   const EfficiencySummary s = Summarize(map);
-  std::printf(
-      "sdhcal effmap: %zu events, %lld high-quality tracks, %.1f s\n"
-      "  mean efficiency %.4f (RMS %.4f), mean multiplicity %.3f (RMS %.3f) over %d layers\n"
-      "  crossings not counted: %lld busy, %lld near the edge, %lld dead\n"
-      "  report: %s/index.html\n",
-      events, static_cast<long long>(map.tracks_used()), seconds, s.mean_efficiency,
-      s.rms_efficiency, s.mean_multiplicity, s.rms_multiplicity, s.layers,
-      static_cast<long long>(map.vetoed_busy()), static_cast<long long>(map.vetoed_edge()),
-      static_cast<long long>(map.vetoed_dead()), output_dir.c_str());
+  const EfficiencyTotals& t = map.totals();
+  std::printf("sdhcal effmap: %zu events, %lld HT tracks, %lld of high quality, %.1f s\n", events,
+              static_cast<long long>(t.tracks_found), static_cast<long long>(t.tracks_used),
+              seconds);
+  const std::string why = WhyNothingMeasured(map, events);
+  if (why.empty()) {
+    std::printf("  mean efficiency %.4f (RMS %.4f), mean multiplicity %.3f (RMS %.3f) over %d "
+                "layers with >= %d tracks\n",
+                s.mean_efficiency, s.rms_efficiency, s.mean_multiplicity, s.rms_multiplicity,
+                s.layers, map.config().min_tracks);
+  } else {
+    // Said in words: a mean over no layer is no number (it printed "nan" before issue 34).
+    std::printf("  no efficiency measured: %s\n", why.c_str());
+  }
+  std::printf("  crossings not counted: %lld busy, %lld near the edge, %lld dead, %lld where the "
+              "track does not stand on both sides\n  report: %s/index.html\n",
+              static_cast<long long>(t.vetoed_busy), static_cast<long long>(t.vetoed_edge),
+              static_cast<long long>(t.vetoed_dead), static_cast<long long>(t.vetoed_short),
+              output_dir.c_str());
 }
 
 }  // namespace

@@ -129,7 +129,10 @@ void Compare(const CompareOptions& options);
 struct DisplayOptions {
   std::string input, output;
   int64_t event = -1;  ///< -1: the first event of the file
-  std::string format;  ///< svg, png or "" (from the output's extension)
+  /// 0: the one event `event` as SVG or PNG; N >= 1: the event browser, an HTML page of the
+  /// N events from `event` on (report/event_display_browser.h).
+  int64_t events = 0;
+  std::string format;  ///< svg, png, html or "" (from the output's extension)
   Geometry geometry;
   RecoConfig reco;
   HitReaderOptions reader;

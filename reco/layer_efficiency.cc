@@ -22,7 +22,7 @@ void EfficiencyConfig::Validate(const Geometry& geometry) const {
   r.Int(busy_max_hits, 0, 100000, "busy_max_hits (--eff_busy_max_hits)");
   r.Int(min_layers_each_side, 1, geometry.n_layers,
         "min_layers_each_side (--eff_min_layers_each_side)");
-  r.Closed(asic_margin_cm, 0, 1000, "asic_margin_cm (--eff_asic_margin_cm)");
+  r.Int(min_tracks, 1, 1000000000, "min_tracks (--eff_min_tracks)");
   for (const int k : dead_layers) {
     require(k >= 0 && k < geometry.n_layers,
             "dead_layers (--dead_layers): bad layer '" + std::to_string(k) + "' (layers 0 … " +
@@ -63,6 +63,16 @@ void EfficiencyCell::Merge(const EfficiencyCell& o) {
   efficient += o.efficient;
   sum_mult += o.sum_mult;
   sum_mult2 += o.sum_mult2;
+  dead_crossings += o.dead_crossings;
+}
+
+void EfficiencyTotals::Merge(const EfficiencyTotals& o) {
+  tracks_found += o.tracks_found;
+  tracks_used += o.tracks_used;
+  vetoed_busy += o.vetoed_busy;
+  vetoed_edge += o.vetoed_edge;
+  vetoed_dead += o.vetoed_dead;
+  vetoed_short += o.vetoed_short;
 }
 
 EfficiencyMap::EfficiencyMap(const Geometry& geometry, EfficiencyConfig config)
@@ -97,9 +107,10 @@ void EfficiencyMap::Measure(const EventReco& reco, std::vector<int>* ids,
   const double busy2 = config_.busy_radius_cm * config_.busy_radius_cm;
   for (int t = 0; t < static_cast<int>(reco.tracks.size()); ++t) {
     const Track& track = reco.tracks[t];
+    // A marker crossing with layer -1 records a track (asic 1: a high-quality one, used).
+    out->push_back(LayerCrossing{-1, static_cast<int16_t>(track.quality ? 1 : 0),
+                                 LayerCrossing::kCounted, false, 0});
     if (!track.quality) continue;
-    // A marker crossing with layer -1 records that a track was used.
-    out->push_back(LayerCrossing{-1, -1, false, LayerCrossing::kCounted, false, 0});
     const auto track_ids = reco.TrackClusters(t);
     for (int layer = track.first_layer + 1; layer < track.last_layer; ++layer) {
       // Refit without the clusters of this layer: an interpolation between both sides.
@@ -115,13 +126,19 @@ void EfficiencyMap::Measure(const EventReco& reco, std::vector<int>* ids,
       // Near the front and back faces, all the layers that exist on that side are enough.
       const int need_before = std::min(config_.min_layers_each_side, layer);
       const int need_after = std::min(config_.min_layers_each_side, geometry_.n_layers - 1 - layer);
-      if (before < need_before || after < need_after) continue;
-      const TrackFit fit = FitTrack(clusters, *ids, pitch);
-      if (!fit.ok()) continue;
-      const double z = geometry_.Z(layer);
-      const double x = fit.x.At(z), y = fit.y.At(z);
       LayerCrossing crossing;
       crossing.layer = static_cast<int16_t>(layer);
+      crossing.asic = -1;
+      const TrackFit fit = before < need_before || after < need_after
+                               ? TrackFit{}
+                               : FitTrack(clusters, *ids, pitch);
+      if (!fit.ok()) {
+        crossing.status = LayerCrossing::kShort;
+        out->push_back(crossing);
+        continue;
+      }
+      const double z = geometry_.Z(layer);
+      const double x = fit.x.At(z), y = fit.y.At(z);
       const double m = config_.edge_margin_cm;
       if (x < m || y < m || x > geometry_.WidthX() - m || y > geometry_.WidthY() - m) {
         crossing.status = LayerCrossing::kEdge;
@@ -130,15 +147,9 @@ void EfficiencyMap::Measure(const EventReco& reco, std::vector<int>* ids,
       }
       const int pad_i = std::clamp(static_cast<int>(x / pitch), 0, geometry_.n_pads_x - 1);
       const int pad_j = std::clamp(static_cast<int>(y / pitch), 0, geometry_.n_pads_y - 1);
+      // The ASIC that holds the intercept gets the crossing, wherever it lies in the ASIC: a
+      // margin would drop most crossings of a beam aimed at an ASIC corner (issue 34).
       crossing.asic = static_cast<int16_t>(geometry_.Asic(pad_i, pad_j));
-      {
-        const double asic_cm = geometry_.asic_pads * pitch;
-        const double ux = x - (pad_i / geometry_.asic_pads) * asic_cm;
-        const double uy = y - (pad_j / geometry_.asic_pads) * asic_cm;
-        const double margin = config_.asic_margin_cm;
-        crossing.asic_inner = ux >= margin && uy >= margin && ux <= asic_cm - margin &&
-                              uy <= asic_cm - margin;
-      }
       if (IsDeadLayer(layer) || IsDeadAsic(layer, crossing.asic)) {
         crossing.status = LayerCrossing::kDead;
         out->push_back(crossing);
@@ -171,25 +182,31 @@ void EfficiencyMap::Measure(const EventReco& reco, std::vector<int>* ids,
 void EfficiencyMap::Add(const std::vector<LayerCrossing>& crossings) {
   for (const LayerCrossing& c : crossings) {
     if (c.layer < 0) {
-      ++tracks_used_;
+      ++totals_.tracks_found;
+      if (c.asic == 1) ++totals_.tracks_used;
       continue;
     }
+    EfficiencyCell* const asic =
+        c.asic >= 0 ? &asics_[c.layer * asics_per_layer_ + c.asic] : nullptr;
     switch (c.status) {
       case LayerCrossing::kBusy:
-        ++vetoed_busy_;
+        ++totals_.vetoed_busy;
         continue;
       case LayerCrossing::kEdge:
-        ++vetoed_edge_;
+        ++totals_.vetoed_edge;
+        continue;
+      case LayerCrossing::kShort:
+        ++totals_.vetoed_short;
         continue;
       case LayerCrossing::kDead:
-        ++vetoed_dead_;
+        ++totals_.vetoed_dead;
+        ++layers_[c.layer].dead_crossings;
+        if (asic) ++asic->dead_crossings;
         continue;
       case LayerCrossing::kCounted:
         break;
     }
-    EfficiencyCell* asic = c.asic_inner ? &asics_[c.layer * asics_per_layer_ + c.asic] : nullptr;
     for (EfficiencyCell* cell : {&layers_[c.layer], asic}) {
-      if (!cell) continue;
       ++cell->tracks;
       if (c.efficient) {
         ++cell->efficient;
@@ -209,22 +226,11 @@ void EfficiencyMap::AddEvent(const EventReco& reco, std::vector<int>* scratch_id
 void EfficiencyMap::Merge(const EfficiencyMap& other) {
   for (size_t k = 0; k < layers_.size(); ++k) layers_[k].Merge(other.layers_[k]);
   for (size_t a = 0; a < asics_.size(); ++a) asics_[a].Merge(other.asics_[a]);
-  tracks_used_ += other.tracks_used_;
-  vetoed_busy_ += other.vetoed_busy_;
-  vetoed_edge_ += other.vetoed_edge_;
-  vetoed_dead_ += other.vetoed_dead_;
+  totals_.Merge(other.totals_);
 }
 
 void EfficiencyMap::SetCell(int k, int asic, const EfficiencyCell& cell) {
   (asic < 0 ? layers_[k] : asics_[k * asics_per_layer_ + asic]) = cell;
-}
-
-void EfficiencyMap::SetTotals(int64_t tracks_used, int64_t vetoed_busy, int64_t vetoed_edge,
-                              int64_t vetoed_dead) {
-  tracks_used_ = tracks_used;
-  vetoed_busy_ = vetoed_busy;
-  vetoed_edge_ = vetoed_edge;
-  vetoed_dead_ = vetoed_dead;
 }
 
 EfficiencySummary Summarize(const EfficiencyMap& map) {
@@ -232,7 +238,7 @@ EfficiencySummary Summarize(const EfficiencyMap& map) {
   std::vector<double> eff, mult;
   for (int k = 0; k < map.geometry().n_layers; ++k) {
     const EfficiencyCell& c = map.layer(k);
-    if (map.IsDeadLayer(k) || c.tracks == 0) continue;
+    if (map.IsDeadLayer(k) || c.tracks == 0 || map.IsMasked(c)) continue;
     eff.push_back(c.Efficiency());
     if (c.efficient > 0) mult.push_back(c.Multiplicity());
   }

@@ -33,16 +33,16 @@ struct EfficiencyConfig {
   /// has its cluster; requiring the track to stand without L on both sides removes most of
   /// that selection bias (docs/EFFICIENCY.md). 1 = plain interpolation.
   int min_layers_each_side = 5;
-  /// The per-ASIC map counts only intercepts at least this far inside the ASIC, so that a
-  /// cluster found under a neighbouring ASIC cannot make a dead ASIC look alive (defaults to
-  /// the search radius; the per-layer figures use every crossing).
-  double asic_margin_cm = 2.0;
+  /// A layer or (layer, ASIC) cell with fewer counted crossings than this is masked: its
+  /// ratio is still written, flagged, but drawn hatched and left out of the fig. 4 averages
+  /// (a handful of tracks gives ε = 0 or 1 by chance). Not in the paper.
+  int min_tracks = 10;
   std::vector<int> dead_layers;                   ///< 0-based layers excluded entirely
   std::vector<std::pair<int, int>> dead_asics;    ///< (layer, asic) pairs excluded
 
   /// Throws std::invalid_argument naming the field (and its --eff_* / --dead_* flag) and
   /// the valid range: radii and margins >= 0 (the search radius > 0), at least one layer
-  /// each side, dead layers and ASICs inside `geometry`.
+  /// each side, min_tracks >= 1, dead layers and ASICs inside `geometry`.
   void Validate(const Geometry& geometry) const;
 };
 
@@ -52,6 +52,9 @@ struct EfficiencyCell {
   int64_t efficient = 0;  ///< crossings with a cluster within the search radius
   double sum_mult = 0;    ///< Σ hits of the closest cluster, over efficient crossings
   double sum_mult2 = 0;   ///< Σ of its square
+  /// Crossings not counted because the layer or the ASIC holding the intercept is dead
+  /// (config): with `tracks`, every crossing that passed the other cuts is accounted for.
+  int64_t dead_crossings = 0;
 
   double Efficiency() const;     ///< efficient / tracks (NaN without tracks)
   double EfficiencyError() const;///< binomial sqrt(ε(1−ε)/n) (NaN without tracks)
@@ -60,15 +63,27 @@ struct EfficiencyCell {
   void Merge(const EfficiencyCell& o);
 };
 
-/// The outcome of one track crossing one layer.
+/// The outcome of one track crossing one layer. A counted crossing is attributed to the layer
+/// and to the ASIC that holds its intercept (every one of them: the per-ASIC counts of a layer
+/// add up to the layer's).
 struct LayerCrossing {
-  enum Status : uint8_t { kCounted, kBusy, kEdge, kDead };
+  /// kShort: the track does not stand on both sides of the layer (min_layers_each_side) or
+  /// its refit failed; the other reasons as in EfficiencyConfig.
+  enum Status : uint8_t { kCounted, kBusy, kEdge, kDead, kShort };
   int16_t layer = 0;
-  int16_t asic = 0;
-  bool asic_inner = false;  ///< intercept at least asic_margin_cm inside its ASIC
+  int16_t asic = 0;  ///< the ASIC holding the intercept (-1 for kShort and kEdge)
   Status status = kCounted;
   bool efficient = false;
   int multiplicity = 0;  ///< hits of the closest cluster within the radius (0 if none)
+};
+
+/// What happened to the tracks and crossings of a map, for "why nothing was measured".
+struct EfficiencyTotals {
+  int64_t tracks_found = 0;  ///< HT tracks of the events, of any quality
+  int64_t tracks_used = 0;   ///< high-quality tracks (χ²/ndf < 1 in both views)
+  int64_t vetoed_busy = 0, vetoed_edge = 0, vetoed_dead = 0;  ///< crossings not counted
+  int64_t vetoed_short = 0;  ///< layers inside a track that it does not stand on both sides of
+  void Merge(const EfficiencyTotals& o);
 };
 
 /// Per-layer and per-(layer, ASIC) counts. Layers and ASICs are 0-based; ASIC index as in
@@ -78,7 +93,8 @@ class EfficiencyMap {
   EfficiencyMap(const Geometry& geometry, EfficiencyConfig config);
 
   /// Measures every layer crossing of every high-quality track of one reconstructed event
-  /// into *out (cleared first). Const and thread-safe; `scratch_ids` is a reusable buffer.
+  /// into *out (cleared first), after one marker per HT track (layer -1; asic 1 for a
+  /// high-quality one, 0 otherwise). Const and thread-safe; `scratch_ids` is a reusable buffer.
   void Measure(const EventReco& reco, std::vector<int>* scratch_ids,
                std::vector<LayerCrossing>* out) const;
   /// Adds measured crossings. All counts are integers, so the totals do not depend on the
@@ -90,18 +106,20 @@ class EfficiencyMap {
   /// Restores saved counts (report/efficiency_counts.h): the cell of layer k, or of its ASIC
   /// a (asic = -1: the layer's own cell), and the totals.
   void SetCell(int k, int asic, const EfficiencyCell& cell);
-  void SetTotals(int64_t tracks_used, int64_t vetoed_busy, int64_t vetoed_edge,
-                 int64_t vetoed_dead);
+  void SetTotals(const EfficiencyTotals& totals) { totals_ = totals; }
 
   const EfficiencyCell& layer(int k) const { return layers_[k]; }
   const EfficiencyCell& asic(int k, int a) const { return asics_[k * asics_per_layer_ + a]; }
   bool IsDeadLayer(int k) const;
   bool IsDeadAsic(int k, int a) const;
   /// High-quality tracks seen, and crossings not counted for each reason.
-  int64_t tracks_used() const { return tracks_used_; }
-  int64_t vetoed_busy() const { return vetoed_busy_; }
-  int64_t vetoed_edge() const { return vetoed_edge_; }
-  int64_t vetoed_dead() const { return vetoed_dead_; }
+  int64_t tracks_used() const { return totals_.tracks_used; }
+  int64_t vetoed_busy() const { return totals_.vetoed_busy; }
+  int64_t vetoed_edge() const { return totals_.vetoed_edge; }
+  int64_t vetoed_dead() const { return totals_.vetoed_dead; }
+  const EfficiencyTotals& totals() const { return totals_; }
+  /// The cell has fewer counted crossings than config().min_tracks (drawn masked).
+  bool IsMasked(const EfficiencyCell& cell) const { return cell.tracks < config_.min_tracks; }
   const Geometry& geometry() const { return geometry_; }
   const EfficiencyConfig& config() const { return config_; }
 
@@ -112,11 +130,11 @@ class EfficiencyMap {
   std::vector<EfficiencyCell> layers_;
   std::vector<EfficiencyCell> asics_;
   std::vector<uint8_t> dead_layer_, dead_asic_;
-  int64_t tracks_used_ = 0, vetoed_busy_ = 0, vetoed_edge_ = 0, vetoed_dead_ = 0;
+  EfficiencyTotals totals_;
 };
 
-/// Mean and RMS over layers of ε and μ (paper fig. 4), skipping dead layers and layers
-/// without counted crossings.
+/// Mean and RMS over layers of ε and μ (paper fig. 4), skipping dead layers and masked ones
+/// (fewer counted crossings than config().min_tracks, none at all included).
 struct EfficiencySummary {
   int layers = 0;
   double mean_efficiency = 0, rms_efficiency = 0;

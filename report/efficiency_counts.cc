@@ -20,8 +20,12 @@ namespace sdhcal {
 namespace {
 
 constexpr const char* kFormat = "sdhcal-effmap-counts";
-constexpr const char* kVersion = "1";
-constexpr const char* kColumns = "layer,asic,tracks,efficient,sum_mult,sum_mult2,dead";
+// Version 2 (issue 34): every counted crossing in its ASIC's row, dead_crossings, tracks_found,
+// vetoed_short and eff.min_tracks (version 1 counted only crossings 2 cm inside an ASIC).
+constexpr const char* kVersion = "2";
+constexpr const char* kColumns =
+    "layer,asic,tracks,efficient,sum_mult,sum_mult2,dead,dead_crossings";
+constexpr size_t kNumColumns = 8;
 
 std::string Join(const std::vector<int>& v) {
   std::string s;
@@ -53,7 +57,7 @@ std::vector<std::pair<std::string, std::string>> Settings(const Geometry& g,
       {"eff.busy_radius_cm", d(c.busy_radius_cm)},
       {"eff.busy_max_hits", std::to_string(c.busy_max_hits)},
       {"eff.min_layers_each_side", std::to_string(c.min_layers_each_side)},
-      {"eff.asic_margin_cm", d(c.asic_margin_cm)},
+      {"eff.min_tracks", std::to_string(c.min_tracks)},
       {"eff.dead_layers", Join(c.dead_layers)},
       {"eff.dead_asics", FormatDeadAsics(c.dead_asics)},
   };
@@ -75,7 +79,8 @@ void AppendRow(int k, int asic, const EfficiencyCell& c, bool dead, const std::s
                std::string* out) {
   *out += std::to_string(k) + "," + std::to_string(asic) + "," + std::to_string(c.tracks) + "," +
           std::to_string(c.efficient) + "," + std::to_string(WholeNumber(c.sum_mult, path)) + "," +
-          std::to_string(WholeNumber(c.sum_mult2, path)) + "," + (dead ? "1" : "0") + "\n";
+          std::to_string(WholeNumber(c.sum_mult2, path)) + "," + (dead ? "1" : "0") + "," +
+          std::to_string(c.dead_crossings) + "\n";
 }
 
 // Reads the "# key=value" header and the table of a counts file.
@@ -115,8 +120,14 @@ class CountsParser {
       c.info.inputs.push_back(Get("input." + std::to_string(n)));
     }
     c.info.provenance = ParseProvenanceLines();
-    c.map.SetTotals(Int<int64_t>("tracks_used"), Int<int64_t>("vetoed_busy"),
-                    Int<int64_t>("vetoed_edge"), Int<int64_t>("vetoed_dead"));
+    EfficiencyTotals totals;
+    totals.tracks_found = Int<int64_t>("tracks_found");
+    totals.tracks_used = Int<int64_t>("tracks_used");
+    totals.vetoed_busy = Int<int64_t>("vetoed_busy");
+    totals.vetoed_edge = Int<int64_t>("vetoed_edge");
+    totals.vetoed_dead = Int<int64_t>("vetoed_dead");
+    totals.vetoed_short = Int<int64_t>("vetoed_short");
+    c.map.SetTotals(totals);
     const Geometry& g = c.map.geometry();
     std::vector<std::string_view> f;
     for (int k = 0; k < g.n_layers; ++k) {
@@ -124,7 +135,10 @@ class CountsParser {
         if (!in_.Next(&line))
           Fail("ends before the row of layer " + std::to_string(k) + ", asic " + std::to_string(a));
         SplitCsvFields(line, &f);
-        if (f.size() != 7) Fail("expected 7 fields, found " + std::to_string(f.size()));
+        if (f.size() != kNumColumns) {
+          Fail("expected " + std::to_string(kNumColumns) + " fields, found " +
+               std::to_string(f.size()));
+        }
         if (Field<int>(f[0]) != k || Field<int>(f[1]) != a) {
           Fail("expected the row of layer " + std::to_string(k) + ", asic " + std::to_string(a));
         }
@@ -133,8 +147,9 @@ class CountsParser {
         cell.efficient = Field<int64_t>(f[3]);
         cell.sum_mult = static_cast<double>(Field<int64_t>(f[4]));
         cell.sum_mult2 = static_cast<double>(Field<int64_t>(f[5]));
+        cell.dead_crossings = Field<int64_t>(f[7]);
         if (cell.tracks < 0 || cell.efficient < 0 || cell.efficient > cell.tracks ||
-            cell.sum_mult < 0 || cell.sum_mult2 < 0) {
+            cell.sum_mult < 0 || cell.sum_mult2 < 0 || cell.dead_crossings < 0) {
           Fail("counts must be >= 0 with efficient <= tracks");
         }
         c.map.SetCell(k, a, cell);
@@ -203,7 +218,7 @@ class CountsParser {
     c.busy_radius_cm = Real("eff.busy_radius_cm");
     c.busy_max_hits = Int<int>("eff.busy_max_hits");
     c.min_layers_each_side = Int<int>("eff.min_layers_each_side");
-    c.asic_margin_cm = Real("eff.asic_margin_cm");
+    c.min_tracks = Int<int>("eff.min_tracks");
     std::vector<std::string_view> layers;
     const std::string& dead = Get("eff.dead_layers");
     if (!dead.empty()) {
@@ -251,10 +266,12 @@ void WriteEfficiencyCounts(const EfficiencyMap& map, const EfficiencyRunInfo& in
                     "\n# events=" + std::to_string(info.events) +
                     "\n# out_of_geometry_drop=" + (info.out_of_geometry_drop ? "1" : "0") +
                     "\n# out_of_geometry_dropped=" + std::to_string(info.out_of_geometry_dropped) +
+                    "\n# tracks_found=" + std::to_string(map.totals().tracks_found) +
                     "\n# tracks_used=" + std::to_string(map.tracks_used()) +
                     "\n# vetoed_busy=" + std::to_string(map.vetoed_busy()) +
                     "\n# vetoed_edge=" + std::to_string(map.vetoed_edge()) +
-                    "\n# vetoed_dead=" + std::to_string(map.vetoed_dead()) + "\n" +
+                    "\n# vetoed_dead=" + std::to_string(map.vetoed_dead()) +
+                    "\n# vetoed_short=" + std::to_string(map.totals().vetoed_short) + "\n" +
                     ProvenanceCsvComment(info.provenance);
   for (size_t n = 0; n < info.inputs.size(); ++n) {
     if (Printable(info.inputs[n], info.inputs[n].size()) != info.inputs[n]) {

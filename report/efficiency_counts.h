@@ -2,10 +2,11 @@
 // the run, so that the outputs of N jobs (shards of one input, or different runs) merge into
 // exactly what one job over all of them writes (`sdhcal merge --effmap`, issue 17).
 //
-//   # format=sdhcal-effmap-counts          then, one per line: version, shard (I/N), events,
+//   # format=sdhcal-effmap-counts          then, one per line: version (2), shard (I/N), events,
 //   # input.0=run1.h5 …                    out_of_geometry_drop, out_of_geometry_dropped,
-//   # geometry.* and eff.* settings        tracks_used, vetoed_busy, vetoed_edge, vetoed_dead
-//   layer,asic,tracks,efficient,sum_mult,sum_mult2,dead
+//   # geometry.* and eff.* settings        tracks_found, tracks_used, vetoed_busy, vetoed_edge,
+//                                          vetoed_dead, vetoed_short
+//   layer,asic,tracks,efficient,sum_mult,sum_mult2,dead,dead_crossings
 //   0,-1,…                                 asic -1: the layer's own row, then its ASICs
 #pragma once
 

@@ -22,10 +22,16 @@ struct EfficiencyRunInfo {
   Provenance provenance = ProcessProvenance();
 };
 
-/// Writes counts.csv (report/efficiency_counts.h), layers.csv, asics.csv, summary.json, efficiency_layers.svg,
-/// multiplicity_layers.svg, asic_maps.svg (all layers, small) and asics/layer_KK.svg, and
-/// index.html into `output_dir` (created if missing). Each file is written atomically.
+/// Writes counts.csv (report/efficiency_counts.h), layers.csv, asics.csv, summary.json,
+/// efficiency_layers.svg, multiplicity_layers.svg, asics/layer_KK.svg (the ASIC map of layer
+/// KK with every ASIC's number of tracks) and index.html (all maps, small) into `output_dir`
+/// (created if missing). Each file is written atomically.
 void WriteEfficiencyReport(const EfficiencyMap& map, const EfficiencyRunInfo& info,
                            const std::string& output_dir);
+
+/// Why no layer has an efficiency, in one sentence ("" when some layer is measured): no
+/// event, no HT track, none of high quality, every crossing vetoed (with the count of each
+/// reason), or every layer masked.
+std::string WhyNothingMeasured(const EfficiencyMap& map, uint64_t events);
 
 }  // namespace sdhcal

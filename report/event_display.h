@@ -21,8 +21,10 @@ namespace sdhcal::report {
 
 struct EventDisplayConfig {
   std::string title;  ///< figure title (the tool puts run, event, particle and energy here)
-  /// Hit colours by highest threshold 1, 2, 3 (light to dark).
-  std::array<std::string, 3> threshold_colors = {"#56b4e9", "#0072b2", "#cc79a7"};
+  /// Hit colours by highest threshold 1, 2, 3: Okabe–Ito orange, blue and black, which
+  /// colour-blind readers tell apart and which stay light, mid and dark in grey print (the
+  /// two blues of before issue 34 did neither).
+  std::array<std::string, 3> threshold_colors = {"#e69f00", "#0072b2", "#000000"};
   /// Colour of the hits of HT tracks and their fitted lines (red, as in the paper's figs.).
   std::string track_color = plot::kRed;
   int projection_width_px = 560;   ///< z–x and z–y figures

@@ -29,8 +29,9 @@ DEFINE_int32(eff_busy_max_hits, kEff.busy_max_hits,
 DEFINE_int32(eff_min_layers_each_side, kEff.min_layers_each_side,
              "Efficiency: the track needs clusters in at least N layers on each side of the "
              "tested layer, or in all layers that exist there (1: plain interpolation)");
-DEFINE_double(eff_asic_margin_cm, kEff.asic_margin_cm,
-              "Efficiency: the ASIC map counts intercepts at least this far inside the ASIC, cm");
+DEFINE_int32(eff_min_tracks, kEff.min_tracks,
+             "Efficiency: layers and ASICs with fewer counted crossings are masked (hatched in "
+             "the maps, flagged in the tables, left out of the averages)");
 DEFINE_string(dead_layers, "", "Layers excluded from the efficiency maps, K,... (0-based)");
 
 namespace sdhcal::tools {
@@ -50,7 +51,7 @@ EffmapOptions EffmapOptionsFromFlags() {
   config.busy_radius_cm = FLAGS_eff_busy_radius_cm;
   config.busy_max_hits = FLAGS_eff_busy_max_hits;
   config.min_layers_each_side = FLAGS_eff_min_layers_each_side;
-  config.asic_margin_cm = FLAGS_eff_asic_margin_cm;
+  config.min_tracks = FLAGS_eff_min_tracks;
   config.dead_asics = ParseDeadAsics(FLAGS_dead_asics);  // the same syntax as simulate
   for (const std::string& k : SplitList(FLAGS_dead_layers)) {
     int layer = -1;
@@ -75,7 +76,8 @@ SDHCAL_REGISTER_COMMAND(Command{
     .usage = "sdhcal effmap --input=F[,F...] --output_dir=DIR [--dead_asics=K:A,...] "
              "[--dead_layers=K,...]",
     .flags = Flags({{"input", "output_dir", "dead_asics", "dead_layers", "eff_radius_cm",
-                     "eff_edge_margin_cm", "eff_busy_radius_cm", "eff_busy_max_hits", "eff_min_layers_each_side", "eff_asic_margin_cm", "threads",
+                     "eff_edge_margin_cm", "eff_busy_radius_cm", "eff_busy_max_hits",
+                     "eff_min_layers_each_side", "eff_min_tracks", "threads",
                      "batch_events", "shard"},
                     kHitReaderFlags, kGeometryFlags, kRecoFlags, kProgressFlags}),
     .run =

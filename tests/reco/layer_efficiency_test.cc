@@ -123,6 +123,65 @@ TEST(LayerEfficiencyTest, DeadAsicAndDeadLayerAreExcluded) {
   EXPECT_EQ(map.vetoed_dead(), 2);
 }
 
+// Issue 34: a beam on the corner where four ASICs meet. Every counted crossing is in the ASIC
+// that holds its intercept, so a layer's ASIC counts add up to its own; the crossings on a
+// dead ASIC are counted apart, in the layer and in that ASIC.
+TEST(LayerEfficiencyTest, EveryCrossingCountsInTheAsicHoldingItsIntercept) {
+  const Geometry g;
+  const double corner = 4 * g.asic_pads * g.pad_pitch_cm;  // between ASIC columns/rows 3 and 4
+  EfficiencyConfig config;
+  const int dead = g.Asic(4 * g.asic_pads, 4 * g.asic_pads);  // the ASIC up and right of it
+  config.dead_asics = {{10, dead}};
+  EfficiencyMap map(g, config);
+  const double offsets[4][2] = {{-0.9, -0.8}, {0.7, -0.9}, {-0.8, 0.9}, {0.9, 0.8}};
+  for (int n = 0; n < 8; ++n) {
+    Add(Muon(corner + offsets[n % 4][0], corner + offsets[n % 4][1], n % 2 ? 20 : -1), &map);
+  }
+  EXPECT_EQ(map.tracks_used(), 8);
+  EXPECT_EQ(map.totals().tracks_found, 8);
+  for (int k = 1; k < 47; ++k) {
+    int64_t sum = 0, dead_sum = 0;
+    int asics_hit = 0;
+    for (int a = 0; a < g.AsicsPerLayer(); ++a) {
+      sum += map.asic(k, a).tracks;
+      dead_sum += map.asic(k, a).dead_crossings;
+      asics_hit += map.asic(k, a).tracks > 0;
+    }
+    EXPECT_EQ(sum, map.layer(k).tracks) << "layer " << k;
+    EXPECT_EQ(dead_sum, map.layer(k).dead_crossings) << "layer " << k;
+    EXPECT_EQ(sum + dead_sum, 8) << "layer " << k;
+    EXPECT_EQ(asics_hit, k == 10 ? 3 : 4) << "layer " << k;
+  }
+  EXPECT_EQ(map.layer(10).dead_crossings, 2);  // the muons at (+0.9, +0.8) cm
+  EXPECT_EQ(map.asic(10, dead).dead_crossings, 2);
+  EXPECT_EQ(map.asic(10, dead).tracks, 0);
+  EXPECT_EQ(map.vetoed_dead(), 2);
+  // Layer 20 lacks the hits of every other muon: 4 of 8 efficient, 2 crossings per ASIC.
+  EXPECT_EQ(map.layer(20).efficient, 4);
+  for (const auto& o : offsets) {
+    const int a = g.Asic(static_cast<int>((corner + o[0]) / g.pad_pitch_cm),
+                         static_cast<int>((corner + o[1]) / g.pad_pitch_cm));
+    EXPECT_EQ(map.asic(20, a).tracks, 2) << "ASIC " << a;
+  }
+}
+
+TEST(LayerEfficiencyTest, CellsBelowTheMinimumCountAreMaskedAndLeftOutOfTheMean) {
+  const Geometry g;
+  EfficiencyConfig config;
+  config.min_tracks = 3;
+  EfficiencyMap map(g, config);
+  // Two muons cross every layer 1 … 46: all masked, so no layer is measured.
+  for (int n = 0; n < 2; ++n) Add(Muon(30.3 + 5.1 * n, 40.7), &map);
+  EXPECT_TRUE(map.IsMasked(map.layer(20)));
+  EXPECT_EQ(Summarize(map).layers, 0);
+  EXPECT_TRUE(std::isnan(Summarize(map).mean_efficiency));
+  Add(Muon(50.3, 40.7), &map);
+  EXPECT_FALSE(map.IsMasked(map.layer(20)));
+  EXPECT_EQ(Summarize(map).layers, 46);
+  config.min_tracks = 0;
+  EXPECT_THROW(config.Validate(g), std::invalid_argument);
+}
+
 TEST(LayerEfficiencyTest, BusyLayerIsNotCountedRatherThanInefficient) {
   const Geometry g;
   EfficiencyMap map(g, {});

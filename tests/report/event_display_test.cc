@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -203,8 +205,71 @@ TEST(EventDisplayCliTest, DrawsTheRequestedEventOfASimulatedRun) {
   std::tie(code, text) =
       Sdhcal("display --input=" + hits + " --format=jpg --output=" + out);
   EXPECT_EQ(code, 1);
-  EXPECT_NE(text.find("--format must be svg or png"), std::string::npos) << text;
+  EXPECT_NE(text.find("--format must be svg, png or html"), std::string::npos) << text;
   std::filesystem::remove_all(dir);
+}
+
+// The event browser: N events from --event on in one page, each with its number, its
+// display (projections and accumulator) and the stepping controls; the events after the
+// file's last are simply not there; --events without an .html output is refused.
+TEST(EventDisplayCliTest, BrowserStepsThroughTheRequestedEvents) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("sdhcal_browser_cli_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string hits = (dir / "pi.csv").string(), page = (dir / "events.html").string();
+  auto [code, text] = Sdhcal("simulate --particle=pi- --energy=20 --events=12 --first_event=100 "
+                             "--run=9 --seed=5 --threads=1 --output=" + hits);
+  ASSERT_EQ(code, 0) << text;
+  std::tie(code, text) =
+      Sdhcal("display --input=" + hits + " --event=103 --events=4 --output=" + page);
+  ASSERT_EQ(code, 0) << text;
+  EXPECT_NE(text.find("4 events (103 ... 106)"), std::string::npos) << text;
+  std::ifstream in(page);
+  std::stringstream html;
+  html << in.rdbuf();
+  const std::string h = html.str();
+  for (int n = 103; n <= 106; ++n) {
+    EXPECT_NE(h.find("data-event=\"" + std::to_string(n) + "\""), std::string::npos) << n;
+  }
+  EXPECT_EQ(h.find("data-event=\"102\""), std::string::npos);
+  EXPECT_EQ(h.find("data-event=\"107\""), std::string::npos);
+  for (const char* part : {"id=\"prev\"", "id=\"next\"", "id=\"number\"", "<script>",
+                           "accumulator of the (z, x) transform", "z\u2013x projection",
+                           "z\u2013y projection", "x\u2013y projection"}) {
+    EXPECT_NE(h.find(part), std::string::npos) << part;
+  }
+  // Self-contained: nothing is loaded from elsewhere.
+  EXPECT_EQ(h.find("src=\""), std::string::npos);
+  EXPECT_EQ(h.find("href=\"http"), std::string::npos);
+  // Past the end of the file: the events that exist.
+  std::tie(code, text) =
+      Sdhcal("display --input=" + hits + " --event=110 --events=5 --output=" + page);
+  ASSERT_EQ(code, 0) << text;
+  EXPECT_NE(text.find("2 events (110 ... 111)"), std::string::npos) << text;
+  std::tie(code, text) =
+      Sdhcal("display --input=" + hits + " --events=3 --output=" + (dir / "ev.svg").string());
+  EXPECT_EQ(code, 1);
+  EXPECT_NE(text.find("--events writes the event browser"), std::string::npos) << text;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(EventDisplayTest, ThresholdColoursDifferInLightness) {
+  // Printed in grey, thresholds 1, 2 and 3 must still be told apart (issue 34: two similar
+  // blues): relative luminance at least 0.15 apart, and none is the track colour.
+  const EventDisplayConfig config;
+  const auto luminance = [](const std::string& hex) {
+    const long v = std::strtol(hex.c_str() + 1, nullptr, 16);
+    return (0.2126 * ((v >> 16) & 255) + 0.7152 * ((v >> 8) & 255) + 0.0722 * (v & 255)) / 255;
+  };
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NE(config.threshold_colors[a], config.track_color);
+    for (int b = a + 1; b < 3; ++b) {
+      EXPECT_GT(std::abs(luminance(config.threshold_colors[a]) -
+                         luminance(config.threshold_colors[b])),
+                0.15)
+          << config.threshold_colors[a] << " " << config.threshold_colors[b];
+    }
+  }
 }
 
 }  // namespace
