@@ -1,7 +1,7 @@
 // `sdhcal demo`'s run: the whole chain on simulated runs. It calls each step's entry point
 // (app/steps.h), prints the equivalent command line first, rendered from the step's options
-// struct (app/command_line.h), so that the chain can be repeated by hand, and writes an index
-// page linking the energy report, the efficiency maps and the other outputs.
+// struct (app/command_line.h), so that the chain can be repeated by hand, and writes the
+// dashboard (report/dashboard.h): headline, key figures, runs, settings, every page.
 #include "app/demo.h"
 
 #include <algorithm>
@@ -17,7 +17,7 @@
 #include "app/steps.h"
 #include "core/event.h"
 #include "io/atomic_file.h"
-#include "plot/html_page.h"
+#include "report/dashboard.h"
 #include "core/config_text.h"
 
 namespace sdhcal::app {
@@ -208,33 +208,25 @@ void DemoRun::SeparationAndComparison() {
   display.output = At("event_display.svg");
   Announce(binary_, "display", DisplayFlags(display));
   AllOrNothing([&] { Display(display); });
+
+  // The event browser: 10 events of the same run to step through (about 0.5 MB each).
+  display.output = At("event_browser.html");
+  display.events = 10;
+  Announce(binary_, "display", DisplayFlags(display));
+  AllOrNothing([&] { Display(display); });
 }
 
-// The front page.
+// The front page: the dashboard of the folder (report/dashboard.h), the page every campaign
+// gets too.
 void DemoRun::WriteIndex() const {
-  const std::string html =
-      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>sdhcal demo</title>"
-      "<style>body{font-family:sans-serif;margin:2em;max-width:900px}li{margin:.4em 0}"
-      ".small{font-size:12px;color:#555}"
-      "</style></head><body>\n<h1>sdhcal demo</h1>\n<p>Simulated SDHCAL runs (" +
-      std::to_string(events_) +
+  report::DashboardConfig config;
+  config.title = "sdhcal demo";
+  config.description =
+      "Simulated SDHCAL runs (fast simulation, " + std::to_string(events_) +
       " events per pion energy), reconstructed with the Hough transform and calibrated with "
-      "Ceres.</p>\n<ul>\n<li><a href=\"report/index.html\">Energy calibration: linearity and "
-      "resolution of the standard and HT-weighted estimates</a> (<a "
-      "href=\"report_uncorrected/index.html\">without the linearity correction</a>)</li>\n<li><a "
-      "href=\"effmap_muons/index.html\">Layer efficiency and multiplicity from beam muons</a>"
-      "</li>\n<li><a href=\"effmap_pions/index.html\">… from the tracks inside 40 GeV pion "
-      "showers</a></li>\n"
-      "<li><a href=\"separation/index.html\">Electron/pion separation with HT tracks</a>"
-      "</li>\n"
-      "<li><a href=\"compare/index.html\">Track observables: baseline vs "
-      "high-multiplicity cascade model</a></li>\n"
-      "<li><a href=\"event_display.svg\">Event display of a 30 GeV pion shower with its "
-      "HT tracks</a></li>\n"
-      "</ul>\n<p>Inputs and intermediate files: runs/ (hits), features/, tracks/, "
-      "constants/.</p>\n" +
-      plot::HtmlPageEnd();  // with the line naming the version and settings of the demo
-  WriteFileAtomically(At("index.html"), html);
+      "Ceres; every number and figure below is measured on these simulated runs. Inputs and "
+      "intermediate files: runs/ (hits), features/, tracks/, constants/.";
+  report::WriteDashboard(dir_, config);
 }
 
 int DemoRun::Run() {

@@ -18,14 +18,16 @@
 namespace sdhcal::app {
 namespace {
 
-void PrintSummary(const EfficiencyMap& map, size_t events, double seconds,
+void PrintSummary(const EfficiencyMap& map, const EfficiencyRunInfo& info, double seconds,
                   const std::string& output_dir) {
+  const uint64_t events = info.events;
   const EfficiencySummary s = Summarize(map);
   const EfficiencyTotals& t = map.totals();
-  std::printf("sdhcal effmap: %zu events, %lld HT tracks, %lld of high quality, %.1f s\n", events,
+  std::printf("sdhcal effmap: %llu events, %lld HT tracks, %lld of high quality, %.1f s\n",
+              static_cast<unsigned long long>(events),
               static_cast<long long>(t.tracks_found), static_cast<long long>(t.tracks_used),
               seconds);
-  const std::string why = WhyNothingMeasured(map, events);
+  const std::string why = WhyNothingMeasured(map, info);
   if (why.empty()) {
     std::printf("  mean efficiency %.4f (RMS %.4f), mean multiplicity %.3f (RMS %.3f) over %d "
                 "layers with >= %d tracks\n",
@@ -57,12 +59,19 @@ void Effmap(const EffmapOptions& o, const ProgressOptions& progress_options) {
   // Crossings are measured on the workers, per slot, and added in file order.
   std::vector<std::vector<LayerCrossing>> slots(options.batch_events);
   std::vector<std::vector<int>> ids(options.batch_events);
+  std::vector<int> layers_fired(options.batch_events);  // per slot, for "why no track"
   Progress progress("sdhcal effmap", CheapEventTotal(o.inputs, o.geometry, o.reader, o.shard),
                     progress_options);
   size_t committed = 0;
+  EfficiencyRunInfo info;
   RecoPipelineCallbacks callbacks;
-  callbacks.analyse = [&](size_t slot, const Event&, const EventReco& reco) {
+  callbacks.analyse = [&](size_t slot, const Event& event, const EventReco& reco) {
     map.Measure(reco, &ids[slot], &slots[slot]);
+    std::vector<int>& seen = ids[slot];  // the scratch is free again after Measure
+    seen.clear();
+    for (const Hit& h : event.hits) seen.push_back(h.k);
+    std::sort(seen.begin(), seen.end());
+    layers_fired[slot] = static_cast<int>(std::unique(seen.begin(), seen.end()) - seen.begin());
   };
   // An event read twice (inputs sharing (run, event)) would count its crossings twice: refused
   // as reco refuses it (core/event_numbers.h).
@@ -77,9 +86,9 @@ void Effmap(const EffmapOptions& o, const ProgressOptions& progress_options) {
                        " (an event may be read once: its crossings would be counted twice)");
     }
     map.Add(slots[slot]);
+    info.max_layers_fired = std::max(info.max_layers_fired, layers_fired[slot]);
     progress.Update(++committed);
   };
-  EfficiencyRunInfo info;
   info.inputs = o.inputs;
   info.shard = o.shard;
   info.out_of_geometry_drop = options.reader.out_of_geometry == OutOfGeometry::kDrop;
@@ -92,7 +101,7 @@ void Effmap(const EffmapOptions& o, const ProgressOptions& progress_options) {
   const double seconds = progress.Seconds();
   info.events = events;
   WriteEfficiencyReport(map, info, o.output_dir);
-  PrintSummary(map, events, seconds, o.output_dir);
+  PrintSummary(map, info, seconds, o.output_dir);
 }
 
 }  // namespace sdhcal::app

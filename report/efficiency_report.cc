@@ -105,7 +105,7 @@ void WriteSummaryJson(const EfficiencyMap& map, const EfficiencySummary& s,
   j["rms_efficiency"] = JsonNum(s.rms_efficiency);
   j["mean_multiplicity"] = JsonNum(s.mean_multiplicity);
   j["rms_multiplicity"] = JsonNum(s.rms_multiplicity);
-  const std::string why = WhyNothingMeasured(map, info.events);
+  const std::string why = WhyNothingMeasured(map, info);
   if (!why.empty()) j["nothing_measured"] = why;
   j["crossings_not_counted"] = {{"busy", map.vetoed_busy()},
                                 {"edge", map.vetoed_edge()},
@@ -238,15 +238,21 @@ std::string AsicMapTitle(const EfficiencyMap& map, int k) {
 
 }  // namespace
 
-std::string WhyNothingMeasured(const EfficiencyMap& map, uint64_t events) {
+std::string WhyNothingMeasured(const EfficiencyMap& map, const EfficiencyRunInfo& info) {
+  const uint64_t events = info.events;
   const EfficiencyTotals& t = map.totals();
   const EfficiencyConfig& c = map.config();
   if (Summarize(map).layers > 0) return "";
   if (events == 0) return "no event was read, so no track was measured";
   if (t.tracks_found == 0) {
+    const std::string layers =
+        info.max_layers_fired < 0
+            ? ""
+            : "; no event has hits in more than " + std::to_string(info.max_layers_fired) +
+                  " layers";
     return "no HT track was found in the " + std::to_string(events) +
-           " events (a track needs at least 7 aligned isolated clusters of fewer than 5 "
-           "hits; reco's features show what the events hold)";
+           " events (a track needs at least 7 aligned isolated clusters, in 7 layers" + layers +
+           ")";
   }
   if (t.tracks_used == 0) {
     return "none of the " + std::to_string(t.tracks_found) +
@@ -295,7 +301,7 @@ void WriteEfficiencyReport(const EfficiencyMap& map, const EfficiencyRunInfo& in
     small.title = "layer " + std::to_string(k);
     overview += "<a href=\"" + name + "\">" + report::AsicMapSvg(map, k, small) + "</a>";
   }
-  const std::string why = WhyNothingMeasured(map, info.events);
+  const std::string why = WhyNothingMeasured(map, info);
   plot::HtmlPage page("SDHCAL layer efficiency");
   page.heading = "Layer efficiency and pad multiplicity from HT tracks";
   page.max_width_px = 1400;

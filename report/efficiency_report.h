@@ -17,6 +17,9 @@ struct EfficiencyRunInfo {
   bool out_of_geometry_drop = false;   ///< read with --out_of_geometry=drop
   uint64_t out_of_geometry_dropped = 0;  ///< hits dropped then (recorded in summary.json)
   Shard shard;  ///< the share of the inputs measured (recorded in counts.csv only)
+  /// The most layers with hits in one event (-1: not known, e.g. after a merge): says why
+  /// no track was found when there are fewer than a track needs.
+  int max_layers_fired = -1;
   /// What made the counts (core/provenance.h): the running command's by default; a merge
   /// carries its parts' own, so that the merged report is what one job writes.
   Provenance provenance = ProcessProvenance();
@@ -32,6 +35,6 @@ void WriteEfficiencyReport(const EfficiencyMap& map, const EfficiencyRunInfo& in
 /// Why no layer has an efficiency, in one sentence ("" when some layer is measured): no
 /// event, no HT track, none of high quality, every crossing vetoed (with the count of each
 /// reason), or every layer masked.
-std::string WhyNothingMeasured(const EfficiencyMap& map, uint64_t events);
+std::string WhyNothingMeasured(const EfficiencyMap& map, const EfficiencyRunInfo& info);
 
 }  // namespace sdhcal

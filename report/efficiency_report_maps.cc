@@ -87,7 +87,7 @@ std::string Legend(double x, double y, double bar_h, int min_tracks) {
   entry(Hatched(x, sy, 14), "masked: fewer than " + std::to_string(min_tracks) + " tracks");
   entry(Rect(x, sy, 14, 14, "#ffffff"), "no track crossed it");
   entry(DeadCell(x, sy, 14), "dead: excluded, not counted");
-  s += Text(x, sy + 11, "number: tracks counted in the ASIC", 11, "start");
+  s += Text(x, sy + 11, "in a cell: ε, then the number of tracks", 11, "start");
   return s;
 }
 
@@ -135,11 +135,16 @@ std::string AsicMapSvg(const EfficiencyMap& map, int k, const AsicMapStyle& styl
         s += Rect(x, y, c, c, fill, fill);
         if (Luminance(fill) < 0.5) count_color = "#ffffff";
       }
-      if (style.counts) {
+      if (style.counts) {  // ε (unless masked) over the number of tracks
         const std::string n = std::to_string(cell.tracks);
-        const int size = n.size() <= 3 ? 10 : 8;
-        s += Text(x + c / 2, y + c / 2 + size / 2.8, n, size, "middle",
-                  " fill=\"" + count_color + "\"");
+        const int size = n.size() <= 4 ? 10 : 8;
+        const std::string fill = " fill=\"" + count_color + "\"";
+        if (!map.IsMasked(cell)) {
+          char e[16];
+          std::snprintf(e, sizeof e, "%.2f", cell.Efficiency());
+          s += Text(x + c / 2, y + c / 2 - 2, e, 10, "middle", fill);
+        }
+        s += Text(x + c / 2, y + c / 2 + (map.IsMasked(cell) ? 4 : 11), n, size, "middle", fill);
       }
     }
   }

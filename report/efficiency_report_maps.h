@@ -13,8 +13,8 @@
 namespace sdhcal::report {
 
 struct AsicMapStyle {
-  int cell_px = 30;          ///< side of one (square) ASIC cell, px
-  bool counts = true;        ///< print the number of counted crossings in each cell
+  int cell_px = 40;          ///< side of one (square) ASIC cell, px
+  bool counts = true;        ///< print ε and the number of counted crossings in each cell
   bool legend = true;        ///< colour bar and the legend of the cell states on the right
   bool axis_titles = true;   ///< "ASIC column (i / 8)" and "ASIC row (j / 8)"
   std::string title;         ///< bold, above the map ("" = none)

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "tests/test_files.h"
@@ -68,6 +69,47 @@ TEST(DemoTest, RunsTheWholeChainAndWritesTheReports) {
   }
   for (double r : Column(summary, "rres_std")) EXPECT_TRUE(r > 0.03 && r < 0.4) << r;
   EXPECT_EQ(Column(ReadText(dir / "report_uncorrected/summary.csv"), "energy_gev"), energies);
+
+  // Issue 34: the efficiency maps count every track. Per layer, the ASICs' tracks (asics.csv)
+  // add up to at least 95 % of the layer's (layers.csv), in fact to all of them: a crossing
+  // on the dead ASIC 15:78 is counted apart (dead_crossings), in neither.
+  for (const char* effmap : {"effmap_muons", "effmap_pions"}) {
+    const std::string layers = ReadText(dir / effmap / "layers.csv");
+    const std::string asics = ReadText(dir / effmap / "asics.csv");
+    const std::vector<double> layer_tracks = Column(layers, "tracks");
+    const std::vector<double> dead = Column(layers, "dead_crossings");
+    const std::vector<double> asic_layer = Column(asics, "layer");
+    const std::vector<double> asic_tracks = Column(asics, "tracks");
+    ASSERT_EQ(layer_tracks.size(), 48u) << effmap;
+    ASSERT_EQ(asic_tracks.size(), asic_layer.size()) << effmap;
+    std::vector<double> sum(48, 0.0);
+    for (size_t n = 0; n < asic_tracks.size(); ++n) sum[static_cast<int>(asic_layer[n])] += asic_tracks[n];
+    for (int k = 1; k < 47; ++k) {
+      ASSERT_GT(layer_tracks[k], 0) << effmap << " layer " << k;
+      EXPECT_GE(sum[k], 0.95 * layer_tracks[k]) << effmap << " layer " << k;
+      EXPECT_EQ(sum[k], layer_tracks[k]) << effmap << " layer " << k;
+    }
+    EXPECT_GT(dead[15], 0) << effmap << ": the beam crosses the dead ASIC 15:78";
+  }
+
+  // The dashboard: the headline table, the key figures as images, the runs, and a link to
+  // every page; the event browser is among them.
+  const std::string index = ReadText(dir / "index.html");
+  for (const char* part : {"Headline: energy linearity and resolution", "stat ⊕ syst",
+                           "<img src=\"report/linearity.svg\"", "<img src=\"report/resolution.svg\"",
+                           "<img src=\"effmap_muons/efficiency_layers.svg\"",
+                           "<img src=\"separation/track_counts.svg\"", "features/pi-_80gev.csv",
+                           "Software and settings", "href=\"event_browser.html\""}) {
+    EXPECT_NE(index.find(part), std::string::npos) << part;
+  }
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    if (entry.path().extension() != ".html" || entry.path() == dir / "index.html") continue;
+    const std::string rel = std::filesystem::relative(entry.path(), dir).generic_string();
+    EXPECT_NE(index.find("href=\"" + rel + "\""), std::string::npos) << rel;
+  }
+  const std::string browser = ReadText(dir / "event_browser.html");
+  EXPECT_NE(browser.find("data-event=\"9\""), std::string::npos);
+  EXPECT_EQ(browser.find("data-event=\"10\""), std::string::npos);
 }
 
 // The help shows what the demo does when the flags are left out (it once showed the shared
