@@ -175,6 +175,7 @@ std::string Selection(const Json& s) {
   if (s.contains("selection") && s["selection"].is_object()) {
     std::string cuts;
     for (const auto& [k, v] : s["selection"].items()) {
+      if (v.is_string() && v.get<std::string>().empty()) continue;  // a cut not set
       cuts += (cuts.empty() ? "" : ", ") + k + " = " + (v.is_string() ? v.get<std::string>() : v.dump());
     }
     out += ". Cuts: " + Esc(cuts);
@@ -294,6 +295,8 @@ void WriteDashboard(const std::string& output_dir, const DashboardConfig& config
     }
   }
   for (const fs::path& e : effmaps) {
+    // An empty map (no layer measured, e.g. electrons) is in the table below, not a figure.
+    if (!(Number(ReadJson(e), "layers_measured") > 0)) continue;
     add(e.parent_path() / "efficiency_layers.svg",
         "Efficiency per layer (" + Rel(e.parent_path(), root) + "/)");
   }

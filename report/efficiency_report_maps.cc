@@ -12,7 +12,7 @@ namespace {
 constexpr const char* kFont = "DejaVu Sans, Arial, Helvetica, sans-serif";
 constexpr const char* kMaskFill = "#d9d9d9";
 constexpr const char* kDeadFill = "#000000";
-constexpr int kLegendWidth = 250;  // px right of the grid: colour bar, its ticks, the states
+constexpr int kLegendWidth = 270;  // px right of the grid: colour bar, its ticks, the states
 
 std::string N(double v) {
   char b[32];
