@@ -18,6 +18,7 @@
 #include "core/event.h"
 #include "io/atomic_file.h"
 #include "report/dashboard.h"
+#include "report/hit_comparison_report.h"
 #include "core/config_text.h"
 
 namespace sdhcal::app {
@@ -202,6 +203,19 @@ void DemoRun::SeparationAndComparison() {
   cmp.output_dir = At("compare");
   Announce(binary_, "compare", CompareFlags(cmp));
   AllOrNothing([&] { Compare(cmp); });
+
+  // The same two models at hit level (Nhit, thresholds, profiles with ratios): the demo's
+  // fidelity page, with the command's defaults only, so the line printed is the whole call.
+  const std::string hit_samples = "baseline=" + At("runs/pi-_30gev.h5") +
+                                  ",high_multiplicity=" + At("runs/pi-_30gev_high_multiplicity.h5");
+  Announce(binary_, "compare-hits", {{"samples", hit_samples}, {"output_dir", At("hits_compare")}});
+  AllOrNothing([&] {
+    const Geometry geometry;
+    report::WriteHitComparison(
+        report::ReadHitSamples(report::ParseHitSamples(hit_samples), geometry,
+                               report::HitComparisonConfig{}, HitReaderOptions{}),
+        At("hits_compare"));
+  });
 
   DisplayOptions display;
   display.input = At("runs/pi-_30gev.h5");

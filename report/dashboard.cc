@@ -304,7 +304,8 @@ void WriteDashboard(const std::string& output_dir, const DashboardConfig& config
   add(root / "separation" / "selection.svg", "e/π: selection (separation/)");
   for (const fs::path& p : files.pages) {
     if (PageTitle(p) == "Hit-level comparison" && fs::is_regular_file(p.parent_path() / "nhit.svg")) {
-      add(p.parent_path() / "nhit.svg", "Fidelity: Nhit (" + Rel(p.parent_path(), root) + "/)");
+      add(p.parent_path() / "nhit.svg",
+          "Fidelity at hit level: Nhit by sample (" + Rel(p.parent_path(), root) + "/)");
     }
   }
   add(root / "compare" / "means_ntracks.svg", "Track observables by sample (compare/)");

@@ -53,7 +53,8 @@ TEST(DemoTest, RunsTheWholeChainAndWritesTheReports) {
                            "report/resolution.svg", "report/evolution.svg",
                            "report_uncorrected/index.html", "effmap_muons/index.html",
                            "effmap_pions/index.html", "separation/index.html",
-                           "compare/index.html", "event_display.svg"}) {
+                           "compare/index.html", "hits_compare/index.html", "event_display.svg",
+                           "event_browser.html"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / file)) << file;
   }
   EXPECT_NE(ReadText(dir / "constants/standard.json").find("\"linearity_correction\": {"),
@@ -98,7 +99,8 @@ TEST(DemoTest, RunsTheWholeChainAndWritesTheReports) {
   for (const char* part : {"Headline: energy linearity and resolution", "stat ⊕ syst",
                            "<img src=\"report/linearity.svg\"", "<img src=\"report/resolution.svg\"",
                            "<img src=\"effmap_muons/efficiency_layers.svg\"",
-                           "<img src=\"separation/track_counts.svg\"", "features/pi-_80gev.csv",
+                           "<img src=\"separation/track_counts.svg\"",
+                           "<img src=\"hits_compare/nhit.svg\"", "features/pi-_80gev.csv",
                            "Software and settings", "href=\"event_browser.html\""}) {
     EXPECT_NE(index.find(part), std::string::npos) << part;
   }
