@@ -212,7 +212,7 @@ std::string LayerTable(const EfficiencyMap& map) {
     for (int a = 0; a < g.AsicsPerLayer(); ++a) asic_tracks += map.asic(k, a).tracks;
     const std::string flag = map.IsDeadLayer(k) ? "dead layer (excluded)"
                              : c.tracks == 0    ? "not measured"
-                             : map.IsMasked(c)  ? "masked (< " +
+                             : map.IsMasked(c)  ? "masked (&lt; " +
                                                      std::to_string(map.config().min_tracks) +
                                                      " tracks)"
                                                 : "";
