@@ -41,13 +41,14 @@ report::Fraction Interval(const EfficiencyCell& c) {
   return report::BinomialFraction(c.efficient, c.tracks);
 }
 
-// What the counts were measured on, for titles: "on run.h5", "on a.h5, b.h5 and 3 more".
+// What the counts were measured on, for titles: "on run.h5", "on a.h5, b.h5 and 3 more"
+// (one name only when two would make a title wider than its figure).
 std::string Source(const EfficiencyRunInfo& info) {
   std::string s;
-  const size_t shown = std::min<size_t>(2, info.inputs.size());
-  for (size_t n = 0; n < shown; ++n) {
-    s += (n ? ", " : "") + std::filesystem::path(info.inputs[n]).filename().string();
-  }
+  size_t shown = std::min<size_t>(2, info.inputs.size());
+  const auto name = [&](size_t n) { return std::filesystem::path(info.inputs[n]).filename().string(); };
+  if (shown == 2 && name(0).size() + name(1).size() > 40) shown = 1;
+  for (size_t n = 0; n < shown; ++n) s += (n ? ", " : "") + name(n);
   if (info.inputs.size() > shown) s += " and " + std::to_string(info.inputs.size() - shown) + " more";
   return s.empty() ? "" : "on " + s;
 }
