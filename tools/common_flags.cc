@@ -79,7 +79,8 @@ DEFINE_string(shard, sdhcal::Shard{}.ToString().c_str(),
 DEFINE_int32(batch_events, kReco.batch_events,
               "Events held in memory and reconstructed per batch");
 DEFINE_int64(events, kSimulate.events,
-              "Number of events to simulate (demo: per pion energy, default 4000)");
+              "Number of events to simulate (demo: per pion energy, default 4000; display: "
+              "the events of the event browser, 0 = one event as SVG)");
 DEFINE_uint64(seed, kSimulate.sim.seed,
               "Run seed; event n is seeded from (seed, n)");
 DEFINE_string(dead_asics, "",

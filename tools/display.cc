@@ -38,7 +38,7 @@ SDHCAL_REGISTER_COMMAND(Command{
     .name = "display",
     .summary = "event display: projections with HT-track hits in red, (theta, rho) accumulator",
     .usage = "sdhcal display --input=F --event=N --output=EVENT.svg [--format=svg|png]\n"
-             "       sdhcal display --input=F [--event=FIRST] --events=N --output=EVENTS.html",
+             "  sdhcal display --input=F [--event=FIRST] --events=N --output=EVENTS.html",
     .flags = Flags({{"input", "output", "event", "events", "format"}, kHitReaderFlags, kGeometryFlags,
                     kRecoFlags}),
     .defaults = {{"events", "0"}},
