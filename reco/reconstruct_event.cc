@@ -172,6 +172,11 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
     if (s->pieces.empty()) trace(peak, PeakOutcome::kCleanedAway, nullptr);
     for (std::vector<int>& piece : s->pieces) {
       s->track.swap(piece);
+      // The growth of an earlier piece may have taken some of this one's clusters.
+      if (!TakeUnowned(out->owner, config.cleaning.min_clusters, &s->track)) {
+        trace(peak, PeakOutcome::kCleanedAway, nullptr);
+        continue;
+      }
       // 7. Fit; 6b. growth (refits as it adds clusters).
       TrackFit fit = FitTrack(clusters, s->track, geometry.pad_pitch_cm);
       if (!fit.ok()) {

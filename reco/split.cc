@@ -49,4 +49,9 @@ void SplitAtGaps(const Clusters& clusters, const SplitConfig& config, int min_cl
   pieces->resize(n);
 }
 
+bool TakeUnowned(const std::vector<int>& owner, int min_clusters, std::vector<int>* piece) {
+  std::erase_if(*piece, [&](int c) { return owner[c] >= 0; });
+  return static_cast<int>(piece->size()) >= min_clusters;
+}
+
 }  // namespace sdhcal

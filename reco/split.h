@@ -34,4 +34,9 @@ struct SplitConfig {
 void SplitAtGaps(const Clusters& clusters, const SplitConfig& config, int min_clusters,
                  std::vector<int>* track, std::vector<std::vector<int>>* pieces);
 
+/// Removes from *piece the clusters that a track already holds (owner[c] ≥ 0: the growth of
+/// an earlier piece of the same candidate may have taken them); returns whether at least
+/// min_clusters remain.
+bool TakeUnowned(const std::vector<int>& owner, int min_clusters, std::vector<int>* piece);
+
 }  // namespace sdhcal

@@ -102,6 +102,7 @@ void ReconstructEvent(const Event& event, const Geometry& geometry, const RecoCo
     std::vector<std::vector<int>> pieces;
     SplitAtGaps(clusters, config.split, config.cleaning.min_clusters, &track, &pieces);
     for (std::vector<int>& track : pieces) {
+      if (!TakeUnowned(out->owner, config.cleaning.min_clusters, &track)) continue;
       TrackFit fit = FitTrack(clusters, track, geometry.pad_pitch_cm);
       if (!fit.ok()) continue;
       GrowTrack(clusters, config.growth, geometry.pad_pitch_cm, out->owner, &track, &fit);

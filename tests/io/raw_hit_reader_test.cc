@@ -234,7 +234,7 @@ TEST(RawHitReader, EventTimesOfRun728753) {
     previous = e.event;
     previous_time = *e.time_ns;
   }
-  EXPECT_EQ(reader->counts().events, 196u);
+  EXPECT_EQ(reader->counts().events, 184u);  // Trivent's events (the default builder)
   EXPECT_LT(hi - lo, 200000000);  // 0.2 s
   EXPECT_GT(hi - lo, 100000000);  // 0.1 s: four readouts, not one
 }

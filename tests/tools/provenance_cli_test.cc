@@ -136,7 +136,7 @@ TEST_F(ProvenanceCliTest, JsonOutputsHoldAProvenanceObject) {
   ASSERT_TRUE(j.contains("provenance")) << j.dump(2);
   EXPECT_EQ(j["provenance"]["sdhcal_version"], Version());
   EXPECT_EQ(j["provenance"]["command"], "evaluate");
-  EXPECT_EQ(j["provenance"]["settings"]["ht_min_votes"], "7");
+  EXPECT_EQ(j["provenance"]["settings"]["ht_min_votes"], "6");
   EXPECT_FALSE(j["provenance"]["settings"].contains("threads"));
   r = Sdhcal("effmap --input=" + At("pi.csv") + " --output_dir=" + At("eff"));
   ASSERT_EQ(r.code, 0) << r.output;

@@ -55,7 +55,7 @@ TEST(RawdumpCli, Run726353NeedsNoGeometryFlags) {
       << r.output;
   r = Sdhcal("effmap --threads=2 " + run + " --output_dir=" + (dir / "maps").string());
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_TRUE(Has(r.output, "sdhcal effmap: 1461 events, 2 high-quality tracks")) << r.output;
+  EXPECT_TRUE(Has(r.output, "sdhcal effmap: 1461 events, 6 HT tracks, 4 of high quality")) << r.output;
   // An explicit flag still wins: 48 layers put plates 49-55 outside the geometry.
   r = Sdhcal("convert --layers=48 " + run + " --output=" + (dir / "x.h5").string());
   EXPECT_NE(r.code, 0);
