@@ -17,6 +17,7 @@
 #include "analysis/apply_constants.h"
 #include "analysis/compare.h"
 #include "analysis/separation.h"
+#include "analysis/separation_roc.h"
 #include "calib/calibrator.h"
 #include "calib/selection.h"
 #include "calib/time_correction.h"
@@ -120,6 +121,10 @@ struct SeparationOptions {
   std::vector<std::string> features;
   std::string output_dir;
   report::SeparationConfig config;
+  report::RocConfig roc;
+  /// Features on which the ROC's best selections are chosen (a tuning seed); empty: chosen
+  /// on `features` themselves.
+  std::vector<std::string> roc_tuning_features;
 };
 void Separation(const SeparationOptions& options);
 
