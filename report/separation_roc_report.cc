@@ -10,6 +10,7 @@
 #include "core/event.h"
 #include "io/atomic_file.h"
 #include "io/provenance_json.h"
+#include "plot/html_page.h"
 #include "plot/plot.h"
 #include "report/compare_output.h"
 #include "report/figure_file.h"
@@ -229,6 +230,31 @@ std::string Percent(const Fraction& f) {
   return buf;
 }
 
+// roc.html: the best selections as a table, then the figures.
+std::string RocHtml(const RocResult& r, const std::vector<plot::Figure>& figures,
+                    const RocConfig& c) {
+  std::string h = plot::HtmlPageStart(plot::HtmlPage("e/π ROC of the HT-track selection"));
+  h += "<p>" + plot::EscapeXml(c.sample_label.empty() ? std::string("") : "On " + c.sample_label + ". ") +
+       "Best selection per e− rejection target, chosen on " +
+       (r.independent_tuning ? "the tuning sample" : "the same events") +
+       ". Tables: <a href=\"roc.csv\">roc.csv</a>, <a href=\"roc_best.csv\">roc_best.csv</a>, "
+       "<a href=\"roc.json\">roc.json</a>.</p>\n<table>\n<tr><th>E_beam [GeV]</th>"
+       "<th>target</th><th>selection</th><th>e− rejection</th><th>π− efficiency"
+       "</th></tr>\n";
+  for (const RocBest& b : r.best) {
+    h += "<tr><td>" + FormatDouble(b.energy_gev) + "</td><td>" + CsvNumber(b.rejection_target) +
+         "</td><td>" +
+         plot::EscapeXml(b.found ? b.measured.selection.Describe() : "none reaches it") +
+         "</td><td>" + (b.found ? plot::EscapeXml(Percent(b.measured.electron_rejection)) : "") +
+         "</td><td>" + (b.found ? plot::EscapeXml(Percent(b.measured.hadron_efficiency)) : "") +
+         "</td></tr>\n";
+  }
+  h += "</table>\n<div class=\"figs\">\n";
+  for (const plot::Figure& f : figures) h += "<div>" + f.ToSvg() + "</div>\n";
+  h += "</div>\n" + plot::HtmlPageEnd();
+  return h;
+}
+
 }  // namespace
 
 void WriteRocReport(const RocResult& r, const SeparationConfig& separation,
@@ -238,9 +264,12 @@ void WriteRocReport(const RocResult& r, const SeparationConfig& separation,
   WriteCsvTable(at("roc.csv"), RocCsv(r));
   WriteCsvTable(at("roc_best.csv"), BestCsv(r));
   WriteFileAtomically(at("roc.json"), RocJson(r, separation, config).dump(2) + "\n");
+  std::vector<plot::Figure> figures;
   for (const RocEnergy& e : r.energies) {
-    SaveFigure(RocFigure(e, r, separation, config), at("roc_" + EnergyTag(e.energy_gev) + ".svg"));
+    figures.push_back(RocFigure(e, r, separation, config));
+    SaveFigure(figures.back(), at("roc_" + EnergyTag(e.energy_gev) + ".svg"));
   }
+  WriteFileAtomically(at("roc.html"), RocHtml(r, figures, config));
 }
 
 std::string FormatRocBest(const RocResult& r) {

@@ -13,7 +13,8 @@ namespace sdhcal::report {
 /// Writes into `output_dir` (which must exist): roc.csv (every point: energy, family,
 /// selection, e− rejection and π− efficiency with binomial errors and 68 % Wilson bounds),
 /// roc_best.csv and roc.json (the best selection per energy and target: chosen-on and
-/// measured figures), and roc_<E>GeV.svg per energy (E as FormatDouble writes it).
+/// measured figures), roc_<E>gev.svg per energy (E as EnergyTag writes it) and roc.html (the
+/// best selections and the figures).
 void WriteRocReport(const RocResult& result, const SeparationConfig& separation,
                     const RocConfig& config, const std::string& output_dir);
 

@@ -83,6 +83,8 @@ TEST(SeparationRocCli, ChosenOnTuningMeasuredOnOther) {
   const std::string svg = ReadText(dir / "out" / "roc_10gev.svg");
   EXPECT_NE(svg.find("on hand-made rows"), std::string::npos);
   EXPECT_NE(svg.find("best at each target"), std::string::npos);
+  EXPECT_NE(ReadText(dir / "out" / "roc.html").find("ntracks&gt;=1 | shower_start&gt;=5"),
+            std::string::npos);
   // The old outputs are still there.
   EXPECT_TRUE(fs::exists(dir / "out" / "separation.csv"));
   EXPECT_TRUE(fs::exists(dir / "out" / "track_counts.svg"));
