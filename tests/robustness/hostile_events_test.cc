@@ -85,7 +85,8 @@ TEST(HostileEventsTest, FullLayerAndTenToTheFiveHits) {
   EXPECT_EQ(rows[3].nhit, 100000);
   EXPECT_EQ(rows[3].n1 + rows[3].n2 + rows[3].n3, 100000);
   EXPECT_EQ(rows[4].event, 4u);
-  EXPECT_LT(MaxChildRssMiB(), kMaxRssMiB);
+  // Under AddressSanitizer the peak RSS is the sanitizer's (`sdhcal version` alone: 188 MiB).
+  if (kMemoryIsTheTools) EXPECT_LT(MaxChildRssMiB(), kMaxRssMiB);
 }
 
 TEST(HostileEventsTest, CapSkipsAndCountsEventsOverIt) {
@@ -168,7 +169,8 @@ TEST(HostileEventsTest, TenToTheFiveEmptyEvents) {
   EXPECT_EQ(rows, 100000u);
   EXPECT_EQ(last, 199999u);
   EXPECT_TRUE(all_empty);
-  EXPECT_LT(MaxChildRssMiB(), kMaxRssMiB);
+  // Under AddressSanitizer the peak RSS is the sanitizer's (`sdhcal version` alone: 188 MiB).
+  if (kMemoryIsTheTools) EXPECT_LT(MaxChildRssMiB(), kMaxRssMiB);
 }
 
 }  // namespace
