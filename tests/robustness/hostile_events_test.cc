@@ -86,7 +86,9 @@ TEST(HostileEventsTest, FullLayerAndTenToTheFiveHits) {
   EXPECT_EQ(rows[3].n1 + rows[3].n2 + rows[3].n3, 100000);
   EXPECT_EQ(rows[4].event, 4u);
   // Under AddressSanitizer the peak RSS is the sanitizer's (`sdhcal version` alone: 188 MiB).
-  if (kMemoryIsTheTools) EXPECT_LT(MaxChildRssMiB(), kMaxRssMiB);
+  if (kMemoryIsTheTools) {
+    EXPECT_LT(MaxChildRssMiB(), kMaxRssMiB);
+  }
 }
 
 TEST(HostileEventsTest, CapSkipsAndCountsEventsOverIt) {
@@ -170,7 +172,9 @@ TEST(HostileEventsTest, TenToTheFiveEmptyEvents) {
   EXPECT_EQ(last, 199999u);
   EXPECT_TRUE(all_empty);
   // Under AddressSanitizer the peak RSS is the sanitizer's (`sdhcal version` alone: 188 MiB).
-  if (kMemoryIsTheTools) EXPECT_LT(MaxChildRssMiB(), kMaxRssMiB);
+  if (kMemoryIsTheTools) {
+    EXPECT_LT(MaxChildRssMiB(), kMaxRssMiB);
+  }
 }
 
 }  // namespace
